@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.20)
+project(sgv VERSION 0.1.0 LANGUAGES CXX)
+
+# sgv: crystallographic groups from versors, exported as animated 3D scenes.
+# One-way flow, one library per stage (see docs/ARCHITECTURE.md):
+#   sgv_ga -> sgv_symmetry -> sgv_structure -> sgv_scene -> sgv_exporters -> sgv (CLI)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(SGV_BUILD_TESTS "Build the test suite" ON)
+option(SGV_BUILD_BENCH "Build the benchmarks" ON)
+option(SGV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SGV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies: Debian 12 packages (scripts/install-deps.sh) ---
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPGLIB REQUIRED IMPORTED_TARGET spglib)
+find_package(TinyGLTF REQUIRED)          # TinyGLTF::TinyGLTF (shared; no TINYGLTF_IMPLEMENTATION)
+find_package(draco REQUIRED)             # draco::draco
+find_package(OpenMesh REQUIRED)          # OpenMeshCore
+find_package(CLI11 REQUIRED)             # CLI11::CLI11
+find_package(nlohmann_json 3 REQUIRED)   # nlohmann_json::nlohmann_json
+find_path(GEMMI_INCLUDE_DIR gemmi/cif.hpp REQUIRED)   # gemmi-dev (header library) + tao-pegtl-dev
+find_path(PEGTL_INCLUDE_DIR tao/pegtl.hpp REQUIRED)
+
+# Each stage globs its own folder so that adding a file needs no edit here.
+function(sgv_library name dir)
+  file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT _src)  # a stage with no sources yet still links
+    file(WRITE ${PROJECT_BINARY_DIR}/${name}_empty.cpp "")
+    set(_src ${PROJECT_BINARY_DIR}/${name}_empty.cpp)
+  endif()
+  add_library(${name} STATIC ${_src})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+  target_compile_features(${name} PUBLIC cxx_std_20)
+endfunction()
+
+sgv_library(sgv_ga src/ga)
+sgv_library(sgv_symmetry src/symmetry)
+target_link_libraries(sgv_symmetry PUBLIC sgv_ga PRIVATE PkgConfig::SPGLIB)
+target_include_directories(sgv_symmetry PRIVATE ${GEMMI_INCLUDE_DIR})
+sgv_library(sgv_structure src/structure)
+target_link_libraries(sgv_structure PUBLIC sgv_symmetry PRIVATE PkgConfig::SPGLIB)
+target_include_directories(sgv_structure PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+sgv_library(sgv_scene src/scene)
+target_link_libraries(sgv_scene PUBLIC sgv_structure OpenMeshCore)
+sgv_library(sgv_exporters exporters)
+target_link_libraries(sgv_exporters PUBLIC TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
+target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
+
+file(GLOB _cli_src CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(sgv ${_cli_src})
+target_link_libraries(sgv PRIVATE sgv_scene sgv_exporters CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(sgv PRIVATE SGV_VERSION="${PROJECT_VERSION}")
+set_target_properties(sgv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(SGV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SGV_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,56 @@
+// An exact crystallographic symmetry operation (W, w): x -> W x + w in the basis of the conventional cell.
+// W is an integer matrix, w is stored in units of 1/24 (kDen), so composition, reduction modulo the lattice,
+// equality and hashing need no tolerance (as gemmi's Op does).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace sgv {
+
+constexpr int kDen = 24;  // translations in 1/24: every ITA translation is a multiple of 1/24
+
+using IMat3 = std::array<std::array<int, 3>, 3>;  // row-major
+using IVec3 = std::array<int, 3>;
+
+struct Op {
+  IMat3 rot{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  IVec3 tran{0, 0, 0};  // in 1/kDen
+
+  static Op identity() { return Op{}; }
+  static Op translation(const IVec3& t24) { Op o; o.tran = t24; return o; }
+
+  int det() const;
+  int trace() const;
+  bool is_proper() const { return det() > 0; }
+
+  // (this * other)(x) = this(other(x)): apply `other` first.
+  Op operator*(const Op& other) const;
+  Op inverse() const;
+  // Translation reduced to [0, 1): components in [0, kDen).
+  Op wrapped() const;
+  // Order k of the linear part (W^k = I).
+  int rotation_order() const;
+
+  bool operator==(const Op&) const = default;
+  auto operator<=>(const Op&) const = default;
+
+  // "-y+1/4,x+1/4,z+1/4": the ITA coordinate triplet, translations as reduced fractions (not wrapped).
+  std::string triplet(char style = 'x') const;  // style 'x' -> x,y,z ; 'a' -> a,b,c (basis changes)
+};
+
+// Parses "x,y,z", "-y+1/4,x+1/4,z+1/4", "x-y,x,z+1/2", "1/2+x,y,-z", "X, Y, Z" and the like.
+// Throws std::invalid_argument naming the offending text.
+Op parse_triplet(std::string_view text);
+
+// Translations: fraction formatting helpers in units of 1/kDen.
+std::string fraction24(int n);  // 6 -> "1/4", -12 -> "-1/2", 0 -> "0", 30 -> "5/4"
+int modulo24(int n);            // into [0, kDen)
+
+struct OpHash {
+  std::size_t operator()(const Op& op) const noexcept;
+};
+
+}  // namespace sgv

@@ -1,0 +1,18 @@
+// The CLI only wires stages together: each subcommand registers itself on the app and runs through the
+// library. Errors are exceptions with a one-line message; main() prints it and exits non-zero.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace sgv::cli {
+
+// Each adds its subcommand (options and callback) to `app`.
+void add_list_command(CLI::App& app);
+void add_info_command(CLI::App& app);
+void add_export_command(CLI::App& app);
+
+// Thrown for bad input: main prints "sgv: <what>" and exits with 1.
+struct UserError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace sgv::cli
