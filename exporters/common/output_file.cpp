@@ -1,0 +1,89 @@
+#include "common/output_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace sgv::exporters {
+
+namespace {
+
+std::string temp_path_for(const std::string& path) {
+  std::filesystem::path p(path);
+  std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  return (dir / ("." + p.filename().string() + ".sgv-tmp-XXXXXX")).string();
+}
+
+// Writes bytes to a fresh temporary next to `path`; returns the temporary's name.
+std::string write_temp(const std::string& path, std::span<const std::uint8_t> bytes) {
+  std::filesystem::path p(path);
+  if (p.filename().empty()) throw std::runtime_error("cannot write '" + path + "': not a file name");
+  std::string tmpl = temp_path_for(path);
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  int fd = ::mkstemp(name.data());
+  if (fd < 0) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  std::string tmp(name.data());
+  ::fchmod(fd, 0644);
+  const std::uint8_t* data = bytes.data();
+  size_t left = bytes.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
+    }
+    data += n;
+    left -= static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    int err = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
+  }
+  return tmp;
+}
+
+}  // namespace
+
+void write_files_atomically(const std::vector<OutputFile>& files) {
+  std::vector<std::string> temps;
+  try {
+    for (const auto& f : files) temps.push_back(write_temp(f.path, f.bytes));
+  } catch (...) {
+    for (const auto& t : temps) ::unlink(t.c_str());
+    throw;
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (std::rename(temps[i].c_str(), files[i].path.c_str()) != 0) {
+      int err = errno;
+      for (size_t j = i; j < temps.size(); ++j) ::unlink(temps[j].c_str());
+      throw std::runtime_error("cannot write '" + files[i].path + "': " + std::strerror(err));
+    }
+  }
+}
+
+void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes) {
+  write_files_atomically({OutputFile{path, std::vector<std::uint8_t>(bytes.begin(), bytes.end())}});
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  write_file_atomically(path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                                            text.size()));
+}
+
+std::string extension_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace sgv::exporters

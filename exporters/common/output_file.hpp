@@ -1,0 +1,26 @@
+// Atomic, checked output: the bytes go to a temporary file in the target's directory, are flushed and
+// fsync'ed, and replace the target by rename(2). A failed write leaves no file behind and an existing target
+// untouched. Throws std::runtime_error with a one-line reason.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sgv::exporters {
+
+void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes);
+void write_file_atomically(const std::string& path, const std::string& text);
+
+// Writes several files so that either all appear or none does (e.g. a .gltf and its .bin): every file is
+// written to a temporary first; only when all succeeded are they renamed into place.
+struct OutputFile {
+  std::string path;
+  std::vector<std::uint8_t> bytes;
+};
+void write_files_atomically(const std::vector<OutputFile>& files);
+
+// Lower-case extension with the dot, e.g. ".glb"; empty if none.
+std::string extension_of(const std::string& path);
+
+}  // namespace sgv::exporters
