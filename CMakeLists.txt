@@ -18,6 +18,10 @@ option(SGV_BUILD_BENCH "Build the benchmarks" ON)
 option(SGV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
 if(SGV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
