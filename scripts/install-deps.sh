@@ -9,9 +9,12 @@ APT_PACKAGES=(
   libtinygltf-dev libdraco-dev libopenmesh-dev libsymspg-dev gemmi-dev tao-pegtl-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
-  nodejs npm
   blender chromium
 )
+# Node.js and npm: Debian's, unless the machine already has a node (a newer one conflicts with Debian's npm).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  APT_PACKAGES+=(nodejs npm)
+fi
 
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
