@@ -1,0 +1,30 @@
+# Blender workflow (issue 10): the add-on and the figure script, run in Debian's Blender headless.
+# A missing Blender makes these tests fail (scripts/install-deps.sh installs it); they never skip.
+find_program(SGV_BLENDER blender)
+if(NOT SGV_BLENDER)
+  set(SGV_BLENDER blender-not-found)
+endif()
+set(_bl_dir ${CMAKE_BINARY_DIR}/test-artifacts/blender)
+set(_bl ${SGV_BLENDER} -b --factory-startup -noaudio --python-exit-code 1 --python)
+
+add_test(NAME blender.export_fixtures
+         COMMAND sh -c "mkdir -p '${_bl_dir}' && '$<TARGET_FILE:sgv>' export 227 -o '${_bl_dir}/diamond.glb' && '$<TARGET_FILE:sgv>' export 14 -o '${_bl_dir}/p21c.glb' && '$<TARGET_FILE:sgv>' export 152 -o '${_bl_dir}/p3121.glb'")
+set_tests_properties(blender.export_fixtures PROPERTIES FIXTURES_SETUP sgv_blender_files LABELS blender)
+
+foreach(f diamond p21c p3121)
+  add_test(NAME blender.addon_play_${f}
+           COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tests/tools/blender_addon_check.py --
+                   ${PROJECT_SOURCE_DIR}/tools/blender/sgv_blender.py ${_bl_dir}/${f}.glb 6)
+  set_tests_properties(blender.addon_play_${f} PROPERTIES FIXTURES_REQUIRED sgv_blender_files LABELS blender
+                       PASS_REGULAR_EXPRESSION "blender_addon_check: OK" FAIL_REGULAR_EXPRESSION "FAIL|Traceback")
+endforeach()
+
+add_test(NAME blender.figures_render
+         COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tools/blender/sgv_figures.py -- ${_bl_dir}/diamond.glb
+                 ${_bl_dir}/figures --size 400)
+set_tests_properties(blender.figures_render PROPERTIES FIXTURES_REQUIRED sgv_blender_files
+                     FIXTURES_SETUP sgv_blender_figures LABELS blender FAIL_REGULAR_EXPRESSION "error:|Traceback")
+add_test(NAME blender.figures_not_blank
+         COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tests/tools/blender_figures_check.py -- ${_bl_dir}/figures)
+set_tests_properties(blender.figures_not_blank PROPERTIES FIXTURES_REQUIRED sgv_blender_figures LABELS blender
+                     FAIL_REGULAR_EXPRESSION "FAIL|Traceback")

@@ -1,0 +1,137 @@
+# CTest check of the Blender add-on (Debian's Blender, headless):
+#   blender -b --factory-startup -noaudio --python tests/tools/blender_addon_check.py -- ADDON.py FILE.glb [N]
+# Registers the add-on, imports FILE.glb, and for N operations spread over the file (default 6) calls
+# bpy.ops.sgv.play_operation(name=<ITA symbol>) and checks that at the last frame of the operation every
+# object it moves is where the operation puts it: world(end) = G world(start), G the operation's xyz mapped
+# through scenes[0].extras.sgv basis/origin (and Blender's Y-up -> Z-up conversion). Also play by xyz,
+# play_all, the layer toggles and that an unknown name is refused. Exits 1 on any failure.
+import importlib.util
+import json
+import struct
+import sys
+from fractions import Fraction
+
+import bpy
+from mathutils import Matrix
+
+
+def fail(msg):
+    print("blender_addon_check: FAIL: " + msg, file=sys.stderr)
+    sys.exit(1)
+
+
+def read_gltf_json(path):
+    data = open(path, "rb").read()
+    if data[:4] == b"glTF":
+        length = struct.unpack_from("<I", data, 12)[0]
+        return json.loads(data[20:20 + length])
+    return json.loads(data)
+
+
+def parse_xyz(text):
+    """'-y+1/4,x,z' -> (3x3 rows, translation) with exact fractions."""
+    rows, trans = [], []
+    for part in text.split(","):
+        coeff, t = [0, 0, 0], Fraction(0)
+        part = part.replace(" ", "").replace("-", "+-")
+        for term in filter(None, part.split("+")):
+            sign = -1 if term.startswith("-") else 1
+            term = term.lstrip("-")
+            if term[-1] in "xyz":
+                k = term[:-1].rstrip("*")
+                coeff["xyz".index(term[-1])] += sign * (int(k) if k else 1)
+            else:
+                t += sign * Fraction(term)
+        rows.append(coeff)
+        trans.append(t)
+    return rows, trans
+
+
+Y_UP_TO_Z_UP = Matrix(((1, 0, 0, 0), (0, 0, -1, 0), (0, 1, 0, 0), (0, 0, 0, 1)))
+
+
+def op_matrix_blender(xyz, basis, origin):
+    rows, trans = parse_xyz(xyz)
+    B = Matrix(((basis[0][0], basis[1][0], basis[2][0], origin[0]),
+                (basis[0][1], basis[1][1], basis[2][1], origin[1]),
+                (basis[0][2], basis[1][2], basis[2][2], origin[2]),
+                (0, 0, 0, 1)))
+    F = Matrix([[float(rows[i][j]) for j in range(3)] + [float(trans[i])] for i in range(3)] + [[0, 0, 0, 1]])
+    G = B @ F @ B.inverted()  # in glTF scene coordinates
+    return Y_UP_TO_Z_UP @ G @ Y_UP_TO_Z_UP.inverted()
+
+
+def close(m1, m2, tol):
+    return max(abs(m1[i][j] - m2[i][j]) for i in range(4) for j in range(4)) <= tol
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    addon_path, glb = argv[0], argv[1]
+    count = int(argv[2]) if len(argv) > 2 else 6
+    spec = importlib.util.spec_from_file_location("sgv_blender", addon_path)
+    addon = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(addon)
+    addon.register()
+    if not hasattr(bpy.ops.sgv, "play_operation"):
+        fail("the add-on did not register sgv.play_operation")
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o, do_unlink=True)
+    bpy.ops.import_scene.gltf(filepath=glb, import_shading="SMOOTH")
+    scene = bpy.context.scene
+    doc = read_gltf_json(glb)
+    meta = doc["scenes"][0]["extras"]["sgv"]
+    basis, origin = meta["basis"], meta["origin"]
+    anims = doc.get("animations", [])
+    if not anims:
+        fail("the file has no animations")
+    # The importer makes one NLA track per animation on each object it moves.
+    tracks = {t.name for o in scene.objects if o.animation_data for t in o.animation_data.nla_tracks}
+    missing = [a["name"] for a in anims if a["name"] not in tracks]
+    if missing:
+        fail("animations without NLA tracks after import: %s" % missing[:5])
+    picks = sorted(set(round(i * (len(anims) - 1) / max(1, count - 1)) for i in range(count)))
+    checked = 0
+    for i in picks:
+        a = anims[i]
+        sg = a["extras"]["sgv"]
+        ita, xyz = sg["ita"], sg["xyz"]
+        G = op_matrix_blender(xyz, basis, origin)
+        for how, name in (("ita", ita), ("xyz", xyz)):
+            if bpy.ops.sgv.play_operation(name=name) != {"FINISHED"}:
+                fail("play_operation(%s=%r) did not finish" % (how, name))
+            if scene.get("sgv_current") != a["name"]:
+                fail("play_operation(%r) chose %r, not %r" % (name, scene.get("sgv_current"), a["name"]))
+            moving = [doc["nodes"][n]["name"] for n in sg["moving_nodes"]]
+            scene.frame_set(scene.frame_start)
+            start = {n: bpy.data.objects[n].matrix_world.copy() for n in moving}
+            scene.frame_set(scene.frame_end)
+            for n in moving:
+                end = bpy.data.objects[n].matrix_world
+                want = G @ start[n]
+                if not close(end, want, 2e-3 * max(1.0, max(abs(x) for row in want for x in row))):
+                    fail("%s: object %r at the last frame:\n%s\nexpected\n%s" % (ita, n, end, want))
+                checked += 1
+    if bpy.ops.sgv.play_all() != {"FINISHED"}:
+        fail("play_all did not finish")
+    try:
+        r = bpy.ops.sgv.play_operation(name="no such operation")
+    except RuntimeError:
+        r = {"CANCELLED"}
+    if r != {"CANCELLED"}:
+        fail("an unknown operation name was accepted")
+    roots = [o for o in scene.objects if o.parent is None and o.name in addon.LAYERS]
+    if not roots:
+        fail("no sgv layers found among the top-level objects")
+    layer = roots[0]
+    bpy.ops.sgv.toggle_layer(layer=layer.name)
+    if not layer.hide_get():
+        fail("toggle_layer did not hide layer %r" % layer.name)
+    bpy.ops.sgv.toggle_layer(layer=layer.name)
+    if layer.hide_get():
+        fail("toggle_layer did not show layer %r again" % layer.name)
+    print("blender_addon_check: OK: %d animations imported, %d moving objects checked, play_all, layers" %
+          (len(anims), checked))
+
+
+main()
