@@ -14,6 +14,7 @@ namespace sgv {
 
 enum class CrystalSystem { Triclinic, Monoclinic, Orthorhombic, Tetragonal, Trigonal, Hexagonal, Cubic };
 std::string to_string(CrystalSystem);  // "triclinic", ...
+CrystalSystem crystal_system_of(int number);  // from the space-group type number 1..230
 
 // A cell from its six parameters (lengths in angstrom, angles in degrees).
 struct Cell {
@@ -22,6 +23,7 @@ struct Cell {
 // Cartesian basis: columns are the cell vectors a, b, c; a along x, b in the xy plane (the usual convention).
 // Throws std::invalid_argument for non-positive lengths or angles that give no cell.
 ga::Mat3 cell_basis(const Cell& cell);
+Cell cell_of_basis(const ga::Mat3& basis);  // the inverse: six parameters of the columns' lattice
 
 // One of the 530 ITA settings (spglib's Hall numbers).
 struct Setting {
@@ -38,6 +40,9 @@ const std::vector<Setting>& all_settings();  // 530 entries, index = hall_number
 // "F d 3 m", a Hall symbol, or a geometric symbol. A bare number is the standard setting (unique axis b,
 // cell choice 1, origin choice 2, hexagonal axes). Throws std::invalid_argument naming the text.
 int find_hall_number(std::string_view spec);
+int standard_hall_number(int number);  // the standard (reference) setting of a type 1..230
+// The geometric symbol of a setting (docs/geometric-symbols.md), e.g. "F43 {aT(0,1/4,1/4),b,c} @(0,1/4,0) :2".
+std::string geometric_symbol(int hall_number);
 
 struct Operation {
   Op op;             // exact, translation wrapped to [0,1)
@@ -69,6 +74,7 @@ struct SpaceGroup {
 // A sensible display cell per crystal system so that nothing looks more symmetric than it is
 // (tetragonal c/a != 1, monoclinic beta != 90 degrees, ...).
 Cell default_cell(int hall_number);
+Cell reference_cell(CrystalSystem system);  // the display cell of the reference setting (unique axis b, hexagonal axes)
 // Generates the group by closure of the generator versors modulo the lattice (exact keys).
 SpaceGroup make_space_group(int hall_number);
 SpaceGroup make_space_group(int hall_number, const Cell& cell);

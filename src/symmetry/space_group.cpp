@@ -1,0 +1,265 @@
+// Space groups generated from versors (seed appendix A.4): the settings, name parsing, geometric symbols and
+// the closure of the characteristic-vector generators with their translators.
+#include "sgv/symmetry/space_group.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include "sgv/symmetry/point_group.hpp"
+#include "tables.hpp"
+
+namespace sgv {
+
+namespace {
+
+const detail::SettingRow& row_of(int hall_number) {
+  if (hall_number < 1 || hall_number > 530)
+    throw std::invalid_argument("Hall number " + std::to_string(hall_number) + " is not in 1-530");
+  return detail::setting_rows()[hall_number - 1];
+}
+
+// Lattice centring vectors (1/24) from the Hall symbol's lattice letter (ITA Table 1.2.2.1; R obverse).
+std::vector<IVec3> centring_of(const char* hall) {
+  const char* p = hall;
+  if (*p == '-') ++p;
+  switch (*p) {
+    case 'A': return {{0, 0, 0}, {0, 12, 12}};
+    case 'B': return {{0, 0, 0}, {12, 0, 12}};
+    case 'C': return {{0, 0, 0}, {12, 12, 0}};
+    case 'I': return {{0, 0, 0}, {12, 12, 12}};
+    case 'F': return {{0, 0, 0}, {0, 12, 12}, {12, 0, 12}, {12, 12, 0}};
+    case 'R': return {{0, 0, 0}, {16, 8, 8}, {8, 16, 16}};
+    default: return {{0, 0, 0}};
+  }
+}
+
+IVec3 mul(const IMat3& m, const int* v) {
+  IVec3 r{};
+  for (int i = 0; i < 3; ++i) r[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+  return r;
+}
+bool is_zero(const IVec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+
+// A characteristic vector written in the setting's coordinates: (hkl) transforms with Q^-T (~ adj(Q)^T), [uvw]
+// with Q.
+std::string vector_text(const detail::VecRow& v, const IMat3& q) {
+  const int x[3] = {v.i, v.j, v.k};
+  IVec3 r{};
+  if (v.kind == 'u') {
+    r = mul(q, x);
+  } else {
+    Op o;
+    o.rot = q;
+    int d = o.det();
+    // adj(Q) = det * Q^-1; Op::inverse needs det +-1, so form the adjugate directly
+    IMat3 adj{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+        adj[i][j] = q[i1][j1] * q[i2][j2] - q[i1][j2] * q[i2][j1];
+      }
+    for (int i = 0; i < 3; ++i) r[i] = (adj[0][i] * x[0] + adj[1][i] * x[1] + adj[2][i] * x[2]) * (d < 0 ? -1 : 1);
+    int g = std::gcd(std::gcd(std::abs(r[0]), std::abs(r[1])), std::abs(r[2]));
+    if (g > 1)
+      for (int& c : r) c /= g;
+  }
+  std::string s = v.kind == 'u' ? "[" : "(";
+  for (int c : r) s += c < 0 ? "-" + std::to_string(-c) : std::to_string(c);  // -1 as "-1" (no overbar)
+  return s + (v.kind == 'u' ? "]" : ")");
+}
+
+// Point classes whose two orientations in the lattice share the geometric symbol (P-42m / P-4m2, P321 /
+// P312, P3m1 / P31m, P-3m1 / P-31m, P-6m2 / P-62m): their symbols carry the vector a.
+bool orientation_matters(const std::string& pg) {
+  return pg == "42~" || pg == "3~2~" || pg == "3" || pg == "62~" || pg == "32";
+}
+
+std::string squash(std::string_view s) {  // drop blanks and underscores: "P 1 2_1/c 1" -> "P121/c1"
+  std::string r;
+  for (char c : s)
+    if (!std::isspace(static_cast<unsigned char>(c)) && c != '_') r += c;
+  return r;
+}
+std::string collapse(std::string_view s) {  // one blank between words
+  std::string r;
+  for (char c : s) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      if (!r.empty() && r.back() != ' ') r += ' ';
+    } else {
+      r += c;
+    }
+  }
+  if (!r.empty() && r.back() == ' ') r.pop_back();
+  return r;
+}
+
+struct NameMaps {
+  std::map<std::string, int> hm, hall, geometric;
+};
+
+const NameMaps& name_maps() {
+  static const NameMaps maps = [] {
+    NameMaps m;
+    auto add_hm = [&](int h) {
+      const detail::SettingRow& s = row_of(h);
+      for (std::string name : {std::string(s.hm), std::string(s.hm_full), std::string(s.short_name)}) {
+        m.hm.emplace(squash(name), h);
+        if (s.number >= 195)  // old cubic symbols: "F d 3 m" for "F d -3 m"
+          if (auto p = name.find("-3"); p != std::string::npos) m.hm.emplace(squash(name.erase(p, 1)), h);
+      }
+    };
+    for (int n = 1; n <= 230; ++n) add_hm(standard_hall_number(n));  // a bare name means the standard setting
+    for (int h = 1; h <= 530; ++h) add_hm(h);
+    for (int h = 1; h <= 530; ++h) {
+      m.hall.emplace(collapse(row_of(h).hall), h);
+      m.geometric.emplace(squash(geometric_symbol(h)), h);
+    }
+    return m;
+  }();
+  return maps;
+}
+
+[[noreturn]] void unknown(std::string_view spec, const std::string& why) {
+  throw std::invalid_argument("unknown space group '" + std::string(spec) + "'" + why +
+                              ": expected a number 1-230 with an optional setting (227:1, 146:R, 14:c1), a "
+                              "Hermann-Mauguin symbol (Fd-3m, F 41/d -3 2/m, P 1 21/c 1), a Hall symbol "
+                              "(-F 4vw 2vw 3) or a geometric symbol (see 'sgv list')");
+}
+
+int parse_number(std::string_view s) {
+  if (s.empty() || s.size() > 3 || !std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit((unsigned char)c); }))
+    return 0;
+  int n = std::stoi(std::string(s));
+  return n >= 1 && n <= 230 ? n : -1;
+}
+
+}  // namespace
+
+const std::vector<Setting>& all_settings() {
+  static const std::vector<Setting> settings = [] {
+    std::vector<Setting> v;
+    for (const detail::SettingRow& r : detail::setting_rows())
+      v.push_back({r.number, r.hall_number, r.hm, r.hm_full, r.hall, r.choice});
+    return v;
+  }();
+  return settings;
+}
+
+int standard_hall_number(int number) { return detail::type_row(number).ref_hall; }
+
+int find_hall_number(std::string_view spec) {
+  const std::string text = collapse(spec);
+  if (text.empty()) unknown(spec, " (empty)");
+  if (int n = parse_number(text); n != 0) {
+    if (n < 0) unknown(spec, " (numbers run from 1 to 230)");
+    return standard_hall_number(n);
+  }
+  const NameMaps& m = name_maps();
+  const std::string sq = squash(text);
+  if (auto it = m.hm.find(sq); it != m.hm.end()) return it->second;
+  if (auto it = m.hall.find(text); it != m.hall.end()) return it->second;
+  std::string geo = sq.rfind("geo:", 0) == 0 ? sq.substr(4) : sq;  // "geo:" forces the geometric reading
+  if (auto it = m.geometric.find(geo); it != m.geometric.end()) return it->second;
+  if (auto colon = text.rfind(':'); colon != std::string::npos) {  // "227:1", "Fd-3m:1", "R 3:R", "14:b2"
+    std::string left = text.substr(0, colon), choice = squash(text.substr(colon + 1));
+    int n = parse_number(collapse(left));
+    if (n < 0) unknown(spec, " (numbers run from 1 to 230)");
+    if (n == 0) {
+      auto it = m.hm.find(squash(left));
+      if (it == m.hm.end()) unknown(spec, "");
+      n = row_of(it->second).number;
+    }
+    std::string have;
+    for (const detail::SettingRow& r : detail::setting_rows()) {
+      if (r.number != n) continue;
+      if (squash(r.choice) == choice && *r.choice) return r.hall_number;
+      if (*r.choice) have += std::string(have.empty() ? "" : ", ") + r.choice;
+    }
+    unknown(spec, have.empty() ? " (type " + std::to_string(n) + " has one setting only)"
+                               : " (settings of type " + std::to_string(n) + ": " + have + ")");
+  }
+  unknown(spec, "");
+}
+
+std::string geometric_symbol(int hall_number) {
+  const detail::SettingRow& s = row_of(hall_number);
+  const detail::TypeRow& t = detail::type_row(s.number);
+  const Op cob = parse_triplet(s.cob);
+  const std::string pg = t.pg_geometric;
+  std::string sym = std::string(1, s.hm[0]) + pg;
+  if (orientation_matters(pg)) sym += " a" + vector_text(t.vec[0], cob.rot);
+  const detail::GeneratorRule rule = detail::generator_rule(pg);
+  std::string gens;
+  bool translated = false;
+  for (std::size_t g = 0; g < rule.words.size(); ++g) {
+    IVec3 tr = mul(cob.rot, t.trans[g]);
+    gens += (g ? "," : "") + rule.words[g];
+    if (!is_zero(tr)) gens += "T" + detail::fraction_vector(tr), translated = true;
+  }
+  if (translated) sym += " {" + gens + "}";
+  IVec3 o = mul(cob.rot, t.point);
+  for (int i = 0; i < 3; ++i) o[i] = modulo24(o[i] + cob.tran[i]);
+  if (!is_zero(o)) sym += " @" + detail::fraction_vector(o);
+  if (*s.choice) sym += std::string(" :") + s.choice;
+  return sym;
+}
+
+SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_number, default_cell(hall_number)); }
+
+SpaceGroup make_space_group(int hall_number, const Cell& cell) {
+  const detail::SettingRow& s = row_of(hall_number);
+  const detail::TypeRow& t = detail::type_row(s.number);
+  SpaceGroup g;
+  g.setting = all_settings()[hall_number - 1];
+  g.geometric_symbol = geometric_symbol(hall_number);
+  g.crystal_system = crystal_system_of(s.number);
+  g.lattice = s.hm[0];
+  g.point_group_geometric = t.pg_geometric;
+  g.point_group_hm = point_group_hm_of_geometric(t.pg_geometric);
+  g.cell = cell;
+  g.basis = cell_basis(cell);
+
+  // The row is expressed in the reference setting; x_set = Q x_ref + q. In the setting's Cartesian frame the
+  // reference cell is B Q and the reference origin sits at B q, so the versors are built there directly.
+  const Op cob = parse_triplet(s.cob);
+  const ga::Mat3 b_ref = detail::mat_mul(g.basis, detail::to_mat3(cob.rot));
+  g.characteristic_vectors = detail::characteristic_vectors(t, b_ref);
+  IVec3 o = mul(cob.rot, t.point);
+  for (int i = 0; i < 3; ++i) o[i] += cob.tran[i];
+  for (int i = 0; i < 3; ++i) g.invariant_point[i] = double(modulo24(o[i])) / kDen;
+  const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
+
+  const ga::Mat3 binv = detail::mat_inverse(g.basis);
+  std::vector<ga::Versor> versors;
+  const detail::GeneratorRule rule = detail::generator_rule(t.pg_geometric);
+  try {
+    for (std::size_t k = 0; k < rule.words.size(); ++k) {
+      const IVec3 tr = mul(cob.rot, t.trans[k]);
+      ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
+      ga::Versor v = detail::word_versor(rule.words[k], g.characteristic_vectors, through, detail::mat_vec(g.basis, tf));
+      std::string name = rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr));
+      g.generators.push_back({name, detail::op_of_versor(v, g.basis, binv), v});
+      versors.push_back(v);
+    }
+    for (const IVec3& c : centring_of(s.hall)) {
+      g.centring.push_back(Op::translation(c));
+      if (is_zero(c)) continue;
+      ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
+      ga::Versor v = ga::versor_of_translation(detail::mat_vec(g.basis, cf));
+      g.generators.push_back({"T" + detail::fraction_vector(c), Op::translation(c), v});
+      versors.push_back(v);
+    }
+    g.operations = detail::close_group(versors, g.basis);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument("cell '" + std::to_string(cell.a) + " " + std::to_string(cell.b) + " " +
+                                std::to_string(cell.c) + " " + std::to_string(cell.alpha) + " " +
+                                std::to_string(cell.beta) + " " + std::to_string(cell.gamma) +
+                                "' does not have the symmetry of " + s.hm + " (" + e.what() + ")");
+  }
+  return g;
+}
+
+}  // namespace sgv
