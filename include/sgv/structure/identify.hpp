@@ -1,0 +1,37 @@
+// Identification of a space-group setting from a set of operations: exact matching against the 530 settings
+// (spglib's database, ITA Vol. A), then with an origin shift, then with a general basis change (spglib).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sgv/structure/structure.hpp"
+
+namespace sgv {
+
+// The operations of a listed setting (1..530) from spglib's database, translations wrapped to [0, 1).
+std::vector<Op> setting_ops(int hall_number);
+
+// Wrapped, sorted, duplicates removed: the operations as a set modulo lattice translations.
+std::vector<Op> op_set(const std::vector<Op>& ops);
+
+// Throws std::invalid_argument (starting with `where`) unless the operations, taken modulo lattice
+// translations, contain the identity and are closed under composition.
+void check_group(const std::vector<Op>& ops, const std::string& where);
+
+// The conjugated operations (P, p)^-1 (W, w) (P, p) for x' = P x + p: the operations of a listed setting
+// expressed in coordinates x of another setting, wrapped and as a set. Throws std::invalid_argument when an
+// operation does not become integral (P does not relate the lattices).
+std::vector<Op> transform_ops(const std::vector<Op>& listed_ops, const SettingTransform& t);
+
+struct SettingMatch {
+  int number = 0;
+  int hall_number = 0;
+  SettingTransform transform;  // x_listed = P x + p; identity for an exact match
+  bool exact = false;          // the set equals the listed setting's
+};
+
+// The setting of a group given by its operations (a closed set, see check_group) in a cell. Throws
+// std::invalid_argument when nothing matches.
+SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell);
+
+}  // namespace sgv

@@ -1,0 +1,88 @@
+// A crystal structure read from a CIF: the asymmetric unit as listed, the identified space-group setting, the
+// versor group in the file's own cell and setting, and the full contents of one cell.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sgv/ga/conformal.hpp"
+#include "sgv/symmetry/op.hpp"
+#include "sgv/symmetry/space_group.hpp"
+
+namespace sgv {
+
+// One row of the CIF's atom-site loop.
+struct AtomSite {
+  std::string label;        // _atom_site_label, e.g. "O1"
+  std::string type_symbol;  // _atom_site_type_symbol as written ("O2-", "Fe3+"), or the label when absent
+  std::string element;      // "O", "Fe"
+  int z = 0;                // atomic number
+  ga::Vec3 fract{};         // fractional coordinates as in the file (standard uncertainties dropped)
+  double occupancy = 1;     // _atom_site_occupancy (1 when absent)
+  int line = 0;             // line of the row in the file (0 when unknown)
+};
+
+// One atom of the full cell.
+struct Atom {
+  std::string label;   // the site's label
+  std::string element;
+  int z = 0;
+  ga::Vec3 fract{};    // in [0, 1)
+  double occupancy = 1;
+  int site = 0;        // index into Structure::sites
+  int position = 0;    // distinct positions: sites sharing a position (mixed occupancy) share this index
+};
+
+// The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p.
+// Identity when the file is exactly in the listed setting; P = I, p != 0 for a shifted origin.
+struct SettingTransform {
+  ga::Mat3 P{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  ga::Vec3 p{0, 0, 0};
+  bool is_identity() const;
+  bool is_origin_shift() const;  // P = I, p != 0
+};
+
+struct Structure {
+  std::string path;     // the file read
+  std::string block;    // data block name (without "data_")
+  std::string name;     // mineral or systematic name, else the formula, else the block name
+  std::string formula;  // _chemical_formula_sum ("" when absent)
+  Cell cell;
+
+  // Space-group type and setting.
+  int number = 0;             // 1..230
+  int hall_number = 0;        // the listed setting (1..530) the file is in, or is related to by `transform`
+  SettingTransform transform; // identity: exactly that setting
+  std::string symmetry_from;  // "operation loop", "Hall symbol", "H-M symbol" or "number"
+  std::vector<Op> ops;        // the file's own operations (wrapped), or the setting's when the file has no loop
+
+  // The versor group in the file's cell and setting (make_space_group, conjugated when the origin or basis
+  // differs): the operations the cell is expanded with. Empty until the symmetry stage provides it.
+  SpaceGroup group;
+
+  std::vector<AtomSite> sites;  // the asymmetric unit, as listed
+  std::vector<Atom> atoms;      // the full contents of one cell, special positions once
+  std::vector<std::string> warnings;  // one line each, e.g. a name that contradicts the operation loop
+};
+
+// Reads a small-molecule CIF (gemmi), identifies the setting and expands the cell. `block`: the data block
+// ("data_" optional); empty picks the first block with atom sites. Throws std::runtime_error (unreadable file,
+// syntax error) or std::invalid_argument (missing or bad values), the message one line "FILE:LINE: reason".
+Structure load_structure(const std::string& path, const std::string& block = "");
+// The same from text in memory; `name` stands for the file in messages.
+Structure read_structure(const std::string& cif_text, const std::string& name, const std::string& block = "");
+
+// Dedup tolerance for special positions and boundary repeats, in fractional units (CIF decimals).
+constexpr double kPositionTolerance = 1e-3;
+
+// Periodic distance of two fractional points (max over axes of |d - round(d)|).
+double fract_distance(const ga::Vec3& a, const ga::Vec3& b);
+
+// Cartesian coordinates (angstrom) of a fractional point in the structure's cell.
+ga::Vec3 cartesian(const Cell& cell, const ga::Vec3& fract);
+
+// Sum of occupancies in one cell (the number of atoms a chemist counts: 56 for spinel MgAl2O4, Z = 8).
+double occupancy_sum(const Structure& s);
+// Number of distinct atom positions in one cell.
+int position_count(const Structure& s);
+
+}  // namespace sgv

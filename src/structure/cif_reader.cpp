@@ -1,0 +1,374 @@
+// CIF reading with gemmi's CIF parser (gemmi/cif.hpp): cell, atom sites and symmetry of one data block. The
+// operation loop is read here (gemmi 0.5.7's small-structure reader ignores it and knows only the name).
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <filesystem>
+
+#include <gemmi/cif.hpp>
+#include <gemmi/numb.hpp>
+#include <spglib.h>
+
+#include "sgv/structure/identify.hpp"
+#include "sgv/structure/periodic_table.hpp"
+#include "sgv/structure/structure.hpp"
+
+namespace sgv {
+
+void expand_structure(Structure& s);  // expand.cpp
+
+namespace {
+
+namespace cif = gemmi::cif;
+
+// Where a value came from, for messages "FILE:LINE: ...".
+struct Source {
+  std::string name;
+  std::vector<std::string> lines;
+  std::string at(int line) const { return line > 0 ? name + ":" + std::to_string(line) + ": " : name + ": "; }
+};
+
+std::string first_line(const std::string& s) {
+  auto nl = s.find('\n');
+  return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+std::string shorten(const std::string& s) { return s.size() > 40 ? s.substr(0, 37) + "..." : s; }
+
+const cif::Item* find_pair_item(const cif::Block& b, std::initializer_list<const char*> tags, std::string* tag_used) {
+  for (const char* t : tags)
+    if (const cif::Item* it = b.find_pair_item(t)) {
+      if (tag_used) *tag_used = t;
+      return it;
+    }
+  return nullptr;
+}
+
+// A numeric value with an optional standard uncertainty, "5.431(2)".
+double number(const Source& src, int line, const std::string& tag, const std::string& raw) {
+  std::string v = cif::as_string(raw);
+  double d = v.empty() ? NAN : cif::as_number(v);
+  if (!std::isfinite(d)) throw std::invalid_argument(src.at(line) + tag + " '" + shorten(v) + "' is not a number");
+  return d;
+}
+
+// Line of the row of a loop that starts with `first_value`, searched from the loop's first line.
+int row_line(const Source& src, int loop_line, int after_line, const std::string& first_value) {
+  int start = std::max(loop_line, after_line + 1);
+  for (int l = start; l >= 1 && l <= static_cast<int>(src.lines.size()); ++l) {
+    std::istringstream in(src.lines[l - 1]);
+    std::string tok;
+    if (in >> tok && cif::as_string(tok) == first_value) return l;
+  }
+  return loop_line;
+}
+
+Cell read_cell(const cif::Block& b, const Source& src, std::vector<std::string>& warnings) {
+  Cell c;
+  double* fields[6] = {&c.a, &c.b, &c.c, &c.alpha, &c.beta, &c.gamma};
+  const char* names[6][2] = {{"_cell_length_a", "_cell.length_a"},   {"_cell_length_b", "_cell.length_b"},
+                             {"_cell_length_c", "_cell.length_c"},   {"_cell_angle_alpha", "_cell.angle_alpha"},
+                             {"_cell_angle_beta", "_cell.angle_beta"}, {"_cell_angle_gamma", "_cell.angle_gamma"}};
+  for (int k = 0; k < 6; ++k) {
+    std::string tag;
+    const cif::Item* it = find_pair_item(b, {names[k][0], names[k][1]}, &tag);
+    if (!it || cif::is_null(it->pair[1])) {
+      if (k < 3) throw std::invalid_argument(src.at(0) + "no cell: " + names[k][0] + " is missing in data_" + b.name);
+      warnings.push_back(std::string(names[k][0]) + " is missing; taken as 90 degrees");
+      *fields[k] = 90;
+      continue;
+    }
+    double v = number(src, it->line_number, tag, it->pair[1]);
+    if (k < 3 && !(v > 0))
+      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) + " is not positive");
+    if (k >= 3 && !(v > 0 && v < 180))
+      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
+                                  " is not an angle between 0 and 180 degrees");
+    *fields[k] = v;
+  }
+  const double d2r = M_PI / 180;
+  double ca = std::cos(c.alpha * d2r), cb = std::cos(c.beta * d2r), cg = std::cos(c.gamma * d2r);
+  double v2 = 1 - ca * ca - cb * cb - cg * cg + 2 * ca * cb * cg;
+  if (!(v2 > 1e-6))
+    throw std::invalid_argument(src.at(0) + "the cell angles " + std::to_string(c.alpha) + ", " +
+                                std::to_string(c.beta) + ", " + std::to_string(c.gamma) + " give no cell");
+  return c;
+}
+
+// Fractional coordinates within 1e-4 of a multiple of 1/24 are that fraction: 0.3333 -> 1/3, 0.1667 -> 1/6
+// (four-decimal CIFs), so that special positions are exact.
+double snap24(double x) {
+  double k = std::round(x * kDen);
+  return std::abs(x * kDen - k) < kDen * 1e-4 ? k / kDen : x;
+}
+
+std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
+  cif::Table t = b.find("_atom_site_", {"fract_x", "fract_y", "fract_z", "?label", "?type_symbol", "?occupancy"});
+  if (!t.ok() || t.length() == 0)
+    throw std::invalid_argument(src.at(0) + "no atoms: data_" + b.name + " has no _atom_site_fract_x/y/z");
+  int loop_line = t.loop_item ? t.loop_item->line_number : 0;
+  std::vector<AtomSite> sites;
+  int last = 0;
+  for (size_t r = 0; r < t.length(); ++r) {
+    auto row = t[static_cast<int>(r)];
+    AtomSite a;
+    a.label = row.has2(3) ? row.str(3) : "";
+    std::string first = cif::as_string(row.at(0));
+    if (t.loop_item) {
+      const auto& loop = t.loop_item->loop;
+      first = cif::as_string(loop.values[r * loop.width()]);
+    }
+    a.line = t.loop_item ? row_line(src, loop_line, last, first) : 0;
+    if (a.line > 0 && a.line != loop_line) last = a.line;
+    if (!t.loop_item) {
+      if (const cif::Item* it = b.find_pair_item("_atom_site_fract_x")) a.line = it->line_number;
+    }
+    const char* axes[3] = {"_atom_site_fract_x", "_atom_site_fract_y", "_atom_site_fract_z"};
+    for (int i = 0; i < 3; ++i) {
+      if (!row.has2(i))
+        throw std::invalid_argument(src.at(a.line) + "atom " + (a.label.empty() ? "#" + std::to_string(r + 1) : a.label) +
+                                    ": " + axes[i] + " is missing ('?' or '.')");
+      a.fract[i] = snap24(number(src, a.line, std::string(axes[i]) + " of " + a.label, row[i]));
+    }
+    a.occupancy = 1;
+    if (row.has2(5)) {
+      a.occupancy = number(src, a.line, "_atom_site_occupancy of " + a.label, row[5]);
+      if (!(a.occupancy > 0 && a.occupancy <= 1 + 1e-3))
+        throw std::invalid_argument(src.at(a.line) + "atom " + a.label + ": occupancy " + row.str(5) +
+                                    " is not in (0, 1]");
+    }
+    a.type_symbol = row.has2(4) ? row.str(4) : a.label;
+    a.z = element_of_type_symbol(a.type_symbol);
+    if (a.z == 0 && row.has2(4)) a.z = element_of_type_symbol(a.label);  // e.g. type "Wat", label "O1"
+    if (a.z == 0)
+      throw std::invalid_argument(src.at(a.line) + "atom '" + a.label + "': unknown element '" +
+                                  shorten(a.type_symbol) + "'");
+    a.element = element(a.z).symbol;
+    if (a.label.empty()) a.label = a.element + std::to_string(r + 1);
+    sites.push_back(std::move(a));
+  }
+  return sites;
+}
+
+std::string normalise_name(std::string s) {
+  std::string r;
+  for (char ch : s)
+    if (ch != ' ' && ch != '_') r += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return r;
+}
+
+// The listed setting of a name as CIFs write it. H-M: "F m -3 m", "R -3 c" (hexagonal axes unless ":R"),
+// "F d -3 m :2" (origin choice 2 unless ":1"), "P 21/c"; Hall: "-F 4 2 3". 0 when unknown.
+// TODO(groups): switch to find_hall_number (accepts old spellings such as "F d 3 m") once it is on main.
+int hall_of_name(const std::string& name, bool hall) {
+  std::string n = name, choice;
+  if (!hall) {
+    if (auto colon = n.find(':'); colon != std::string::npos) {
+      choice = normalise_name(n.substr(colon + 1));
+      n = n.substr(0, colon);
+    }
+  }
+  std::string key = normalise_name(n);
+  int found = 0;
+  for (int h = 1; h <= 530; ++h) {
+    SpglibSpacegroupType t = spg_get_spacegroup_type(h);
+    bool match = hall ? normalise_name(t.hall_symbol) == key
+                      : (normalise_name(t.international_short) == key || normalise_name(t.international_full) == key ||
+                         normalise_name(t.international) == key);
+    if (!match) continue;
+    std::string c = normalise_name(t.choice);
+    if (!choice.empty()) {
+      if (c == choice) return h;
+      continue;
+    }
+    if (!found) found = h;
+    if (c == "2") return h;  // origin choice 2 is the default (ITA standard with -1 at the origin)
+  }
+  return found;
+}
+
+}  // namespace
+
+Structure read_structure(const std::string& text, const std::string& name, const std::string& block_name) {
+  Source src;
+  src.name = name;
+  {
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) src.lines.push_back(l);
+  }
+  if (text.find('\0') != std::string::npos)
+    throw std::runtime_error(name + ": not a CIF (binary data)");
+  cif::Document doc;
+  try {
+    doc = cif::read_memory(text.data(), text.size(), name.c_str());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(first_line(e.what()));
+  }
+  if (doc.blocks.empty()) throw std::invalid_argument(name + ": no data block (empty file or not a CIF)");
+
+  cif::Block* b = nullptr;
+  if (!block_name.empty()) {
+    std::string want = block_name.rfind("data_", 0) == 0 ? block_name.substr(5) : block_name;
+    for (auto& blk : doc.blocks)
+      if (gemmi::iequal(blk.name, want)) b = &blk;
+    if (!b) {
+      std::string names;
+      for (auto& blk : doc.blocks) names += (names.empty() ? "" : ", ") + blk.name;
+      throw std::invalid_argument(name + ": no data block '" + want + "' (the file has: " + names + ")");
+    }
+  } else {
+    for (auto& blk : doc.blocks)
+      if (blk.has_tag("_atom_site_fract_x")) {
+        b = &blk;
+        break;
+      }
+    if (!b)
+      throw std::invalid_argument(name + ": no atoms: no data block has _atom_site_fract_x/y/z");
+  }
+
+  Structure s;
+  s.path = name;
+  s.block = b->name;
+  s.cell = read_cell(*b, src, s.warnings);
+  s.sites = read_sites(*b, src);
+  for (const char* tag : {"_chemical_formula_sum", "_chemical_formula.sum"})
+    if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v)) s.formula = cif::as_string(*v);
+  for (const char* tag : {"_chemical_name_mineral", "_chemical_name_systematic", "_chemical_name_common"})
+    if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v) && s.name.empty()) s.name = cif::as_string(*v);
+  if (s.name.empty()) s.name = s.formula.empty() ? s.block : s.formula;
+
+  // Symmetry: the operation loop wins; names are checked against it.
+  int ops_line = 0;
+  std::string ops_tag;
+  for (const char* tag : {"_space_group_symop_operation_xyz", "_symmetry_equiv_pos_as_xyz",
+                          "_space_group_symop.operation_xyz"}) {
+    cif::Column col = b->find_values(tag);
+    if (!col.item()) continue;
+    ops_tag = tag;
+    ops_line = col.item()->line_number;
+    int last = 0;
+    for (const std::string& raw : col) {
+      std::string v = cif::as_string(raw);
+      try {
+        s.ops.push_back(parse_triplet(v));
+      } catch (const std::invalid_argument& e) {
+        int line = ops_line;
+        for (int l = std::max(ops_line, last + 1); l <= static_cast<int>(src.lines.size()); ++l)
+          if (src.lines[l - 1].find(v) != std::string::npos) {
+            line = l;
+            break;
+          }
+        throw std::invalid_argument(src.at(line) + first_line(e.what()));
+      }
+    }
+    break;
+  }
+  std::string hm, hall_symbol;
+  int hm_line = 0, hall_line = 0, number = 0, number_line = 0;
+  std::string tag_used;
+  if (auto* it = find_pair_item(*b, {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M",
+                                     "_space_group.name_H-M_alt"}, &tag_used); it && !cif::is_null(it->pair[1])) {
+    hm = cif::as_string(it->pair[1]);
+    hm_line = it->line_number;
+  }
+  if (auto* it = find_pair_item(*b, {"_space_group_name_Hall", "_symmetry_space_group_name_Hall",
+                                     "_space_group.name_Hall"}, &tag_used); it && !cif::is_null(it->pair[1])) {
+    hall_symbol = cif::as_string(it->pair[1]);
+    hall_line = it->line_number;
+  }
+  if (auto* it = find_pair_item(*b, {"_space_group_IT_number", "_symmetry_Int_Tables_number",
+                                     "_space_group.IT_number"}, &tag_used); it && !cif::is_null(it->pair[1])) {
+    double d = cif::as_number(cif::as_string(it->pair[1]));
+    if (d >= 1 && d <= 230 && d == std::floor(d)) number = static_cast<int>(d);
+    number_line = it->line_number;
+  }
+  int hm_hall = hm.empty() ? 0 : hall_of_name(hm, false);
+  int hall_hall = hall_symbol.empty() ? 0 : hall_of_name(hall_symbol, true);
+
+  if (!s.ops.empty()) {
+    check_group(s.ops, src.at(ops_line));
+    SettingMatch m;
+    try {
+      m = identify_setting(s.ops, s.cell);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(src.at(ops_line) + e.what());
+    }
+    s.number = m.number;
+    s.hall_number = m.hall_number;
+    s.transform = m.transform;
+    s.symmetry_from = "operation loop";
+    s.ops = op_set(s.ops);
+    auto contradicts = [&](int h, const std::string& what, const std::string& text, int line) {
+      if (!h) return;
+      int n = spg_get_spacegroup_type(h).number;
+      if (n != m.number || (h != m.hall_number && m.transform.is_identity()))
+        s.warnings.push_back(src.at(line) + what + " '" + text + "' contradicts the operation loop (" +
+                             std::to_string(s.ops.size()) + " operations of " + std::to_string(m.number) +
+                             ", Hall number " + std::to_string(m.hall_number) + "); the loop wins");
+    };
+    // A Hall symbol names one setting; an H-M symbol without ":choice" only the type and axes.
+    contradicts(hall_hall, "Hall symbol", hall_symbol, hall_line);
+    if (hm_hall && hm.find(':') == std::string::npos && spg_get_spacegroup_type(hm_hall).number == m.number) {
+      // e.g. "F d 3 m" for origin choice 1: the name does not say which origin
+    } else {
+      contradicts(hm_hall, "H-M symbol", hm, hm_line);
+    }
+    if (number && number != m.number)
+      s.warnings.push_back(src.at(number_line) + "space-group number " + std::to_string(number) +
+                           " contradicts the operation loop (" + std::to_string(m.number) + "); the loop wins");
+  } else {
+    int h = 0;
+    int line = 0;
+    if (hall_hall) {
+      h = hall_hall;
+      s.symmetry_from = "Hall symbol";
+      line = hall_line;
+      if (hm_hall && spg_get_spacegroup_type(hm_hall).number != spg_get_spacegroup_type(h).number)
+        s.warnings.push_back(src.at(hm_line) + "H-M symbol '" + hm + "' contradicts the Hall symbol '" +
+                             hall_symbol + "'; the Hall symbol wins");
+    } else if (hm_hall) {
+      h = hm_hall;
+      s.symmetry_from = "H-M symbol";
+      line = hm_line;
+    } else if (number) {
+      h = hall_of_name(std::to_string(number), false);
+      for (int k = 1; k <= 530 && !h; ++k)
+        if (spg_get_spacegroup_type(k).number == number) h = k;
+      s.symmetry_from = "number";
+      line = number_line;
+      s.warnings.push_back(src.at(number_line) + "no operation loop and no usable symbol: standard setting of " +
+                           std::to_string(number) + " assumed");
+    }
+    if (!h) {
+      if (!hm.empty() || !hall_symbol.empty())
+        throw std::invalid_argument(src.at(hall_symbol.empty() ? hm_line : hall_line) + "unknown space group '" +
+                                    (hall_symbol.empty() ? hm : hall_symbol) + "' and no operation loop");
+      throw std::invalid_argument(src.at(0) + "no symmetry: no operation loop (" +
+                                  "_space_group_symop_operation_xyz), no space-group name or number");
+    }
+    (void)line;
+    s.hall_number = h;
+    s.number = spg_get_spacegroup_type(h).number;
+    s.ops = setting_ops(h);
+    if (number && number != s.number)
+      s.warnings.push_back(src.at(number_line) + "space-group number " + std::to_string(number) +
+                           " contradicts the symbol (" + std::to_string(s.number) + ")");
+  }
+  expand_structure(s);
+  return s;
+}
+
+Structure load_structure(const std::string& path, const std::string& block) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a directory, not a CIF file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open (" + std::string(std::strerror(errno)) + ")");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path + ": read error");
+  return read_structure(buf.str(), path, block);
+}
+
+}  // namespace sgv

@@ -1,0 +1,163 @@
+// Expansion of the asymmetric unit to the full cell (special positions once, coordinates in [0, 1)).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "sgv/structure/structure.hpp"
+
+namespace sgv {
+namespace {
+
+using Vec3 = ga::Vec3;
+
+double wrap01(double x) {
+  x -= std::floor(x);
+  if (x >= 1 - 1e-9) x = 0;  // floor rounding of tiny negatives
+  return x;
+}
+
+// Fractional affine maps of the operations the cell is expanded with.
+struct FractMap {
+  double W[3][3];
+  double w[3];
+};
+
+std::vector<FractMap> maps_of(const std::vector<Op>& ops) {
+  std::vector<FractMap> m(ops.size());
+  for (size_t k = 0; k < ops.size(); ++k)
+    for (int i = 0; i < 3; ++i) {
+      m[k].w[i] = ops[k].tran[i] / double(kDen);
+      for (int j = 0; j < 3; ++j) m[k].W[i][j] = ops[k].rot[i][j];
+    }
+  return m;
+}
+
+std::string fmt(const Vec3& x) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.4f, %.4f, %.4f)", x[0], x[1], x[2]);
+  return buf;
+}
+
+}  // namespace
+
+double fract_distance(const Vec3& a, const Vec3& b) {
+  double m = 0;
+  for (int i = 0; i < 3; ++i) {
+    double d = a[i] - b[i];
+    d -= std::round(d);
+    m = std::max(m, std::abs(d));
+  }
+  return m;
+}
+
+Vec3 cartesian(const Cell& c, const Vec3& f) {
+  // a along x, b in the xy plane (the convention of cell_basis)
+  const double d2r = M_PI / 180;
+  double ca = std::cos(c.alpha * d2r), cb = std::cos(c.beta * d2r), cg = std::cos(c.gamma * d2r);
+  double sg = std::sin(c.gamma * d2r);
+  Vec3 A{c.a, 0, 0};
+  Vec3 B{c.b * cg, c.b * sg, 0};
+  double cx = c.c * cb;
+  double cy = c.c * (ca - cb * cg) / sg;
+  double cz = std::sqrt(std::max(0.0, c.c * c.c - cx * cx - cy * cy));
+  Vec3 C{cx, cy, cz};
+  return {f[0] * A[0] + f[1] * B[0] + f[2] * C[0], f[0] * A[1] + f[1] * B[1] + f[2] * C[1],
+          f[0] * A[2] + f[1] * B[2] + f[2] * C[2]};
+}
+
+double occupancy_sum(const Structure& s) {
+  double n = 0;
+  for (const auto& a : s.atoms) n += a.occupancy;
+  return n;
+}
+
+int position_count(const Structure& s) {
+  int n = 0;
+  for (const auto& a : s.atoms) n = std::max(n, a.position + 1);
+  return n;
+}
+
+void expand_structure(Structure& s) {
+  const std::vector<FractMap> maps = maps_of(s.ops);
+  const int order = static_cast<int>(maps.size());
+  s.atoms.clear();
+  for (size_t si = 0; si < s.sites.size(); ++si) {
+    const AtomSite& site = s.sites[si];
+    std::vector<Vec3> images;
+    for (const auto& m : maps) {
+      Vec3 x{};
+      for (int i = 0; i < 3; ++i) {
+        x[i] = m.w[i];
+        for (int j = 0; j < 3; ++j) x[i] += m.W[i][j] * site.fract[j];
+        x[i] = wrap01(x[i]);
+      }
+      bool dup = false;
+      for (const auto& y : images)
+        if (fract_distance(x, y) < kPositionTolerance) {
+          dup = true;
+          break;
+        }
+      if (!dup) images.push_back(x);
+    }
+    // orbit-stabiliser: the multiplicity divides the group order (modulo lattice translations)
+    if (order % static_cast<int>(images.size()) != 0)
+      s.warnings.push_back("site " + site.label + " at " + fmt(site.fract) + " gives " +
+                           std::to_string(images.size()) + " atoms, not a divisor of " + std::to_string(order) +
+                           ": coordinates near, but not on, a special position?");
+    for (const auto& x : images) {
+      Atom a;
+      a.label = site.label;
+      a.element = site.element;
+      a.z = site.z;
+      a.fract = x;
+      a.occupancy = site.occupancy;
+      a.site = static_cast<int>(si);
+      s.atoms.push_back(std::move(a));
+    }
+  }
+  // Distinct positions: atoms of different sites at one place (mixed occupancy) share an index. Bucketed by
+  // rounded coordinates so that big cells stay fast.
+  const int nb = 50;  // buckets per axis: 0.02 > tolerance
+  std::map<std::array<int, 3>, std::vector<int>> buckets;
+  int next = 0;
+  for (size_t k = 0; k < s.atoms.size(); ++k) {
+    Atom& a = s.atoms[k];
+    std::array<int, 3> key;
+    for (int i = 0; i < 3; ++i) key[i] = std::min(nb - 1, static_cast<int>(a.fract[i] * nb));
+    int found = -1;
+    for (int dx = -1; dx <= 1 && found < 0; ++dx)
+      for (int dy = -1; dy <= 1 && found < 0; ++dy)
+        for (int dz = -1; dz <= 1 && found < 0; ++dz) {
+          std::array<int, 3> k2{(key[0] + dx + nb) % nb, (key[1] + dy + nb) % nb, (key[2] + dz + nb) % nb};
+          auto it = buckets.find(k2);
+          if (it == buckets.end()) continue;
+          for (int j : it->second)
+            if (fract_distance(s.atoms[j].fract, a.fract) < kPositionTolerance) {
+              found = s.atoms[j].position;
+              break;
+            }
+        }
+    a.position = found >= 0 ? found : next++;
+    buckets[key].push_back(static_cast<int>(k));
+  }
+  // Sites that share a position with more than full occupancy in total are listed twice, or wrong.
+  std::vector<double> occ(next, 0.0);
+  std::vector<int> first(next, -1);
+  for (size_t k = 0; k < s.atoms.size(); ++k) {
+    occ[s.atoms[k].position] += s.atoms[k].occupancy;
+    if (first[s.atoms[k].position] < 0) first[s.atoms[k].position] = static_cast<int>(k);
+  }
+  std::vector<bool> warned(s.sites.size(), false);
+  for (size_t k = 0; k < s.atoms.size(); ++k) {
+    const Atom& a = s.atoms[k];
+    const Atom& f = s.atoms[first[a.position]];
+    if (occ[a.position] > 1.01 && f.site != a.site && !warned[a.site]) {
+      warned[a.site] = true;
+      s.warnings.push_back("sites " + f.label + " and " + a.label + " overlap at " + fmt(a.fract) +
+                           " with a total occupancy of " + std::to_string(occ[a.position]));
+    }
+  }
+}
+
+}  // namespace sgv
