@@ -1,0 +1,102 @@
+// Settings that are not one of the 530 as written: shifted origins and other cells, made from listed settings by
+// a known transformation, must be identified with that transformation and expand to the same contents.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+extern "C" {
+#include <spglib.h>
+}
+
+#include "sgv/structure/identify.hpp"
+#include "sgv/structure/structure.hpp"
+
+namespace {
+
+struct Site {
+  std::string label, type;
+  sgv::ga::Vec3 x;
+};
+
+std::string make_cif(const sgv::Cell& c, const std::vector<sgv::Op>& ops, const std::vector<Site>& sites,
+                     const std::string& hm = "") {
+  std::ostringstream o;
+  o.precision(10);
+  o << "data_test\n";
+  if (!hm.empty()) o << "_symmetry_space_group_name_H-M '" << hm << "'\n";
+  o << "_cell_length_a " << c.a << "\n_cell_length_b " << c.b << "\n_cell_length_c " << c.c << "\n";
+  o << "_cell_angle_alpha " << c.alpha << "\n_cell_angle_beta " << c.beta << "\n_cell_angle_gamma " << c.gamma << "\n";
+  o << "loop_\n_space_group_symop_operation_xyz\n";
+  for (const auto& op : ops) o << "'" << op.triplet() << "'\n";
+  o << "loop_\n_atom_site_label\n_atom_site_type_symbol\n_atom_site_fract_x\n_atom_site_fract_y\n_atom_site_fract_z\n";
+  for (const auto& s : sites) o << s.label << " " << s.type << " " << s.x[0] << " " << s.x[1] << " " << s.x[2] << "\n";
+  return o.str();
+}
+
+int hall_of(int number, const char* choice) {
+  for (int h = 1; h <= 530; ++h) {
+    auto t = spg_get_spacegroup_type(h);
+    if (t.number == number && std::string(t.choice) == choice) return h;
+  }
+  return 0;
+}
+
+// Barite (Pnma, hall 292) with its origin moved: file coordinates x_f = x + t.
+TEST(CifSettings, ShiftedOriginIsFound) {
+  const int hall = hall_of(62, "");
+  ASSERT_EQ(hall, 292);
+  const sgv::ga::Vec3 t{1.0 / 8, 1.0 / 3, 5.0 / 24};
+  sgv::SettingTransform shift;  // x_listed = x_file + p, p = -t
+  shift.p = {-t[0], -t[1], -t[2]};
+  std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(hall), shift);
+  ASSERT_NE(ops, sgv::setting_ops(hall));
+  std::vector<Site> sites = {{"Ba1", "Ba2+", {0.1846, 0.25, 0.1581}},
+                             {"S1", "S6+", {0.4370, 0.75, 0.1914}},
+                             {"O1", "O2-", {0.5878, 0.75, 0.1062}},
+                             {"O2", "O2-", {0.3192, 0.75, 0.0515}},
+                             {"O3", "O2-", {0.4186, 0.9702, 0.3190}}};
+  for (auto& s : sites)
+    for (int i = 0; i < 3; ++i) s.x[i] += t[i];
+  sgv::Structure s = sgv::read_structure(make_cif({8.884, 5.458, 7.153, 90, 90, 90}, ops, sites, "P n m a"), "shifted.cif");
+  EXPECT_EQ(s.number, 62);
+  EXPECT_EQ(s.hall_number, hall);
+  EXPECT_TRUE(s.transform.is_origin_shift());
+  // the found shift relates the listed setting to the file's operations (it is unique up to the normaliser)
+  EXPECT_EQ(sgv::transform_ops(sgv::setting_ops(s.hall_number), s.transform), sgv::op_set(ops));
+  EXPECT_EQ(s.atoms.size(), 24u);
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+}
+
+// Rock salt in its primitive rhombohedral cell (a' = a/sqrt2, 60 degrees): 48 operations, 2 atoms; spglib's
+// standardisation gives the basis change, which is checked by conjugating the listed operations.
+TEST(CifSettings, PrimitiveCellOfRockSalt) {
+  sgv::SettingTransform prim;  // x_conventional = P x_primitive: columns a' = (0,1/2,1/2), b' = (1/2,0,1/2), ...
+  prim.P = {{{0, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 0.5, 0}}};
+  std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(523), prim);
+  EXPECT_EQ(ops.size(), 48u);
+  const double a = 5.62 / std::sqrt(2.0);
+  sgv::Structure s = sgv::read_structure(
+      make_cif({a, a, a, 60, 60, 60}, ops, {{"Na1", "Na1+", {0, 0, 0}}, {"Cl1", "Cl1-", {0.5, 0.5, 0.5}}}),
+      "primitive.cif");
+  EXPECT_EQ(s.number, 225);
+  EXPECT_FALSE(s.transform.is_identity());
+  EXPECT_EQ(sgv::transform_ops(sgv::setting_ops(s.hall_number), s.transform), sgv::op_set(ops));
+  EXPECT_EQ(s.atoms.size(), 2u);
+}
+
+// A permuted orthorhombic setting that is listed (P b n m = Pnma with axes c a b): found exactly.
+TEST(CifSettings, ListedNonStandardAxesAreExact) {
+  int h = 0;
+  for (int k = 1; k <= 530; ++k)
+    if (spg_get_spacegroup_type(k).number == 62 && std::string(spg_get_spacegroup_type(k).choice) == "cab") h = k;
+  ASSERT_NE(h, 0);
+  sgv::Structure s =
+      sgv::read_structure(make_cif({5.458, 7.153, 8.884, 90, 90, 90}, sgv::setting_ops(h), {{"Ba1", "Ba", {0.1, 0.2, 0.3}}}),
+                          "pbnm.cif");
+  EXPECT_EQ(s.hall_number, h);
+  EXPECT_TRUE(s.transform.is_identity());
+  EXPECT_EQ(s.atoms.size(), 8u);
+}
+
+}  // namespace
