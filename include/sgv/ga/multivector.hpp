@@ -59,6 +59,7 @@ bool is_zero(const Multivector& a, double tol = 1e-12);
 // Inverse of a versor (a product of invertible vectors): V^-1 = ~V / (V ~V), where V ~V is a scalar.
 Multivector versor_inverse(const Multivector& v);
 
-std::string to_string(const Multivector& a, int precision = 6);  // e.g. "0.5 + 1*e1^einf"
+// e.g. "0.5 + 1*e1^e4" (blades named by e1..e5; e4 = e+, e5 = e-)
+std::string to_string(const Multivector& a, int precision = 6);
 
 }  // namespace sgv::ga

@@ -1,0 +1,354 @@
+// The conformal model of Euclidean 3-space (seed, appendix A.4): points, planes, translators, rotors, versors,
+// and their conversion to and from 4x4 affine matrices.
+#include "sgv/ga/conformal.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace sgv::ga {
+namespace {
+
+constexpr Blade kE1 = 0b001, kE2 = 0b010, kE3 = 0b100, kE12 = 0b011, kE13 = 0b101, kE23 = 0b110;
+constexpr Blade kEplus = 0b01000, kEminus = 0b10000;
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 add(const Vec3& a, const Vec3& b, double s = 1.0) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
+Vec3 scaled(const Vec3& a, double s) { return {s * a[0], s * a[1], s * a[2]}; }
+double length(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+Mat3 identity3() { return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
+Vec3 mul(const Mat3& m, const Vec3& x) {
+  return {dot(m[0], x), dot(m[1], x), dot(m[2], x)};
+}
+double det(const Mat3& m) {
+  return dot(m[0], cross(m[1], m[2]));
+}
+
+// Rotation matrix about a unit axis (Rodrigues): c I + s [u]x + (1 - c) u u^T.
+Mat3 rotation_matrix(const Vec3& u, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), k = 1 - c;
+  return {{{c + k * u[0] * u[0], k * u[0] * u[1] - s * u[2], k * u[0] * u[2] + s * u[1]},
+           {k * u[1] * u[0] + s * u[2], c + k * u[1] * u[1], k * u[1] * u[2] - s * u[0]},
+           {k * u[2] * u[0] - s * u[1], k * u[2] * u[1] + s * u[0], c + k * u[2] * u[2]}}};
+}
+
+// Make the first component with |u_i| > 1e-9 positive (the deterministic sign of an axis or normal).
+Vec3 canonical_sign(const Vec3& u) {
+  for (double x : u)
+    if (std::fabs(x) > 1e-9) return x < 0 ? scaled(u, -1) : u;
+  return u;
+}
+
+// Axis (unit) and angle in [0, pi] of a rotation matrix. Angle 0 gives axis (0,0,1).
+void axis_angle(const Mat3& r, Vec3& axis, double& angle) {
+  const Vec3 skew{r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]};  // 2 sin(angle) axis
+  const double c = std::fmax(-1.0, std::fmin(1.0, (r[0][0] + r[1][1] + r[2][2] - 1) / 2));
+  const double s2 = length(skew);
+  angle = std::atan2(s2 / 2, c);
+  if (angle < 1e-12) {
+    axis = {0, 0, 1};
+    angle = 0;
+    return;
+  }
+  if (c > -0.5) {  // well away from pi: the skew part is accurate
+    axis = scaled(skew, 1 / s2);
+    return;
+  }
+  // Near pi use the symmetric part (R + R^T)/2 - c I = (1 - c) u u^T: take its largest column.
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (r[i][i] > r[k][k]) k = i;
+  Vec3 col;
+  for (int i = 0; i < 3; ++i) col[i] = (r[i][k] + r[k][i]) / 2 - (i == k ? c : 0.0);
+  axis = scaled(col, 1 / length(col));
+  if (s2 > 1e-9)
+    axis = dot(axis, skew) < 0 ? scaled(axis, -1) : axis;
+  else
+    axis = canonical_sign(axis);
+}
+
+std::string matrix_text(const Mat4& m) {
+  std::string s = "[";
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) s += std::to_string(m[i][j]) + (j < 3 ? " " : i < 3 ? "; " : "]");
+  return s;
+}
+
+}  // namespace
+
+Multivector vector(const Vec3& v) {
+  Multivector m;
+  m.c[kE1] = v[0];
+  m.c[kE2] = v[1];
+  m.c[kE3] = v[2];
+  return m;
+}
+
+// X = x + 1/2 x^2 einf + e0 (seed eq. A.8); einf = e- + e+, e0 = (e- - e+)/2.
+Multivector point(const Vec3& x) {
+  Multivector m = vector(x);
+  const double h = 0.5 * dot(x, x);
+  m.c[kEplus] = h - 0.5;
+  m.c[kEminus] = h + 0.5;
+  return m;
+}
+
+Vec3 euclidean(const Multivector& X) {
+  const double w = X.c[kEminus] - X.c[kEplus];  // -X.einf, the e0 coefficient
+  if (!(std::fabs(w) > 1e-300)) throw std::invalid_argument("euclidean: not a finite point: " + to_string(X));
+  return {X.c[kE1] / w, X.c[kE2] / w, X.c[kE3] / w};
+}
+
+// m = n + d einf: X.m = n.x - d vanishes on the plane n.x = d (seed eq. A.9 up to the sign of d).
+Multivector plane(const Vec3& unit_normal, double d) { return vector(unit_normal) + d * einf(); }
+
+// T_t = 1 + 1/2 t einf (seed eq. A.10); T^-1 X T = X translated by +t.
+Multivector translator(const Vec3& t) { return Multivector(1.0) + 0.5 * (vector(t) * einf()); }
+
+// R = cos(a/2) + sin(a/2) (u1 e23 + u2 e31 + u3 e12): R^-1 x R rotates x by a, right-handed about u (seed A.6).
+Multivector rotor(const Vec3& u, double angle) {
+  const double c = std::cos(angle / 2), s = std::sin(angle / 2);
+  Multivector m(c);
+  m.c[kE23] = s * u[0];
+  m.c[kE13] = -s * u[1];
+  m.c[kE12] = s * u[2];
+  return m;
+}
+
+Versor versor_of_plane(const Vec3& unit_normal, double d) { return {plane(unit_normal, d), 1}; }
+Versor versor_of_translation(const Vec3& t) { return {translator(t), 0}; }
+Versor compose(const Versor& first, const Versor& then) {
+  return {first.mv * then.mv, (first.parity + then.parity) & 1};
+}
+Versor inverse(const Versor& v) { return {versor_inverse(v.mv), v.parity}; }
+Versor normalized(const Versor& v) {
+  const double n = norm2(v.mv);
+  if (n == 0.0 || !std::isfinite(n)) throw std::invalid_argument("normalized: not a versor: " + to_string(v.mv));
+  return {(1.0 / std::sqrt(std::fabs(n))) * v.mv, v.parity};
+}
+
+// (-1)^k V^-1 X V (seed eq. A.7), extended to blades of any grade through the grade involution.
+Multivector apply(const Versor& v, const Multivector& X) {
+  return versor_inverse(v.mv) * ((v.parity ? grade_involution(X) : X) * v.mv);
+}
+Vec3 apply_to_point(const Versor& v, const Vec3& x) { return euclidean(apply(v, point(x))); }
+
+// Column j of W is the normal of the image of the plane e_j (through 0); w is the image of the origin.
+Mat4 to_matrix(const Versor& v) {
+  const Multivector inv = versor_inverse(v.mv);
+  const Multivector vhat = v.parity ? -v.mv : v.mv;  // the (-1)^k of eq. A.7 for vectors
+  Mat4 m{};
+  for (int j = 0; j < 3; ++j) {
+    const Multivector img = inv * (Multivector::blade(static_cast<Blade>(1 << j)) * vhat);
+    for (int i = 0; i < 3; ++i) m[i][j] = img.c[1 << i];
+  }
+  const Vec3 w = euclidean(inv * (e0() * vhat));
+  for (int i = 0; i < 3; ++i) m[i][3] = w[i];
+  m[3] = {0, 0, 0, 1};
+  return m;
+}
+
+Versor from_matrix(const Mat4& a) {
+  const Mat3 w = linear_part(a);
+  bool ok = std::fabs(a[3][0]) + std::fabs(a[3][1]) + std::fabs(a[3][2]) + std::fabs(a[3][3] - 1) < 1e-9;
+  for (int i = 0; i < 3 && ok; ++i)
+    for (int j = 0; j < 3 && ok; ++j) {
+      double g = 0;  // (W^T W)_ij
+      for (int k = 0; k < 3; ++k) g += w[k][i] * w[k][j];
+      ok = std::isfinite(g) && std::fabs(g - (i == j ? 1.0 : 0.0)) < 1e-6;
+    }
+  if (!ok) throw std::invalid_argument("from_matrix: not an affine isometry: " + matrix_text(a));
+
+  // Householder: H_k ... H_1 W = I column by column, so W = H_1 ... H_k, i.e. apply H_k first.
+  Mat3 cur = w;
+  Versor vw;
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 col{cur[0][j], cur[1][j], cur[2][j]};
+    Vec3 n = col;
+    n[j] -= 1;
+    const double len = length(n);
+    if (len < 1e-9) continue;
+    n = canonical_sign(scaled(n, 1 / len));
+    Mat3 next{};  // (I - 2 n n^T) cur
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        next[r][c] = cur[r][c] - 2 * n[r] * (n[0] * cur[0][c] + n[1] * cur[1][c] + n[2] * cur[2][c]);
+    cur = next;
+    vw = compose(Versor{vector(n), 1}, vw);  // prepend: the reflection found last acts first
+  }
+  return compose(vw, versor_of_translation(translation_part(a)));
+}
+
+Screw screw_of_matrix(const Mat4& m) {
+  const Mat3 r = linear_part(m);
+  if (det(r) < 0) throw std::invalid_argument("screw_of_matrix: improper isometry: " + matrix_text(m));
+  const Vec3 t = translation_part(m);
+  Screw s;
+  axis_angle(r, s.axis, s.angle);
+  if (s.angle == 0) {  // pure translation or identity
+    const double len = length(t);
+    if (len > 1e-12) {
+      s.axis = scaled(t, 1 / len);
+      s.shift = len;
+    }
+    return s;
+  }
+  // t = shift u + (I - R) p with p perpendicular to u: p = (t_perp + cot(angle/2) u x t_perp) / 2.
+  s.shift = dot(t, s.axis);
+  const Vec3 tp = add(t, s.axis, -s.shift);
+  s.point = scaled(add(tp, cross(s.axis, tp), 1 / std::tan(s.angle / 2)), 0.5);
+  return s;
+}
+
+Screw motor_log(const Versor& motor) {
+  if (motor.parity) throw std::invalid_argument("motor_log: odd versor (improper): " + to_string(motor.mv));
+  return screw_of_matrix(to_matrix(motor));
+}
+
+// T_{-p} R T_p = R + 1/2 (R p - p R) einf (einf commutes with R, and (p einf)^2 = 0), then the shift along
+// the axis. Written out so that a far-away axis point (small angles) causes no cancellation.
+Versor motor_exp(const Screw& sc, double s) {
+  const Multivector r = rotor(sc.axis, s * sc.angle), b = grade(r, 2), p = vector(sc.point);
+  const Multivector line = r + 0.5 * ((b * p - p * b) * einf());  // R p - p R = B p - p B
+  return {line * translator(scaled(sc.axis, s * sc.shift)), 0};
+}
+
+Mat4 screw_matrix(const Screw& sc, double s) {
+  const double a = s * sc.angle, h = std::sin(a / 2);
+  // x -> R (x - p) + p + s shift u, with (1 - R) p = 2 sin^2(a/2) p - sin(a) u x p for p perpendicular to u.
+  const Vec3 p = add(sc.point, sc.axis, -dot(sc.point, sc.axis));
+  const Vec3 t = add(scaled(p, 2 * h * h), cross(sc.axis, p), -std::sin(a));
+  return affine(rotation_matrix(sc.axis, a), add(t, sc.axis, s * sc.shift));
+}
+
+ImproperMotion improper_of_matrix(const Mat4& m) {
+  Mat3 r = linear_part(m);  // R = -W
+  for (auto& row : r)
+    for (double& x : row) x = -x;
+  if (det(r) < 0) throw std::invalid_argument("improper_of_matrix: proper isometry: " + matrix_text(m));
+  const Vec3 w = translation_part(m);
+  ImproperMotion im;
+  axis_angle(r, im.axis, im.angle);
+  if (im.angle == 0) {
+    im.kind = ImproperMotion::Kind::Inversion;
+    im.point = scaled(w, 0.5);
+  } else if (im.angle > std::numbers::pi - 1e-9) {
+    // Reflection in n.x = d is x -> x - 2 (n.x - d) n, so w = 2 d n + glide.
+    im.kind = ImproperMotion::Kind::Mirror;
+    im.angle = std::numbers::pi;
+    im.axis = canonical_sign(im.axis);
+    const double d = dot(w, im.axis) / 2;
+    im.point = scaled(im.axis, d);
+    im.glide = add(w, im.axis, -2 * d);
+  } else {
+    // Fixed point c = -R c + w, i.e. (I + R) c = w (I + R is invertible for angle < pi): Cramer's rule.
+    im.kind = ImproperMotion::Kind::Rotoinversion;
+    Mat3 a = r;
+    for (int i = 0; i < 3; ++i) a[i][i] += 1;
+    const double d = det(a);
+    for (int k = 0; k < 3; ++k) {
+      Mat3 ak = a;
+      for (int i = 0; i < 3; ++i) ak[i][k] = w[i];
+      im.point[k] = det(ak) / d;
+    }
+  }
+  return im;
+}
+
+ImproperMotion improper_decompose(const Versor& odd) {
+  if (!odd.parity) throw std::invalid_argument("improper_decompose: even versor (proper): " + to_string(odd.mv));
+  return improper_of_matrix(to_matrix(odd));
+}
+
+Mat4 improper_matrix(const ImproperMotion& im, double s) {
+  Mat3 lin = identity3();
+  Vec3 extra{};
+  const double k = 1 - 2 * s;
+  if (im.kind == ImproperMotion::Kind::Mirror) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) lin[i][j] -= 2 * s * im.axis[i] * im.axis[j];
+    extra = scaled(im.glide, s);
+  } else {
+    lin = rotation_matrix(im.axis, s * im.angle);
+    for (auto& row : lin)
+      for (double& x : row) x *= k;
+  }
+  // x -> L (x - p) + p + extra
+  return affine(lin, add(add(im.point, mul(lin, im.point), -1), extra));
+}
+
+Mat4 motion_matrix(const Versor& v, double s) {
+  return v.parity ? improper_matrix(improper_decompose(v), s) : screw_matrix(motor_log(v), s);
+}
+
+Quat quaternion(const Vec3& u, double angle) {
+  const double s = std::sin(angle / 2);
+  return {s * u[0], s * u[1], s * u[2], std::cos(angle / 2)};
+}
+
+Quat quaternion_of_rotor(const Multivector& r) {
+  Quat q{r.c[kE23], -r.c[kE13], r.c[kE12], r.c[0]};
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!(n > 1e-300)) throw std::invalid_argument("quaternion_of_rotor: no rotation part: " + to_string(r));
+  for (double& x : q) x /= n;
+  return q;
+}
+
+Quat quaternion_of_matrix(const Mat3& r) {
+  Vec3 axis;
+  double angle;
+  axis_angle(r, axis, angle);
+  return quaternion(axis, angle);  // angle in [0, pi] so w = cos(angle/2) >= 0
+}
+
+Quat quaternion_from_to(const Vec3& from, const Vec3& to) {
+  const Vec3 c = cross(from, to);
+  const double d = dot(from, to), s = length(c);
+  if (s < 1e-12) {
+    if (d > 0) return {0, 0, 0, 1};
+    // Antiparallel: half turn about any axis perpendicular to `from`.
+    Vec3 p = std::fabs(from[0]) < 0.9 ? cross(from, Vec3{1, 0, 0}) : cross(from, Vec3{0, 1, 0});
+    return quaternion(scaled(p, 1 / length(p)), std::numbers::pi);
+  }
+  return quaternion(scaled(c, 1 / s), std::atan2(s, d));
+}
+
+Mat4 matmul(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
+  return r;
+}
+Mat3 linear_part(const Mat4& m) {
+  Mat3 w;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) w[i][j] = m[i][j];
+  return w;
+}
+Vec3 translation_part(const Mat4& m) { return {m[0][3], m[1][3], m[2][3]}; }
+Mat4 affine(const Mat3& w, const Vec3& t) {
+  Mat4 m{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i][j] = w[i][j];
+    m[i][3] = t[i];
+  }
+  m[3][3] = 1;
+  return m;
+}
+double max_abs_diff(const Mat4& a, const Mat4& b) {
+  double d = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) d = std::fmax(d, std::fabs(a[i][j] - b[i][j]));
+  return d;
+}
+bool same_isometry(const Versor& a, const Versor& b, double tol) {
+  return a.parity == b.parity && max_abs_diff(to_matrix(a), to_matrix(b)) <= tol;
+}
+
+}  // namespace sgv::ga
