@@ -88,7 +88,7 @@ Cell default_cell(int hall_number) {
   if (hall_number < 1 || hall_number > 530)
     throw std::invalid_argument("Hall number " + std::to_string(hall_number) + " is not in 1-530");
   const detail::SettingRow& s = detail::setting_rows()[hall_number - 1];
-  const Op q = parse_triplet(s.cob);  // x_set = Q x_ref + q, so B_set = B_ref Q^-1
+  const Op q = detail::change_of_basis(s);  // x_set = Q x_ref + q, so B_set = B_ref Q^-1
   const ga::Mat3 b_ref = cell_basis(reference_cell(crystal_system_of(s.number)));
   return cell_of_basis(detail::mat_mul(b_ref, detail::mat_inverse(detail::to_mat3(q.rot))));
 }

@@ -187,7 +187,7 @@ int find_hall_number(std::string_view spec) {
 std::string geometric_symbol(int hall_number) {
   const detail::SettingRow& s = row_of(hall_number);
   const detail::TypeRow& t = detail::type_row(s.number);
-  const Op cob = parse_triplet(s.cob);
+  const Op cob = detail::change_of_basis(s);
   const std::string pg = t.pg_geometric;
   std::string sym = std::string(1, s.hm[0]) + pg;
   if (orientation_matters(pg)) sym += " a" + vector_text(t.vec[0], cob.rot);
@@ -224,7 +224,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
 
   // The row is expressed in the reference setting; x_set = Q x_ref + q. In the setting's Cartesian frame the
   // reference cell is B Q and the reference origin sits at B q, so the versors are built there directly.
-  const Op cob = parse_triplet(s.cob);
+  const Op cob = detail::change_of_basis(s);
   const ga::Mat3 b_ref = detail::mat_mul(g.basis, detail::to_mat3(cob.rot));
   g.characteristic_vectors = detail::characteristic_vectors(t, b_ref);
   IVec3 o = mul(cob.rot, t.point);

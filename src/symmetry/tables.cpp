@@ -2,6 +2,7 @@
 // and the generator rule of the geometric symbols.
 #include "tables.hpp"
 
+#include <cctype>
 #include <stdexcept>
 
 namespace sgv::detail {
@@ -22,6 +23,38 @@ static_assert(std::size(kPlane) == 17);
 }  // namespace
 
 std::span<const SettingRow> setting_rows() { return kSettings; }
+
+// The table's triplets are written by the tool: terms "x", "-y", "+z", "-1/4", "+1/8" (parse_triplet is not
+// used because it rejects the det-3 rhombohedral change of basis).
+Op change_of_basis(const SettingRow& row) {
+  Op op;
+  op.rot = {};
+  std::string_view s = row.cob;
+  int r = 0;
+  std::size_t i = 0;
+  while (i <= s.size()) {
+    if (i == s.size() || s[i] == ',') {
+      ++r, ++i;
+      if (i > s.size()) break;
+      continue;
+    }
+    int sign = 1;
+    if (s[i] == '+' || s[i] == '-') sign = s[i++] == '-' ? -1 : 1;
+    if (r > 2 || i >= s.size()) throw std::logic_error(std::string("bad change of basis in table: ") + row.cob);
+    if (s[i] >= 'x' && s[i] <= 'z') {
+      op.rot[r][s[i++] - 'x'] += sign;
+    } else {
+      int num = 0, den = 1;
+      while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) num = num * 10 + (s[i++] - '0');
+      if (i < s.size() && s[i] == '/') {
+        den = 0, ++i;
+        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) den = den * 10 + (s[i++] - '0');
+      }
+      op.tran[r] += sign * num * (kDen / den);
+    }
+  }
+  return op;
+}
 const TypeRow& type_row(int number) {
   if (number < 1 || number > 230)
     throw std::invalid_argument("space-group number " + std::to_string(number) + " is not in 1-230");

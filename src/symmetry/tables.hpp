@@ -40,6 +40,8 @@ struct TypeRow {
 };
 
 std::span<const SettingRow> setting_rows();  // 530, index = hall_number - 1
+// The row's change of basis x_set = Q x_ref + q (Q integer, det 1 or 3: rhombohedral axes), q in 1/24.
+Op change_of_basis(const SettingRow& row);
 const TypeRow& type_row(int number);         // 1..230
 std::span<const TypeRow> plane_rows();       // 17
 
