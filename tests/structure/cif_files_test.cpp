@@ -236,3 +236,35 @@ TEST(CifDisplay, BoundaryRepeats) {
 }
 
 }  // namespace
+
+#include "sgv/structure/structure_json.hpp"
+
+namespace {
+
+TEST(CifJson, AtomsOfOneCell) {
+  sgv::Structure s = sgv::load_structure(cif("moissanite-3C_SiC_COD1011031.cif"));
+  nlohmann::json j = sgv::structure_json(s);
+  EXPECT_EQ(j["number"], 216);
+  EXPECT_EQ(j["choice"], "");
+  ASSERT_EQ(j["atoms"].size(), 8u);
+  int si = 0, c = 0;
+  for (const auto& a : j["atoms"]) {
+    ASSERT_TRUE(a.contains("label") && a.contains("element") && a.contains("fract"));
+    ASSERT_EQ(a["fract"].size(), 3u);
+    (a["element"] == "Si" ? si : c)++;
+    // F-43m 4a (0,0,0)+F and 4c (1/4,1/4,1/4)+F
+    double off = a["element"] == "Si" ? 0.0 : 0.25;
+    std::vector<double> f = a["fract"];
+    int halves = 0;
+    for (double x : f) {
+      EXPECT_TRUE(std::abs(x - off) < 1e-9 || std::abs(x - off - 0.5) < 1e-9) << x;
+      halves += std::abs(x - off - 0.5) < 1e-9;
+    }
+    EXPECT_TRUE(halves == 0 || halves == 2);
+  }
+  EXPECT_EQ(si, 4);
+  EXPECT_EQ(c, 4);
+  EXPECT_EQ(j["file_operations"].size(), 96u);
+}
+
+}  // namespace
