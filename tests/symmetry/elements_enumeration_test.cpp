@@ -1,0 +1,256 @@
+// Enumeration of symmetry elements in a box of cells. The operations come from spglib's database (the
+// International Tables); the expected counts are derived by hand from ITA's general positions and diagrams
+// (reasoning in the comments). "Closed cell" = the box [0,1]^3 (elements on the faces count once per face
+// position); "half-open" = positions in [0,1)^3.
+#include <gtest/gtest.h>
+
+extern "C" {
+#include <spglib.h>
+}
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sgv/symmetry/elements.hpp"
+
+namespace sgv {
+namespace {
+
+std::vector<Op> spglib_ops(int hall) {
+  int rot[192][3][3];
+  double tr[192][3];
+  int n = spg_get_symmetry_from_database(rot, tr, hall);
+  std::vector<Op> ops;
+  for (int k = 0; k < n; ++k) {
+    Op op;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) op.rot[i][j] = rot[k][i][j];
+      op.tran[i] = static_cast<int>(std::lround(tr[k][i] * kDen));
+    }
+    ops.push_back(op.wrapped());
+  }
+  return ops;
+}
+
+using Count = std::map<std::string, int>;  // "kind symbol" -> number of elements
+
+Count count(const std::vector<SymmetryElement>& els) {
+  Count c;
+  for (const auto& e : els) c[to_string(e.kind) + " " + e.symbol]++;
+  return c;
+}
+
+bool half_open(const RVec3& p) {
+  for (const auto& c : p)
+    if (c < Rational(0) || c >= Rational(1)) return false;
+  return true;
+}
+
+TEST(ElementsEnumeration, P21c) {
+  // P2_1/c (14), unique axis b, cell choice 1 (Hall 81): x,y,z; -x,y+1/2,-z+1/2; -x,-y,-z; x,-y+1/2,z+1/2.
+  // -1 + t: centres at t/2: every point with coordinates in {0,1/2,1}: 27 in the closed cell, 8 half-open.
+  // -x,y+1/2,-z+1/2 + t: screw (0,1/2+t2,0) never a lattice vector -> only 2_1 axes, at x = t1/2, z = 1/4 + t3/2:
+  //   x in {0,1/2,1}, z in {1/4,3/4}: 6 segments in the closed cell (ITA's diagram: 2_1 at x = 0, 1/2, z = 1/4).
+  // x,-y+1/2,z+1/2 + t: plane y = 1/4 + t2/2 with glide (t1,0,1/2+t3) -> c glides at y = 1/4, 3/4; no mirror.
+  auto els = enumerate_elements(spglib_ops(81));
+  Count c = count(els);
+  EXPECT_EQ(c, (Count{{"inversion -1", 27}, {"screw 2_1", 6}, {"glide c", 2}}));
+  int inv = 0;
+  for (const auto& e : els)
+    if (e.kind == ElementKind::Inversion && half_open(e.location.point)) ++inv;
+  EXPECT_EQ(inv, 8);
+  for (const auto& e : els)
+    if (e.kind == ElementKind::Glide) {
+      EXPECT_EQ(e.location.text.substr(0, 2), "x,");
+      EXPECT_EQ(e.clip.size(), 4u);  // the plane y = 1/4 cuts the cell in a parallelogram
+      EXPECT_EQ(e.label.substr(0, 8), "glide c ");
+    }
+}
+
+TEST(ElementsEnumeration, Pnma) {
+  // Pnma (62, Hall 292), ITA: (2) 2(0,0,1/2) 1/4,0,z (3) 2(0,1/2,0) 0,y,0 (4) 2(1/2,0,0) x,1/4,1/4 (5) -1 0,0,0
+  // (6) a x,y,1/4 (7) m x,1/4,z (8) n(0,1/2,1/2) 1/4,y,z. Adding t:
+  //   (2): x = 1/4 + t1/2, y = t2/2: x in {1/4,3/4}, y in {0,1/2,1} -> 6 2_1 along c;
+  //   (3): x, z in {0,1/2,1} -> 9 2_1 along b;  (4): y, z in {1/4,3/4} -> 4 2_1 along a;
+  //   (5): 27 centres; (6) a planes z = 1/4, 3/4; (7) mirrors y = 1/4, 3/4; (8) n planes x = 1/4, 3/4.
+  //   No screw part is ever a lattice vector: no 2-fold rotation axis (P 2_1/n 2_1/m 2_1/a).
+  Count c = count(enumerate_elements(spglib_ops(292)));
+  EXPECT_EQ(c, (Count{{"inversion -1", 27}, {"screw 2_1", 19}, {"glide a", 2}, {"mirror m", 2}, {"glide n", 2}}));
+}
+
+TEST(ElementsEnumeration, P42mnm) {
+  // P4_2/mnm (136, Hall 419), ITA: (2) 2 0,0,z (3) 4+(0,0,1/2) 0,1/2,z (5) 2(0,1/2,0) 1/4,y,1/4
+  // (6) 2(1/2,0,0) x,1/4,1/4 (7) 2 x,x,0 (8) 2 x,-x,0 (9) -1 0,0,0 (10) m x,y,0 (11) -4+ (13) n(1/2,0,1/2) x,1/4,z
+  // (14) n(0,1/2,1/2) 1/4,y,z (15) m x,-x,z (16) m x,x,z. Adding t:
+  //   (2): 2-fold rotations at (t1/2, t2/2): 9 lines along c.
+  //   (3),(4): 4_2 at x = (t1-t2)/2, y = (t1+t2+1)/2, i.e. x + y half-integral: (0,1/2) (1/2,0) (1,1/2) (1/2,1): 4
+  //       screw elements 4_2 (their squares are the rotations 2 already counted on those lines).
+  //   (11),(12): -4 inversion points at those 4 lines, z = 1/4, 3/4: 8.
+  //   (5),(6): 2_1 at x (resp. y), z in {1/4,3/4}: 4 + 4.
+  //   (7): 2 along [110] at z = t3/2, x - y = (t1-t2)/2 with screw (t1+t2)/2 [110]: rotation iff x - y is an
+  //       integer. Lines meeting the closed cell with positive length: x - y in {-1/2, 0, 1/2}, z in {0,1/2,1}:
+  //       3 rotations + 6 2_1; (8) likewise along [1-10] (x + y in {1/2, 1, 3/2}): 3 + 6.
+  //   (9): 27 centres. (10): mirrors z = 0, 1/2, 1: 3. (13),(14): n planes at 1/4, 3/4: 2 + 2.
+  //   (15): x + y = (t1+t2)/2 with glide (t1-t2)/2 [1-10]: a mirror where x + y is an integer (x + y = 1), a
+  //       glide (1/2,-1/2,0) - ITA's g - where it is half-integral (1/2, 3/2); (16) likewise: 1 mirror, 2 g.
+  Count c = count(enumerate_elements(spglib_ops(419)));
+  EXPECT_EQ(c, (Count{{"rotation 2", 15},
+                      {"screw 4_2", 4},
+                      {"screw 2_1", 20},
+                      {"rotoinversion -4", 8},
+                      {"inversion -1", 27},
+                      {"mirror m", 5},
+                      {"glide n", 4},
+                      {"glide g", 4}}));
+}
+
+TEST(ElementsEnumeration, Fd3mOrigin2) {
+  // Fd-3m origin 2 (227, Hall 526); origin at -3m.
+  auto els = enumerate_elements(spglib_ops(526));
+  // Inversion centres: the Wyckoff positions whose site symmetry contains -1 are 16c (0,0,0) and 16d
+  // (1/2,1/2,1/2) (.-3m); all others (8a, 8b -43m, 32e .3m, 48f 2.mm, ...) lack -1: 32 in [0,1)^3.
+  int inv = 0;
+  // d planes normal to a, b, c: for b, W = diag(1,-1,1) with w_y = 1/2 (x+3/4,-y+1/2,z+1/4 in ITA's list) plus
+  // the centrings' 0 or 1/2: planes y = w_y/2 in (1/4)Z, each with glides (3/4,0,1/4) and (1/4,0,3/4) (or
+  // (1/4,0,1/4) and (3/4,0,3/4)): all d, none a mirror. y = 0, 1/4, 1/2, 3/4, 1: 5 per axis, 15.
+  int axial_d = 0;
+  // Axes along c: the four 4+ operations of the coset (-y+1/2,x+3/4,z+1/4; -y+1/2,x+1/4,z+3/4; -y,x+3/4,z+3/4;
+  // -y,x+1/4,z+1/4 with ITA locations -1/8,5/8; 1/8,3/8; -3/8,3/8; -1/8,1/8) move by ((n-m)/2, (n+m)/2): two
+  // lines each per cell: 4_1 at (7/8,5/8) (3/8,1/8) (7/8,1/8) (3/8,5/8), 4_3 at (1/8,3/8) (5/8,7/8) (5/8,3/8)
+  // (1/8,7/8). The 2-folds -x+3/4,-y+1/4,z+1/2 + centrings: at (3/8,1/8)+(1/2)Z^2 and (5/8,3/8)+(1/2)Z^2 they are
+  // 2_1 (on the 4_1 and 4_3 lines), at (3/8,3/8)+(1/2)Z^2 and (5/8,1/8)+(1/2)Z^2 rotations: 8 2-fold axes.
+  int screw41 = 0, screw43 = 0, rot2_c = 0, other_c = 0;
+  for (const auto& e : els) {
+    if (e.kind == ElementKind::Inversion && half_open(e.location.point)) ++inv;
+    if (e.kind == ElementKind::Glide && e.symbol == "d") {
+      const IVec3& n = e.location.normal;
+      if (std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) == 1) {
+        ++axial_d;
+        int i = n[0] ? 0 : (n[1] ? 1 : 2);
+        EXPECT_TRUE((e.location.point[i] * Rational(4)).is_integer()) << e.label;
+      }
+    }
+    if ((e.kind == ElementKind::Rotation || e.kind == ElementKind::Screw) && e.location.direction == IVec3{0, 0, 1}) {
+      if (e.symbol == "4_1") ++screw41;
+      else if (e.symbol == "4_3") ++screw43;
+      else if (e.symbol == "2") ++rot2_c;
+      else ++other_c;
+    }
+  }
+  EXPECT_EQ(inv, 32);
+  EXPECT_EQ(axial_d, 15);
+  EXPECT_EQ(screw41, 4);
+  EXPECT_EQ(screw43, 4);
+  EXPECT_EQ(rot2_c, 8);
+  EXPECT_EQ(other_c, 0);
+  for (const auto& e : els)
+    if (e.symbol == "4_1" && e.location.point == RVec3{Rational(3, 8), Rational(1, 8), 0}) {
+      // one 4_1 axis carries 4+, 2_1, 4- (ITA 1.2.3)
+      ASSERT_EQ(e.operations.size(), 3u);
+      EXPECT_EQ(e.operations[0].ita, "4+(0,0,1/4) 3/8,1/8,z");
+      EXPECT_EQ(e.operations[1].ita, "2 (0,0,1/2) 3/8,1/8,z");
+      EXPECT_EQ(e.operations[2].ita, "4-(0,0,3/4) 3/8,1/8,z");
+      EXPECT_EQ(e.label, "screw 4_1 3/8,1/8,z");
+    }
+}
+
+TEST(ElementsEnumeration, Fd3mOrigin1HasDiamondGlidesAtThreeEighths) {
+  // Origin 1 (Hall 525) is origin 2 shifted by (1/8,1/8,1/8): the d planes normal to b move from y = n/4 to
+  // y = 1/8 + n/4, giving ITA's 'd (1/4,0,3/4) x,3/8,z'-type elements.
+  bool found = false;
+  for (const auto& e : enumerate_elements(spglib_ops(525)))
+    if (e.kind == ElementKind::Glide && e.location.text == "x,3/8,z") {
+      found = true;
+      EXPECT_EQ(e.symbol, "d");
+      EXPECT_EQ(e.label, "glide d x,3/8,z");
+      ASSERT_EQ(e.operations.size(), 2u);  // g and g + (1/2,0,1/2)
+      for (const auto& o : e.operations) EXPECT_EQ(o.ita.substr(0, 2), "d ");
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(ElementsEnumeration, MirrorAndGlideShareOnePlane) {
+  // Cmmm (65, Hall 310): the plane x,y,0 carries the mirror x,y,-z and the n glide x+1/2,y+1/2,-z.
+  for (const auto& e : enumerate_elements(spglib_ops(310)))
+    if (e.location.text == "x,y,0") {
+      EXPECT_EQ(e.kind, ElementKind::Mirror);
+      ASSERT_EQ(e.operations.size(), 2u);
+      EXPECT_EQ(e.operations[0].ita, "m  x,y,0");
+      EXPECT_EQ(e.operations[1].ita, "n (1/2,1/2,0) x,y,0");
+    }
+}
+
+TEST(ElementsEnumeration, DoubleGlidePlaneOfAem2) {
+  // Aem2 (39, Hall 191): the plane 0,y,z carries b and c glides (A centring): one element e.
+  ASSERT_EQ(spg_get_spacegroup_type(191).number, 39);
+  bool found = false;
+  for (const auto& e : enumerate_elements(spglib_ops(191)))
+    if (e.location.text == "0,y,z") {
+      found = true;
+      EXPECT_EQ(e.kind, ElementKind::Glide);
+      EXPECT_EQ(e.symbol, "e");
+      EXPECT_EQ(e.operations.size(), 2u);
+    }
+  EXPECT_TRUE(found);
+}
+
+// Properties over many groups: every operation of the general position lies on an element (after a lattice
+// translation), and every operation of an element maps its clipped item into the element's plane/line/point.
+TEST(ElementsEnumeration, EveryOperationOnAnElementAndElementsInvariant) {
+  for (int hall : {1, 2, 81, 108, 191, 292, 310, 419, 427, 430, 458, 459, 485, 488, 500, 510, 517, 525, 526, 530}) {
+    auto ops = spglib_ops(hall);
+    auto els = enumerate_elements(ops, Box{{0, 0, 0}, {1, 1, 1}});
+    for (const Op& op : ops) {
+      if (op.rot == Op{}.rot) continue;
+      bool on = false;
+      for (const auto& e : els)
+        for (const auto& o : e.operations) on = on || o.op.wrapped() == op;
+      EXPECT_TRUE(on) << "hall " << hall << ": " << op.triplet() << " on no element";
+    }
+    for (const auto& e : els) {
+      ASSERT_FALSE(e.operations.empty());
+      EXPECT_LE(e.label.size(), 63u);
+      for (const auto& o : e.operations) {
+        for (const auto& x : e.clip) {
+          RVec3 y = to_rvec(o.op.tran);
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) y[i] += Rational(o.op.rot[i][j]) * x[j];
+          if (e.location.kind == "plane") {
+            const IVec3& r = e.location.plane_row;
+            EXPECT_EQ(Rational(r[0]) * y[0] + Rational(r[1]) * y[1] + Rational(r[2]) * y[2], e.location.plane_d)
+                << e.label;
+          } else if (e.kind == ElementKind::Inversion) {
+            EXPECT_EQ(y, x) << e.label;
+          } else {  // lines: y - point parallel to the direction
+            const IVec3& u = e.location.direction;
+            RVec3 d;
+            for (int i = 0; i < 3; ++i) d[i] = y[i] - e.location.point[i];
+            EXPECT_TRUE((d[0] * Rational(u[1]) - d[1] * Rational(u[0])).is_zero() &&
+                        (d[1] * Rational(u[2]) - d[2] * Rational(u[1])).is_zero() &&
+                        (d[0] * Rational(u[2]) - d[2] * Rational(u[0])).is_zero())
+                << e.label;
+          }
+        }
+        if (e.kind == ElementKind::Rotoinversion) {  // fixes its inversion point
+          RVec3 y = to_rvec(o.op.tran), x = e.location.point;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) y[i] += Rational(o.op.rot[i][j]) * x[j];
+          EXPECT_EQ(y, x) << e.label;
+        }
+      }
+    }
+  }
+}
+
+TEST(ElementsEnumeration, BiggerBoxHasMoreElements) {
+  // 2 x 2 x 1 cells of P2_1/c: centres x, y in {0,...,4}/2, z in {0,1/2,1}: 5*5*3 = 75; 2_1 axes x in
+  // {0,...,2} (5 values), z in {1/4, 3/4}: 10; c planes y = 1/4, 3/4, 5/4, 7/4: 4.
+  Count c = count(enumerate_elements(spglib_ops(81), Box{{0, 0, 0}, {2, 2, 1}}));
+  EXPECT_EQ(c, (Count{{"inversion -1", 75}, {"screw 2_1", 10}, {"glide c", 4}}));
+  EXPECT_THROW(enumerate_elements(spglib_ops(81), Box{{0, 0, 0}, {0, 1, 1}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sgv
