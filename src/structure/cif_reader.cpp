@@ -356,6 +356,44 @@ Structure read_structure(const std::string& text, const std::string& name, const
       s.warnings.push_back(src.at(number_line) + "space-group number " + std::to_string(number) +
                            " contradicts the symbol (" + std::to_string(s.number) + ")");
   }
+  // The metric must be invariant under the operations' linear parts (W^T G W = G), within CIF precision.
+  {
+    ga::Vec3 e[3];
+    for (int j = 0; j < 3; ++j) {
+      ga::Vec3 u{};
+      u[j] = 1;
+      e[j] = cartesian(s.cell, u);
+    }
+    auto g = [&](const ga::Vec3& x, const ga::Vec3& y) {
+      ga::Vec3 a{}, b{};
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) {
+          a[i] += e[j][i] * x[j];
+          b[i] += e[j][i] * y[j];
+        }
+      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    };
+    const double scale = std::max({s.cell.a, s.cell.b, s.cell.c});
+    for (const auto& op : s.ops) {
+      bool fits = true;
+      for (int i = 0; i < 3 && fits; ++i)
+        for (int j = 0; j < 3 && fits; ++j) {
+          ga::Vec3 wi{double(op.rot[0][i]), double(op.rot[1][i]), double(op.rot[2][i])};
+          ga::Vec3 wj{double(op.rot[0][j]), double(op.rot[1][j]), double(op.rot[2][j])};
+          ga::Vec3 ui{}, uj{};
+          ui[i] = 1;
+          uj[j] = 1;
+          fits = std::abs(g(wi, wj) - g(ui, uj)) < 2e-3 * scale * scale;
+        }
+      if (!fits) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "the cell %g %g %g %g %g %g does not have the symmetry of %s", s.cell.a,
+                      s.cell.b, s.cell.c, s.cell.alpha, s.cell.beta, s.cell.gamma, op.triplet().c_str());
+        s.warnings.push_back(src.at(0) + buf);
+        break;
+      }
+    }
+  }
   expand_structure(s);
   return s;
 }

@@ -1,5 +1,7 @@
 #include "sgv/structure/identify.hpp"
 
+#include "mat3.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,23 +19,6 @@ namespace {
 
 using Mat3 = ga::Mat3;
 using Vec3 = ga::Vec3;
-
-Mat3 mat_inverse(const Mat3& m) {
-  double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-               m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  if (std::abs(det) < 1e-12) throw std::invalid_argument("singular setting transformation");
-  Mat3 r;
-  r[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) / det;
-  r[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det;
-  r[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det;
-  r[1][0] = (m[1][2] * m[2][0] - m[1][0] * m[2][2]) / det;
-  r[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / det;
-  r[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det;
-  r[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / det;
-  r[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det;
-  r[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det;
-  return r;
-}
 
 // The 530 settings' operations from spglib's database: a const table built on first use.
 const std::vector<std::vector<Op>>& database() {
@@ -102,40 +87,42 @@ void check_group(const std::vector<Op>& ops, const std::string& where) {
                                     b.triplet() + " gives " + (a * b).wrapped().triplet() + ", which is not listed");
 }
 
-std::vector<Op> transform_ops(const std::vector<Op>& listed, const SettingTransform& t) {
+Op transform_op(const Op& o, const SettingTransform& t) {
   // x' = P x + p; (W, w) in x' becomes (P^-1 W P, P^-1 (W p + w - p)) in x.
   const Mat3& P = t.P;
-  Mat3 Pi = mat_inverse(P);
+  const Mat3 Pi = mat3::inverse(P);
+  Op r;
+  Vec3 v{};
+  for (int i = 0; i < 3; ++i) {
+    v[i] = o.tran[i] / double(kDen) - t.p[i];
+    for (int j = 0; j < 3; ++j) v[i] += o.rot[i][j] * t.p[j];
+  }
+  for (int i = 0; i < 3; ++i) {
+    double tr = 0;
+    for (int j = 0; j < 3; ++j) {
+      tr += Pi[i][j] * v[j];
+      double m = 0;
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) m += Pi[i][k] * o.rot[k][l] * P[l][j];
+      long mi = std::lround(m);
+      if (std::abs(m - mi) > 1e-6)
+        throw std::invalid_argument("setting transformation makes " + o.triplet() + " non-integral");
+      r.rot[i][j] = static_cast<int>(mi);
+    }
+    double t24 = tr * kDen;
+    long ti = std::lround(t24);
+    if (std::abs(t24 - ti) > 1e-4)
+      throw std::invalid_argument("setting transformation gives " + o.triplet() +
+                                  " a translation that is not a multiple of 1/24");
+    r.tran[i] = static_cast<int>(ti);
+  }
+  return r;
+}
+
+std::vector<Op> transform_ops(const std::vector<Op>& listed, const SettingTransform& t) {
   std::vector<Op> out;
   out.reserve(listed.size());
-  for (const auto& o : listed) {
-    Op r;
-    Vec3 v{};
-    for (int i = 0; i < 3; ++i) {
-      v[i] = o.tran[i] / double(kDen) - t.p[i];
-      for (int j = 0; j < 3; ++j) v[i] += o.rot[i][j] * t.p[j];
-    }
-    for (int i = 0; i < 3; ++i) {
-      double tr = 0;
-      for (int j = 0; j < 3; ++j) {
-        tr += Pi[i][j] * v[j];
-        double m = 0;
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) m += Pi[i][k] * o.rot[k][l] * P[l][j];
-        long mi = std::lround(m);
-        if (std::abs(m - mi) > 1e-6)
-          throw std::invalid_argument("setting transformation makes " + o.triplet() + " non-integral");
-        r.rot[i][j] = static_cast<int>(mi);
-      }
-      double t24 = tr * kDen;
-      long ti = std::lround(t24);
-      if (std::abs(t24 - ti) > 1e-4)
-        throw std::invalid_argument("setting transformation gives " + o.triplet() +
-                                    " a translation that is not a multiple of 1/24");
-      r.tran[i] = static_cast<int>(ti);
-    }
-    out.push_back(r);
-  }
+  for (const auto& o : listed) out.push_back(transform_op(o, t));
   return op_set(out);
 }
 

@@ -212,3 +212,15 @@ TEST_F(BadCif, NameContradictsLoop) {
 }
 
 }  // namespace
+
+namespace {
+
+// A cubic group in a cell that is not cubic: read, with one warning.
+TEST_F(BadCif, CellWithoutTheSymmetry) {
+  std::string t = replace(shared_cif(kNaCl), "_cell_length_b                   5.62", "_cell_length_b 5.9");
+  sgv::Structure s = sgv::load_structure(write("tetragonal.cif", t));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("does not have the symmetry of"), std::string::npos) << s.warnings[0];
+}
+
+}  // namespace

@@ -21,6 +21,7 @@ void check_group(const std::vector<Op>& ops, const std::string& where);
 // The conjugated operations (P, p)^-1 (W, w) (P, p) for x' = P x + p: the operations of a listed setting
 // expressed in coordinates x of another setting, wrapped and as a set. Throws std::invalid_argument when an
 // operation does not become integral (P does not relate the lattices).
+Op transform_op(const Op& listed_op, const SettingTransform& t);  // one operation, not wrapped
 std::vector<Op> transform_ops(const std::vector<Op>& listed_ops, const SettingTransform& t);
 
 struct SettingMatch {
