@@ -58,6 +58,9 @@ struct Node {
   // When non-empty, the node draws `mesh` once per instance (each relative to the node). Exporters write
   // GPU instancing where the profile allows, and otherwise plain child nodes.
   std::vector<Transform> instances;
+  // Optional readable names of the instances (same length as `instances` or empty), for exporters that write
+  // them as child nodes (e.g. "motif -y+1/4,x+1/4,z+1/4").
+  std::vector<std::string> instance_names;
   nlohmann::json extras = nlohmann::json::object();
 };
 

@@ -1,0 +1,65 @@
+// Crystallography -> format-neutral scene: the Space Group Visualizer's picture of a group (seed, section 2) as
+// layers of shared meshes, and one animation per operation of the general position (issue 4).
+//
+// Scene frame: Y up with the crystal's c axis up: crystal Cartesian (x, y, z) -> scene (x, z, -y), a proper
+// rotation; 1 unit = 1 angstrom. scenes[0].extras.sgv carries `basis` (a, b, c in scene coordinates), `origin`
+// (scene position of fractional 0,0,0), `number`, `hall_number`, `hm`, `geometric_symbol`, `legend`,
+// `generators`, `layers`; animations[i].extras.sgv carries `xyz`, `ita`, `seitz`, `moving_nodes`, and for every
+// node in `moving_nodes` world(end) = G world(start) with G the operation mapped through basis/origin.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sgv/scene/scene.hpp"
+#include "sgv/symmetry/space_group.hpp"
+
+namespace sgv::scene {
+
+// One top-level node per kind; the names are the `--layers` vocabulary.
+enum class Layer { Cell, Atoms, Bonds, Motif, Cluster, Vectors, Mirrors, Glides, Rotations, Screws, Inversions,
+                   Rotoinversions };
+constexpr int kLayerCount = 12;
+std::string_view layer_name(Layer);            // "cell", "atoms", ...
+std::vector<Layer> all_layers();
+// "cell,motif,mirrors" -> layers; throws std::invalid_argument naming an unknown layer.
+std::vector<Layer> parse_layers(std::string_view comma_list);
+
+// A structure to draw (and optionally animate): atoms of the conventional cell in fractional coordinates of the
+// group's cell; bonds between atoms of the drawn box are found by distance (sum of covalent radii + tolerance).
+struct StructureAtom {
+  std::string element;  // "C", "Na", ...
+  std::string label;    // "C1"
+  std::array<double, 3> fract{};
+};
+struct StructureInput {
+  std::string name;
+  std::vector<StructureAtom> atoms;  // the full cell content (the asymmetric unit expanded)
+};
+
+enum class AnimateWhat { General, Structure };
+
+struct SceneOptions {
+  std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
+  std::vector<Layer> layers = all_layers();
+  double seconds_per_operation = 2.0;
+  bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
+  AnimateWhat animate = AnimateWhat::General;
+};
+
+// Upper bound of the scene's size (nodes), for refusing a block of cells before allocating anything.
+constexpr std::size_t kMaxSceneNodes = 2'000'000;
+constexpr int kMaxCellsPerAxis = 100;
+std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& options,
+                                 const StructureInput* structure = nullptr);
+// Throws std::invalid_argument (naming the limit) for cells < 1, > kMaxCellsPerAxis, a scene estimated above
+// kMaxSceneNodes nodes, or a non-positive duration.
+void check_scene_options(const SpaceGroup& group, const SceneOptions& options,
+                         const StructureInput* structure = nullptr);
+
+Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
+                        const StructureInput* structure = nullptr);
+
+}  // namespace sgv::scene

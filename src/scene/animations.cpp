@@ -1,0 +1,186 @@
+// One animation per operation of the general position (issue 4, "Animations"). The motion follows the versor's
+// continuous form exactly at every key: a pivot node on the element (axis, plane or point, its local +Z the axis
+// or plane normal), an animated child, and an "unpivot" grandchild undoing the pivot, so the child's channels are
+// in the element's own frame:
+//   proper (screw, motor log): rotation angle*s about +Z and translation shift*s along +Z - slerp and linear
+//     interpolation are exact between keys, and no rotation segment reaches 180 degrees;
+//   reflection (glide): scale (1, 1, 1-2s) along the normal, translation glide*s in the plane;
+//   inversion: uniform scale 1-2s; rotoinversion: rotation angle*s about +Z with uniform scale 1-2s.
+// The listed moving node has no mesh itself; its visible shape is a child shown (scale 0 -> 1, STEP) only while
+// the animation plays, so the rest pose keeps world(start) and no copy clutters the scene.
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "context.hpp"
+#include "motion.hpp"
+#include "palette.hpp"
+#include "sgv/scene/meshes.hpp"
+
+namespace sgv::scene::detail {
+
+using geom::Affine;
+using geom::M3;
+using geom::V3;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Transform hidden() {
+  Transform t;
+  t.scale = {0, 0, 0};
+  return t;
+}
+
+Channel step_visible(int node, float end) {
+  Channel c;
+  c.node = node;
+  c.path = Path::Scale;
+  c.interpolation = Interpolation::Step;
+  c.times = {0.0f, end};
+  c.values = {1, 1, 1, 1, 1, 1};
+  return c;
+}
+
+// Where the operation's element is drawn while it plays, and in which layer.
+Layer layer_of(const Motion& m) {
+  switch (m.kind) {
+    case MotionKind::Reflection: return geom::norm(m.glide) > 1e-6 ? Layer::Glides : Layer::Mirrors;
+    case MotionKind::Inversion: return Layer::Inversions;
+    case MotionKind::Rotoinversion: return Layer::Rotoinversions;
+    case MotionKind::Screw: return std::fabs(m.shift) > 1e-6 ? Layer::Screws : Layer::Rotations;
+  }
+  return Layer::Rotations;
+}
+
+int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
+  if (m.kind == MotionKind::Screw && m.angle == 0) return -1;  // translations: the moving copy shows them
+  Layer l = layer_of(m);
+  if (!ctx.has_layer(l)) return -1;
+  int parent = ctx.layer(l);
+  std::array<int, 3> n = ctx.options.cells;
+  if (m.kind == MotionKind::Reflection) {
+    auto poly = clip_plane(ctx.M, ctx.origin, n, m.point, m.axis);
+    if (poly.empty()) return -1;
+    std::string key = "highlight plane";
+    // Polygons are unique per plane; share them between operations on the same plane.
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "plane %.4f %.4f %.4f %.4f", m.axis[0], m.axis[1], m.axis[2], geom::dot(m.axis, m.point));
+    int mesh = ctx.mesh(std::string("highlight ") + buf, [&] {
+      std::vector<Vec3d> pts(poly.begin(), poly.end());
+      return polygon_mesh("", ctx.material(key), pts);
+    });
+    return ctx.add_node("highlight " + name, parent, hidden(), mesh);
+  }
+  int node = ctx.add_node("highlight " + name, parent, hidden());
+  if (m.kind != MotionKind::Inversion) {
+    V3 p0, p1;
+    if (clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) {
+      int rod = ctx.mesh("rod highlight", [&] { return cylinder_mesh("", ctx.material("highlight"), 10); });
+      V3 d = p1 - p0;
+      Transform tr;
+      tr.translation = p0;
+      tr.rotation = geom::quat_from_matrix(geom::frame_y_to(geom::normalized(d)));
+      double r = ctx.rod_radius * 2.0;
+      tr.scale = {r, geom::norm(d), r};
+      ctx.add_node("highlight axis " + name, node, tr, rod);
+    } else {
+      return -1;  // (the node stays, empty and hidden; harmless)
+    }
+  }
+  if (m.kind == MotionKind::Inversion || m.kind == MotionKind::Rotoinversion) {
+    int ball = ctx.mesh("sphere highlight", [&] { return sphere_mesh("", ctx.material("highlight"), 1.0, 12); });
+    Transform tr;
+    tr.translation = m.point;
+    double r = ctx.rod_radius * 4.0;
+    tr.scale = {r, r, r};
+    ctx.add_node("highlight point " + name, node, tr, ball);
+  }
+  return node;
+}
+
+// Keys s in [0, 1]: enough that no rotation segment spans 180 degrees or more (at most 90 degrees each).
+std::vector<double> key_fractions(const Motion& m) {
+  int segments = 1;
+  if (m.kind == MotionKind::Screw || m.kind == MotionKind::Rotoinversion)
+    segments = std::max(1, int(std::ceil(m.angle / (kPi / 2) - 1e-9)));
+  std::vector<double> s;
+  for (int i = 0; i <= segments; ++i) s.push_back(double(i) / segments);
+  return s;
+}
+
+}  // namespace
+
+void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_start, const StructureInput* structure) {
+  int parent = ctx.has_layer(Layer::Motif) ? ctx.layer(Layer::Motif) : ctx.add_node("operations", -1);
+  int motif = ctx.meshes.at("motif proper");
+  float duration = float(ctx.options.seconds_per_operation);
+  std::set<std::string> used;
+  for (std::size_t k = 0; k < group.operations.size(); ++k) {
+    const Op& op = group.operations[k].op;
+    Affine G = ctx.to_scene(op);
+    Motion m = motion_of(G);
+    std::string xyz = op.triplet();
+    std::string ita = xyz;  // TODO(elements): the ITA symbol from the symmetry-element analysis
+    std::string seitz;
+    std::string name = ita;
+    if (!used.insert(name).second) {
+      name = ita + " [" + xyz + "]";
+      for (int d = 2; !used.insert(name).second; ++d) name = ita + " #" + std::to_string(d);
+    }
+
+    // Pivot: local +Z along the axis / plane normal, at the element's point.
+    M3 R0 = geom::frame_z_to(geom::normalized(m.axis));
+    Transform pivot;
+    pivot.translation = m.point;
+    pivot.rotation = geom::quat_from_matrix(R0);
+    Transform unpivot;
+    unpivot.rotation = geom::quat_from_matrix(geom::transpose(R0));
+    unpivot.translation = -geom::mul(geom::transpose(R0), m.point);
+
+    int n_pivot = ctx.add_node("op " + name, parent, pivot);
+    int n_motion = ctx.add_node("op " + name + " motion", n_pivot);
+    int n_unpivot = ctx.add_node("op " + name + " unpivot", n_motion, unpivot);
+    int n_copy = ctx.add_node("op " + name + " general element", n_unpivot, geom::trs_of(motif_start));
+    int n_shape = ctx.add_node("op " + name + " shape", n_copy, hidden(), motif);
+    std::vector<int> moving{n_copy};
+    std::vector<int> shown{n_shape};
+    (void)structure;
+
+    Animation anim;
+    anim.name = name;
+    std::vector<double> s = key_fractions(m);
+    Channel tr{n_motion, Path::Translation, Interpolation::Linear, {}, {}};
+    Channel rot{n_motion, Path::Rotation, Interpolation::Linear, {}, {}};
+    Channel sc{n_motion, Path::Scale, Interpolation::Linear, {}, {}};
+    V3 glide_local = geom::mul(geom::transpose(R0), m.glide);
+    for (double si : s) {
+      float t = float(si * duration);
+      tr.times.push_back(t);
+      rot.times.push_back(t);
+      sc.times.push_back(t);
+      V3 T{0, 0, 0}, S{1, 1, 1};
+      double angle = 0;
+      switch (m.kind) {
+        case MotionKind::Screw: T = {0, 0, m.shift * si}; angle = m.angle * si; break;
+        case MotionKind::Reflection: T = si * glide_local; S = {1, 1, 1 - 2 * si}; break;
+        case MotionKind::Inversion: S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
+        case MotionKind::Rotoinversion: angle = m.angle * si; S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
+      }
+      Quat q = geom::quat_axis_angle({0, 0, 1}, angle);
+      tr.values.insert(tr.values.end(), T.begin(), T.end());
+      rot.values.insert(rot.values.end(), q.begin(), q.end());
+      sc.values.insert(sc.values.end(), S.begin(), S.end());
+    }
+    anim.channels = {tr, rot, sc};
+    for (int node : shown) anim.channels.push_back(step_visible(node, duration));
+    int hl = add_highlight(ctx, m, name);
+    if (hl >= 0) anim.channels.push_back(step_visible(hl, duration));
+    anim.extras["sgv"] = {{"xyz", xyz}, {"ita", ita}, {"seitz", seitz}, {"moving_nodes", moving},
+                          {"proper", op.is_proper()}};
+    ctx.scene.animations.push_back(std::move(anim));
+  }
+}
+
+}  // namespace sgv::scene::detail

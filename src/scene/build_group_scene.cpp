@@ -1,0 +1,507 @@
+// The group scene (seed, section 2): cell and lattice, the general element's orbit, the point-group cluster
+// (seed Fig. 1), the characteristic vectors (seed Fig. 8 right), atoms and bonds, then symmetry elements and one
+// animation per operation.
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "context.hpp"
+#include "palette.hpp"
+#include "sgv/scene/build.hpp"
+#include "sgv/scene/meshes.hpp"
+
+namespace sgv::scene {
+
+using geom::Affine;
+using geom::M3;
+using geom::V3;
+using namespace geom;  // vector operators on std::array
+
+namespace {
+
+constexpr std::array<std::string_view, kLayerCount> kLayerNames{
+    "cell", "atoms", "bonds", "motif", "cluster", "vectors", "mirrors", "glides", "rotations", "screws",
+    "inversions", "rotoinversions"};
+
+// The general position of the motif's foot: no special coordinates in any setting (x != y != z, x != 2y, ...).
+constexpr V3 kMotifFract{0.137, 0.213, 0.319};
+constexpr double kEps = 1e-6;
+
+// Crystal Cartesian -> scene: (x, y, z) -> (x, z, -y), proper (det +1), c axis up.
+const M3 kCrystalToScene{{{1, 0, 0}, {0, 0, 1}, {0, -1, 0}}};
+
+double wrap01(double x) {
+  double f = x - std::floor(x);
+  return f >= 1.0 - 1e-9 ? 0.0 : f;
+}
+
+}  // namespace
+
+std::string_view layer_name(Layer l) { return kLayerNames[static_cast<int>(l)]; }
+
+std::vector<Layer> all_layers() {
+  std::vector<Layer> v;
+  for (int i = 0; i < kLayerCount; ++i) v.push_back(static_cast<Layer>(i));
+  return v;
+}
+
+std::vector<Layer> parse_layers(std::string_view list) {
+  std::vector<Layer> out;
+  size_t pos = 0;
+  while (pos <= list.size()) {
+    size_t comma = list.find(',', pos);
+    if (comma == std::string_view::npos) comma = list.size();
+    std::string_view word = list.substr(pos, comma - pos);
+    while (!word.empty() && word.front() == ' ') word.remove_prefix(1);
+    while (!word.empty() && word.back() == ' ') word.remove_suffix(1);
+    auto it = std::find(kLayerNames.begin(), kLayerNames.end(), word);
+    if (it == kLayerNames.end()) {
+      std::string known;
+      for (auto n : kLayerNames) known += (known.empty() ? "" : ",") + std::string(n);
+      throw std::invalid_argument("unknown layer '" + std::string(word) + "' (layers: " + known + ")");
+    }
+    Layer l = static_cast<Layer>(it - kLayerNames.begin());
+    if (std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+    pos = comma + 1;
+  }
+  return out;
+}
+
+std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o, const StructureInput* s) {
+  std::size_t n1 = std::size_t(std::max(o.cells[0], 0)), n2 = std::size_t(std::max(o.cells[1], 0)),
+              n3 = std::size_t(std::max(o.cells[2], 0));
+  std::size_t cells = n1 * n2 * n3;
+  std::size_t ops = std::max<std::size_t>(group.operations.size(), 1);
+  std::size_t atoms = s ? s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1) : 0;
+  std::size_t lattice = group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
+  std::size_t edges = (n1 + 1) * (n2 + 1) + (n2 + 1) * (n3 + 1) + (n1 + 1) * (n3 + 1);
+  std::size_t element_cells = o.elements_in_one_cell ? 1 : cells;
+  std::size_t elements = 6 * ops * element_cells;  // parts per element (rod, symbols, arcs) times their count
+  std::size_t anim_copies = o.animate == AnimateWhat::Structure ? ops * (atoms * 3 + 1) : ops;
+  return ops * cells + 2 * ops + lattice + edges + atoms * 4 + elements + 6 * ops + anim_copies + 64;
+}
+
+void check_scene_options(const SpaceGroup& group, const SceneOptions& o, const StructureInput* s) {
+  for (int n : o.cells) {
+    if (n < 1)
+      throw std::invalid_argument("--cells must be at least 1 in each direction (got " + std::to_string(n) + ")");
+    if (n > kMaxCellsPerAxis)
+      throw std::invalid_argument("--cells " + std::to_string(n) + " is too large: at most " +
+                                  std::to_string(kMaxCellsPerAxis) + " cells per direction");
+  }
+  if (!(o.seconds_per_operation > 0) || o.seconds_per_operation > 3600)
+    throw std::invalid_argument("--seconds must be in (0, 3600] (got " + std::to_string(o.seconds_per_operation) +
+                                ")");
+  std::size_t est = estimate_scene_nodes(group, o, s);
+  if (est > kMaxSceneNodes)
+    throw std::invalid_argument("--cells " + std::to_string(o.cells[0]) + "," + std::to_string(o.cells[1]) + "," +
+                                std::to_string(o.cells[2]) + " is too large: about " + std::to_string(est) +
+                                " nodes, the limit is " + std::to_string(kMaxSceneNodes) +
+                                " (try fewer cells, or --layers without the per-cell elements)");
+}
+
+namespace detail {
+
+std::string Context::unique_name(const std::string& base) {
+  std::string b = base.substr(0, kMaxName);
+  if (names.insert(b).second) return b;
+  for (int k = 2;; ++k) {
+    std::string suffix = " #" + std::to_string(k);
+    std::string cand = base.substr(0, kMaxName - suffix.size()) + suffix;
+    if (names.insert(cand).second) return cand;
+  }
+}
+
+int Context::material(const std::string& key) {
+  auto it = materials.find(key);
+  if (it != materials.end()) return it->second;
+  const auto& e = palette::entry(key);
+  Material m;
+  m.name = std::string(e.key);
+  m.base_color = palette::linear_color(e.srgb, e.alpha);
+  m.roughness = 0.45f;
+  if (e.alpha < 1.0f) {
+    m.blend = true;
+    m.double_sided = true;
+  }
+  if (key.rfind("highlight", 0) == 0) m.emissive = palette::linear_color(e.srgb);
+  scene.materials.push_back(m);
+  int idx = int(scene.materials.size()) - 1;
+  materials[key] = idx;
+  return idx;
+}
+
+int Context::mesh(const std::string& key, const std::function<Mesh()>& make) {
+  auto it = meshes.find(key);
+  if (it != meshes.end()) return it->second;
+  Mesh m = make();
+  m.name = key;
+  scene.meshes.push_back(std::move(m));
+  int idx = int(scene.meshes.size()) - 1;
+  meshes[key] = idx;
+  return idx;
+}
+
+int Context::add_node(const std::string& name, int parent, const Transform& tr, int mesh_index) {
+  Node n;
+  n.name = unique_name(name);
+  n.transform = tr;
+  n.mesh = mesh_index;
+  scene.nodes.push_back(std::move(n));
+  int idx = int(scene.nodes.size()) - 1;
+  if (parent >= 0) scene.nodes[parent].children.push_back(idx);
+  else scene.roots.push_back(idx);
+  return idx;
+}
+
+Affine Context::to_scene(const Op& op) const {
+  M3 W{};
+  V3 w{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) W[i][j] = op.rot[i][j];
+    w[i] = double(op.tran[i]) / kDen;
+  }
+  Affine g;
+  g.L = geom::mul(geom::mul(M, W), Minv);
+  g.t = geom::mul(M, w) + origin - geom::mul(g.L, origin);
+  return g;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Context;
+
+// A rod (the shared unit cylinder) from p to q as a TRS.
+Transform rod_between(const V3& p, const V3& q, double r) {
+  V3 d = q - p;
+  double len = geom::norm(d);
+  Transform tr;
+  tr.translation = p;
+  tr.rotation = geom::quat_from_matrix(geom::frame_y_to(geom::normalized(d)));
+  tr.scale = {r, len, r};
+  return tr;
+}
+
+Transform at(const V3& p) {
+  Transform tr;
+  tr.translation = p;
+  return tr;
+}
+
+void add_cell(Context& ctx, const SpaceGroup& group) {
+  int root = ctx.layer(Layer::Cell);
+  auto [n1, n2, n3] = ctx.options.cells;
+  int cyl = ctx.mesh("rod cell edge", [&] { return cylinder_mesh("", ctx.material("cell edge"), 8); });
+  const std::array<int, 3> n{n1, n2, n3};
+  const char* axis_names[3] = {"a", "b", "c"};
+  for (int axis = 0; axis < 3; ++axis) {
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    int node = ctx.add_node(std::string("cell edges along ") + axis_names[axis], root, {}, cyl);
+    for (int i = 0; i <= n[u]; ++i)
+      for (int j = 0; j <= n[v]; ++j) {
+        V3 f{};
+        f[u] = i;
+        f[v] = j;
+        V3 g = f;
+        g[axis] = n[axis];
+        ctx.scene.nodes[node].instances.push_back(rod_between(ctx.to_scene(f), ctx.to_scene(g), ctx.rod_radius * 0.6));
+      }
+  }
+  int ball = ctx.mesh("sphere lattice point", [&] { return sphere_mesh("", ctx.material("lattice point"), 1.0, 12); });
+  int node = ctx.add_node("lattice points", root, {}, ball);
+  double r = ctx.rod_radius * 2.2;
+  std::vector<std::string> inames;
+  for (const Op& c : group.centring) {
+    V3 t{double(c.tran[0]) / kDen, double(c.tran[1]) / kDen, double(c.tran[2]) / kDen};
+    for (int i = -1; i <= n1; ++i)
+      for (int j = -1; j <= n2; ++j)
+        for (int k = -1; k <= n3; ++k) {
+          V3 f{wrap01(t[0]) + i, wrap01(t[1]) + j, wrap01(t[2]) + k};
+          bool inside = true;
+          for (int d = 0; d < 3; ++d) inside = inside && f[d] > -kEps && f[d] < n[d] + kEps;
+          if (!inside) continue;
+          Transform tr = at(ctx.to_scene(f));
+          tr.scale = {r, r, r};
+          ctx.scene.nodes[node].instances.push_back(tr);
+        }
+  }
+}
+
+// Copies of the motif: one node per handedness, the copies as instances named by their operation.
+struct CopySet {
+  int node = -1;
+  std::vector<std::string> names;
+};
+
+void add_motif_orbit(Context& ctx, const SpaceGroup& group, int motif_proper, int motif_improper,
+                     const Affine& start) {
+  int root = ctx.layer(Layer::Motif);
+  int proper = ctx.add_node("motif proper copies", root, {}, motif_proper);
+  int improper = ctx.add_node("motif improper copies", root, {}, motif_improper);
+  auto [n1, n2, n3] = ctx.options.cells;
+  for (const Operation& operation : group.operations) {
+    const Op& op = operation.op;
+    // Reduce the image of the foot into cell (0,0,0), then repeat over the box.
+    V3 img{};
+    for (int i = 0; i < 3; ++i) {
+      img[i] = double(op.tran[i]) / kDen;
+      for (int j = 0; j < 3; ++j) img[i] += op.rot[i][j] * kMotifFract[j];
+    }
+    IVec3 base{};
+    for (int i = 0; i < 3; ++i) base[i] = -int(std::floor(img[i] + 1e-9)) * kDen;
+    for (int i = 0; i < n1; ++i)
+      for (int j = 0; j < n2; ++j)
+        for (int k = 0; k < n3; ++k) {
+          Op shifted = op;
+          IVec3 cellv{i, j, k};
+          for (int d = 0; d < 3; ++d) shifted.tran[d] += base[d] + cellv[d] * kDen;
+          Affine g = ctx.to_scene(shifted) * start;
+          int node = op.is_proper() ? proper : improper;
+          ctx.scene.nodes[node].instances.push_back(geom::trs_of(g));
+          ctx.scene.nodes[node].instance_names.push_back("motif " + shifted.triplet());
+        }
+  }
+}
+
+void add_cluster(Context& ctx, const SpaceGroup& group, int motif_proper, int motif_improper, const V3& centre) {
+  int root = ctx.layer(Layer::Cluster);
+  int proper = ctx.add_node("cluster proper copies", root, {}, motif_proper);
+  int improper = ctx.add_node("cluster improper copies", root, {}, motif_improper);
+  // The motif next to the invariant point, in a direction on no plane and no axis of any point group.
+  V3 offset = (1.6 * ctx.motif_size) * geom::normalized(V3{0.53, 0.31, 0.79});
+  Affine start;
+  start.t = centre + offset;
+  std::set<IMat3> seen;
+  for (const Operation& operation : group.operations) {
+    if (!seen.insert(operation.op.rot).second) continue;  // the point group: distinct linear parts
+    Op linear = operation.op;
+    linear.tran = {0, 0, 0};
+    Affine g = ctx.to_scene(linear);  // about fractional 0,0,0; move to the invariant point
+    Affine about;
+    about.L = g.L;
+    about.t = centre - geom::mul(g.L, centre);
+    int node = linear.is_proper() ? proper : improper;
+    ctx.scene.nodes[node].instances.push_back(geom::trs_of(about * start));
+    ctx.scene.nodes[node].instance_names.push_back("cluster " + linear.triplet());
+  }
+  int dot = ctx.mesh("sphere point", [&] { return sphere_mesh("", ctx.material("point"), 1.0, 12); });
+  Transform tr = at(centre);
+  double r = ctx.rod_radius * 2.5;
+  tr.scale = {r, r, r};
+  ctx.add_node("cluster invariant point", root, tr, dot);
+}
+
+void add_vectors(Context& ctx, const SpaceGroup& group, const V3& centre) {
+  int root = ctx.layer(Layer::Vectors);
+  double len = 3.0 * ctx.motif_size;
+  const char* labels[3] = {"a", "b", "c"};
+  for (int i = 0; i < 3; ++i) {
+    V3 v = geom::mul(kCrystalToScene, group.characteristic_vectors[i]);
+    if (geom::norm(v) < 1e-9) continue;
+    std::string key = std::string("vector ") + labels[i];
+    int mesh = ctx.mesh("arrow " + key, [&] { return arrow_mesh("", ctx.material(key), len, ctx.rod_radius); });
+    Transform tr = at(centre);
+    tr.rotation = geom::quat_from_matrix(geom::frame_y_to(geom::normalized(v)));
+    int node = ctx.add_node("characteristic vector " + std::string(labels[i]), root, tr, mesh);
+    ctx.scene.nodes[node].extras["sgv"] = {{"label", labels[i]},
+                                           {"vector", {v[0], v[1], v[2]}},
+                                           {"crystal_cartesian",
+                                            {group.characteristic_vectors[i][0], group.characteristic_vectors[i][1],
+                                             group.characteristic_vectors[i][2]}}};
+  }
+}
+
+struct DrawnAtom {
+  std::string element;
+  std::string name;
+  V3 pos;
+};
+
+std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s) {
+  std::vector<DrawnAtom> out;
+  auto [n1, n2, n3] = ctx.options.cells;
+  const std::array<int, 3> n{n1, n2, n3};
+  for (const auto& a : s.atoms) {
+    V3 f{wrap01(a.fract[0]), wrap01(a.fract[1]), wrap01(a.fract[2])};
+    for (int i = 0; i <= n1; ++i)
+      for (int j = 0; j <= n2; ++j)
+        for (int k = 0; k <= n3; ++k) {
+          V3 g{f[0] + i, f[1] + j, f[2] + k};
+          bool inside = true;
+          for (int d = 0; d < 3; ++d) inside = inside && g[d] < n[d] + kEps;
+          if (!inside) continue;
+          std::string label = a.label.empty() ? a.element : a.label;
+          out.push_back({a.element, label + " [" + std::to_string(i) + "," + std::to_string(j) + "," +
+                                        std::to_string(k) + "]",
+                         ctx.to_scene(g)});
+        }
+  }
+  return out;
+}
+
+double atom_radius(const std::string& element) { return 0.35 * palette::element_style(element).covalent_radius + 0.1; }
+
+int atom_mesh(Context& ctx, const std::string& element) {
+  std::string key = "atom " + element;
+  return ctx.mesh("sphere " + key, [&] {
+    int mat;
+    auto it = ctx.materials.find(key);
+    if (it != ctx.materials.end()) {
+      mat = it->second;
+    } else {
+      Material m;
+      m.name = key;
+      m.base_color = palette::linear_color(palette::element_style(element).srgb);
+      ctx.scene.materials.push_back(m);
+      mat = int(ctx.scene.materials.size()) - 1;
+      ctx.materials[key] = mat;
+    }
+    return sphere_mesh("", mat, 1.0, 16);
+  });
+}
+
+// Atoms as one node per element (instances), under `parent`. Returns the nodes.
+void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
+  std::map<std::string, int> per_element;
+  for (const auto& a : atoms) {
+    auto it = per_element.find(a.element);
+    if (it == per_element.end()) {
+      int node = ctx.add_node(prefix + a.element, parent, {}, atom_mesh(ctx, a.element));
+      it = per_element.emplace(a.element, node).first;
+    }
+    double r = atom_radius(a.element);
+    Transform tr = at(a.pos);
+    tr.scale = {r, r, r};
+    ctx.scene.nodes[it->second].instances.push_back(tr);
+    ctx.scene.nodes[it->second].instance_names.push_back(a.name);
+  }
+}
+
+void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms) {
+  int root = ctx.layer(Layer::Bonds);
+  int cyl = ctx.mesh("rod bond", [&] { return cylinder_mesh("", ctx.material("bond"), 10); });
+  int node = ctx.add_node("bonds", root, {}, cyl);
+  // Spatial hash with cells of the longest possible bond.
+  double maxr = 0;
+  for (const auto& a : atoms) maxr = std::max(maxr, palette::element_style(a.element).covalent_radius);
+  double cut = 2 * maxr + 0.45;
+  auto key = [&](const V3& p) {
+    return std::array<long, 3>{long(std::floor(p[0] / cut)), long(std::floor(p[1] / cut)), long(std::floor(p[2] / cut))};
+  };
+  std::map<std::array<long, 3>, std::vector<int>> grid;
+  for (int i = 0; i < int(atoms.size()); ++i) grid[key(atoms[i].pos)].push_back(i);
+  for (int i = 0; i < int(atoms.size()); ++i) {
+    auto k = key(atoms[i].pos);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            if (j <= i) continue;
+            double d = geom::norm(atoms[j].pos - atoms[i].pos);
+            double limit = palette::element_style(atoms[i].element).covalent_radius +
+                           palette::element_style(atoms[j].element).covalent_radius + 0.45;
+            if (d < 0.4 || d > limit) continue;
+            ctx.scene.nodes[node].instances.push_back(rod_between(atoms[i].pos, atoms[j].pos, ctx.rod_radius * 1.5));
+          }
+        }
+  }
+}
+
+nlohmann::json versor_json(const ga::Versor& v) {
+  nlohmann::json c = nlohmann::json::array();
+  for (double x : v.mv.c) c.push_back(std::fabs(x) < 1e-15 ? 0.0 : x);
+  return {{"parity", v.parity}, {"coefficients", c},
+          {"blade_order", "index = bitmask over (e1, e2, e3, e+, e-), factors in increasing order"}};
+}
+
+}  // namespace
+
+Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, const StructureInput* structure) {
+  check_scene_options(group, options, structure);
+  Scene scene;
+  Context ctx(scene, options);
+  scene.name = group.setting.hm.empty() ? "group" : group.setting.hm;
+
+  // Frame: the box of cells is centred on the scene origin.
+  ctx.M = geom::mul(kCrystalToScene, group.basis);
+  ctx.Minv = geom::inverse(ctx.M);
+  auto [n1, n2, n3] = options.cells;
+  ctx.origin = -geom::mul(ctx.M, V3{n1 / 2.0, n2 / 2.0, n3 / 2.0});
+  double la = geom::norm(geom::column(ctx.M, 0)), lb = geom::norm(geom::column(ctx.M, 1)),
+         lc = geom::norm(geom::column(ctx.M, 2));
+  double volume = std::fabs(geom::det(ctx.M));
+  double order = std::max<double>(group.operations.size(), 1);
+  ctx.rod_radius = 0.008 * (la + lb + lc) / 3;
+  ctx.motif_size = std::min(0.18 * std::min({la, lb, lc}), 0.9 * std::cbrt(volume / order));
+
+  for (Layer l : all_layers())
+    if (std::find(options.layers.begin(), options.layers.end(), l) != options.layers.end())
+      ctx.layer_nodes[l] = ctx.add_node(std::string(layer_name(l)), -1);
+
+  int motif_proper = ctx.mesh("motif proper", [&] { return motif_mesh("", ctx.material("motif proper"), ctx.motif_size); });
+  int motif_improper =
+      ctx.mesh("motif improper", [&] { return motif_mesh("", ctx.material("motif improper"), ctx.motif_size); });
+  Affine motif_start;
+  motif_start.t = ctx.to_scene(kMotifFract);
+  V3 centre = ctx.to_scene(V3{group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]});
+
+  if (ctx.has_layer(Layer::Cell)) add_cell(ctx, group);
+  if (ctx.has_layer(Layer::Motif)) add_motif_orbit(ctx, group, motif_proper, motif_improper, motif_start);
+  if (ctx.has_layer(Layer::Cluster)) add_cluster(ctx, group, motif_proper, motif_improper, centre);
+  if (ctx.has_layer(Layer::Vectors)) add_vectors(ctx, group, centre);
+  if (structure) {
+    auto atoms = atoms_in_box(ctx, *structure);
+    if (ctx.has_layer(Layer::Atoms)) add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
+    if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms);
+  }
+  detail::add_animations(ctx, group, motif_start, structure);
+
+  // Metadata contract (issue 4): scenes[0].extras.sgv.
+  nlohmann::json sgv;
+  nlohmann::json basis = nlohmann::json::array();
+  for (int j = 0; j < 3; ++j) {
+    V3 col = geom::column(ctx.M, j);
+    basis.push_back({col[0], col[1], col[2]});
+  }
+  sgv["basis"] = basis;
+  sgv["origin"] = {ctx.origin[0], ctx.origin[1], ctx.origin[2]};
+  sgv["number"] = group.setting.number;
+  sgv["hall_number"] = group.setting.hall_number;
+  sgv["hm"] = group.setting.hm;
+  sgv["hm_full"] = group.setting.hm_full;
+  sgv["hall"] = group.setting.hall;
+  sgv["geometric_symbol"] = group.geometric_symbol;
+  sgv["point_group"] = {{"hm", group.point_group_hm}, {"geometric", group.point_group_geometric}};
+  sgv["cell"] = {{"a", group.cell.a}, {"b", group.cell.b}, {"c", group.cell.c},
+                 {"alpha", group.cell.alpha}, {"beta", group.cell.beta}, {"gamma", group.cell.gamma}};
+  sgv["cells"] = {n1, n2, n3};
+  sgv["units"] = "angstrom";
+  sgv["up"] = "+Y is the crystal's c direction (Cartesian z); scene = (x, z, -y) of the crystal's Cartesian frame";
+  sgv["invariant_point"] = {group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]};
+  nlohmann::json gens = nlohmann::json::array();
+  for (const auto& g : group.generators)
+    gens.push_back({{"name", g.name}, {"xyz", g.op.triplet()}, {"versor", versor_json(g.versor)}});
+  sgv["generators"] = gens;
+  nlohmann::json layers = nlohmann::json::object();
+  for (auto [l, node] : ctx.layer_nodes) layers[std::string(layer_name(l))] = node;
+  sgv["layers"] = layers;
+  nlohmann::json legend = nlohmann::json::array();
+  for (const auto* e = palette::begin(); e != palette::end(); ++e)
+    if (ctx.materials.count(std::string(e->key)))
+      legend.push_back({{"material", e->key}, {"color", e->srgb}, {"alpha", e->alpha}, {"meaning", e->meaning}});
+  for (const auto& [key, idx] : ctx.materials)
+    if (key.rfind("atom ", 0) == 0)
+      legend.push_back({{"material", key}, {"color", palette::element_style(key.substr(5)).srgb}, {"alpha", 1.0},
+                        {"meaning", "atoms of " + key.substr(5)}});
+  sgv["legend"] = legend;
+  scene.extras["sgv"] = sgv;
+  return scene;
+}
+
+}  // namespace sgv::scene

@@ -1,0 +1,50 @@
+// Shared state of one scene build: name registry, material and mesh caches, the crystal -> scene frame.
+// Internal to src/scene.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <unordered_set>
+
+#include "geom.hpp"
+#include "sgv/scene/build.hpp"
+#include "sgv/symmetry/op.hpp"
+
+namespace sgv::scene::detail {
+using namespace geom;  // vector operators on std::array
+
+constexpr std::size_t kMaxName = 63;  // Blender cuts names at 63 characters
+
+struct Context {
+  Scene& scene;
+  const SceneOptions& options;
+  geom::M3 M{};     // fractional -> scene (columns a, b, c in scene coordinates)
+  geom::M3 Minv{};
+  geom::V3 origin{};  // scene position of fractional 0,0,0
+  double motif_size = 0.5;
+  double rod_radius = 0.05;
+  std::unordered_set<std::string> names;
+  std::map<std::string, int> materials;
+  std::map<std::string, int> meshes;
+  std::map<Layer, int> layer_nodes;
+
+  Context(Scene& s, const SceneOptions& o) : scene(s), options(o) {}
+
+  std::string unique_name(const std::string& base);
+  int material(const std::string& palette_key);
+  // Returns the cached mesh named `key`, building it on first use.
+  int mesh(const std::string& key, const std::function<Mesh()>& make);
+  int add_node(const std::string& name, int parent, const Transform& tr = {}, int mesh = -1);
+  bool has_layer(Layer l) const { return layer_nodes.count(l) > 0; }
+  int layer(Layer l) const { return layer_nodes.at(l); }
+
+  geom::V3 to_scene(const geom::V3& fract) const { return geom::mul(M, fract) + origin; }
+  // The operation x -> W x + w (fractional) as an isometry of scene space.
+  geom::Affine to_scene(const Op& op) const;
+};
+
+// Builders of the parts (one file each).
+void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,
+                    const StructureInput* structure);
+
+}  // namespace sgv::scene::detail

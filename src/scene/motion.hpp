@@ -1,0 +1,31 @@
+// The continuous motion of an isometry G = (L, t) of scene space, read off G (Chasles for proper G; for improper
+// G the plane, point or rotoinversion axis it passes through). Internal to src/scene.
+#pragma once
+#include "geom.hpp"
+
+namespace sgv::scene::detail {
+using namespace geom;  // vector operators on std::array
+
+enum class MotionKind { Screw, Reflection, Inversion, Rotoinversion };
+
+struct Motion {
+  MotionKind kind = MotionKind::Screw;
+  geom::V3 point{0, 0, 0};  // on the axis / plane, or the inversion point
+  geom::V3 axis{0, 0, 1};   // rotation axis (sense carries the rotation sense) or plane normal
+  double angle = 0;         // radians in [0, pi]
+  double shift = 0;         // screw translation along `axis`
+  geom::V3 glide{0, 0, 0};  // glide vector (reflections), perpendicular to `axis`
+};
+
+Motion motion_of(const geom::Affine& G);
+
+// Clipping against the box [0, n1] x [0, n2] x [0, n3] in fractional coordinates (M: fractional -> scene).
+// A line through `point` along `dir` (scene): returns false if it misses the box.
+bool clip_line(const geom::M3& Minv, const geom::V3& origin, const std::array<int, 3>& n, const geom::V3& point,
+               const geom::V3& dir, geom::V3& p0, geom::V3& p1);
+// The plane through `point` with normal `normal` (scene): the convex polygon in which it cuts the box (scene
+// coordinates, in order), empty if it misses.
+std::vector<geom::V3> clip_plane(const geom::M3& M, const geom::V3& origin, const std::array<int, 3>& n,
+                                 const geom::V3& point, const geom::V3& normal);
+
+}  // namespace sgv::scene::detail

@@ -1,0 +1,117 @@
+// The metadata contract of issue 4, checked on the scene model for every one of spglib's 530 settings:
+// scenes[0].extras.sgv basis/origin/group; one animation per operation, whose xyz lists exactly spglib's
+// operations; for every moving node, world(end) = G world(start) with G mapped through basis/origin.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <set>
+
+#include "scene_test_support.hpp"
+#include "sgv/scene/build.hpp"
+
+namespace {
+
+using namespace sgv;
+using sgv::test::M4;
+
+double scene_size(const nlohmann::json& sgv) {
+  double s = 0;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) s = std::max(s, std::fabs(sgv["basis"][j][i].get<double>()));
+  return s;
+}
+
+void check_contract(int hall, const scene::SceneOptions& options) {
+  SCOPED_TRACE("hall " + std::to_string(hall));
+  SpaceGroup g = test::spglib_group(hall);
+  scene::Scene s = scene::build_group_scene(g, options);
+  const auto& sgv = s.extras.at("sgv");
+  EXPECT_EQ(sgv.at("hall_number").get<int>(), hall);
+  EXPECT_EQ(sgv.at("number").get<int>(), g.setting.number);
+  EXPECT_EQ(sgv.at("hm").get<std::string>(), g.setting.hm);
+  ASSERT_TRUE(sgv.contains("geometric_symbol"));
+  ASSERT_EQ(sgv.at("basis").size(), 3u);
+  ASSERT_EQ(sgv.at("origin").size(), 3u);
+  // c up: the c vector's scene Y component is the crystal's Cartesian z (> 0), a has no Y component.
+  EXPECT_GT(sgv["basis"][2][1].get<double>(), 0);
+  EXPECT_NEAR(sgv["basis"][0][1].get<double>(), 0, 1e-12);
+
+  auto expected = test::spglib_ops(hall);
+  std::set<Op> want(expected.begin(), expected.end()), got;
+  ASSERT_EQ(s.animations.size(), expected.size());
+  std::set<std::string> names;
+  double tol = 1e-7 * scene_size(sgv);
+  for (int a = 0; a < int(s.animations.size()); ++a) {
+    const auto& anim = s.animations[a];
+    EXPECT_TRUE(names.insert(anim.name).second) << "duplicate animation name " << anim.name;
+    const auto& x = anim.extras.at("sgv");
+    ASSERT_TRUE(x.contains("ita") && x.contains("seitz") && x.contains("moving_nodes"));
+    Op op = parse_triplet(x.at("xyz").get<std::string>());
+    got.insert(op.wrapped());
+    M4 G = test::operation_in_scene(sgv, op);
+    float end = 0;
+    for (const auto& c : anim.channels) end = std::max(end, c.times.back());
+    EXPECT_NEAR(end, options.seconds_per_operation, 1e-6);
+    auto w0 = test::world_matrices(s, a, 0.0);
+    auto w1 = test::world_matrices(s, a, end);
+    ASSERT_FALSE(x.at("moving_nodes").empty());
+    for (int node : x.at("moving_nodes")) {
+      ASSERT_LT(node, int(s.nodes.size()));
+      double d = test::m4_maxdiff(w1[node], test::m4_mul(G, w0[node]));
+      EXPECT_LT(d, tol) << anim.name << " xyz " << x["xyz"] << " node " << s.nodes[node].name;
+      // The rest pose is the start of every animation.
+      auto rest = test::world_matrices(s, -1, 0.0);
+      EXPECT_LT(test::m4_maxdiff(rest[node], w0[node]), tol);
+    }
+    // No LINEAR rotation segment of 180 degrees or more (slerp would take the short way).
+    for (const auto& c : anim.channels)
+      if (c.path == scene::Path::Rotation)
+        for (size_t k = 0; k + 1 < c.times.size(); ++k) {
+          double d = 0;
+          for (int i = 0; i < 4; ++i) d += c.values[4 * k + i] * c.values[4 * k + 4 + i];
+          EXPECT_GT(d, 1e-3) << anim.name << " segment " << k;
+        }
+  }
+  EXPECT_EQ(got, want);
+}
+
+TEST(SceneContract, AllSettingsOneCell) {
+  scene::SceneOptions o;
+  for (int hall = 1; hall <= 530; ++hall) check_contract(hall, o);
+}
+
+TEST(SceneContract, BlockOfCellsAndOtherDuration) {
+  scene::SceneOptions o;
+  o.cells = {2, 1, 3};
+  o.seconds_per_operation = 0.5;
+  for (int hall : {1, 81, 300, 458, 485, 525, 529}) check_contract(hall, o);
+}
+
+// A proper operation moves along its screw: halfway, the motion applied twice gives G (exact between keys).
+TEST(SceneContract, ProperMotionIsContinuousScrew) {
+  for (int hall : {90, 108, 433, 462, 488, 525}) {
+    SpaceGroup g = test::spglib_group(hall);
+    scene::Scene s = scene::build_group_scene(g, {});
+    const auto& sgv = s.extras.at("sgv");
+    for (int a = 0; a < int(s.animations.size()); ++a) {
+      const auto& x = s.animations[a].extras["sgv"];
+      Op op = parse_triplet(x["xyz"].get<std::string>());
+      if (!op.is_proper()) continue;
+      int node = x["moving_nodes"][0];
+      M4 w0 = test::world_matrices(s, a, 0.0)[node];
+      M4 wh = test::world_matrices(s, a, 1.0)[node];
+      // H = wh w0^-1 (w0 is a rigid map: inverse by transpose)
+      M4 w0i = test::m4_identity();
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) w0i[i][j] = w0[j][i];
+        w0i[i][3] = 0;
+        for (int j = 0; j < 3; ++j) w0i[i][3] -= w0[j][i] * w0[j][3];
+      }
+      M4 H = test::m4_mul(wh, w0i);
+      M4 G = test::operation_in_scene(sgv, op);
+      EXPECT_LT(test::m4_maxdiff(test::m4_mul(H, H), G), 1e-7 * scene_size(sgv)) << s.animations[a].name;
+    }
+  }
+}
+
+}  // namespace

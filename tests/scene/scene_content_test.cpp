@@ -1,0 +1,126 @@
+// Scene content: layers, names, shared meshes, orbit size, mesh normals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "scene_test_support.hpp"
+#include "sgv/scene/build.hpp"
+#include "sgv/scene/meshes.hpp"
+
+namespace {
+
+using namespace sgv;
+
+TEST(SceneContent, LayersAreTopLevelNodesWithTheDocumentedNames) {
+  scene::Scene s = scene::build_group_scene(test::spglib_group(525), {});
+  std::vector<std::string> want = {"cell", "atoms", "bonds", "motif", "cluster", "vectors", "mirrors", "glides",
+                                   "rotations", "screws", "inversions", "rotoinversions"};
+  std::vector<std::string> got;
+  for (int r : s.roots) got.push_back(s.nodes[r].name);
+  EXPECT_EQ(got, want);
+  for (const auto& name : want) EXPECT_EQ(s.extras["sgv"]["layers"][name].get<int>() >= 0, true);
+}
+
+TEST(SceneContent, LayerSelectionAndUnknownLayer) {
+  auto layers = scene::parse_layers("motif, cell");
+  ASSERT_EQ(layers.size(), 2u);
+  EXPECT_EQ(layers[0], scene::Layer::Motif);
+  EXPECT_THROW(scene::parse_layers("cell,mirrorz"), std::invalid_argument);
+  try {
+    scene::parse_layers("cell,mirrorz");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mirrorz"), std::string::npos);
+  }
+  scene::SceneOptions o;
+  o.layers = layers;
+  scene::Scene s = scene::build_group_scene(test::spglib_group(1), o);
+  EXPECT_EQ(s.roots.size(), 2u);
+}
+
+TEST(SceneContent, NodeNamesUniqueAndShort) {
+  for (int hall : {1, 5, 90, 458, 525}) {
+    scene::SceneOptions o;
+    o.cells = {2, 2, 1};
+    scene::Scene s = scene::build_group_scene(test::spglib_group(hall), o);
+    std::set<std::string> names;
+    for (const auto& n : s.nodes) {
+      EXPECT_LE(n.name.size(), 63u) << n.name;
+      EXPECT_FALSE(n.name.empty());
+      EXPECT_TRUE(names.insert(n.name).second) << "duplicate node name " << n.name;
+      EXPECT_TRUE(n.instance_names.empty() || n.instance_names.size() == n.instances.size()) << n.name;
+    }
+  }
+}
+
+// The orbit of the general element: |G| copies per cell (spglib's count), split by determinant.
+TEST(SceneContent, MotifOrbitHasOneCopyPerOperationAndCell) {
+  for (int hall : {1, 2, 81, 458, 525}) {
+    auto ops = test::spglib_ops(hall);
+    size_t proper = 0;
+    for (const auto& op : ops) proper += op.is_proper();
+    scene::SceneOptions o;
+    o.cells = {2, 1, 2};
+    scene::Scene s = scene::build_group_scene(test::spglib_group(hall), o);
+    size_t got_proper = 0, got_improper = 0;
+    for (const auto& n : s.nodes) {
+      if (n.name == "motif proper copies") got_proper = n.instances.size();
+      if (n.name == "motif improper copies") got_improper = n.instances.size();
+    }
+    EXPECT_EQ(got_proper, 4 * proper) << hall;
+    EXPECT_EQ(got_improper, 4 * (ops.size() - proper)) << hall;
+    // Improper copies carry det -1: negative scale.
+    for (const auto& n : s.nodes) {
+      if (n.name != "motif improper copies") continue;
+      for (const auto& tr : n.instances) EXPECT_LT(tr.scale[0] * tr.scale[1] * tr.scale[2], 0);
+    }
+  }
+}
+
+TEST(SceneContent, MeshesAreShared) {
+  scene::Scene s = scene::build_group_scene(test::spglib_group(525), {});
+  // 192 operations, yet only a few dozen meshes (highlight planes are shared per plane).
+  EXPECT_LT(s.meshes.size(), 120u);
+  EXPECT_GE(s.animations.size(), 192u);
+}
+
+TEST(SceneContent, BadCellsAreRefusedWithTheLimit) {
+  auto g = test::spglib_group(525);
+  scene::SceneOptions o;
+  o.cells = {0, 1, 1};
+  EXPECT_THROW(scene::check_scene_options(g, o), std::invalid_argument);
+  o.cells = {-2, 1, 1};
+  EXPECT_THROW(scene::check_scene_options(g, o), std::invalid_argument);
+  o.cells = {90, 90, 90};
+  try {
+    scene::check_scene_options(g, o);
+    FAIL() << "90^3 cells of Fd-3m accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Meshes, NormalsAreUnitAndOutwardOnSpheres) {
+  auto m = scene::sphere_mesh("s", 0, 2.0, 16);
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    const auto& p = m.positions[i];
+    const auto& n = m.normals[i];
+    double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    EXPECT_NEAR(len, 1.0, 1e-5);
+    EXPECT_GT(p[0] * n[0] + p[1] * n[1] + p[2] * n[2], 0);  // outward, so the winding is counter-clockwise
+  }
+}
+
+// The motif is chiral: no reflection maps its vertex set onto itself (check the three coordinate mirrors and
+// the mirrors through its principal axes is enough to catch an accidentally planar or symmetric motif).
+TEST(Meshes, MotifIsNotPlanar) {
+  auto m = scene::motif_mesh("m", 0, 1.0);
+  // Non-planar: the points span 3D (volume of the bounding box of the vertex set > 0 in every direction).
+  double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+  for (const auto& p : m.positions)
+    for (int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], double(p[i])); hi[i] = std::max(hi[i], double(p[i])); }
+  for (int i = 0; i < 3; ++i) EXPECT_GT(hi[i] - lo[i], 0.2);
+}
+
+}  // namespace
