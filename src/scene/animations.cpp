@@ -16,6 +16,7 @@
 #include "motion.hpp"
 #include "palette.hpp"
 #include "sgv/scene/meshes.hpp"
+#include "sgv/symmetry/element.hpp"
 
 namespace sgv::scene::detail {
 
@@ -55,7 +56,7 @@ Layer layer_of(const Motion& m) {
 }
 
 int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
-  if (m.kind == MotionKind::Screw && m.angle == 0) return -1;  // translations: the moving copy shows them
+  if (m.kind == MotionKind::Screw && m.angle < 1e-6) return -1;  // translations: the moving copy shows them
   Layer l = layer_of(m);
   if (!ctx.has_layer(l)) return -1;
   int parent = ctx.layer(l);
@@ -119,11 +120,11 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
   std::set<std::string> used;
   for (std::size_t k = 0; k < group.operations.size(); ++k) {
     const Op& op = group.operations[k].op;
-    Affine G = ctx.to_scene(op);
-    Motion m = motion_of(G);
+    Motion m = motion_of(group.operations[k], group.basis, ctx.crystal_to_scene, ctx.origin);
     std::string xyz = op.triplet();
-    std::string ita = xyz;  // TODO(elements): the ITA symbol from the symmetry-element analysis
-    std::string seitz;
+    OpInfo info = analyze_op(op, group.centring);
+    std::string ita = info.ita;
+    std::string seitz = info.seitz;
     std::string name = ita;
     if (!used.insert(name).second) {
       name = ita + " [" + xyz + "]";

@@ -429,6 +429,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   scene.name = group.setting.hm.empty() ? "group" : group.setting.hm;
 
   // Frame: the box of cells is centred on the scene origin.
+  ctx.crystal_to_scene = kCrystalToScene;
   ctx.M = geom::mul(kCrystalToScene, group.basis);
   ctx.Minv = geom::inverse(ctx.M);
   auto [n1, n2, n3] = options.cells;

@@ -21,6 +21,7 @@ struct Context {
   geom::M3 M{};     // fractional -> scene (columns a, b, c in scene coordinates)
   geom::M3 Minv{};
   geom::V3 origin{};  // scene position of fractional 0,0,0
+  geom::M3 crystal_to_scene{};  // the group's Cartesian frame -> scene (proper rotation)
   double motif_size = 0.5;
   double rod_radius = 0.05;
   std::unordered_set<std::string> names;

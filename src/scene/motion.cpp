@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 namespace sgv::scene::detail {
@@ -10,81 +9,51 @@ namespace sgv::scene::detail {
 using geom::M3;
 using geom::V3;
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-// Angle in [0, pi] and unit axis of a proper rotation R (for angle pi the sign of the axis is arbitrary).
-void rotation_axis_angle(const M3& R, double& angle, V3& axis) {
-  double c = (R[0][0] + R[1][1] + R[2][2] - 1) / 2;
-  V3 a{R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};  // 2 sin(angle) u
-  angle = std::atan2(geom::norm(a) / 2, c);  // accurate near 0 and pi, unlike acos
-  if (angle < 1e-6) {
-    angle = 0;
-    axis = {0, 0, 1};
-  } else if (kPi - angle > 1e-6) {
-    axis = geom::normalized(a);
-  } else {
-    // R + I = 2 u u^T: take its largest column.
-    angle = kPi;
-    int best = 0;
-    double bn = -1;
-    for (int j = 0; j < 3; ++j) {
-      V3 col{R[0][j] + (j == 0), R[1][j] + (j == 1), R[2][j] + (j == 2)};
-      if (geom::norm(col) > bn) { bn = geom::norm(col); best = j; }
+Motion motion_of(const Operation& operation, const M3& basis, const M3& P, const V3& origin) {
+  const Op& op = operation.op;
+  const ga::Versor& v = operation.versor;
+  bool have_versor = !(v.parity == 0 && ga::is_zero(v.mv - ga::Multivector(1.0), 1e-12)) || op == Op::identity();
+  // Cartesian matrix of the operation in the group's frame: B W B^-1, B w.
+  ga::Mat4 cart{};
+  if (!have_versor) {
+    M3 W{};
+    V3 w{};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) W[i][j] = op.rot[i][j];
+      w[i] = double(op.tran[i]) / kDen;
     }
-    axis = geom::normalized(V3{R[0][best] + (best == 0), R[1][best] + (best == 1), R[2][best] + (best == 2)});
+    M3 L = geom::mul(geom::mul(basis, W), geom::inverse(basis));
+    V3 t = geom::mul(basis, w);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) cart[i][j] = L[i][j];
+      cart[i][3] = t[i];
+    }
+    cart[3][3] = 1;
   }
-}
-
-}  // namespace
-
-Motion motion_of(const geom::Affine& G) {
+  auto point = [&](const ga::Vec3& x) { return geom::mul(P, V3{x[0], x[1], x[2]}) + origin; };
+  auto dir = [&](const ga::Vec3& x) { return geom::mul(P, V3{x[0], x[1], x[2]}); };
   Motion m;
-  const M3& L = G.L;
-  const V3& t = G.t;
-  if (geom::det(L) > 0) {
+  if (op.is_proper()) {
+    ga::Screw s = have_versor ? ga::motor_log(v) : ga::screw_of_matrix(cart);
     m.kind = MotionKind::Screw;
-    rotation_axis_angle(L, m.angle, m.axis);
-    if (m.angle == 0) {
-      double len = geom::norm(t);
-      m.shift = len;
-      m.axis = len > 1e-12 ? (1.0 / len) * t : V3{0, 0, 1};
-      m.point = {0, 0, 0};
-      return m;
+    m.point = point(s.point);
+    m.axis = dir(s.axis);
+    m.angle = s.angle;
+    m.shift = s.shift;
+  } else {
+    ga::ImproperMotion im = have_versor ? ga::improper_decompose(v) : ga::improper_of_matrix(cart);
+    m.point = point(im.point);
+    m.axis = dir(im.axis);
+    m.angle = im.angle;
+    m.glide = dir(im.glide);
+    switch (im.kind) {
+      case ga::ImproperMotion::Kind::Inversion: m.kind = MotionKind::Inversion; break;
+      case ga::ImproperMotion::Kind::Mirror: m.kind = MotionKind::Reflection; break;
+      case ga::ImproperMotion::Kind::Rotoinversion: m.kind = MotionKind::Rotoinversion; break;
     }
-    if (m.angle == kPi && geom::dot(m.axis, t) < 0) m.axis = -m.axis;  // 2-fold: positive shift
-    m.shift = geom::dot(m.axis, t);
-    V3 tp = t - m.shift * m.axis;
-    // Point of the axis nearest the origin: p = (t_perp + cot(angle/2) u x t_perp) / 2.
-    m.point = 0.5 * (tp + (1.0 / std::tan(m.angle / 2)) * geom::cross(m.axis, tp));
-    return m;
   }
-  M3 R = geom::scaled(L, -1);  // L = -R
-  double angle;
-  V3 axis;
-  rotation_axis_angle(R, angle, axis);
-  if (angle == kPi) {
-    // Reflection L = I - 2 n n^T in the plane n.x = (n.t)/2, then the glide t - (n.t) n.
-    m.kind = MotionKind::Reflection;
-    m.axis = axis;
-    double d = geom::dot(axis, t);
-    m.point = (d / 2) * axis;
-    m.glide = t - d * axis;
-    return m;
-  }
-  if (angle == 0) {
-    m.kind = MotionKind::Inversion;
-    m.point = 0.5 * t;
-    return m;
-  }
-  // Rotoinversion x -> -R x + t: inversion point p with (I + R) p = t.
-  m.kind = MotionKind::Rotoinversion;
-  m.axis = axis;
-  m.angle = angle;
-  M3 IR = R;
-  for (int i = 0; i < 3; ++i) IR[i][i] += 1;
-  m.point = geom::mul(geom::inverse(IR), t);
+  if (geom::norm(m.axis) < 1e-9) m.axis = {0, 0, 1};  // identity: any axis
+  m.axis = geom::normalized(m.axis);
   return m;
 }
 

@@ -2,6 +2,7 @@
 // G the plane, point or rotoinversion axis it passes through). Internal to src/scene.
 #pragma once
 #include "geom.hpp"
+#include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::scene::detail {
 using namespace geom;  // vector operators on std::array
@@ -17,7 +18,12 @@ struct Motion {
   geom::V3 glide{0, 0, 0};  // glide vector (reflections), perpendicular to `axis`
 };
 
-Motion motion_of(const geom::Affine& G);
+// The motion of an operation in scene coordinates, from its versor (motor log for even versors, the improper
+// decomposition for odd ones; sgv/ga/conformal.hpp). `M`: fractional -> scene, `crystal_to_scene`: the proper
+// rotation from the group's Cartesian frame to the scene's; a group whose versors are not filled in (the
+// identity versor for a non-identity op) is read from its Cartesian matrix instead.
+Motion motion_of(const Operation& operation, const geom::M3& basis, const geom::M3& crystal_to_scene,
+                 const geom::V3& origin);
 
 // Clipping against the box [0, n1] x [0, n2] x [0, n3] in fractional coordinates (M: fractional -> scene).
 // A line through `point` along `dir` (scene): returns false if it misses the box.
