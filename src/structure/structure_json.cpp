@@ -53,4 +53,33 @@ nlohmann::json structure_json(const Structure& s) {
   return j;
 }
 
+std::string structure_text(const Structure& s) {
+  SpglibSpacegroupType t = spg_get_spacegroup_type(s.hall_number);
+  std::string out;
+  char buf[256];
+  out += s.name + " (" + s.path + ", data_" + s.block + ")\n";
+  std::snprintf(buf, sizeof buf, "cell: a %g b %g c %g alpha %g beta %g gamma %g\n", s.cell.a, s.cell.b, s.cell.c,
+                s.cell.alpha, s.cell.beta, s.cell.gamma);
+  out += buf;
+  std::snprintf(buf, sizeof buf, "space group: %d %s (Hall %d '%s'%s%s), from the %s\n", s.number, t.international,
+                s.hall_number, t.hall_symbol, t.choice[0] ? ", choice " : "", t.choice, s.symmetry_from.c_str());
+  out += buf;
+  if (!s.transform.is_identity()) {
+    const auto& P = s.transform.P;
+    std::snprintf(buf, sizeof buf, "setting: x_listed = P x + p, P = [%g %g %g; %g %g %g; %g %g %g], p = (%g, %g, %g)\n",
+                  P[0][0], P[0][1], P[0][2], P[1][0], P[1][1], P[1][2], P[2][0], P[2][1], P[2][2], s.transform.p[0],
+                  s.transform.p[1], s.transform.p[2]);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "%zu operations, %zu sites, %zu atoms in the cell (%d positions, occupancy sum %g)\n",
+                s.ops.size(), s.sites.size(), s.atoms.size(), position_count(s), occupancy_sum(s));
+  out += buf;
+  for (const auto& a : s.atoms) {
+    std::snprintf(buf, sizeof buf, "  %-6s %-2s %8.5f %8.5f %8.5f  occ %g\n", a.label.c_str(), a.element.c_str(),
+                  a.fract[0], a.fract[1], a.fract[2], a.occupancy);
+    out += buf;
+  }
+  return out;
+}
+
 }  // namespace sgv
