@@ -13,7 +13,8 @@ using Vec3 = ga::Vec3;
 
 double wrap01(double x) {
   x -= std::floor(x);
-  if (x >= 1 - 1e-9) x = 0;  // floor rounding of tiny negatives
+  x = std::round(x * 1e12) / 1e12;  // 1 - 0.85228 prints as 0.14772
+  if (x >= 1) x = 0;
   return x;
 }
 
@@ -84,7 +85,7 @@ void expand_structure(Structure& s) {
   s.atoms.clear();
   for (size_t si = 0; si < s.sites.size(); ++si) {
     const AtomSite& site = s.sites[si];
-    std::vector<Vec3> images;
+    std::vector<Vec3> images{{wrap01(site.fract[0]), wrap01(site.fract[1]), wrap01(site.fract[2])}};  // listed first
     for (const auto& m : maps) {
       Vec3 x{};
       for (int i = 0; i < 3; ++i) {
