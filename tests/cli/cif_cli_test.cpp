@@ -1,0 +1,138 @@
+// `sgv info --cif`: JSON atoms for every shared CIF, and bad input through the real binary (non-zero exit, one line
+// on stderr).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class CifCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/sgv-cifcli-XXXXXX";
+    ASSERT_NE(mkdtemp(tmpl), nullptr);
+    dir = tmpl;
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  CliRun run(const std::string& args) {
+    std::string cmd = quote(SGV_BINARY) + " " + args + " >" + dir + "/out 2>" + dir + "/err";
+    CliRun r;
+    int st = std::system(cmd.c_str());
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    r.out = slurp(dir + "/out");
+    r.err = slurp(dir + "/err");
+    return r;
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    std::string p = dir + "/" + name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  std::string dir;
+};
+
+std::string cif(const std::string& f) { return std::string(SGV_SHARED_DIR) + "/data/cifs/" + f; }
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+// Atoms per cell: the ITA Wyckoff multiplicities of each file's sites (see tests/structure/cif_files_test.cpp).
+TEST_F(CifCli, JsonAtomsForEverySharedFile) {
+  const std::vector<std::tuple<const char*, int, size_t>> files = {
+      {"NaCl_halite_COD1000041.cif", 225, 8},          {"diamond_COD9008564.cif", 227, 8},
+      {"alpha-quartz_P3121_COD1526860.cif", 152, 9},   {"barite_COD1000037.cif", 62, 24},
+      {"barringerite_Fe2P_COD1011335.cif", 189, 11},   {"corundum_COD9000779.cif", 167, 30},
+      {"graphite-2H_COD1200017.cif", 186, 4},          {"moissanite-3C_SiC_COD1011031.cif", 216, 8},
+      {"spinel_MgAl2O4_origin2_COD9002741.cif", 227, 80}};
+  for (const auto& [f, number, atoms] : files) {
+    CliRun r = run("info --cif " + quote(cif(f)) + " --json");
+    ASSERT_EQ(r.status, 0) << f << ": " << r.err;
+    EXPECT_EQ(r.err, "") << f;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["number"], number) << f;
+    ASSERT_EQ(j["atoms"].size(), atoms) << f;
+    for (const auto& a : j["atoms"]) {
+      EXPECT_TRUE(a["label"].is_string());
+      EXPECT_TRUE(a["element"].is_string());
+      ASSERT_EQ(a["fract"].size(), 3u);
+    }
+  }
+  CliRun t = run("info --cif " + quote(cif("diamond_COD9008564.cif")));
+  EXPECT_EQ(t.status, 0);
+  EXPECT_NE(t.out.find("227"), std::string::npos) << t.out;
+}
+
+TEST_F(CifCli, BadInputFailsWithOneLine) {
+  std::string nacl = slurp(cif("NaCl_halite_COD1000041.cif"));
+  std::string bytes(3000, '\0');
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 7919 + 13) & 0xff);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {write("empty.cif", ""), "no data block"},
+      {write("random.cif", bytes), "random.cif"},
+      {write("trunc.cif", nacl.substr(0, nacl.size() / 2)), "no atoms"},
+      {write("noatoms.cif", nacl.substr(0, nacl.find("loop_\n_atom_site_label"))), "no atoms"},
+      {write("neg.cif", std::string(nacl).replace(nacl.find("5.62"), 4, "-1")), "is not positive"},
+      {write("unknown.cif", std::string(nacl).replace(nacl.find("Cl1 Cl1-"), 8, "Qq1 Qq1-")), "unknown element"},
+      {dir + "/missing.cif", "cannot open"},
+  };
+  for (const auto& [path, part] : bad) {
+    CliRun r = run("info --cif " + quote(path) + " --json");
+    EXPECT_NE(r.status, 0) << path;
+    EXPECT_EQ(r.out, "") << path;
+    EXPECT_EQ(lines(r.err), 1) << path << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("sgv: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CifCli, ContradictingNameWarnsOnceAndTheLoopWins) {
+  std::string t = slurp(cif("barite_COD1000037.cif"));
+  t.replace(t.find("'P n m a'"), 9, "'P 21 21 21'");
+  CliRun r = run("info --cif " + quote(write("contra.cif", t)) + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("sgv: warning: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("contradicts the operation loop"), std::string::npos) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["number"], 62);
+  EXPECT_EQ(j["atoms"].size(), 24u);
+}
+
+TEST_F(CifCli, BlockOption) {
+  std::string text = slurp(cif("diamond_COD9008564.cif")) + slurp(cif("NaCl_halite_COD1000041.cif"));
+  std::string p = write("two.cif", text);
+  EXPECT_EQ(nlohmann::json::parse(run("info --cif " + quote(p) + " --json").out)["number"], 227);
+  EXPECT_EQ(nlohmann::json::parse(run("info --cif " + quote(p) + " --block 1000041 --json").out)["number"], 225);
+  CliRun r = run("info --cif " + quote(p) + " --block nope");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+}  // namespace
