@@ -320,7 +320,7 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
     SymmetryElement el;
     for (const Op& o : acc.ops) el.operations.push_back(analyze_op(o, centring));
     std::stable_sort(el.operations.begin(), el.operations.end(), [](const OpInfo& a, const OpInfo& b) {
-      if (a.glide == 'm' || b.glide == 'm') return a.glide == 'm' && b.glide != 'm';
+      if (a.glide || b.glide) return (a.glide == 'm' ? ' ' : a.glide) < (b.glide == 'm' ? ' ' : b.glide);
       return angle_key(a) < angle_key(b);
     });
     const OpInfo& first = el.operations.front();

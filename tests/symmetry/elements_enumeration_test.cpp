@@ -182,6 +182,34 @@ TEST(ElementsEnumeration, MirrorAndGlideShareOnePlane) {
     }
 }
 
+TEST(ElementsEnumeration, ScrewAndRotationOnOneLineAreTwoElements) {
+  // P6_3/mmc (194, Hall 488): the line 0,0,z carries 6_3+ = -y... (x-y,x,z+1/2), its square 3+ (screw 1 = a lattice
+  // vector: a rotation), its cube 2_1. Elements: "3-fold 0,0,z" {3+, 3-} and "screw 6_3 0,0,z" {6_3+, 2_1, 6_3-}.
+  int seen = 0;
+  for (const auto& e : enumerate_elements(spglib_ops(488))) {
+    if (e.location.text != "0,0,z" || e.kind == ElementKind::Rotoinversion) continue;
+    ++seen;
+    std::vector<std::string> ita;
+    for (const auto& o : e.operations) ita.push_back(o.ita);
+    if (e.kind == ElementKind::Rotation) {
+      EXPECT_EQ(e.label, "3-fold 0,0,z");
+      EXPECT_EQ(ita, (std::vector<std::string>{"3+ 0,0,z", "3- 0,0,z"}));
+    } else {
+      EXPECT_EQ(e.kind, ElementKind::Screw);
+      EXPECT_EQ(e.label, "screw 6_3 0,0,z");
+      EXPECT_EQ(ita, (std::vector<std::string>{"6+(0,0,1/2) 0,0,z", "2 (0,0,1/2) 0,0,z", "6-(0,0,1/2) 0,0,z"}));
+    }
+  }
+  EXPECT_EQ(seen, 2);
+  // Im-3m (229, Hall 529): 3+(1/2,1/2,1/2) x,x,x is a rotation times the I-centring along the axis: it belongs to
+  // the rotation axis, not to a screw axis.
+  for (const auto& e : enumerate_elements(spglib_ops(529)))
+    if (e.location.text == "x,x,x" && e.kind != ElementKind::Rotoinversion) {
+      EXPECT_EQ(e.kind, ElementKind::Rotation);
+      EXPECT_EQ(e.operations.size(), 4u);
+    }
+}
+
 TEST(ElementsEnumeration, DoubleGlidePlaneOfAem2) {
   // Aem2 (39, Hall 191): the plane 0,y,z carries b and c glides (A centring): one element e.
   ASSERT_EQ(spg_get_spacegroup_type(191).number, 39);
