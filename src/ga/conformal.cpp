@@ -138,16 +138,29 @@ Multivector apply(const Versor& v, const Multivector& X) {
 }
 Vec3 apply_to_point(const Versor& v, const Vec3& x) { return euclidean(apply(v, point(x))); }
 
-// Column j of W is the normal of the image of the plane e_j (through 0); w is the image of the origin.
+// Column j of W is the normal of the image of the plane e_j (through 0); w is the image of the origin e0.
+// Only the needed blades of the sandwich V^-1 (X V^) are computed, over the non-zero blades of V^-1.
 Mat4 to_matrix(const Versor& v) {
   const Multivector inv = versor_inverse(v.mv);
   const Multivector vhat = v.parity ? -v.mv : v.mv;  // the (-1)^k of eq. A.7 for vectors
+  int n = 0;
+  Blade nz[kBlades];
+  for (int i = 0; i < kBlades; ++i)
+    if (inv.c[i] != 0.0) nz[n++] = static_cast<Blade>(i);
+  auto coefficient = [&](const Multivector& right, Blade k) {  // (inv * right)[k]
+    double s = 0;
+    for (int q = 0; q < n; ++q) s += blade_sign(nz[q], nz[q] ^ k) * inv.c[nz[q]] * right.c[nz[q] ^ k];
+    return s;
+  };
   Mat4 m{};
   for (int j = 0; j < 3; ++j) {
-    const Multivector img = inv * (Multivector::blade(static_cast<Blade>(1 << j)) * vhat);
-    for (int i = 0; i < 3; ++i) m[i][j] = img.c[1 << i];
+    const Multivector right = blade_product(static_cast<Blade>(1 << j), vhat);
+    for (int i = 0; i < 3; ++i) m[i][j] = coefficient(right, static_cast<Blade>(1 << i));
   }
-  const Vec3 w = euclidean(inv * (e0() * vhat));
+  const Multivector right = 0.5 * (blade_product(kEminus, vhat) - blade_product(kEplus, vhat));  // e0 V
+  Multivector origin;
+  for (Blade b : {kE1, kE2, kE3, kEplus, kEminus}) origin.c[b] = coefficient(right, b);
+  const Vec3 w = euclidean(origin);
   for (int i = 0; i < 3; ++i) m[i][3] = w[i];
   m[3] = {0, 0, 0, 1};
   return m;

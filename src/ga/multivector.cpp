@@ -8,60 +8,49 @@
 namespace sgv::ga {
 namespace {
 
-// Sign of the product of basis blades a*b: (-1)^(swaps to sort the factors) times e5^2 = -1 if both hold e5.
-constexpr int blade_sign(int a, int b) {
-  int swaps = 0;
-  for (int x = a >> 1; x != 0; x >>= 1) swaps += __builtin_popcount(x & b);
-  int s = (swaps & 1) ? -1 : 1;
-  if (a & b & 0b10000) s = -s;  // e5 e5 = -1; e1..e4 square to +1
-  return s;
-}
-
-struct SignTable {
-  signed char s[kBlades][kBlades];
-};
-constexpr SignTable make_sign_table() {
-  SignTable t{};
-  for (int a = 0; a < kBlades; ++a)
-    for (int b = 0; b < kBlades; ++b) t.s[a][b] = static_cast<signed char>(blade_sign(a, b));
-  return t;
-}
-constexpr SignTable kSign = make_sign_table();
-
-// The non-zero coefficients of a multivector (sparse iteration keeps products of versors cheap).
-struct Sparse {
-  int n = 0;
-  Blade b[kBlades];
-  double v[kBlades];
-};
-Sparse sparse(const Multivector& a) {
-  Sparse s;
-  for (int i = 0; i < kBlades; ++i)
-    if (a.c[i] != 0.0) {
-      s.b[s.n] = static_cast<Blade>(i);
-      s.v[s.n++] = a.c[i];
-    }
-  return s;
-}
-
-// Sum over blade pairs kept by `keep(a, b)` of sign * a_i * b_j on blade a^b (xor).
+// Sum over blade pairs kept by `keep(a, b)` of sign * a_i * b_j on blade a^b (xor). Only the non-zero
+// coefficients are visited (versors use at most 16 of the 32 blades).
 template <class Keep>
 Multivector product(const Multivector& a, const Multivector& b, Keep keep) {
-  const Sparse sa = sparse(a), sb = sparse(b);
-  Multivector r;
-  for (int i = 0; i < sa.n; ++i)
-    for (int j = 0; j < sb.n; ++j) {
-      const Blade x = sa.b[i], y = sb.b[j];
-      if (keep(x, y)) r.c[x ^ y] += kSign.s[x][y] * sa.v[i] * sb.v[j];
+  int nb = 0;
+  Blade ib[kBlades];
+  double vb[kBlades];
+  for (int j = 0; j < kBlades; ++j)
+    if (b.c[j] != 0.0) {
+      ib[nb] = static_cast<Blade>(j);
+      vb[nb++] = b.c[j];
     }
+  Multivector r;
+  for (int i = 0; i < kBlades; ++i) {
+    const double ai = a.c[i];
+    if (ai == 0.0) continue;
+    const double* sign = kBladeSign.s[i];
+    for (int k = 0; k < nb; ++k) {
+      const Blade j = ib[k];
+      if (keep(static_cast<Blade>(i), j)) r.c[i ^ j] += sign[j] * ai * vb[k];
+    }
+  }
   return r;
 }
 
-// Multiply coefficients by +-1 chosen per grade (bit g of `negate` set: grade g flips sign).
-Multivector flip_grades(const Multivector& a, unsigned negate) {
-  Multivector r = a;
-  for (int i = 0; i < kBlades; ++i)
-    if ((negate >> grade_of(static_cast<Blade>(i))) & 1u) r.c[i] = -r.c[i];
+// Per-blade signs of the reverse (grades 2, 3 flip: (-1)^(k(k-1)/2)) and of the grade involution (odd flip).
+struct GradeSigns {
+  double reverse[kBlades], involution[kBlades];
+};
+constexpr GradeSigns make_grade_signs() {
+  GradeSigns g{};
+  for (int i = 0; i < kBlades; ++i) {
+    const int k = grade_of(static_cast<Blade>(i));
+    g.reverse[i] = (k * (k - 1) / 2) % 2 ? -1.0 : 1.0;
+    g.involution[i] = k % 2 ? -1.0 : 1.0;
+  }
+  return g;
+}
+constexpr GradeSigns kGradeSigns = make_grade_signs();
+
+Multivector times_signs(const Multivector& a, const double (&sign)[kBlades]) {
+  Multivector r;
+  for (int i = 0; i < kBlades; ++i) r.c[i] = sign[i] * a.c[i];
   return r;
 }
 
@@ -104,22 +93,31 @@ Multivector operator^(const Multivector& a, const Multivector& b) {
 Multivector operator|(const Multivector& a, const Multivector& b) {
   return product(a, b, [](Blade x, Blade y) { return (x & ~y) == 0; });
 }
+Multivector blade_product(Blade b, const Multivector& a) {
+  Multivector r;
+  const double* sign = kBladeSign.s[b];
+  for (int i = 0; i < kBlades; ++i) r.c[b ^ i] = sign[i] * a.c[i];
+  return r;
+}
 double scalar_product(const Multivector& a, const Multivector& b) {
   double s = 0;
-  for (int i = 0; i < kBlades; ++i) s += kSign.s[i][i] * a.c[i] * b.c[i];
+  for (int i = 0; i < kBlades; ++i) s += kBladeSign.s[i][i] * a.c[i] * b.c[i];
   return s;
 }
 
-// Reverse: grade k gets (-1)^(k(k-1)/2), i.e. grades 2, 3 flip.
-Multivector reverse(const Multivector& a) { return flip_grades(a, 0b001100); }
-Multivector grade_involution(const Multivector& a) { return flip_grades(a, 0b101010); }
+Multivector reverse(const Multivector& a) { return times_signs(a, kGradeSigns.reverse); }
+Multivector grade_involution(const Multivector& a) { return times_signs(a, kGradeSigns.involution); }
 Multivector grade(const Multivector& a, int k) {
   Multivector r;
   for (int i = 0; i < kBlades; ++i)
     if (grade_of(static_cast<Blade>(i)) == k) r.c[i] = a.c[i];
   return r;
 }
-double norm2(const Multivector& a) { return scalar_product(a, reverse(a)); }
+double norm2(const Multivector& a) {  // <a ~a>_0 = sum of sign(i,i) reverse(i) a_i^2
+  double s = 0;
+  for (int i = 0; i < kBlades; ++i) s += kBladeSign.s[i][i] * kGradeSigns.reverse[i] * a.c[i] * a.c[i];
+  return s;
+}
 double max_abs(const Multivector& a) {
   double m = 0;
   for (double x : a.c) m = std::fmax(m, std::fabs(x));

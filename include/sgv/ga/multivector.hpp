@@ -16,6 +16,24 @@ constexpr int kBlades = 32;
 
 constexpr int grade_of(Blade b) { return __builtin_popcount(b); }
 
+// The geometric product of basis blades: e_a e_b = blade_sign(a, b) e_(a xor b), with (-1)^(swaps to sort the
+// factors) and e5 e5 = -1 (seed eqs. A.2, A.3). Built once, at compile time.
+struct BladeSignTable {
+  double s[kBlades][kBlades];
+};
+constexpr BladeSignTable make_blade_sign_table() {
+  BladeSignTable t{};
+  for (int a = 0; a < kBlades; ++a)
+    for (int b = 0; b < kBlades; ++b) {
+      int swaps = 0;
+      for (int x = a >> 1; x != 0; x >>= 1) swaps += __builtin_popcount(x & b);
+      t.s[a][b] = ((swaps & 1) ? -1.0 : 1.0) * ((a & b & 0b10000) ? -1.0 : 1.0);
+    }
+  return t;
+}
+inline constexpr BladeSignTable kBladeSign = make_blade_sign_table();
+constexpr double blade_sign(Blade a, Blade b) { return kBladeSign.s[a][b]; }
+
 struct Multivector {
   std::array<double, kBlades> c{};  // c[blade]
 
@@ -49,6 +67,7 @@ Multivector operator*(const Multivector& a, const Multivector& b);  // geometric
 Multivector operator^(const Multivector& a, const Multivector& b);  // outer product
 Multivector operator|(const Multivector& a, const Multivector& b);  // inner product (left contraction)
 double scalar_product(const Multivector& a, const Multivector& b);  // <a b>_0
+Multivector blade_product(Blade b, const Multivector& a);  // basis blade b times a (a signed permutation)
 
 Multivector reverse(const Multivector& a);           // ~a: reverses the order of vector factors
 Multivector grade_involution(const Multivector& a);  // a^: flips the sign of odd grades
