@@ -1,3 +1,5 @@
+# Benchmarks (Google Benchmark): bench/*.cpp -> one binary, build/sgv-bench (its main is in sgv_bench.cpp:
+# `--json` prints named figures). Performance is measured here, never in pass/fail tests.
 find_package(benchmark REQUIRED)
 file(GLOB _bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sgv-bench ${_bench_src})

@@ -1,0 +1,115 @@
+#include "motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sgv::scene::detail {
+
+using geom::M3;
+using geom::V3;
+
+Motion motion_of(const Operation& operation, const M3& basis, const M3& P, const V3& origin) {
+  const Op& op = operation.op;
+  const ga::Versor& v = operation.versor;
+  bool have_versor = !(v.parity == 0 && ga::is_zero(v.mv - ga::Multivector(1.0), 1e-12)) || op == Op::identity();
+  // Cartesian matrix of the operation in the group's frame: B W B^-1, B w.
+  ga::Mat4 cart{};
+  if (!have_versor) {
+    M3 W{};
+    V3 w{};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) W[i][j] = op.rot[i][j];
+      w[i] = double(op.tran[i]) / kDen;
+    }
+    M3 L = geom::mul(geom::mul(basis, W), geom::inverse(basis));
+    V3 t = geom::mul(basis, w);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) cart[i][j] = L[i][j];
+      cart[i][3] = t[i];
+    }
+    cart[3][3] = 1;
+  }
+  auto point = [&](const ga::Vec3& x) { return geom::mul(P, V3{x[0], x[1], x[2]}) + origin; };
+  auto dir = [&](const ga::Vec3& x) { return geom::mul(P, V3{x[0], x[1], x[2]}); };
+  Motion m;
+  if (op.is_proper()) {
+    ga::Screw s = have_versor ? ga::motor_log(v) : ga::screw_of_matrix(cart);
+    m.kind = MotionKind::Screw;
+    m.point = point(s.point);
+    m.axis = dir(s.axis);
+    m.angle = s.angle;
+    m.shift = s.shift;
+  } else {
+    ga::ImproperMotion im = have_versor ? ga::improper_decompose(v) : ga::improper_of_matrix(cart);
+    m.point = point(im.point);
+    m.axis = dir(im.axis);
+    m.angle = im.angle;
+    m.glide = dir(im.glide);
+    switch (im.kind) {
+      case ga::ImproperMotion::Kind::Inversion: m.kind = MotionKind::Inversion; break;
+      case ga::ImproperMotion::Kind::Mirror: m.kind = MotionKind::Reflection; break;
+      case ga::ImproperMotion::Kind::Rotoinversion: m.kind = MotionKind::Rotoinversion; break;
+    }
+  }
+  if (geom::norm(m.axis) < 1e-9) m.axis = {0, 0, 1};  // identity: any axis
+  m.axis = geom::normalized(m.axis);
+  return m;
+}
+
+bool clip_line(const M3& Minv, const V3& origin, const std::array<int, 3>& n, const V3& point, const V3& dir, V3& p0,
+               V3& p1) {
+  V3 f = geom::mul(Minv, point - origin), d = geom::mul(Minv, dir);
+  double lo = -1e300, hi = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    if (std::fabs(d[i]) < 1e-12) {
+      if (f[i] < -1e-6 || f[i] > n[i] + 1e-6) return false;
+      continue;
+    }
+    double a = (0 - f[i]) / d[i], b = (n[i] - f[i]) / d[i];
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+  }
+  if (hi - lo < 1e-9) return false;
+  p0 = point + lo * dir;
+  p1 = point + hi * dir;
+  return true;
+}
+
+std::vector<V3> clip_plane(const M3& M, const V3& origin, const std::array<int, 3>& n, const V3& point,
+                           const V3& normal) {
+  // Intersect the plane with the 12 edges of the box, then order the points around their centroid.
+  std::vector<V3> pts;
+  auto corner = [&](int i, int j, int k) { return geom::mul(M, V3{double(i * n[0]), double(j * n[1]), double(k * n[2])}) + origin; };
+  auto side = [&](const V3& p) { return geom::dot(normal, p - point); };
+  const int edges[12][6] = {{0, 0, 0, 1, 0, 0}, {0, 1, 0, 1, 1, 0}, {0, 0, 1, 1, 0, 1}, {0, 1, 1, 1, 1, 1},
+                            {0, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0}, {0, 0, 1, 0, 1, 1}, {1, 0, 1, 1, 1, 1},
+                            {0, 0, 0, 0, 0, 1}, {1, 0, 0, 1, 0, 1}, {0, 1, 0, 0, 1, 1}, {1, 1, 0, 1, 1, 1}};
+  double scale = geom::norm(corner(1, 1, 1) - corner(0, 0, 0));
+  double tol = 1e-7 * scale;
+  for (const auto& e : edges) {
+    V3 a = corner(e[0], e[1], e[2]), b = corner(e[3], e[4], e[5]);
+    double sa = side(a), sb = side(b);
+    if (std::fabs(sa) <= tol) pts.push_back(a);
+    if (std::fabs(sb) <= tol) pts.push_back(b);
+    if ((sa < -tol && sb > tol) || (sa > tol && sb < -tol)) pts.push_back(a + (sa / (sa - sb)) * (b - a));
+  }
+  std::vector<V3> uniq;
+  for (const auto& p : pts) {
+    bool dup = false;
+    for (const auto& q : uniq) dup = dup || geom::norm(p - q) < 1e-6 * scale;
+    if (!dup) uniq.push_back(p);
+  }
+  if (uniq.size() < 3) return {};
+  V3 c{0, 0, 0};
+  for (const auto& p : uniq) c = c + p;
+  c = (1.0 / uniq.size()) * c;
+  V3 u = geom::normalized(uniq[0] - c), v = geom::cross(geom::normalized(normal), u);
+  std::sort(uniq.begin(), uniq.end(), [&](const V3& p, const V3& q) {
+    return std::atan2(geom::dot(p - c, v), geom::dot(p - c, u)) < std::atan2(geom::dot(q - c, v), geom::dot(q - c, u));
+  });
+  return uniq;
+}
+
+}  // namespace sgv::scene::detail
