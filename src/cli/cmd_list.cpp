@@ -1,10 +1,50 @@
+// `sgv list [--json]`: the 530 settings with number, Hall number, Hermann-Mauguin, Hall and geometric symbols.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
 #include "commands.hpp"
+#include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::cli {
 
+namespace {
+void print_list(bool json) {
+  std::string out;
+  if (json) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();  // keys in the documented order
+    for (const Setting& s : all_settings())
+      a.push_back({{"number", s.number},
+                   {"hall_number", s.hall_number},
+                   {"hm", s.hm},
+                   {"hall", s.hall},
+                   {"geometric_symbol", geometric_symbol(s.hall_number)}});
+    out = a.dump(2) + "\n";
+  } else {
+    std::size_t whm = 2, whall = 4;
+    for (const Setting& s : all_settings()) whm = std::max(whm, s.hm.size()), whall = std::max(whall, s.hall.size());
+    auto row = [&](const std::string& n, const std::string& h, const std::string& hm, const std::string& hall,
+                   const std::string& geo) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%6s %4s  %-*s  %-*s  %s\n", n.c_str(), h.c_str(), int(whm), hm.c_str(),
+                    int(whall), hall.c_str(), geo.c_str());
+      out += buf;
+    };
+    row("number", "hall", "hm", "hall", "geometric_symbol");
+    for (const Setting& s : all_settings())
+      row(std::to_string(s.number), std::to_string(s.hall_number), s.hm, s.hall, geometric_symbol(s.hall_number));
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+}
+}  // namespace
+
 void add_list_command(CLI::App& app) {
-  auto* sub = app.add_subcommand("list", "list all 530 space-group settings");
-  sub->callback([] { throw UserError("'list' is not implemented yet"); });
+  auto* sub = app.add_subcommand("list", "list all 530 space-group settings (ITA / spglib Hall numbers)");
+  auto json = std::make_shared<bool>(false);
+  sub->add_flag("--json", *json, "print a JSON array of {number, hall_number, hm, hall, geometric_symbol}");
+  sub->callback([json] { print_list(*json); });
 }
 
 }  // namespace sgv::cli

@@ -1,5 +1,6 @@
 // Versor generators and their closure modulo the lattice with exact keys (seed appendix A.4).
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -123,6 +124,42 @@ std::vector<Operation> close_group(const std::vector<ga::Versor>& generators, co
     }
   }
   return ops;
+}
+
+namespace {
+IVec3 mul(const IMat3& m, const int* v) {
+  IVec3 r{};
+  for (int i = 0; i < 3; ++i) r[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+  return r;
+}
+}  // namespace
+
+// A characteristic vector written in the setting's coordinates: (hkl) transforms with Q^-T (~ adj(Q)^T), [uvw]
+// with Q.
+std::string vector_text(const detail::VecRow& v, const IMat3& q) {
+  const int x[3] = {v.i, v.j, v.k};
+  IVec3 r{};
+  if (v.kind == 'u') {
+    r = mul(q, x);
+  } else {
+    Op o;
+    o.rot = q;
+    int d = o.det();
+    // adj(Q) = det * Q^-1; Op::inverse needs det +-1, so form the adjugate directly
+    IMat3 adj{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+        adj[i][j] = q[i1][j1] * q[i2][j2] - q[i1][j2] * q[i2][j1];
+      }
+    for (int i = 0; i < 3; ++i) r[i] = (adj[0][i] * x[0] + adj[1][i] * x[1] + adj[2][i] * x[2]) * (d < 0 ? -1 : 1);
+    int g = std::gcd(std::gcd(std::abs(r[0]), std::abs(r[1])), std::abs(r[2]));
+    if (g > 1)
+      for (int& c : r) c /= g;
+  }
+  std::string s = v.kind == 'u' ? "[" : "(";
+  for (int c : r) s += c < 0 ? "-" + std::to_string(-c) : std::to_string(c);  // -1 as "-1" (no overbar)
+  return s + (v.kind == 'u' ? "]" : ")");
 }
 
 std::string fraction_vector(const IVec3& t) {

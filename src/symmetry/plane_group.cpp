@@ -59,6 +59,8 @@ PlaneGroup make_plane_group(int number) {
   const detail::GeneratorRule rule = detail::generator_rule(t.pg_geometric);
   const bool centred = g.hm[0] == 'c';
   g.geometric_symbol = std::string(1, g.hm[0]) + t.pg_geometric;
+  if (std::string(t.pg_geometric) == "3")  // p3m1 and p31m: the same class in two orientations
+    g.geometric_symbol += " a" + detail::vector_text(t.vec[0], Op::identity().rot);
   std::string gens;
   bool translated = false;
   std::vector<ga::Versor> versors;

@@ -83,10 +83,15 @@ PointGroup make_point_group(std::string_view name) {
   const std::string key = squash(name);
   PointGroup pg;
   int number = 0;
+  // HM first: the geometric symbols 1, 2, 3, 4, 6 (of m, mm2, 3m, 4mm, 6mm) are also HM symbols; "geo:" forces
+  // the geometric reading
+  const bool geo = key.rfind("geo:", 0) == 0;
   for (const ClassRow& c : kClasses)
-    if (key == c.hm || key == c.geometric) number = c.number, pg.hm = c.hm;
+    if (!geo && key == c.hm) number = c.number, pg.hm = c.hm;
   for (const Alias& a : kAliases)
-    if (key == a.name) number = a.number, pg.hm = a.hm;
+    if (!geo && key == a.name) number = a.number, pg.hm = a.hm;
+  for (const ClassRow& c : kClasses)
+    if (!number && key.substr(geo ? 4 : 0) == c.geometric) number = c.number, pg.hm = c.hm;
   if (!number)
     throw std::invalid_argument("unknown point group '" + std::string(name) +
                                 "': expected one of the 32 classes (1, -1, 2, m, 2/m, ..., -42m, -4m2, ..., m-3m) or "

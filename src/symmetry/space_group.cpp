@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -42,34 +43,6 @@ IVec3 mul(const IMat3& m, const int* v) {
   return r;
 }
 bool is_zero(const IVec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
-
-// A characteristic vector written in the setting's coordinates: (hkl) transforms with Q^-T (~ adj(Q)^T), [uvw]
-// with Q.
-std::string vector_text(const detail::VecRow& v, const IMat3& q) {
-  const int x[3] = {v.i, v.j, v.k};
-  IVec3 r{};
-  if (v.kind == 'u') {
-    r = mul(q, x);
-  } else {
-    Op o;
-    o.rot = q;
-    int d = o.det();
-    // adj(Q) = det * Q^-1; Op::inverse needs det +-1, so form the adjugate directly
-    IMat3 adj{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
-        adj[i][j] = q[i1][j1] * q[i2][j2] - q[i1][j2] * q[i2][j1];
-      }
-    for (int i = 0; i < 3; ++i) r[i] = (adj[0][i] * x[0] + adj[1][i] * x[1] + adj[2][i] * x[2]) * (d < 0 ? -1 : 1);
-    int g = std::gcd(std::gcd(std::abs(r[0]), std::abs(r[1])), std::abs(r[2]));
-    if (g > 1)
-      for (int& c : r) c /= g;
-  }
-  std::string s = v.kind == 'u' ? "[" : "(";
-  for (int c : r) s += c < 0 ? "-" + std::to_string(-c) : std::to_string(c);  // -1 as "-1" (no overbar)
-  return s + (v.kind == 'u' ? "]" : ")");
-}
 
 // Point classes whose two orientations in the lattice share the geometric symbol (P-42m / P-4m2, P321 /
 // P312, P3m1 / P31m, P-3m1 / P-31m, P-6m2 / P-62m): their symbols carry the vector a.
@@ -190,7 +163,7 @@ std::string geometric_symbol(int hall_number) {
   const Op cob = detail::change_of_basis(s);
   const std::string pg = t.pg_geometric;
   std::string sym = std::string(1, s.hm[0]) + pg;
-  if (orientation_matters(pg)) sym += " a" + vector_text(t.vec[0], cob.rot);
+  if (orientation_matters(pg)) sym += " a" + detail::vector_text(t.vec[0], cob.rot);
   const detail::GeneratorRule rule = detail::generator_rule(pg);
   std::string gens;
   bool translated = false;
@@ -205,6 +178,11 @@ std::string geometric_symbol(int hall_number) {
   if (!is_zero(o)) sym += " @" + detail::fraction_vector(o);
   if (*s.choice) sym += std::string(" :") + s.choice;
   return sym;
+}
+
+std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
+                                     std::size_t max_order) {
+  return detail::close_group(generators, basis, max_order);
 }
 
 SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_number, default_cell(hall_number)); }
@@ -236,6 +214,13 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   std::vector<ga::Versor> versors;
   const detail::GeneratorRule rule = detail::generator_rule(t.pg_geometric);
   try {
+    // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
+    // angle(a,c) = pi/2 (for one-digit symbols c is only kept perpendicular to a and b)
+    const auto& v = g.characteristic_vectors;
+    const double want[3] = {std::cos(M_PI / rule.p), rule.p == 1 ? -detail::dot(v[0], v[2]) : std::cos(M_PI / rule.q), 0};
+    const double have[3] = {detail::dot(v[0], v[1]), detail::dot(v[1], v[2]), detail::dot(v[0], v[2])};
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(want[k] - have[k]) > 1e-7) throw std::runtime_error("the characteristic vectors' angles differ");
     for (std::size_t k = 0; k < rule.words.size(); ++k) {
       const IVec3 tr = mul(cob.rot, t.trans[k]);
       ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};

@@ -80,6 +80,9 @@ Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basi
 std::vector<Operation> close_group(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                    std::size_t max_order = 192);
 
+// A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with Q.
+std::string vector_text(const VecRow& v, const IMat3& q);
+
 // "(0,1/4,1/4)" from 1/24 units.
 std::string fraction_vector(const IVec3& t24);
 

@@ -7,46 +7,13 @@
 #include <set>
 
 #include "sgv/symmetry/space_group.hpp"
+#include "spglib_support.hpp"
 
 namespace sgv {
 namespace {
 
-std::set<Op> spglib_ops(int hall) {
-  static int rot[192][3][3];
-  static double tr[192][3];
-  int n = spg_get_symmetry_from_database(rot, tr, hall);
-  std::set<Op> s;
-  for (int i = 0; i < n; ++i) {
-    Op o;
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) o.rot[a][b] = rot[i][a][b];
-      o.tran[a] = static_cast<int>(std::lround(tr[i][a] * kDen));
-    }
-    s.insert(o.wrapped());
-  }
-  return s;
-}
-
-// The Cartesian affine matrix of an exact op in basis B: B W B^-1, B w.
-ga::Mat4 cartesian(const Op& op, const ga::Mat3& b) {
-  ga::Mat3 binv{};
-  double det = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
-               b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
-      binv[i][j] = (b[i1][j1] * b[i2][j2] - b[i1][j2] * b[i2][j1]) / det;
-    }
-  ga::Mat4 m{};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < 3; ++l) m[i][j] += b[i][k] * op.rot[k][l] * binv[l][j];
-    for (int k = 0; k < 3; ++k) m[i][3] += b[i][k] * op.tran[k] / double(kDen);
-  }
-  m[3][3] = 1;
-  return m;
-}
+using test::cartesian;
+using test::spglib_ops;
 
 TEST(SpaceGroup, All530SettingsEqualSpglib) {
   for (int h = 1; h <= 530; ++h) {
@@ -72,14 +39,10 @@ TEST(SpaceGroup, EveryVersorReproducesItsExactMatrix) {
   for (int h = 1; h <= 530; ++h) {
     SpaceGroup g = make_space_group(h);
     for (const Operation& o : g.operations) {
-      ga::Mat4 a = ga::to_matrix(o.versor), b = cartesian(o.op, g.basis);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
+      worst = std::max(worst, test::max_diff(ga::to_matrix(o.versor), cartesian(o.op, g.basis)));
     }
     for (const Generator& gen : g.generators) {
-      ga::Mat4 a = ga::to_matrix(gen.versor), b = cartesian(gen.op, g.basis);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
+      worst = std::max(worst, test::max_diff(ga::to_matrix(gen.versor), cartesian(gen.op, g.basis)));
     }
   }
   EXPECT_LT(worst, 1e-9);
@@ -128,7 +91,7 @@ TEST(SpaceGroup, GeometricSymbolsAreDistinctAndParse) {
     EXPECT_EQ(find_hall_number("geo:" + s), h) << s;
   }
   EXPECT_EQ(geometric_symbol(526), "F43 {aT(0,1/4,1/4),b,c} @(0,1/4,0) :2");
-  EXPECT_EQ(geometric_symbol(221 == 0 ? 1 : standard_hall_number(221)), "P43");
+  EXPECT_EQ(geometric_symbol(standard_hall_number(221)), "P43");
 }
 
 TEST(SpaceGroup, CharacteristicVectorAngles) {

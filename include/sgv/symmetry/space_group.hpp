@@ -3,6 +3,7 @@
 // updating every user.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,7 +52,7 @@ struct Operation {
 
 struct Generator {
   std::string name;  // e.g. "a T(1/4,1/4,1/4)" - the characteristic-vector product and its translator
-  Op op;
+  Op op;             // the versor's exact isometry (translation not wrapped)
   ga::Versor versor;
 };
 
@@ -78,5 +79,12 @@ Cell reference_cell(CrystalSystem system);  // the display cell of the reference
 // Generates the group by closure of the generator versors modulo the lattice (exact keys).
 SpaceGroup make_space_group(int hall_number);
 SpaceGroup make_space_group(int hall_number, const Cell& cell);
+
+// The closure itself, for any generator versors: breadth-first products, each rounded to an exact Op in the
+// fractional basis `basis` (columns = cell vectors), translations wrapped to [0,1) (the versor multiplied by
+// the matching translator), deduplicated by key. Throws std::runtime_error if a product is not a lattice
+// symmetry or the group exceeds max_order.
+std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
+                                     std::size_t max_order = 192);
 
 }  // namespace sgv
