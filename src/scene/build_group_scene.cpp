@@ -461,6 +461,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
     if (ctx.has_layer(Layer::Atoms)) add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
     if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms);
   }
+  detail::add_elements(ctx, group);
   detail::add_animations(ctx, group, motif_start, structure);
 
   // Metadata contract (issue 4): scenes[0].extras.sgv.

@@ -45,6 +45,7 @@ struct Context {
 };
 
 // Builders of the parts (one file each).
+void add_elements(Context& ctx, const SpaceGroup& group);
 void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,
                     const StructureInput* structure);
 

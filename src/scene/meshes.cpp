@@ -210,14 +210,14 @@ Mesh arc_mesh(const std::string& name, int material, double radius, double angle
 Mesh helix_mesh(const std::string& name, int material, double radius, double pitch, double length, int hand,
                 double r) {
   double turns = length / pitch;
-  int n = std::max(8, int(std::ceil(turns * 32)));
+  int n = std::max(8, int(std::ceil(turns * 12)));  // 12 points per turn: a smooth enough spring, small files
   std::vector<Vec3d> path;
   for (int i = 0; i <= n; ++i) {
     double s = double(i) / n;
     double phi = hand * 2 * kPi * turns * s;  // right-handed: positive rotation about +Y while advancing along +Y
     path.push_back({radius * std::cos(phi), length * s, -radius * std::sin(phi)});
   }
-  return tube_mesh(name, material, path, r, false, 6);
+  return tube_mesh(name, material, path, r, false, 4);
 }
 
 Mesh polygon_mesh(const std::string& name, int material, const std::vector<Vec3d>& points) {
