@@ -9,11 +9,11 @@
 
 #include <gemmi/cif.hpp>
 #include <gemmi/numb.hpp>
-#include <spglib.h>
 
 #include "sgv/structure/identify.hpp"
 #include "sgv/structure/periodic_table.hpp"
 #include "sgv/structure/structure.hpp"
+#include "sgv/structure/versor_group.hpp"
 
 namespace sgv {
 
@@ -29,6 +29,8 @@ struct Source {
   std::vector<std::string> lines;
   std::string at(int line) const { return line > 0 ? name + ":" + std::to_string(line) + ": " : name + ": "; }
 };
+
+int number_of(int hall_number) { return all_settings().at(hall_number - 1).number; }
 
 std::string first_line(const std::string& s) {
   auto nl = s.find('\n');
@@ -152,41 +154,48 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
   return sites;
 }
 
-std::string normalise_name(std::string s) {
-  std::string r;
-  for (char ch : s)
-    if (ch != ' ' && ch != '_') r += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return r;
+// The listed setting of a name as CIFs write it (find_hall_number: H-M with ":1"/":2"/":H"/":R", old spellings
+// such as "F d 3 m", Hall symbols); 0 when unknown.
+int hall_of_name(const std::string& name) {
+  try {
+    return find_hall_number(name);
+  } catch (const std::invalid_argument&) {
+    return 0;
+  }
 }
 
-// The listed setting of a name as CIFs write it. H-M: "F m -3 m", "R -3 c" (hexagonal axes unless ":R"),
-// "F d -3 m :2" (origin choice 2 unless ":1"), "P 21/c"; Hall: "-F 4 2 3". 0 when unknown.
-// TODO(groups): switch to find_hall_number (accepts old spellings such as "F d 3 m") once it is on main.
-int hall_of_name(const std::string& name, bool hall) {
-  std::string n = name, choice;
-  if (!hall) {
-    if (auto colon = n.find(':'); colon != std::string::npos) {
-      choice = normalise_name(n.substr(colon + 1));
-      n = n.substr(0, colon);
-    }
+// The group in the file's cell; a cell that misses the symmetry within CIF precision is replaced for the versors
+// by the average metric over the point group (G = sum W^T G W / n), with a warning.
+SpaceGroup group_in_cell(Structure& s) {
+  try {
+    return versor_group(s.hall_number, s.cell, s.transform);
+  } catch (const std::invalid_argument& e) {
+    ga::Mat3 B = cell_basis(s.cell), G{}, avg{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) G[i][j] += B[k][i] * B[k][j];
+    for (const auto& op : s.ops)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          for (int k = 0; k < 3; ++k)
+            for (int l = 0; l < 3; ++l) avg[i][j] += op.rot[k][i] * G[k][l] * op.rot[l][j] / double(s.ops.size());
+    Cell c;
+    c.a = std::sqrt(avg[0][0]);
+    c.b = std::sqrt(avg[1][1]);
+    c.c = std::sqrt(avg[2][2]);
+    c.alpha = std::acos(avg[1][2] / (c.b * c.c)) * 180 / M_PI;
+    c.beta = std::acos(avg[0][2] / (c.a * c.c)) * 180 / M_PI;
+    c.gamma = std::acos(avg[0][1] / (c.a * c.b)) * 180 / M_PI;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the versor group is built in the symmetrised cell %.6g %.6g %.6g %.6g %.6g %.6g",
+                  c.a, c.b, c.c, c.alpha, c.beta, c.gamma);
+    // one line per problem: extend the metric warning when there is one
+    if (!s.warnings.empty() && s.warnings.back().find("does not have the symmetry") != std::string::npos)
+      s.warnings.back() += std::string("; ") + buf;
+    else
+      s.warnings.push_back(s.path + ": " + buf + " (" + first_line(e.what()) + ")");
+    return versor_group(s.hall_number, c, s.transform);
   }
-  std::string key = normalise_name(n);
-  int found = 0;
-  for (int h = 1; h <= 530; ++h) {
-    SpglibSpacegroupType t = spg_get_spacegroup_type(h);
-    bool match = hall ? normalise_name(t.hall_symbol) == key
-                      : (normalise_name(t.international_short) == key || normalise_name(t.international_full) == key ||
-                         normalise_name(t.international) == key);
-    if (!match) continue;
-    std::string c = normalise_name(t.choice);
-    if (!choice.empty()) {
-      if (c == choice) return h;
-      continue;
-    }
-    if (!found) found = h;
-    if (c == "2") return h;  // origin choice 2 is the default (ITA standard with -1 at the origin)
-  }
-  return found;
 }
 
 }  // namespace
@@ -284,8 +293,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
     if (d >= 1 && d <= 230 && d == std::floor(d)) number = static_cast<int>(d);
     number_line = it->line_number;
   }
-  int hm_hall = hm.empty() ? 0 : hall_of_name(hm, false);
-  int hall_hall = hall_symbol.empty() ? 0 : hall_of_name(hall_symbol, true);
+  int hm_hall = hm.empty() ? 0 : hall_of_name(hm);
+  int hall_hall = hall_symbol.empty() ? 0 : hall_of_name(hall_symbol);
 
   if (!s.ops.empty()) {
     check_group(s.ops, src.at(ops_line));
@@ -302,7 +311,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     s.ops = op_set(s.ops);
     auto contradicts = [&](int h, const std::string& what, const std::string& text, int line) {
       if (!h) return;
-      int n = spg_get_spacegroup_type(h).number;
+      int n = number_of(h);
       if (n != m.number || (h != m.hall_number && m.transform.is_identity()))
         s.warnings.push_back(src.at(line) + what + " '" + text + "' contradicts the operation loop (" +
                              std::to_string(s.ops.size()) + " operations of " + std::to_string(m.number) +
@@ -310,7 +319,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     };
     // A Hall symbol names one setting; an H-M symbol without ":choice" only the type and axes.
     contradicts(hall_hall, "Hall symbol", hall_symbol, hall_line);
-    if (hm_hall && hm.find(':') == std::string::npos && spg_get_spacegroup_type(hm_hall).number == m.number) {
+    if (hm_hall && hm.find(':') == std::string::npos && number_of(hm_hall) == m.number) {
       // e.g. "F d 3 m" for origin choice 1: the name does not say which origin
     } else {
       contradicts(hm_hall, "H-M symbol", hm, hm_line);
@@ -325,7 +334,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
       h = hall_hall;
       s.symmetry_from = "Hall symbol";
       line = hall_line;
-      if (hm_hall && spg_get_spacegroup_type(hm_hall).number != spg_get_spacegroup_type(h).number)
+      if (hm_hall && number_of(hm_hall) != number_of(h))
         s.warnings.push_back(src.at(hm_line) + "H-M symbol '" + hm + "' contradicts the Hall symbol '" +
                              hall_symbol + "'; the Hall symbol wins");
     } else if (hm_hall) {
@@ -333,9 +342,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
       s.symmetry_from = "H-M symbol";
       line = hm_line;
     } else if (number) {
-      h = hall_of_name(std::to_string(number), false);
-      for (int k = 1; k <= 530 && !h; ++k)
-        if (spg_get_spacegroup_type(k).number == number) h = k;
+      h = hall_of_name(std::to_string(number));
       s.symmetry_from = "number";
       line = number_line;
       s.warnings.push_back(src.at(number_line) + "no operation loop and no usable symbol: standard setting of " +
@@ -350,7 +357,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     }
     (void)line;
     s.hall_number = h;
-    s.number = spg_get_spacegroup_type(h).number;
+    s.number = number_of(h);
     s.ops = setting_ops(h);
     if (number && number != s.number)
       s.warnings.push_back(src.at(number_line) + "space-group number " + std::to_string(number) +
@@ -394,6 +401,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
       }
     }
   }
+  s.group = group_in_cell(s);
   expand_structure(s);
   return s;
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "mat3.hpp"
 #include "sgv/structure/structure.hpp"
 
 namespace sgv {
@@ -24,14 +25,20 @@ struct FractMap {
   double w[3];
 };
 
-std::vector<FractMap> maps_of(const std::vector<Op>& ops) {
-  std::vector<FractMap> m(ops.size());
-  for (size_t k = 0; k < ops.size(); ++k)
+// The versors as fractional maps in the cell they are expressed in: W = B^-1 R B, w = B^-1 t (R, t Cartesian).
+std::vector<FractMap> maps_of(const SpaceGroup& g) {
+  const ga::Mat3 Bi = mat3::inverse(g.basis);
+  std::vector<FractMap> maps(g.operations.size());
+  for (size_t k = 0; k < g.operations.size(); ++k) {
+    const ga::Mat4 M = ga::to_matrix(g.operations[k].versor);
+    const ga::Mat3 W = mat3::mul(mat3::mul(Bi, ga::linear_part(M)), g.basis);
+    const Vec3 w = mat3::mul(Bi, ga::translation_part(M));
     for (int i = 0; i < 3; ++i) {
-      m[k].w[i] = ops[k].tran[i] / double(kDen);
-      for (int j = 0; j < 3; ++j) m[k].W[i][j] = ops[k].rot[i][j];
+      maps[k].w[i] = w[i];
+      for (int j = 0; j < 3; ++j) maps[k].W[i][j] = W[i][j];
     }
-  return m;
+  }
+  return maps;
 }
 
 std::string fmt(const Vec3& x) {
@@ -52,20 +59,7 @@ double fract_distance(const Vec3& a, const Vec3& b) {
   return m;
 }
 
-Vec3 cartesian(const Cell& c, const Vec3& f) {
-  // a along x, b in the xy plane (the convention of cell_basis)
-  const double d2r = M_PI / 180;
-  double ca = std::cos(c.alpha * d2r), cb = std::cos(c.beta * d2r), cg = std::cos(c.gamma * d2r);
-  double sg = std::sin(c.gamma * d2r);
-  Vec3 A{c.a, 0, 0};
-  Vec3 B{c.b * cg, c.b * sg, 0};
-  double cx = c.c * cb;
-  double cy = c.c * (ca - cb * cg) / sg;
-  double cz = std::sqrt(std::max(0.0, c.c * c.c - cx * cx - cy * cy));
-  Vec3 C{cx, cy, cz};
-  return {f[0] * A[0] + f[1] * B[0] + f[2] * C[0], f[0] * A[1] + f[1] * B[1] + f[2] * C[1],
-          f[0] * A[2] + f[1] * B[2] + f[2] * C[2]};
-}
+Vec3 cartesian(const Cell& c, const Vec3& f) { return mat3::mul(cell_basis(c), f); }
 
 double occupancy_sum(const Structure& s) {
   double n = 0;
@@ -80,7 +74,7 @@ int position_count(const Structure& s) {
 }
 
 void expand_structure(Structure& s) {
-  const std::vector<FractMap> maps = maps_of(s.ops);
+  const std::vector<FractMap> maps = maps_of(s.group);
   const int order = static_cast<int>(maps.size());
   s.atoms.clear();
   for (size_t si = 0; si < s.sites.size(); ++si) {

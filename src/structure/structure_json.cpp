@@ -1,14 +1,10 @@
 #include "sgv/structure/structure_json.hpp"
 
-extern "C" {
-#include <spglib.h>
-}
-
 namespace sgv {
 
 nlohmann::json structure_json(const Structure& s) {
   using nlohmann::json;
-  SpglibSpacegroupType t = spg_get_spacegroup_type(s.hall_number);
+  const Setting& t = all_settings().at(s.hall_number - 1);
   json j;
   j["cif"] = s.path;
   j["block"] = s.block;
@@ -18,9 +14,9 @@ nlohmann::json structure_json(const Structure& s) {
                {"alpha", s.cell.alpha}, {"beta", s.cell.beta}, {"gamma", s.cell.gamma}};
   j["number"] = s.number;
   j["hall_number"] = s.hall_number;
-  j["hm"] = t.international;
-  j["hm_full"] = t.international_full;
-  j["hall"] = t.hall_symbol;
+  j["hm"] = t.hm;
+  j["hm_full"] = t.hm_full;
+  j["hall"] = t.hall;
   j["choice"] = t.choice;
   j["symmetry_from"] = s.symmetry_from;
   // x_listed = P x_file + p; identity when the file is exactly in the listed setting
@@ -54,15 +50,16 @@ nlohmann::json structure_json(const Structure& s) {
 }
 
 std::string structure_text(const Structure& s) {
-  SpglibSpacegroupType t = spg_get_spacegroup_type(s.hall_number);
+  const Setting& t = all_settings().at(s.hall_number - 1);
   std::string out;
   char buf[256];
   out += s.name + " (" + s.path + ", data_" + s.block + ")\n";
   std::snprintf(buf, sizeof buf, "cell: a %g b %g c %g alpha %g beta %g gamma %g\n", s.cell.a, s.cell.b, s.cell.c,
                 s.cell.alpha, s.cell.beta, s.cell.gamma);
   out += buf;
-  std::snprintf(buf, sizeof buf, "space group: %d %s (Hall %d '%s'%s%s), from the %s\n", s.number, t.international,
-                s.hall_number, t.hall_symbol, t.choice[0] ? ", choice " : "", t.choice, s.symmetry_from.c_str());
+  std::snprintf(buf, sizeof buf, "space group: %d %s (Hall %d '%s'%s%s), from the %s\n", s.number, t.hm.c_str(),
+                s.hall_number, t.hall.c_str(), t.choice.empty() ? "" : ", choice ", t.choice.c_str(),
+                s.symmetry_from.c_str());
   out += buf;
   if (!s.transform.is_identity()) {
     const auto& P = s.transform.P;

@@ -14,6 +14,7 @@ extern "C" {
 #include "sgv/structure/bonds.hpp"
 #include "sgv/structure/identify.hpp"
 #include "sgv/structure/structure.hpp"
+#include "versor_check.hpp"
 
 namespace {
 
@@ -265,6 +266,28 @@ TEST(CifJson, AtomsOfOneCell) {
   EXPECT_EQ(si, 4);
   EXPECT_EQ(c, 4);
   EXPECT_EQ(j["file_operations"].size(), 96u);
+}
+
+}  // namespace
+
+namespace {
+
+// The versor group in the file's setting: its exact operations are the file's (as sets modulo lattice
+// translations), and every versor, read in the file's cell, is its Op: B^-1 M(V) B = (W, w).
+void expect_versors_are_the_file_ops(const sgv::Structure& s, const std::string& what) {
+  std::vector<sgv::Op> group_ops;
+  for (const auto& o : s.group.operations) group_ops.push_back(o.op);
+  EXPECT_EQ(sgv::op_set(group_ops), sgv::op_set(s.ops)) << what;
+  EXPECT_EQ(group_ops.size(), sgv::op_set(s.ops).size()) << what;
+  for (const auto& o : s.group.operations) sgv_test::expect_versor_is_op(o, s.cell, what);
+}
+
+TEST(CifVersorGroup, EqualsTheFileOperationsInItsSetting) {
+  for (const auto& e : kFiles) {
+    sgv::Structure s = sgv::load_structure(cif(e.file));
+    EXPECT_EQ(s.group.setting.hall_number, s.hall_number) << e.file;
+    expect_versors_are_the_file_ops(s, e.file);
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ extern "C" {
 
 #include "sgv/structure/identify.hpp"
 #include "sgv/structure/structure.hpp"
+#include "versor_check.hpp"
 
 namespace {
 
@@ -97,6 +98,30 @@ TEST(CifSettings, ListedNonStandardAxesAreExact) {
   EXPECT_EQ(s.hall_number, h);
   EXPECT_TRUE(s.transform.is_identity());
   EXPECT_EQ(s.atoms.size(), 8u);
+}
+
+}  // namespace
+
+namespace {
+
+// The versor group conjugated into the shifted and the primitive settings reproduces the file's operations.
+TEST(CifSettings, VersorGroupInTheFileSetting) {
+  for (const auto& [hall, t, cell] :
+       std::vector<std::tuple<int, sgv::SettingTransform, sgv::Cell>>{
+           {292, sgv::SettingTransform{{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {-1.0 / 8, -1.0 / 3, -5.0 / 24}},
+            sgv::Cell{8.884, 5.458, 7.153, 90, 90, 90}},
+           {523, sgv::SettingTransform{{{{0, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 0.5, 0}}}, {0, 0, 0}},
+            sgv::Cell{5.62 / std::sqrt(2.0), 5.62 / std::sqrt(2.0), 5.62 / std::sqrt(2.0), 60, 60, 60}},
+           {526, sgv::SettingTransform{{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0.125, 0.125, 0.125}},
+            sgv::Cell{8.0838, 8.0838, 8.0838, 90, 90, 90}}}) {
+    std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(hall), t);
+    sgv::Structure s = sgv::read_structure(make_cif(cell, ops, {{"O1", "O", {0.26, 0.27, 0.29}}}), "t.cif");
+    std::vector<sgv::Op> group_ops;
+    for (const auto& o : s.group.operations) group_ops.push_back(o.op);
+    EXPECT_EQ(sgv::op_set(group_ops), sgv::op_set(ops)) << hall;
+    for (const auto& o : s.group.operations) sgv_test::expect_versor_is_op(o, s.cell, std::to_string(hall));
+    EXPECT_EQ(s.atoms.size(), ops.size()) << hall;  // a general position: one atom per operation
+  }
 }
 
 }  // namespace
