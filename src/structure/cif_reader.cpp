@@ -164,6 +164,31 @@ int hall_of_name(const std::string& name) {
   }
 }
 
+// An H-M symbol without ":choice" for a type with two settings of the same axes: rhombohedral types follow the
+// cell (hexagonal axes: gamma = 120; rhombohedral: a = b = c, alpha = beta = gamma); for two origin choices
+// origin choice 2 is assumed, with a warning (the symbol does not say, and the atoms depend on it).
+int unspecified_choice(int h, const Cell& c, const std::string& what, std::vector<std::string>& warnings) {
+  const auto& all = all_settings();
+  const Setting& st = all.at(h - 1);
+  auto find = [&](const std::string& choice) {
+    for (const auto& x : all)
+      if (x.number == st.number && x.choice == choice) return x.hall_number;
+    return 0;
+  };
+  auto near = [](double a, double b) { return std::abs(a - b) < 1e-3 * std::max(1.0, std::abs(a)); };
+  if (int hex = find("H"), rho = find("R"); hex && rho) {
+    if (near(c.gamma, 120) && near(c.alpha, 90) && near(c.beta, 90)) return hex;
+    if (near(c.a, c.b) && near(c.b, c.c) && near(c.alpha, c.beta) && near(c.beta, c.gamma)) return rho;
+    warnings.push_back(what + ": the cell fits neither hexagonal nor rhombohedral axes; hexagonal axes assumed");
+    return hex;
+  }
+  if (int o1 = find("1"), o2 = find("2"); o1 && o2) {
+    warnings.push_back(what + " gives no origin choice and there is no operation loop; origin choice 2 assumed");
+    return o2;
+  }
+  return h;
+}
+
 // The group in the file's cell; a cell that misses the symmetry within CIF precision is replaced for the versors
 // by the average metric over the point group (G = sum W^T G W / n), with a warning.
 SpaceGroup group_in_cell(Structure& s) {
@@ -341,6 +366,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
       h = hm_hall;
       s.symmetry_from = "H-M symbol";
       line = hm_line;
+      if (hm.find(':') == std::string::npos) h = unspecified_choice(h, s.cell, src.at(hm_line) + "H-M symbol '" + hm + "'", s.warnings);
     } else if (number) {
       h = hall_of_name(std::to_string(number));
       s.symmetry_from = "number";

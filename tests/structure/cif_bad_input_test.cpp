@@ -224,3 +224,50 @@ TEST_F(BadCif, CellWithoutTheSymmetry) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string without_op_loop(const std::string& t, const std::string& tag) {
+  auto a = t.find("loop_\n" + tag);
+  auto b = t.find("loop_", a + 5);
+  return t.substr(0, a) + t.substr(b);
+}
+
+// Name only, old symbol without origin choice: origin choice 2 with a warning; C at 0,0,0 is then 16c (ITA), so
+// the warning matters. With ":1" the diamond is right again.
+TEST_F(BadCif, NameWithoutOriginChoice) {
+  std::string t = without_op_loop(shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
+  sgv::Structure s = sgv::load_structure(write("noloop.cif", t));
+  EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "2");
+  EXPECT_EQ(s.symmetry_from, "H-M symbol");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("origin choice 2 assumed"), std::string::npos) << s.warnings[0];
+  EXPECT_EQ(s.atoms.size(), 16u);  // Fd-3m origin choice 2, 16c at 0,0,0
+  sgv::Structure one = sgv::load_structure(write("noloop1.cif", replace(t, "'F d 3 m'", "'F d -3 m :1'")));
+  EXPECT_STREQ(spg_get_spacegroup_type(one.hall_number).choice, "1");
+  EXPECT_TRUE(one.warnings.empty());
+  EXPECT_EQ(one.atoms.size(), 8u);  // 8a
+}
+
+// Name only, rhombohedral type: the axes follow the cell. Corundum in its rhombohedral cell (a = 5.128 A,
+// alpha = 55.28 deg): 2 Al2O3, 4 Al (4c) + 6 O (6e).
+TEST_F(BadCif, RhombohedralAxesFromTheCell) {
+  std::string t = shared_cif("corundum_COD9000779.cif");
+  sgv::Structure hex = sgv::load_structure(write("hex.cif", t));
+  EXPECT_STREQ(spg_get_spacegroup_type(hex.hall_number).choice, "H");
+  t = replace(replace(replace(t, "_cell_angle_alpha                90", "_cell_angle_alpha 55.28"),
+                      "_cell_angle_beta                 90", "_cell_angle_beta 55.28"),
+              "_cell_angle_gamma                120", "_cell_angle_gamma 55.28");
+  t = replace(replace(t, "_cell_length_a                   4.7602", "_cell_length_a 5.128"),
+              "_cell_length_b                   4.7602", "_cell_length_b 5.128");
+  t = replace(t, "_cell_length_c                   12.9933", "_cell_length_c 5.128");
+  // hexagonal (0,0,z) -> rhombohedral (z,z,z); (x,0,1/4) -> (x+1/4, -x+1/4, 1/4) (ITA 1.5.1.3, obverse)
+  t = replace(t, "Al1 Al 0 0 0.35228 1", "Al1 Al 0.35228 0.35228 0.35228 1");
+  t = replace(t, "O1 O 0.30624 0 0.25 1", "O1 O 0.55624 -0.05624 0.25 1");
+  sgv::Structure rho = sgv::load_structure(write("rho.cif", t));
+  EXPECT_STREQ(spg_get_spacegroup_type(rho.hall_number).choice, "R");
+  EXPECT_TRUE(rho.warnings.empty()) << rho.warnings.front();
+  EXPECT_EQ(rho.atoms.size(), 10u);
+}
+
+}  // namespace
