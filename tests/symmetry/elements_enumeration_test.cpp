@@ -10,6 +10,7 @@ extern "C" {
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -278,6 +279,51 @@ TEST(ElementsEnumeration, BiggerBoxHasMoreElements) {
   Count c = count(enumerate_elements(spglib_ops(81), Box{{0, 0, 0}, {2, 2, 1}}));
   EXPECT_EQ(c, (Count{{"inversion -1", 75}, {"screw 2_1", 10}, {"glide c", 4}}));
   EXPECT_THROW(enumerate_elements(spglib_ops(81), Box{{0, 0, 0}, {0, 1, 1}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sgv
+
+namespace sgv {
+namespace {
+
+// All 530 settings: the analysis of every operation is self-consistent (the location is fixed by the reduced
+// operation, the intrinsic part is invariant, k applications give the translation k w_g) and the enumeration
+// handles every setting's plane and axis orientations.
+TEST(ElementsEnumeration, AllSettingsAnalyseAndEnumerate) {
+  for (int hall = 1; hall <= 530; ++hall) {
+    auto ops = spglib_ops(hall);
+    std::vector<Op> centring;
+    for (const Op& op : ops)
+      if (op.rot == Op{}.rot) centring.push_back(op);
+    for (const Op& op : ops) {
+      OpInfo a = analyze_op(op, centring);
+      RVec3 w = to_rvec(op.tran);
+      auto apply = [&](const RVec3& x, const RVec3& t) {
+        RVec3 y = t;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) y[i] += Rational(op.rot[i][j]) * x[j];
+        return y;
+      };
+      RVec3 wl;
+      for (int i = 0; i < 3; ++i) wl[i] = w[i] - a.intrinsic[i];
+      if (a.location.kind == "line" && op.det() > 0) {
+        EXPECT_EQ(apply(a.location.point, wl), a.location.point) << hall << " " << op.triplet();
+      } else if (!a.location.kind.empty()) {  // planes, -1 and the inversion points of -3, -4, -6
+        EXPECT_EQ(apply(a.location.point, a.location.kind == "plane" ? wl : w), a.location.point)
+            << hall << " " << op.triplet();
+      }
+      EXPECT_EQ(apply(a.intrinsic, RVec3{}), a.intrinsic) << hall << " " << op.triplet();
+      Op p = Op::identity();
+      for (int k = 0; k < a.order; ++k) p = op * p;
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(Rational::from24(p.tran[i]), a.intrinsic[i] * Rational(a.order));
+    }
+    std::vector<SymmetryElement> els;
+    EXPECT_NO_THROW(els = enumerate_elements(ops)) << hall;
+    EXPECT_FALSE(els.empty() && ops.size() > 1) << hall;
+    std::set<std::string> labels;  // labels serve as node names: unique within a box
+    for (const auto& e : els) EXPECT_TRUE(labels.insert(e.label).second) << hall << " " << e.label;
+  }
 }
 
 }  // namespace
