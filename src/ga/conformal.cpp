@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sgv::ga {
 namespace {
@@ -66,10 +67,12 @@ void axis_angle(const Mat3& r, Vec3& axis, double& angle) {
   Vec3 col;
   for (int i = 0; i < 3; ++i) col[i] = (r[i][k] + r[k][i]) / 2 - (i == k ? c : 0.0);
   axis = scaled(col, 1 / length(col));
-  if (s2 > 1e-9)
+  if (s2 > 1e-12) {  // the skew part still tells the sense
     axis = dot(axis, skew) < 0 ? scaled(axis, -1) : axis;
-  else
+  } else {  // a half turn (to rounding): the sense is free, pick the canonical sign
     axis = canonical_sign(axis);
+    angle = std::numbers::pi;
+  }
 }
 
 std::string matrix_text(const Mat4& m) {
@@ -79,6 +82,42 @@ std::string matrix_text(const Mat4& m) {
   return s;
 }
 
+
+// The linear part W of an affine isometry; throws unless W^T W = 1 (to 1e-6) and the last row is (0,0,0,1).
+Mat3 checked_linear_part(const Mat4& a, const char* who) {
+  const Mat3 w = linear_part(a);
+  bool ok = std::fabs(a[3][0]) + std::fabs(a[3][1]) + std::fabs(a[3][2]) + std::fabs(a[3][3] - 1) < 1e-9;
+  for (int i = 0; i < 3 && ok; ++i)
+    for (int j = 0; j < 3 && ok; ++j) {
+      double g = 0;  // (W^T W)_ij
+      for (int k = 0; k < 3; ++k) g += w[k][i] * w[k][j];
+      ok = std::isfinite(g) && std::fabs(g - (i == j ? 1.0 : 0.0)) < 1e-6;
+    }
+  for (int i = 0; i < 3 && ok; ++i) ok = std::isfinite(a[i][3]);
+  if (!ok) throw std::invalid_argument(std::string(who) + ": not an affine isometry: " + matrix_text(a));
+  return w;
+}
+
+// Householder: H_k ... H_1 W = I column by column, so W = H_1 ... H_k. Returns the unit normals in the order
+// they act (H_k first), at most three; empty for W = I.
+std::vector<Vec3> householder_normals(const Mat3& w) {
+  Mat3 cur = w;
+  std::vector<Vec3> normals;
+  for (int j = 0; j < 3; ++j) {
+    Vec3 n{cur[0][j], cur[1][j], cur[2][j]};
+    n[j] -= 1;
+    const double len = length(n);
+    if (len < 1e-9) continue;
+    n = canonical_sign(scaled(n, 1 / len));
+    Mat3 next{};  // (I - 2 n n^T) cur
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        next[r][c] = cur[r][c] - 2 * n[r] * (n[0] * cur[0][c] + n[1] * cur[1][c] + n[2] * cur[2][c]);
+    cur = next;
+    normals.insert(normals.begin(), n);  // the reflection found last acts first
+  }
+  return normals;
+}
 }  // namespace
 
 Multivector vector(const Vec3& v) {
@@ -167,34 +206,31 @@ Mat4 to_matrix(const Versor& v) {
 }
 
 Versor from_matrix(const Mat4& a) {
-  const Mat3 w = linear_part(a);
-  bool ok = std::fabs(a[3][0]) + std::fabs(a[3][1]) + std::fabs(a[3][2]) + std::fabs(a[3][3] - 1) < 1e-9;
-  for (int i = 0; i < 3 && ok; ++i)
-    for (int j = 0; j < 3 && ok; ++j) {
-      double g = 0;  // (W^T W)_ij
-      for (int k = 0; k < 3; ++k) g += w[k][i] * w[k][j];
-      ok = std::isfinite(g) && std::fabs(g - (i == j ? 1.0 : 0.0)) < 1e-6;
-    }
-  if (!ok) throw std::invalid_argument("from_matrix: not an affine isometry: " + matrix_text(a));
-
-  // Householder: H_k ... H_1 W = I column by column, so W = H_1 ... H_k, i.e. apply H_k first.
-  Mat3 cur = w;
   Versor vw;
-  for (int j = 0; j < 3; ++j) {
-    const Vec3 col{cur[0][j], cur[1][j], cur[2][j]};
-    Vec3 n = col;
-    n[j] -= 1;
-    const double len = length(n);
-    if (len < 1e-9) continue;
-    n = canonical_sign(scaled(n, 1 / len));
-    Mat3 next{};  // (I - 2 n n^T) cur
+  for (const Vec3& n : householder_normals(checked_linear_part(a, "from_matrix")))
+    vw = compose(vw, Versor{vector(n), 1});
+  return compose(vw, versor_of_translation(translation_part(a)));
+}
+
+// Cartan-Dieudonne with at most four planes: the bisector plane H0 of 0 and w = g(0) gives g = H0 after g',
+// where g' = H0 g fixes the origin and has linear part H0_lin W (at most three Householder planes).
+std::vector<Plane> reflection_planes(const Mat4& a) {
+  Mat3 w = checked_linear_part(a, "reflection_planes");
+  const Vec3 t = translation_part(a);
+  const double len = length(t);
+  Vec3 n0{};
+  if (len > 1e-12) {
+    n0 = scaled(t, 1 / len);
+    Mat3 hw{};  // (I - 2 n0 n0^T) W
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
-        next[r][c] = cur[r][c] - 2 * n[r] * (n[0] * cur[0][c] + n[1] * cur[1][c] + n[2] * cur[2][c]);
-    cur = next;
-    vw = compose(Versor{vector(n), 1}, vw);  // prepend: the reflection found last acts first
+        hw[r][c] = w[r][c] - 2 * n0[r] * (n0[0] * w[0][c] + n0[1] * w[1][c] + n0[2] * w[2][c]);
+    w = hw;
   }
-  return compose(vw, versor_of_translation(translation_part(a)));
+  std::vector<Plane> planes;
+  for (const Vec3& n : householder_normals(w)) planes.push_back({n, 0});
+  if (len > 1e-12) planes.push_back({n0, len / 2});
+  return planes;
 }
 
 Screw screw_of_matrix(const Mat4& m) {

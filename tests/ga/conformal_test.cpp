@@ -159,6 +159,34 @@ TEST(Conformal, FromMatrixUsesAtMostThreeReflections) {
   }
 }
 
+TEST(Conformal, AtMostFourPlaneReflections) {
+  std::mt19937 rng(16);
+  std::vector<Mat3> ops = cubic_point_operations();
+  for (const Mat3& w : hexagonal_point_operations()) ops.push_back(w);
+  for (const Mat3& w : ops)
+    for (const Vec3& t : {Vec3{0, 0, 0}, random_vec(rng, 2)}) {
+      const Mat4 m = affine(w, t);
+      const std::vector<Plane> planes = reflection_planes(m);
+      EXPECT_LE(planes.size(), 4u);
+      EXPECT_EQ(planes.size() % 2, det3(w) < 0 ? 1u : 0u);
+      Versor v;
+      for (const Plane& p : planes) {
+        EXPECT_NEAR(p.normal[0] * p.normal[0] + p.normal[1] * p.normal[1] + p.normal[2] * p.normal[2], 1, 1e-12);
+        v = compose(v, versor_of_plane(p.normal, p.d));
+      }
+      expect_mat_near(to_matrix(v), m, 1e-12);
+      // The versor of an isometry is unique up to a scalar: the planes' product is +-from_matrix.
+      const Multivector u = from_matrix(m).mv;
+      EXPECT_TRUE(is_zero(v.mv - u, 1e-12) || is_zero(v.mv + u, 1e-12)) << to_string(v.mv) << " vs " << to_string(u);
+    }
+  EXPECT_TRUE(reflection_planes(affine(ops[0], {0, 0, 0})).empty());
+  const std::vector<Plane> tr = reflection_planes(affine(ops[0], {0, 0, 3}));  // z = 0, then z = 3/2
+  ASSERT_EQ(tr.size(), 2u);
+  EXPECT_NEAR(tr[0].d, 0, 1e-12);
+  EXPECT_NEAR(tr[1].d, 1.5, 1e-12);
+  expect_vec_near(tr[1].normal, {0, 0, 1});
+}
+
 TEST(Conformal, FromMatrixRejectsNonIsometries) {
   Mat4 shear = affine({{{1, 0.5, 0}, {0, 1, 0}, {0, 0, 1}}}, {0, 0, 0});
   EXPECT_THROW(from_matrix(shear), std::invalid_argument);
@@ -170,6 +198,9 @@ TEST(Conformal, FromMatrixRejectsNonIsometries) {
   Mat4 nan = affine({{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0, 0, 0});
   nan[1][1] = std::nan("");
   EXPECT_THROW(from_matrix(nan), std::invalid_argument);
+  Mat4 inf_t = affine({{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0, INFINITY, 0});
+  EXPECT_THROW(from_matrix(inf_t), std::invalid_argument);
+  EXPECT_THROW(reflection_planes(shear), std::invalid_argument);
 }
 
 TEST(Conformal, Quaternions) {

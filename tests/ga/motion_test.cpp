@@ -36,6 +36,8 @@ void check_screw(const Versor& m) {
   for (double s : {0.25, 0.7}) expect_mat_near(screw_matrix(sc, s), to_matrix(motor_exp(sc, s)));
 }
 
+Vec3 scaled_axis(const Vec3& u, double s) { return {s * u[0], s * u[1], s * u[2]}; }
+
 Mat3 negated(Mat3 m) {
   for (auto& row : m)
     for (double& x : row) x = -x;
@@ -116,6 +118,8 @@ TEST(Motor, RotationsWithoutTranslationAndNearEdges) {
     const Versor m = compose(Versor{rotor(u, a), 0}, versor_of_translation(random_vec(rng, 1)));
     const Screw sc = motor_log(m);
     EXPECT_TRUE(same_isometry(motor_exp(sc, 1), m, 1e-10)) << a;
+    // Near a half turn the sense is read from the matrix: the reversed axis would be off by 2 (pi - a).
+    check_screw(Versor{rotor(scaled_axis(u, -1), a), 0});
     expect_mat_near(screw_matrix(sc, 1), to_matrix(m));
   }
   EXPECT_THROW(motor_log(versor_of_plane({1, 0, 0}, 0)), std::invalid_argument);

@@ -2,6 +2,7 @@
 // rotors, motors and general versors, and their conversion to and from 4x4 affine matrices.
 #pragma once
 #include <array>
+#include <vector>
 
 #include "sgv/ga/multivector.hpp"
 
@@ -44,6 +45,15 @@ Mat4 to_matrix(const Versor& v);    // the Euclidean isometry as a 4x4 affine ma
 // translate by w: x -> W x + w). Throws std::invalid_argument if W is not orthogonal (tolerance 1e-6) or the
 // last row is not (0,0,0,1).
 Versor from_matrix(const Mat4& affine);
+// The same isometry as at most four plane reflections (Cartan-Dieudonne in E(3)), in the order they act:
+// compose(versor_of_plane(p1), versor_of_plane(p2), ...) is the isometry. Not always the fewest (a rotation
+// about an axis off the origin gives four): the bisector plane of 0 and g(0) first moves g(0) back to the
+// origin, then up to three planes through 0. Same errors as from_matrix.
+struct Plane {
+  Vec3 normal{0, 0, 1};  // unit
+  double d = 0;          // the plane normal.x = d
+};
+std::vector<Plane> reflection_planes(const Mat4& affine);
 
 // Screw motion of a proper isometry (Chasles): rotation by `angle` about the line through `point` with
 // direction `axis` (unit), together with `shift` along `axis`. For a pure translation angle = 0 and
