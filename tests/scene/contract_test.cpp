@@ -21,9 +21,9 @@ double scene_size(const nlohmann::json& sgv) {
   return s;
 }
 
-void check_contract(int hall, const scene::SceneOptions& options) {
+void check_contract(const SpaceGroup& g, const scene::SceneOptions& options) {
+  int hall = g.setting.hall_number;
   SCOPED_TRACE("hall " + std::to_string(hall));
-  SpaceGroup g = test::spglib_group(hall);
   scene::Scene s = scene::build_group_scene(g, options);
   const auto& sgv = s.extras.at("sgv");
   EXPECT_EQ(sgv.at("hall_number").get<int>(), hall);
@@ -77,14 +77,24 @@ void check_contract(int hall, const scene::SceneOptions& options) {
 
 TEST(SceneContract, AllSettingsOneCell) {
   scene::SceneOptions o;
-  for (int hall = 1; hall <= 530; ++hall) check_contract(hall, o);
+  for (int hall = 1; hall <= 530; ++hall) check_contract(test::spglib_group(hall), o);
 }
 
 TEST(SceneContract, BlockOfCellsAndOtherDuration) {
   scene::SceneOptions o;
   o.cells = {2, 1, 3};
   o.seconds_per_operation = 0.5;
-  for (int hall : {1, 81, 300, 458, 485, 525, 529}) check_contract(hall, o);
+  for (int hall : {1, 81, 300, 458, 485, 525, 529}) check_contract(test::spglib_group(hall), o);
+}
+
+// The real path: groups generated from versors (make_space_group), the motion read from each versor (motor log,
+// improper decomposition), checked against spglib's operations. A spread over every crystal system and centring.
+TEST(SceneContract, VersorGroupsFromEveryCrystalSystem) {
+  scene::SceneOptions o;
+  o.cells = {1, 2, 1};
+  for (int hall : {1, 2, 6, 9, 18, 57, 81, 90, 108, 142, 163, 210, 275, 336, 360, 400, 430, 433, 434, 445, 458, 462,
+                   477, 488, 501, 517, 525, 526, 529, 530})
+    check_contract(make_space_group(hall), o);
 }
 
 // A proper operation moves along its screw: halfway, the motion applied twice gives G (exact between keys).
