@@ -1,10 +1,204 @@
+// `sgv export`: a group (or a structure) -> scene -> file. Only wiring: options are checked before any work
+// (output extension, directory, cells, layers), then the group is made, the scene built and the exporter chosen
+// by the output's extension from one table (add .usda/.usdz/.html writers there).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
 #include "commands.hpp"
+#include "common/output_file.hpp"
+#include "sgv/scene/build.hpp"
+#include "sgv/structure/structure.hpp"
+#include "sgv/symmetry/plane_group.hpp"
+#include "sgv/symmetry/point_group.hpp"
+#include "sgv/symmetry/space_group.hpp"
+#if __has_include("gltf/gltf_exporter.hpp")
+#include "gltf/gltf_exporter.hpp"
+#define SGV_HAVE_GLTF 1
+#endif
 
 namespace sgv::cli {
 
+namespace {
+
+// What every writer may look at: the profile and its single switches.
+struct WriteSettings {
+  std::string profile = "default";
+  bool draco = false, instancing = false, quantize = false;
+};
+using Writer = void (*)(const scene::Scene&, const std::string& path, const WriteSettings&);
+
+#ifdef SGV_HAVE_GLTF
+void write_gltf_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+  exporters::GltfOptions o = exporters::gltf_profile(w.profile);
+  o.draco = o.draco || w.draco;
+  o.instancing = o.instancing || w.instancing;
+  o.quantize = o.quantize || w.quantize;
+  exporters::write_gltf(s, path, o);
+}
+#endif
+
+struct Format {
+  const char* extension;
+  Writer write;
+};
+// The dispatch table: output extension -> writer.
+const Format kFormats[] = {
+#ifdef SGV_HAVE_GLTF
+    {".glb", write_gltf_file},
+    {".gltf", write_gltf_file},
+#endif
+    {nullptr, nullptr},
+};
+
+Writer writer_for(const std::string& path) {
+  std::string ext = exporters::extension_of(path);
+  std::string known;
+  for (const auto& f : kFormats) {
+    if (!f.extension) break;
+    if (ext == f.extension) return f.write;
+    known += (known.empty() ? "" : ", ") + std::string(f.extension);
+  }
+  throw UserError("unknown output extension '" + ext + "' for '" + path + "' (known: " +
+                  (known.empty() ? "none yet" : known) + ")");
+}
+
+void check_directory(const std::string& path) {
+  std::filesystem::path p(path);
+  std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw UserError("cannot write '" + path + "': directory '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UserError("cannot write '" + path + "': directory '" + dir.string() + "' is not writable");
+  if (std::filesystem::is_directory(p, ec)) throw UserError("cannot write '" + path + "': it is a directory");
+}
+
+int parse_count(const std::string& text, const std::string& whole) {
+  size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw UserError("--cells '" + whole + "': expected N or n1,n2,n3 (whole numbers)");
+  if (v < 1) throw UserError("--cells '" + whole + "': every count must be at least 1");
+  if (v > scene::kMaxCellsPerAxis)
+    throw UserError("--cells '" + whole + "' is too large: at most " + std::to_string(scene::kMaxCellsPerAxis) +
+                    " cells per direction");
+  return int(v);
+}
+
+std::array<int, 3> parse_cells(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t pos = 0;
+  while (true) {
+    size_t c = text.find(',', pos);
+    parts.push_back(text.substr(pos, c == std::string::npos ? std::string::npos : c - pos));
+    if (c == std::string::npos) break;
+    pos = c + 1;
+  }
+  if (parts.size() == 1) {
+    int n = parse_count(parts[0], text);
+    return {n, n, n};
+  }
+  if (parts.size() != 3) throw UserError("--cells '" + text + "': expected N or n1,n2,n3");
+  return {parse_count(parts[0], text), parse_count(parts[1], text), parse_count(parts[2], text)};
+}
+
+struct Opts {
+  std::string group, point_group, cif, out, cells, layers, profile = "default", animate = "general";
+  int hall = 0, plane_group = 0;
+  bool draco = false, instancing = false, quantize = false, one_cell = false;
+  double seconds = 2.0;
+};
+
+void run_export(const Opts& o) {
+  // 1. Everything that can be checked without work.
+  if (o.out.empty()) throw UserError("export needs -o OUT (.glb or .gltf)");
+  Writer write = writer_for(o.out);
+  check_directory(o.out);
+  scene::SceneOptions so;
+  if (!o.cells.empty()) so.cells = parse_cells(o.cells);
+  if (!o.layers.empty()) so.layers = scene::parse_layers(o.layers);
+  if (!(o.seconds > 0) || o.seconds > 3600) throw UserError("--seconds must be in (0, 3600]");
+  so.seconds_per_operation = o.seconds;
+  so.elements_in_one_cell = o.one_cell;
+  if (o.animate == "structure") so.animate = scene::AnimateWhat::Structure;
+  else if (o.animate != "general") throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
+  if (o.profile != "default" && o.profile != "web")
+    throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
+  int sources = !o.group.empty() + (o.hall != 0) + !o.point_group.empty() + (o.plane_group != 0);
+  if (sources > 1) throw UserError("give one of GROUP, --hall, --point-group, --plane-group");
+  if (sources == 0 && o.cif.empty()) throw UserError("export needs a GROUP, --hall N, --point-group, --plane-group or --cif");
+  if (so.animate == scene::AnimateWhat::Structure && o.cif.empty())
+    throw UserError("--animate structure needs --cif FILE");
+
+  // 2. The group (and structure).
+  SpaceGroup g;
+  std::unique_ptr<scene::StructureInput> structure;
+  if (!o.cif.empty()) {
+    Structure s = load_structure(o.cif);
+    for (const auto& w : s.warnings) std::fprintf(stderr, "sgv: warning: %s\n", w.c_str());
+    if (sources > 0) throw UserError("--cif gives the group; do not also give GROUP, --hall or another group");
+    g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
+    structure = std::make_unique<scene::StructureInput>();
+    structure->name = s.name;
+    for (const auto& a : s.atoms) structure->atoms.push_back({a.element, a.label, a.fract});
+  } else if (!o.group.empty()) {
+    g = make_space_group(find_hall_number(o.group));
+  } else if (o.hall != 0) {
+    if (o.hall < 1 || o.hall > 530) throw UserError("--hall must be 1..530 (got " + std::to_string(o.hall) + ")");
+    g = make_space_group(o.hall);
+  } else if (!o.point_group.empty()) {
+    g = scene::point_group_as_space_group(make_point_group(o.point_group));
+    so.lattice_free = true;
+  } else {
+    if (o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
+    g = scene::plane_group_as_space_group(make_plane_group(o.plane_group));
+  }
+  scene::check_scene_options(g, so, structure.get());
+
+  // 3. Scene and file.
+  scene::Scene s = scene::build_group_scene(g, so, structure.get());
+  write(s, o.out, {o.profile, o.draco, o.instancing, o.quantize});
+}
+
+}  // namespace
+
 void add_export_command(CLI::App& app) {
-  auto* sub = app.add_subcommand("export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html)");
-  sub->callback([] { throw UserError("'export' is not implemented yet"); });
+  auto* sub = app.add_subcommand(
+      "export", "export a group or a structure as an animated scene (.glb, .gltf; .usda, .usdz, .html to come)");
+  auto o = std::make_shared<Opts>();
+  sub->add_option("group", o->group, "space group: number, 227:1, Fd-3m, 'F d -3 m', a Hall or geometric symbol");
+  sub->add_option("--hall", o->hall, "space-group setting by Hall number 1..530");
+  sub->add_option("--point-group", o->point_group, "a crystallographic point group (HM or geometric symbol)");
+  sub->add_option("--plane-group", o->plane_group, "a plane group 1..17");
+  sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
+  sub->add_option("-o,--output", o->out, "output file: .glb or .gltf (+ .bin)")->required();
+  sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
+  sub->add_option("--layers", o->layers,
+                  "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
+                  "inversions,rotoinversions (default all)");
+  sub->add_flag("--elements-one-cell", o->one_cell, "symmetry elements of one cell only, atoms fill the block");
+  sub->add_option("--profile", o->profile, "default (opens everywhere) or web (draco + instancing + quantize)");
+  sub->add_flag("--draco", o->draco, "KHR_draco_mesh_compression");
+  sub->add_flag("--instancing", o->instancing, "EXT_mesh_gpu_instancing");
+  sub->add_flag("--quantize", o->quantize, "KHR_mesh_quantization");
+  sub->add_option("--animate", o->animate, "general (a copy of the general element) or structure");
+  sub->add_option("--seconds", o->seconds, "seconds per operation (default 2)");
+  sub->callback([o] {
+    try {
+      run_export(*o);
+    } catch (const std::invalid_argument& e) {
+      throw UserError(e.what());
+    }
+  });
 }
 
 }  // namespace sgv::cli

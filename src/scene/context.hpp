@@ -45,7 +45,8 @@ struct Context {
 };
 
 // Builders of the parts (one file each).
-void add_elements(Context& ctx, const SpaceGroup& group);
+// With options.lattice_free, only the elements through `centre` (scene) are drawn.
+void add_elements(Context& ctx, const SpaceGroup& group, const geom::V3& centre);
 void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,
                     const StructureInput* structure);
 

@@ -181,9 +181,26 @@ void add_inversion(Context& ctx, const SymmetryElement& e) {
   ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
 }
 
+
+// Does the element pass through the scene point c (point groups: only the elements through the invariant point)?
+bool passes_through(const Context& ctx, const SymmetryElement& e, const V3& c) {
+  double tol = 1e-6 * (1 + geom::norm(c));
+  std::vector<V3> pts;
+  for (const auto& r : e.clip) pts.push_back(ctx.to_scene(to_v3(r)));
+  if (pts.empty()) return false;
+  if (pts.size() == 1) return geom::norm(pts[0] - c) < tol;
+  V3 d = geom::normalized(pts[1] - pts[0]);
+  if (pts.size() == 2) {
+    V3 w = c - pts[0];
+    return geom::norm(w - geom::dot(w, d) * d) < tol;
+  }
+  V3 n = geom::normalized(geom::cross(pts[1] - pts[0], pts[2] - pts[0]));
+  return std::fabs(geom::dot(n, c - pts[0])) < tol;
+}
+
 }  // namespace
 
-void add_elements(Context& ctx, const SpaceGroup& group) {
+void add_elements(Context& ctx, const SpaceGroup& group, const V3& centre) {
   bool any = false;
   for (Layer l : {Layer::Mirrors, Layer::Glides, Layer::Rotations, Layer::Screws, Layer::Inversions,
                   Layer::Rotoinversions})
@@ -194,6 +211,7 @@ void add_elements(Context& ctx, const SpaceGroup& group) {
   Box box;
   if (!ctx.options.elements_in_one_cell) box.hi = {ctx.options.cells[0], ctx.options.cells[1], ctx.options.cells[2]};
   for (const auto& e : enumerate_elements(ops, box)) {
+    if (ctx.options.lattice_free && !passes_through(ctx, e, centre)) continue;
     switch (e.kind) {
       case ElementKind::Mirror:
       case ElementKind::Glide: add_plane(ctx, e); break;

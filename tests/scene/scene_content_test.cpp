@@ -124,3 +124,69 @@ TEST(Meshes, MotifIsNotPlanar) {
 }
 
 }  // namespace
+
+namespace {
+
+size_t count_instances(const sgv::scene::Scene& s, const std::string& name) {
+  for (const auto& n : s.nodes)
+    if (n.name == name) return n.instances.size();
+  return 0;
+}
+
+// A point group: the orbit is the |G| images about the invariant point (48 for m-3m), every drawn element passes
+// through it, and each operation has its animation satisfying the contract there.
+TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
+  using namespace sgv;
+  for (const char* name : {"m-3m", "6/mmm", "-4m2", "2/m", "-1", "-3m"}) {
+    SCOPED_TRACE(name);
+    PointGroup pg = make_point_group(name);
+    scene::SceneOptions o;
+    o.lattice_free = true;
+    scene::Scene s = scene::build_group_scene(scene::point_group_as_space_group(pg), o);
+    EXPECT_EQ(count_instances(s, "motif proper copies") + count_instances(s, "motif improper copies"),
+              size_t(pg.order));
+    EXPECT_EQ(s.animations.size(), size_t(pg.order));
+    // Every operation fixes the invariant point: the moving node's end pose is G applied about it; G maps the
+    // scene's centre of the cell to itself, so every copy stays at the same distance from it.
+    const auto& sgv = s.extras["sgv"];
+    for (int a = 0; a < int(s.animations.size()); ++a) {
+      Op op = parse_triplet(s.animations[a].extras["sgv"]["xyz"].get<std::string>());
+      auto G = test::operation_in_scene(sgv, op);
+      // centre of the cell in scene coordinates: origin + (a + b + c) / 2
+      double c[3];
+      for (int i = 0; i < 3; ++i)
+        c[i] = sgv["origin"][i].get<double>() +
+               0.5 * (sgv["basis"][0][i].get<double>() + sgv["basis"][1][i].get<double>() + sgv["basis"][2][i].get<double>());
+      for (int i = 0; i < 3; ++i) {
+        double gc = G[i][3];
+        for (int j = 0; j < 3; ++j) gc += G[i][j] * c[j];
+        EXPECT_NEAR(gc, c[i], 1e-9) << s.animations[a].name;
+      }
+    }
+  }
+  // m-3m: 9 mirror planes through the point, 3 + 4 + 6 rotation axes, one inversion centre; -1: only the centre.
+  PointGroup pg = make_point_group("m-3m");
+  scene::SceneOptions o;
+  o.lattice_free = true;
+  scene::Scene s = scene::build_group_scene(scene::point_group_as_space_group(pg), o);
+  auto children = [&](const std::string& layer) { return s.nodes[s.extras["sgv"]["layers"][layer].get<int>()].children.size(); };
+  size_t highlights = 0;
+  for (int c : s.nodes[s.extras["sgv"]["layers"]["mirrors"].get<int>()].children)
+    highlights += s.nodes[c].name.rfind("highlight", 0) == 0;
+  EXPECT_EQ(children("mirrors") - highlights, 9u);
+  EXPECT_EQ(children("glides"), 0u);
+  EXPECT_EQ(children("screws"), 0u);
+}
+
+TEST(PlaneGroupScene, SlabWithLinesAndPoints) {
+  using namespace sgv;
+  PlaneGroup p = make_plane_group(find_plane_group("p4mm"));
+  scene::SceneOptions o;
+  o.cells = {2, 2, 1};
+  scene::Scene s = scene::build_group_scene(scene::plane_group_as_space_group(p), o);
+  EXPECT_EQ(s.animations.size(), p.operations.size());
+  EXPECT_EQ(count_instances(s, "motif proper copies") + count_instances(s, "motif improper copies"),
+            4 * p.operations.size());
+}
+
+}  // namespace

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "sgv/scene/scene.hpp"
+#include "sgv/symmetry/plane_group.hpp"
+#include "sgv/symmetry/point_group.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::scene {
@@ -47,6 +49,9 @@ struct SceneOptions {
   double seconds_per_operation = 2.0;
   bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
   AnimateWhat animate = AnimateWhat::General;
+  // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into the
+  // cell), the motif sits next to the invariant point, and only elements through that point are drawn.
+  bool lattice_free = false;
 };
 
 // Upper bound of the scene's size (nodes), for refusing a block of cells before allocating anything.
@@ -58,6 +63,12 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& op
 // kMaxSceneNodes nodes, or a non-positive duration.
 void check_scene_options(const SpaceGroup& group, const SceneOptions& options,
                          const StructureInput* structure = nullptr);
+
+// A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point; operations
+// conjugated there, versors too); build it with SceneOptions::lattice_free. A plane group as the space group of its
+// slab (c = 1, all operations keep z).
+SpaceGroup point_group_as_space_group(const PointGroup& pg);
+SpaceGroup plane_group_as_space_group(const PlaneGroup& pg);
 
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         const StructureInput* structure = nullptr);
