@@ -323,6 +323,23 @@ Structure read_structure(const std::string& text, const std::string& name, const
 
   if (!s.ops.empty()) {
     check_group(s.ops, src.at(ops_line));
+    // Some files list the operations without the centring translations that the lattice letter of the name
+    // implies (48 operations for F m -3 m): the name's setting is the loop times its centring.
+    for (int h : {hall_hall, hm_hall}) {
+      if (!h) continue;
+      const std::vector<Op> named = setting_ops(h), listed = op_set(s.ops);
+      if (named.size() <= listed.size() || !std::includes(named.begin(), named.end(), listed.begin(), listed.end()))
+        continue;
+      std::vector<Op> with_centring;
+      for (const Op& c : named)
+        if (c.rot == Op{}.rot)
+          for (const Op& o : listed) with_centring.push_back(c * o);
+      if (op_set(with_centring) != named) continue;
+      s.warnings.push_back(src.at(ops_line) + "the operation loop lacks the centring translations of '" +
+                           (h == hall_hall ? hall_symbol : hm) + "'; added");
+      s.ops = named;
+      break;
+    }
     SettingMatch m;
     try {
       m = identify_setting(s.ops, s.cell);

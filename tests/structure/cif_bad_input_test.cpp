@@ -271,3 +271,29 @@ TEST_F(BadCif, RhombohedralAxesFromTheCell) {
 }
 
 }  // namespace
+
+namespace {
+
+// A loop without the centring translations (the 48 operations of F m -3 m with zero translation): the name's
+// lattice letter adds them, with one warning; rock salt keeps its 8 atoms.
+TEST_F(BadCif, LoopWithoutCentring) {
+  std::string t = shared_cif(kNaCl);
+  auto a = t.find("_symmetry_equiv_pos_as_xyz\n") + 27, b = t.find("loop_", a);
+  std::istringstream ops(t.substr(a, b - a));
+  std::string kept;
+  int n = 0;
+  for (std::string l; std::getline(ops, l);)
+    if (l.find('/') == std::string::npos) {
+      kept += l + "\n";
+      ++n;
+    }
+  ASSERT_EQ(n, 48);
+  sgv::Structure s = sgv::load_structure(write("nocentring.cif", t.substr(0, a) + kept + t.substr(b)));
+  EXPECT_EQ(s.number, 225);
+  EXPECT_EQ(s.ops.size(), 192u);
+  EXPECT_EQ(s.atoms.size(), 8u);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("lacks the centring translations of '-F 4 2 3'"), std::string::npos) << s.warnings[0];
+}
+
+}  // namespace
