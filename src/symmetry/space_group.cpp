@@ -133,6 +133,11 @@ int find_hall_number(std::string_view spec) {
   const NameMaps& m = name_maps();
   const std::string sq = squash(text);
   if (auto it = m.hm.find(sq); it != m.hm.end()) return it->second;
+  if (!sq.empty() && std::islower(static_cast<unsigned char>(sq[0]))) {  // "pnma", "fd-3m": the lattice letter
+    std::string up = sq;
+    up[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(up[0])));
+    if (auto it = m.hm.find(up); it != m.hm.end()) return it->second;
+  }
   if (auto it = m.hall.find(text); it != m.hall.end()) return it->second;
   std::string geo = sq.rfind("geo:", 0) == 0 ? sq.substr(4) : sq;  // "geo:" forces the geometric reading
   if (auto it = m.geometric.find(geo); it != m.geometric.end()) return it->second;

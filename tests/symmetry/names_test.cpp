@@ -26,7 +26,7 @@ TEST(Names, GoodInputs) {
       {"P63/mmc", spglib_hall(194, "")},     {"P 6_3/m m c", spglib_hall(194, "")}, {"P 4/m 2/m 2/m", spglib_hall(123, "")},
       {"R-3m", spglib_hall(166, "H")},       {"R -3 m:R", spglib_hall(166, "R")},  {"C2/c", spglib_hall(15, "b1")},
       {"-F 4vw 2vw 3", spglib_hall(227, "2")}, {"F 4d 2 3 -1d", spglib_hall(227, "1")}, {"-P 2ybc", spglib_hall(14, "b1")},
-      {"P 3*", spglib_hall(146, "R")},       {"-P  2ybc", spglib_hall(14, "b1")},
+      {"P 3*", spglib_hall(146, "R")},       {"pnma", spglib_hall(62, "")},        {"fd-3m", spglib_hall(227, "2")},       {"-P  2ybc", spglib_hall(14, "b1")},
       {"F43 {aT(0,1/4,1/4),b,c} @(0,1/4,0) :2", spglib_hall(227, "2")},
       {"F43{aT(0,1/4,1/4),b,c}@(0,1/4,0):2", spglib_hall(227, "2")},
       {"P42~ a(100)", spglib_hall(115, "")}, {"P42~ a(110)", spglib_hall(111, "")}, {"I43", spglib_hall(229, "")},
