@@ -10,7 +10,7 @@ APT_PACKAGES=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   nodejs npm
-  blender chromium
+  blender python3-numpy chromium  # Blender's glTF importer needs numpy (not pulled in without recommends)
 )
 
 SUDO=""

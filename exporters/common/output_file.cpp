@@ -56,6 +56,12 @@ std::string write_temp(const std::string& path, std::span<const std::uint8_t> by
 }  // namespace
 
 void write_files_atomically(const std::vector<OutputFile>& files) {
+  // rename(2) onto a directory fails only after earlier files were renamed: refuse before touching any.
+  for (const auto& f : files) {
+    struct stat st;
+    if (::stat(f.path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      throw std::runtime_error("cannot write '" + f.path + "': is a directory");
+  }
   std::vector<std::string> temps;
   try {
     for (const auto& f : files) temps.push_back(write_temp(f.path, f.bytes));
