@@ -270,6 +270,9 @@ struct Builder {
       if (s.mesh < -1 || s.mesh >= static_cast<int>(scene.meshes.size()))
         bad_scene("node '" + s.name + "' has mesh " + std::to_string(s.mesh) + " out of range");
       if (!s.instances.empty() && s.mesh < 0) bad_scene("node '" + s.name + "' has instances but no mesh");
+      if (!s.instance_names.empty() && s.instance_names.size() != s.instances.size())
+        bad_scene("node '" + s.name + "' has " + std::to_string(s.instance_names.size()) + " instance names for " +
+                  std::to_string(s.instances.size()) + " instances");
       for (int c : s.children) {
         if (c < 0 || c >= count || c == i)
           bad_scene("node '" + s.name + "' has child " + std::to_string(c) + " out of range");
@@ -292,7 +295,9 @@ struct Builder {
       if (s.instances.empty()) continue;
       if (!opt.instancing) {
         for (std::size_t k = 0; k < s.instances.size(); ++k) {
-          int c = new_node(suffixed_name(s.name, " #" + std::to_string(k)), s.mesh, s.instances[k]);
+          std::string name = s.instance_names.empty() ? suffixed_name(s.name, " #" + std::to_string(k))
+                                                      : cut_name(s.instance_names[k], kMaxNameBytes);
+          int c = new_node(name, s.mesh, s.instances[k]);
           model.nodes[i].children.push_back(c);
         }
         continue;

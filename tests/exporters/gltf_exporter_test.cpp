@@ -106,6 +106,14 @@ TEST(GltfExporter, NodesKeepSceneOrderAndUseTrs) {
   EXPECT_EQ(j["scenes"][0]["extras"], s.extras);
   EXPECT_EQ(j["animations"][1]["extras"], s.animations[1].extras);
   EXPECT_EQ(j["nodes"][orbit]["extras"]["copies"], 4);
+  // Instance names, when the scene gives them, name the child nodes (cut to 63 bytes, not inside a character).
+  s.nodes[orbit].instance_names = {"a", "b", std::string(62, 'x') + "\u00e9", "d"};
+  json k;
+  split_glb(sgv::exporters::to_glb(s, {}), k, bin);
+  EXPECT_EQ(k["nodes"][k["nodes"][orbit]["children"][1].get<int>()]["name"], "b");
+  EXPECT_EQ(k["nodes"][k["nodes"][orbit]["children"][2].get<int>()]["name"], std::string(62, 'x'));
+  s.nodes[orbit].instance_names.pop_back();
+  EXPECT_THROW(sgv::exporters::to_glb(s, {}), std::invalid_argument);
 }
 
 TEST(GltfExporter, AnimationAccessors) {

@@ -11,6 +11,14 @@
 
 namespace sgv::test {
 
+inline scene::Node make_node(const std::string& name, int mesh, nlohmann::json extras) {
+  scene::Node n;
+  n.name = name;
+  n.mesh = mesh;
+  if (!extras.is_null()) n.extras = std::move(extras);
+  return n;
+}
+
 inline scene::Scene synthetic_scene() {
   using namespace sgv::scene;
   Scene s;
@@ -86,15 +94,15 @@ inline scene::Scene synthetic_scene() {
   Node cell;
   cell.name = "cell";
   cell.transform.translation = origin;
-  cell.children = {add({"cell edges", {}, 2, {}, {}, {{"layer", "cell"}}}),
-                   add({"mirror x,y,0", {}, 1, {}, {}, {}})};
+  cell.children = {add(make_node("cell edges", 2, {{"layer", "cell"}})),
+                   add(make_node("mirror x,y,0", 1, {}))};
   int cell_id = add(cell);
 
   // Layer "motif": a proper copy, a statically mirrored copy, and instances (two proper, two mirrored).
-  Node mirrored{"motif mirrored", {}, 0, {}, {}, {}};
+  Node mirrored = make_node("motif mirrored", 0, {});
   mirrored.transform.translation = at_origin({1, 1, -1});
   mirrored.transform.scale = {1, -1, 1};
-  Node inst{"motif orbit", {}, 0, {}, {}, {{"copies", 4}}};
+  Node inst = make_node("motif orbit", 0, {{"copies", 4}});
   inst.transform.translation = origin;
   for (int k = 0; k < 4; ++k) {
     Transform t;
@@ -104,16 +112,16 @@ inline scene::Scene synthetic_scene() {
     if (k % 2) t.scale = {1, 1, -1};
     inst.instances.push_back(t);
   }
-  Node motif{"motif", {}, -1, {}, {}, {}};
+  Node motif = make_node("motif", -1, {});
   motif.children = {add(mirrored), add(inst)};
   int motif_id = add(motif);
 
   // Layer "operations": per animation a pivot at the operation's element, with a motif copy as child.
-  Node ops{"operations", {}, -1, {}, {}, {}};
+  Node ops = make_node("operations", -1, {});
   auto pivot = [&](const std::string& name, Vec3d at) {
-    Node copy{name + " copy", {}, 0, {}, {}, {}};
+    Node copy = make_node(name + " copy", 0, {});
     copy.transform.translation = {1.2, 0.7, -0.9};
-    Node p{name, {}, -1, {}, {}, {}};
+    Node p = make_node(name, -1, {});
     p.transform.translation = at;
     p.children = {add(copy)};
     int id = add(p);
