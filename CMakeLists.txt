@@ -62,6 +62,7 @@ target_link_libraries(sgv_scene PUBLIC sgv_structure OpenMeshCore)
 sgv_library(sgv_exporters exporters)
 target_link_libraries(sgv_exporters PUBLIC TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
+include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild) into sgv_exporters
 
 file(GLOB _cli_src CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(sgv ${_cli_src})

@@ -1,0 +1,467 @@
+// sgv's page viewer: three.js (GLTFLoader, OrbitControls, DRACOLoader) reading the GLB that the page carries
+// inline. Bundled at build time by esbuild into one minified file (exporters/html/viewer.cmake) and inlined
+// into every page by to_html (exporters/html/html.cpp). No request leaves the page: the model, the code and
+// the Draco decoder all come from the page itself (base64 in <script type="application/octet-stream">).
+//
+// What it reads (issue 4's contract, docs/embedding.md):
+//   scenes[0].extras.sgv      basis (a, b, c in scene coordinates), origin, legend (optional)
+//   animations[i].extras.sgv  xyz, ita, moving_nodes, element_nodes (optional: nodes to highlight)
+//   top-level nodes           the layers (cell, atoms, mirrors, ...), one toggle each
+//
+// Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render), used by
+// tests/js/html_check.mjs to drive the page deterministically.
+import {
+  AmbientLight, AnimationMixer, Box3, Color, DirectionalLight, HemisphereLight, LoopOnce, LoopRepeat,
+  Object3D, OrthographicCamera, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { DRACOLoader } from 'three/examples/jsm/loaders/DRACOLoader.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+
+const $ = (id) => document.getElementById(id);
+
+function bytesFromBase64(text) {
+  const s = atob(text.replace(/\s+/g, ''));
+  const out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
+}
+
+// The decoder comes from the page (to_html embeds it when the GLB uses KHR_draco_mesh_compression), never
+// from a decoder path: DRACOLoader asks _loadLibrary for its two files, and gets them from <script> blocks.
+class InlineDracoLoader extends DRACOLoader {
+  _loadLibrary(url) {
+    const wrapper = $('sgv-draco-wrapper');
+    const wasm = $('sgv-draco-wasm');
+    if (!wrapper || !wasm) return Promise.reject(new Error('this page carries no Draco decoder'));
+    if (url.endsWith('.js')) return Promise.resolve(new TextDecoder().decode(bytesFromBase64(wrapper.textContent)));
+    return Promise.resolve(bytesFromBase64(wasm.textContent).buffer);
+  }
+}
+
+// Layer order and labels as the scene writes them (issue 4: --layers); unknown layers keep their own name.
+const LAYER_ORDER = ['cell', 'atoms', 'bonds', 'motif', 'cluster', 'vectors', 'mirrors', 'glides', 'rotations',
+  'screws', 'inversions', 'rotoinversions'];
+const LAYER_LABEL = {
+  cell: 'Cell', atoms: 'Atoms', bonds: 'Bonds', motif: 'General element', cluster: 'Point-group cluster',
+  vectors: 'Characteristic vectors', mirrors: 'Mirror planes', glides: 'Glide planes', rotations: 'Rotation axes',
+  screws: 'Screw axes', inversions: 'Inversion centres', rotoinversions: 'Rotoinversion axes',
+};
+
+// Typesets a symbol as the International Tables print it: "-3" gets an overbar, "2_1" a subscript and, with
+// `senses`, the rotation sense of "4+" or "-3-" a superscript.
+function typeset(text, senses = false) {
+  const frag = document.createDocumentFragment();
+  const re = senses ? /(-?)(\d)(?:_(\d))?([+-]?)/g : /(-?)(\d)(?:_(\d))?()/g;
+  let at = 0;
+  for (let m = re.exec(text); m; m = re.exec(text)) {
+    frag.append(text.slice(at, m.index));
+    const [, bar, digit, sub, sense] = m;
+    if (bar) {
+      const b = document.createElement('span');
+      b.className = 'bar';
+      b.textContent = digit;
+      frag.append(b);
+    } else {
+      frag.append(digit);
+    }
+    if (sub) { const e = document.createElement('sub'); e.textContent = sub; frag.append(e); }
+    if (sense) { const e = document.createElement('sup'); e.textContent = sense === '-' ? '\u2212' : sense; frag.append(e); }
+    at = m.index + m[0].length;
+  }
+  frag.append(text.slice(at));
+  return frag;
+}
+
+// An operation's ITA symbol: the type (before the first space or parenthesis) typeset, the location as written.
+function typesetOp(text) {
+  const cut = text.search(/[ (]/);
+  const frag = typeset(cut < 0 ? text : text.slice(0, cut), true);
+  if (cut >= 0) frag.append(text.slice(cut));
+  return frag;
+}
+
+const originalName = (o) => (o.userData && o.userData.name) || o.name;
+
+function cssColor(c) {
+  if (typeof c === 'string') return c;
+  if (Array.isArray(c) && c.length >= 3) {
+    // Linear RGB (glTF) -> sRGB for CSS.
+    const col = new Color().setRGB(c[0], c[1], c[2], 'srgb-linear');
+    const alpha = c.length > 3 ? c[3] : 1;
+    return `rgba(${Math.round(col.r * 255)},${Math.round(col.g * 255)},${Math.round(col.b * 255)},${alpha})`;
+  }
+  return '#888';
+}
+
+function legendEntries(sceneExtras, json) {
+  const legend = sceneExtras && sceneExtras.legend;
+  const entries = [];
+  if (Array.isArray(legend)) {
+    for (const e of legend) {
+      if (!e || typeof e !== 'object') continue;
+      entries.push({ label: e.label || e.name || e.kind || '', color: e.color, symbol: e.symbol || '' });
+    }
+  } else if (legend && typeof legend === 'object') {
+    for (const [k, v] of Object.entries(legend)) {
+      if (v && typeof v === 'object' && !Array.isArray(v)) entries.push({ label: v.label || k, color: v.color, symbol: v.symbol || '' });
+      else entries.push({ label: k, color: v, symbol: '' });
+    }
+  } else {
+    // No legend in the file: the named materials are the next best thing.
+    for (const m of json.materials || []) {
+      if (!m.name) continue;
+      const f = (m.pbrMetallicRoughness && m.pbrMetallicRoughness.baseColorFactor) || [1, 1, 1, 1];
+      entries.push({ label: m.name, color: f, symbol: '' });
+    }
+  }
+  return entries;
+}
+
+function main() {
+  for (const el of document.querySelectorAll('.sgv-sym')) el.replaceChildren(typeset(el.textContent));
+  const viewport = $('sgv-viewport');
+  const canvas = $('sgv-canvas');
+  const status = $('sgv-status');
+  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: false });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.outputColorSpace = SRGBColorSpace;
+
+  const scene = new Scene();
+  scene.background = new Color(0xf6f7f9);
+  // Plain lights (an environment map costs seconds of shader work in software WebGL): a sky/ground fill, a
+  // soft ambient, a key light over the viewer's shoulder (it follows the camera) and a rim light.
+  scene.add(new HemisphereLight(0xffffff, 0xb8bcc6, 1.6));
+  scene.add(new AmbientLight(0xffffff, 0.35));
+  const key = new DirectionalLight(0xffffff, 2.2);
+  const rim = new DirectionalLight(0xffffff, 0.8);
+  const lightTarget = new Object3D();
+  scene.add(lightTarget);
+  key.target = lightTarget;
+  rim.target = lightTarget;
+
+  const persp = new PerspectiveCamera(35, 1, 0.01, 1000);
+  const ortho = new OrthographicCamera(-1, 1, 1, -1, -1000, 1000);
+  scene.add(persp, ortho); // so that the lights they carry take part
+  let camera = persp;
+  let controls = null;
+  let needsRender = true;
+  let halfHeight = 1; // of the orthographic frustum, set by fit()
+  const center = new Vector3();
+  let radius = 1;
+
+  function resize() {
+    const w = Math.max(1, viewport.clientWidth);
+    const h = Math.max(1, viewport.clientHeight);
+    renderer.setSize(w, h, false);
+    needsRender = true;
+    persp.aspect = w / h;
+    persp.updateProjectionMatrix();
+    const aspect = w / h;
+    ortho.left = -halfHeight * aspect;
+    ortho.right = halfHeight * aspect;
+    ortho.top = halfHeight;
+    ortho.bottom = -halfHeight;
+    ortho.updateProjectionMatrix();
+  }
+  new ResizeObserver(resize).observe(viewport);
+
+  const mixer = new AnimationMixer(scene);
+  const state = { ready: false, ops: [], current: -1, action: null, playing: false, view: 'default', layers: {} };
+  let basis = [new Vector3(1, 0, 0), new Vector3(0, 0, -1), new Vector3(0, 1, 0)];
+
+  function setControls(up) {
+    if (controls) controls.dispose();
+    camera.up.copy(up);
+    controls = new OrbitControls(camera, canvas);
+    controls.enableDamping = true;
+    controls.dampingFactor = 0.12;
+    controls.target.copy(center);
+    controls.update();
+    controls.addEventListener('change', () => { needsRender = true; });
+  }
+
+  // Views: the default oblique view, along a, b, c (perspective) and the ITA projection along c
+  // (orthographic, a pointing down and b to the right as in the International Tables' diagrams).
+  function view(name) {
+    const [a, b, c] = basis.map((v) => v.clone().normalize());
+    let dir; let up; let useOrtho = false;
+    switch (name) {
+      case 'a': dir = a.clone(); up = c.clone(); break;
+      case 'b': dir = b.clone(); up = c.clone(); break;
+      case 'c': dir = c.clone(); up = a.clone().negate(); break;
+      case 'itc': dir = c.clone(); up = a.clone().negate(); useOrtho = true; break;
+      default:
+        name = 'default';
+        dir = a.clone().multiplyScalar(1.0).addScaledVector(b, 0.38).addScaledVector(c, 0.42).normalize();
+        up = c.clone();
+    }
+    // Keep `up` perpendicular to the viewing direction (oblique cells).
+    up.addScaledVector(dir, -up.dot(dir)).normalize();
+    camera = useOrtho ? ortho : persp;
+    const dist = radius / Math.sin((persp.fov * Math.PI) / 360) * 1.05;
+    camera.position.copy(center).addScaledVector(dir, useOrtho ? radius * 4 : dist);
+    camera.zoom = 1;
+    halfHeight = radius * 1.05;
+    persp.near = Math.max(dist / 100, 0.001);
+    persp.far = dist * 10 + radius * 10;
+    ortho.near = -radius * 20; ortho.far = radius * 20;
+    resize();
+    camera.lookAt(center);
+    camera.add(key, rim); // in camera space: key light above right of the viewer, rim light from behind
+    key.position.set(radius, radius * 1.4, 0);
+    rim.position.set(-radius, radius * 0.6, -radius * 5);
+    lightTarget.position.copy(center);
+    setControls(up);
+    state.view = name;
+    for (const el of document.querySelectorAll('[data-sgv-view]')) el.setAttribute('aria-pressed', String(el.dataset.sgvView === name));
+    render();
+  }
+
+  function render() { // now (the test hook relies on it), and again on the next frame
+    renderer.render(scene, camera);
+    needsRender = true;
+  }
+
+  // --- operations ---
+  const playBtn = $('sgv-play');
+  const scrub = $('sgv-scrub');
+  const timeLabel = $('sgv-time');
+  const loopBox = $('sgv-loop');
+  const opTitle = $('sgv-op-title');
+  let highlighted = [];
+
+  function setHighlight(objects) {
+    for (const h of highlighted) h.material.emissive.copy(h.saved.color), h.material.emissiveIntensity = h.saved.intensity;
+    highlighted = [];
+    for (const root of objects) {
+      root.traverse((o) => {
+        if (!o.isMesh || !o.material || !o.material.emissive) return;
+        // Each highlighted mesh gets its own material so that other users of the material stay as they are.
+        if (!o.userData.sgvOwnMaterial) { o.material = o.material.clone(); o.userData.sgvOwnMaterial = true; }
+        highlighted.push({ material: o.material, saved: { color: o.material.emissive.clone(), intensity: o.material.emissiveIntensity } });
+        o.material.emissive.set(0xffb000);
+        o.material.emissiveIntensity = 0.9;
+      });
+    }
+  }
+
+  function updateTimeUi() {
+    const a = state.action;
+    const d = a ? a.getClip().duration : 0;
+    const t = a ? Math.min(a.time, d) : 0;
+    scrub.max = String(d || 1);
+    scrub.value = String(t);
+    timeLabel.textContent = `${t.toFixed(2)} / ${d.toFixed(2)} s`;
+    playBtn.textContent = state.playing ? 'Pause' : 'Play';
+    playBtn.setAttribute('aria-pressed', String(state.playing));
+  }
+
+  function select(key, { autoplay = true } = {}) {
+    const i = typeof key === 'number' ? key : state.ops.findIndex((o) => o.xyz === key || o.name === key);
+    if (i < 0 || i >= state.ops.length) throw new Error(`no operation ${key}`);
+    const op = state.ops[i];
+    mixer.stopAllAction();
+    const action = mixer.clipAction(op.clip);
+    action.reset();
+    action.setLoop(loopBox.checked ? LoopRepeat : LoopOnce, Infinity);
+    action.clampWhenFinished = true;
+    action.play();
+    state.action = action;
+    state.current = i;
+    state.playing = autoplay;
+    action.paused = !autoplay;
+    mixer.update(0);
+    for (const el of document.querySelectorAll('[data-sgv-op]')) el.setAttribute('aria-pressed', String(Number(el.dataset.index) === i));
+    opTitle.textContent = '';
+    const ita = document.createElement('span');
+    ita.className = 'sgv-op-ita';
+    ita.append(typesetOp(op.ita));
+    opTitle.append(ita, `  ·  ${op.xyz}`);
+    setHighlight(op.element);
+    updateTimeUi();
+    render();
+  }
+
+  function setTime(t) {
+    if (!state.action) throw new Error('no operation chosen');
+    state.action.paused = false;
+    state.action.time = Math.max(0, Math.min(t, state.action.getClip().duration));
+    mixer.update(0);
+    state.action.paused = true;
+    state.playing = false;
+    updateTimeUi();
+    render();
+  }
+
+  function play() {
+    if (!state.action) { if (state.ops.length) select(0); return; }
+    const a = state.action;
+    if (a.time >= a.getClip().duration - 1e-6 && !loopBox.checked) { a.reset(); a.play(); }
+    a.paused = false;
+    a.enabled = true;
+    state.playing = true;
+    updateTimeUi();
+  }
+  function pause() {
+    if (state.action) state.action.paused = true;
+    state.playing = false;
+    updateTimeUi();
+  }
+
+  playBtn.addEventListener('click', () => (state.playing ? pause() : play()));
+  scrub.addEventListener('input', () => { if (state.action) setTime(Number(scrub.value)); });
+  loopBox.addEventListener('change', () => { if (state.action) state.action.setLoop(loopBox.checked ? LoopRepeat : LoopOnce, Infinity); });
+  mixer.addEventListener('finished', () => { state.playing = false; updateTimeUi(); });
+
+  // --- layers ---
+  const layerNodes = {};
+  function setLayer(name, visible) {
+    const obj = layerNodes[name];
+    if (!obj) throw new Error(`no layer ${name}`);
+    obj.visible = visible;
+    state.layers[name] = visible;
+    const box = document.querySelector(`[data-sgv-layer="${CSS.escape(name)}"] input`);
+    if (box) box.checked = visible;
+    render();
+  }
+
+  for (const el of document.querySelectorAll('[data-sgv-view]')) el.addEventListener('click', () => view(el.dataset.sgvView));
+
+  // --- load the model carried by the page ---
+  const modelEl = $('sgv-model');
+  const loader = new GLTFLoader();
+  loader.setDRACOLoader(new InlineDracoLoader());
+  const bytes = bytesFromBase64(modelEl.textContent);
+  loader.parse(bytes.buffer, '', (gltf) => {
+    const json = gltf.parser.json;
+    const sceneExtras = ((json.scenes && json.scenes[json.scene || 0] || {}).extras || {}).sgv || {};
+    if (Array.isArray(sceneExtras.basis) && sceneExtras.basis.length === 3) {
+      basis = sceneExtras.basis.map((v) => new Vector3(v[0], v[1], v[2]));
+    }
+    const root = gltf.scene;
+    scene.add(root);
+
+    // node index -> object, for moving_nodes / element_nodes
+    const byNode = new Map();
+    root.traverse((o) => {
+      const m = gltf.parser.associations.get(o);
+      if (m && m.nodes !== undefined) byNode.set(m.nodes, o);
+    });
+
+    // Layers: the scene's top-level nodes.
+    const layerList = $('sgv-layers');
+    const tops = [...root.children].sort((x, y) => {
+      const ix = LAYER_ORDER.indexOf(originalName(x)); const iy = LAYER_ORDER.indexOf(originalName(y));
+      return (ix < 0 ? 99 : ix) - (iy < 0 ? 99 : iy);
+    });
+    for (const o of tops) {
+      const name = originalName(o);
+      if (!name || layerNodes[name]) continue;
+      layerNodes[name] = o;
+      state.layers[name] = o.visible;
+      const label = document.createElement('label');
+      label.className = 'sgv-layer';
+      label.dataset.sgvLayer = name;
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.checked = o.visible;
+      box.addEventListener('change', () => setLayer(name, box.checked));
+      const span = document.createElement('span');
+      span.textContent = LAYER_LABEL[name] || name;
+      label.append(box, span);
+      layerList.append(label);
+    }
+    if (!tops.length) layerList.textContent = 'No layers.';
+
+    // Legend.
+    const legendEl = $('sgv-legend');
+    const entries = legendEntries(sceneExtras, json);
+    for (const e of entries) {
+      const li = document.createElement('li');
+      const sw = document.createElement('span');
+      sw.className = 'sgv-swatch';
+      sw.style.background = cssColor(e.color);
+      const text = document.createElement('span');
+      text.textContent = e.symbol ? `${e.symbol}  ${e.label}` : e.label;
+      li.append(sw, text);
+      legendEl.append(li);
+    }
+    if (!entries.length) $('sgv-legend-box').hidden = true;
+
+    // Operations: one animation each, in the file's order.
+    const opList = $('sgv-ops');
+    (json.animations || []).forEach((a, i) => {
+      const x = (a.extras && a.extras.sgv) || {};
+      const clip = gltf.animations[i];
+      const op = {
+        index: i, name: clip.name, clip, xyz: x.xyz || clip.name, ita: x.ita || clip.name, seitz: x.seitz || '',
+        element: (x.element_nodes || []).map((n) => byNode.get(n)).filter(Boolean),
+      };
+      state.ops.push(op);
+      const btn = document.createElement('button');
+      btn.type = 'button';
+      btn.className = 'sgv-op';
+      btn.dataset.sgvOp = op.xyz;
+      btn.dataset.index = String(i);
+      btn.setAttribute('aria-pressed', 'false');
+      btn.title = `${op.ita}\n${op.xyz}${op.seitz ? `\n${op.seitz}` : ''}`;
+      btn.setAttribute('aria-label', `${op.ita} (${op.xyz})`); // the exact symbol; the visible one is typeset
+      const sym = document.createElement('span');
+      sym.className = 'sgv-op-ita';
+      sym.append(typesetOp(op.ita));
+      const xyz = document.createElement('span');
+      xyz.className = 'sgv-op-xyz';
+      xyz.textContent = op.xyz;
+      btn.append(sym, xyz);
+      btn.addEventListener('click', () => select(i));
+      opList.append(btn);
+    });
+    $('sgv-op-count').textContent = String(state.ops.length);
+    if (!state.ops.length) { opList.textContent = 'This scene has no animations.'; $('sgv-player').hidden = true; }
+
+    const filter = $('sgv-filter');
+    filter.addEventListener('input', () => {
+      const q = filter.value.trim().toLowerCase();
+      for (const el of opList.querySelectorAll('[data-sgv-op]')) {
+        el.hidden = q !== '' && !el.textContent.toLowerCase().includes(q) && !el.dataset.sgvOp.toLowerCase().includes(q);
+      }
+    });
+
+    // Frame the scene at rest.
+    const box = new Box3().setFromObject(root);
+    if (box.isEmpty()) box.set(new Vector3(-1, -1, -1), new Vector3(1, 1, 1));
+    box.getCenter(center);
+    radius = Math.max(box.getSize(new Vector3()).length() / 2, 1e-3);
+    view('default');
+    status.hidden = true;
+    state.ready = true;
+    document.body.dataset.sgvReady = 'true';
+  }, (err) => {
+    status.textContent = `Could not read the model: ${err && err.message ? err.message : err}`;
+    status.classList.add('sgv-error');
+    console.error(err);
+  });
+
+  // Draw only when something changed (playing, the camera moving, a toggle): an idle page costs nothing.
+  let last = performance.now();
+  renderer.setAnimationLoop((now) => {
+    const dt = Math.min((now - last) / 1000, 0.1);
+    last = now;
+    let dirty = needsRender;
+    if (state.playing) { mixer.update(dt); updateTimeUi(); dirty = true; }
+    if (controls && controls.update()) dirty = true;
+    if (dirty) { needsRender = false; renderer.render(scene, camera); }
+  });
+
+  window.sgv = {
+    get ready() { return state.ready; },
+    get ops() { return state.ops.map((o) => ({ name: o.name, xyz: o.xyz, ita: o.ita, duration: o.clip.duration })); },
+    get layers() { return { ...state.layers }; },
+    get current() { return state.current; },
+    get currentView() { return state.view; },
+    select: (key, opts) => select(key, opts), setTime, play, pause, setLayer, view, render,
+  };
+}
+
+main();

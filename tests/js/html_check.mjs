@@ -1,0 +1,268 @@
+// Opens sgv's HTML pages in a real browser (Debian's Chromium, headless, software WebGL through SwiftShader,
+// driven by npm playwright-core) and checks what issue 7 asks of them:
+//   - no request leaves the page: every request is recorded; only the page's own file:// URL, data: and blob:
+//     are allowed (with --http, the page is also served from a local static server: only the page's URL);
+//   - no console error and no uncaught exception;
+//   - the canvas is not blank (distinct colours and non-background pixels of a screenshot);
+//   - every operation is offered: one [data-sgv-op] per animation of the GLB inside the page, in order, carrying
+//     the animation's extras.sgv.xyz (and, with --expect-ops N, N of them: the group's order);
+//   - choosing an operation (a real click) selects it, and its animation changes the picture (time set to the
+//     start and to the end through the page's test hook window.sgv); play advances the time; the scrubber seeks;
+//   - one toggle per top-level layer node, and hiding a layer changes the picture, showing it restores it;
+//   - the views along a, b, c and the ITA projection render.
+// Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
+// Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-draco] [--http] PAGE.html ...
+import fs from 'node:fs';
+import http from 'node:http';
+import os from 'node:os';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+import { pathToFileURL } from 'node:url';
+
+const require = createRequire(import.meta.url);
+const { chromium } = require('playwright-core');
+
+const CHROMIUM = '/usr/bin/chromium';
+const args = process.argv.slice(2);
+const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectDraco: false, http: false, pages: [] };
+for (let i = 0; i < args.length; i++) {
+  const a = args[i];
+  if (a === '--artifacts') opt.artifacts = args[++i];
+  else if (a === '--expect-ops') opt.expectOps = Number(args[++i]);
+  else if (a === '--expect-draco') opt.expectDraco = true;
+  else if (a === '--http') opt.http = true;
+  else if (a.startsWith('--')) { console.error(`html_check: unknown option ${a}`); process.exit(2); }
+  else opt.pages.push(a);
+}
+if (!opt.pages.length) { console.error('usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-draco] [--http] PAGE.html ...'); process.exit(2); }
+if (!fs.existsSync(CHROMIUM)) { console.error(`html_check: ${CHROMIUM} is missing (scripts/install-deps.sh installs Debian's chromium)`); process.exit(1); }
+
+class CheckError extends Error {}
+function check(cond, what) { if (!cond) throw new CheckError(what); }
+
+// The GLB inside the page, read here independently of the page's own code.
+function glbOfPage(html) {
+  const m = html.match(/<script type="application\/octet-stream" id="sgv-model">([A-Za-z0-9+/=\s]*)<\/script>/);
+  check(m, 'the page carries no <script id="sgv-model"> with base64 data');
+  const glb = Buffer.from(m[1], 'base64');
+  check(glb.readUInt32LE(0) === 0x46546c67 && glb.readUInt32LE(4) === 2, 'the embedded model is not a GLB 2.0');
+  check(glb.readUInt32LE(8) === glb.length, 'the embedded GLB length field does not match its size');
+  const jsonLength = glb.readUInt32LE(12);
+  return { bytes: glb.length, json: JSON.parse(glb.subarray(20, 20 + jsonLength).toString('utf8')) };
+}
+
+// Pixel statistics of a PNG, decoded by the browser itself (a data: URL, which the page allows).
+async function pixelStats(page, png, other) {
+  return page.evaluate(async ([a, b]) => {
+    async function pixels(b64) {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width; c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    }
+    const p = await pixels(a);
+    const counts = new Map();
+    for (let i = 0; i < p.length; i += 4) {
+      const k = (p[i] << 16) | (p[i + 1] << 8) | p[i + 2];
+      counts.set(k, (counts.get(k) || 0) + 1);
+    }
+    let bg = 0; let bgCount = -1;
+    for (const [k, n] of counts) if (n > bgCount) { bg = k; bgCount = n; }
+    const br = bg >> 16; const bgG = (bg >> 8) & 255; const bb = bg & 255;
+    let foreground = 0;
+    for (let i = 0; i < p.length; i += 4) {
+      if (Math.abs(p[i] - br) + Math.abs(p[i + 1] - bgG) + Math.abs(p[i + 2] - bb) > 24) foreground++;
+    }
+    const out = { pixels: p.length / 4, distinct: counts.size, foreground };
+    if (b) {
+      const q = await pixels(b);
+      let changed = 0;
+      if (q.length !== p.length) changed = -1;
+      else for (let i = 0; i < p.length; i += 4) {
+        if (Math.abs(p[i] - q[i]) + Math.abs(p[i + 1] - q[i + 1]) + Math.abs(p[i + 2] - q[i + 2]) > 24) changed++;
+      }
+      out.changed = changed;
+    }
+    return out;
+  }, [png.toString('base64'), other ? other.toString('base64') : null]);
+}
+
+async function checkPage(context, file, serverUrl) {
+  const html = fs.readFileSync(file, 'utf8');
+  const { bytes, json } = glbOfPage(html);
+  const animations = json.animations || [];
+  const scene0 = (json.scenes || [])[json.scene || 0] || {};
+  const topNames = (scene0.nodes || []).map((i) => json.nodes[i].name).filter(Boolean);
+  const usesDraco = (json.extensionsUsed || []).includes('KHR_draco_mesh_compression');
+  if (opt.expectDraco) check(usesDraco, 'expected a model with KHR_draco_mesh_compression');
+  if (usesDraco) check(html.includes('id="sgv-draco-wasm"'), 'the model uses Draco but the page carries no decoder');
+
+  const name = path.basename(file, '.html');
+  const dir = path.join(opt.artifacts, name + (serverUrl ? '-http' : ''));
+  fs.mkdirSync(dir, { recursive: true });
+  const url = serverUrl || pathToFileURL(path.resolve(file)).href;
+  const page = await context.newPage();
+  const requests = []; const errors = [];
+  page.on('request', (r) => requests.push(r.url()));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`exception: ${e.message}`));
+  page.on('worker', (w) => w.on('console', (m) => { if (m.type() === 'error') errors.push(`worker console: ${m.text()}`); }));
+  const report = { page: file, url, glbBytes: bytes, pageBytes: fs.statSync(file).size, operations: animations.length };
+  try {
+    await page.goto(url, { waitUntil: 'load' });
+    await page.waitForFunction(() => (window.sgv && window.sgv.ready) || document.querySelector('.sgv-error'), null, { timeout: 120000 });
+    const failed = await page.$eval('#sgv-status', (el) => (el.classList.contains('sgv-error') ? el.textContent : ''));
+    check(!failed, `the page could not show its model: ${failed}`);
+    const canvas = page.locator('#sgv-canvas');
+    const shot = async (label) => {
+      await page.evaluate(() => window.sgv.render());
+      const png = await canvas.screenshot();
+      fs.writeFileSync(path.join(dir, `${label}.png`), png);
+      return png;
+    };
+    await page.screenshot({ path: path.join(dir, 'page.png') });
+
+    // Not blank.
+    const first = await shot('default');
+    const st = await pixelStats(page, first);
+    check(st.distinct >= 50 && st.foreground >= st.pixels * 0.01,
+      `the canvas looks blank: ${st.distinct} distinct colours, ${st.foreground} of ${st.pixels} pixels off the background`);
+    report.defaultView = st;
+
+    // Every operation offered, in the file's order, with its xyz.
+    const offered = await page.$$eval('[data-sgv-op]', (els) => els.map((e) => ({ xyz: e.dataset.sgvOp, text: e.textContent, label: e.getAttribute('aria-label') })));
+    check(offered.length === animations.length, `${offered.length} [data-sgv-op] elements for ${animations.length} animations`);
+    if (opt.expectOps !== null) check(offered.length === opt.expectOps, `${offered.length} operations offered, expected ${opt.expectOps}`);
+    animations.forEach((a, i) => {
+      const x = (a.extras && a.extras.sgv) || {};
+      if (x.xyz) check(offered[i].xyz === x.xyz, `operation ${i}: data-sgv-op="${offered[i].xyz}", the GLB says ${x.xyz}`);
+      // The visible label is typeset (bars, sub- and superscripts): compare it without '-', '_' and spaces; the
+      // accessible name carries the symbol exactly.
+      const label = x.ita || a.name;
+      const bare = (t) => t.replace(/[\s_\u2212-]/g, '');
+      check(bare(offered[i].text).includes(bare(label)), `operation ${i} is not labelled with "${label}": "${offered[i].text}"`);
+      check(offered[i].label === `${label} (${offered[i].xyz})`, `operation ${i}: aria-label "${offered[i].label}", expected "${label} (${offered[i].xyz})"`);
+    });
+    check(new Set(offered.map((o) => o.xyz)).size === offered.length, 'two operations carry the same data-sgv-op');
+
+    // Choosing an operation changes the picture: up to three non-identity ones, chosen by a real click.
+    const moving = animations.map((a, i) => ({ i, xyz: ((a.extras && a.extras.sgv) || {}).xyz || a.name }))
+      .filter((o) => o.xyz.replace(/\s/g, '') !== 'x,y,z');
+    const pick = [...new Set([moving[0], moving[Math.floor(moving.length / 2)], moving[moving.length - 1]].filter(Boolean))];
+    report.opsChecked = [];
+    for (const o of pick) {
+      const el = page.locator(`[data-sgv-op="${o.xyz.replace(/"/g, '\\"')}"]`);
+      await el.scrollIntoViewIfNeeded();
+      await el.click();
+      check(await page.evaluate(() => window.sgv.current) === o.i, `clicking ${o.xyz} did not select operation ${o.i}`);
+      check(await el.getAttribute('aria-pressed') === 'true', `clicking ${o.xyz} did not mark it as chosen`);
+      const duration = await page.evaluate(() => window.sgv.ops[window.sgv.current].duration);
+      await page.evaluate(() => window.sgv.setTime(0));
+      const s0 = await shot(`op${o.i}-start`);
+      await page.evaluate((d) => window.sgv.setTime(d), duration);
+      const s1 = await shot(`op${o.i}-end`);
+      const d = await pixelStats(page, s0, s1);
+      check(d.changed > d.pixels * 0.001, `operation ${o.xyz}: the picture at the end of its animation equals the start (${d.changed} pixels changed)`);
+      report.opsChecked.push({ xyz: o.xyz, changedPixels: d.changed });
+    }
+    if (moving.length) {
+      // Scrubber seeks, play advances, pause stops.
+      await page.$eval('#sgv-scrub', (s) => { s.value = String(Number(s.max) / 2); s.dispatchEvent(new Event('input')); });
+      const half = await page.$eval('#sgv-time', (e) => e.textContent);
+      check(/^\s*[0-9.]+ \//.test(half) && Number(half.split('/')[0]) > 0, `the scrubber did not seek: time shows "${half}"`);
+      await page.evaluate(() => window.sgv.setTime(0));
+      await page.click('#sgv-play');
+      await page.waitForFunction(() => Number(document.querySelector('#sgv-scrub').value) > 0, null, { timeout: 30000 });
+      await page.click('#sgv-play');
+      check(await page.$eval('#sgv-play', (b) => b.getAttribute('aria-pressed')) === 'false', 'pause did not stop the animation');
+      await page.evaluate(() => window.sgv.setTime(0));
+    }
+
+    // Layers: one toggle per top-level node; hiding one changes the picture, showing it again restores it.
+    const layers = await page.$$eval('[data-sgv-layer]', (els) => els.map((e) => e.dataset.sgvLayer));
+    check(layers.length === new Set(topNames).size && topNames.every((n) => layers.includes(n)),
+      `layer toggles [${layers}] do not match the top-level nodes [${topNames}]`);
+    await page.evaluate(() => { window.sgv.view('default'); });
+    const before = await shot('layers-all');
+    report.layersChecked = [];
+    for (const layer of layers) {
+      const box = page.locator(`[data-sgv-layer="${layer}"] input`);
+      await box.scrollIntoViewIfNeeded();
+      await box.click();
+      check(await page.evaluate((l) => window.sgv.layers[l], layer) === false, `unchecking ${layer} did not hide it`);
+      const hidden = await shot(`layer-${layer}-hidden`);
+      await box.click();
+      const again = await shot(`layer-${layer}-shown`);
+      const dh = await pixelStats(page, before, hidden);
+      const da = await pixelStats(page, before, again);
+      report.layersChecked.push({ layer, changedPixels: dh.changed });
+      // A layer may be invisible from this view (e.g. empty); the first layer with content must show a change.
+      check(da.changed <= da.pixels * 0.0005, `showing ${layer} again did not restore the picture (${da.changed} pixels differ)`);
+    }
+    check(report.layersChecked.length === 0 || report.layersChecked.some((l) => l.changedPixels > 0),
+      'hiding a layer never changed the picture');
+
+    // Views.
+    for (const v of ['a', 'b', 'c', 'itc']) {
+      await page.click(`[data-sgv-view="${v}"]`);
+      check(await page.evaluate(() => window.sgv.currentView) === v, `the view button ${v} did not switch the view`);
+      const s = await pixelStats(page, await shot(`view-${v}`));
+      check(s.foreground >= s.pixels * 0.005, `the view ${v} looks blank`);
+    }
+
+    // Requests: only the page itself, data: and blob:.
+    const pageUrl = url.split('#')[0];
+    const foreign = requests.filter((r) => r !== pageUrl && !r.startsWith('data:') && !r.startsWith('blob:'));
+    check(foreign.length === 0, `requests left the page: ${[...new Set(foreign)].slice(0, 5).join(', ')}`);
+    report.requests = requests.length;
+    check(errors.length === 0, `console errors: ${errors.slice(0, 5).join(' | ')}`);
+    return report;
+  } finally {
+    await page.close();
+  }
+}
+
+const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'sgv-html-check-'));
+let server = null;
+let status = 0;
+const context = await chromium.launchPersistentContext(userDataDir, {
+  executablePath: CHROMIUM,
+  headless: true,
+  viewport: { width: 1280, height: 800 },
+  args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+    '--disable-default-apps', '--disable-extensions'],
+});
+try {
+  for (const file of opt.pages) {
+    const runs = [null];
+    if (opt.http) {
+      const body = fs.readFileSync(file);
+      server = http.createServer((req, res) => {
+        if (req.url === '/page.html') { res.writeHead(200, { 'content-type': 'text/html; charset=utf-8' }); res.end(body); }
+        else { res.writeHead(404); res.end(); }
+      });
+      await new Promise((r) => server.listen(0, '127.0.0.1', r));
+      runs.push(`http://127.0.0.1:${server.address().port}/page.html`);
+    }
+    for (const serverUrl of runs) {
+      try {
+        const r = await checkPage(context, file, serverUrl);
+        console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
+          `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
+      } catch (e) {
+        status = 1;
+        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError ? e.message : e.stack}`);
+      }
+    }
+    if (server) { server.close(); server = null; }
+  }
+} finally {
+  await context.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+}
+process.exit(status);

@@ -1,0 +1,32 @@
+# Browser tests of the HTML pages (issue 7): Debian's Chromium driven by npm playwright-core
+# (tests/js/html_check.mjs), pages opened from file:// (and once from a local static server). They fail, never
+# skip, when chromium, node or the npm packages are missing. Screenshots: build/test-artifacts/html/.
+set(SGV_HTML_ARTIFACTS ${PROJECT_BINARY_DIR}/test-artifacts/html)
+set(_html_check ${PROJECT_SOURCE_DIR}/tests/js/html_check.mjs)
+
+# A page for any GLB (the synthetic ones below; sgv export writes pages from groups itself).
+add_executable(sgv_html_page ${CMAKE_CURRENT_LIST_DIR}/html_page.cpp)
+target_link_libraries(sgv_html_page PRIVATE sgv_exporters)
+
+# A hand-built GLB following issue 4's contract (P4, four operations), plain and Draco-compressed.
+add_test(NAME html_synthetic_glb
+  COMMAND ${SGV_NODE} ${PROJECT_SOURCE_DIR}/tests/js/synthetic_glb.mjs ${SGV_HTML_ARTIFACTS}/synthetic.glb)
+add_test(NAME html_synthetic_draco_glb
+  COMMAND ${SGV_NODE} ${SGV_NODE_MODULES}/@gltf-transform/cli/bin/cli.js draco
+          ${SGV_HTML_ARTIFACTS}/synthetic.glb ${SGV_HTML_ARTIFACTS}/synthetic-draco.glb)
+add_test(NAME html_synthetic_pages
+  COMMAND ${CMAKE_COMMAND} -E chdir ${SGV_HTML_ARTIFACTS} sh -c
+          "$<TARGET_FILE:sgv_html_page> synthetic.glb synthetic.html && $<TARGET_FILE:sgv_html_page> synthetic-draco.glb synthetic-draco.html")
+add_test(NAME html_browser_synthetic
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 4 --http
+          ${SGV_HTML_ARTIFACTS}/synthetic.html)
+add_test(NAME html_browser_synthetic_draco
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 4 --expect-draco
+          ${SGV_HTML_ARTIFACTS}/synthetic-draco.html)
+set_tests_properties(html_synthetic_glb PROPERTIES FIXTURES_SETUP html_glb LABELS html)
+set_tests_properties(html_synthetic_draco_glb PROPERTIES FIXTURES_REQUIRED html_glb FIXTURES_SETUP html_draco_glb
+                     LABELS html)
+set_tests_properties(html_synthetic_pages PROPERTIES FIXTURES_REQUIRED "html_glb;html_draco_glb"
+                     FIXTURES_SETUP html_pages LABELS html)
+set_tests_properties(html_browser_synthetic html_browser_synthetic_draco PROPERTIES
+                     FIXTURES_REQUIRED html_pages LABELS html TIMEOUT 300 RUN_SERIAL ON)
