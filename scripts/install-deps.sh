@@ -9,7 +9,7 @@ APT_PACKAGES=(
   libtinygltf-dev libdraco-dev libopenmesh-dev libsymspg-dev gemmi-dev tao-pegtl-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
-  blender chromium
+  blender python3-numpy chromium  # Blender's glTF importer needs numpy (not pulled in without recommends)
 )
 # Node.js and npm: Debian's, unless the machine already has a node (a newer one conflicts with Debian's npm).
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
