@@ -10,7 +10,7 @@
 // `moving_nodes`: world(end) = G * world(start), with G the operation `xyz` mapped through scenes[0].extras.sgv
 // `basis`/`origin` (tests/js/gltf_io.mjs). InstancedMesh objects must not mix instance handedness.
 // --print NAME prints start, end and expected matrices of that clip's moving nodes.
-// --same-as REF: every file draws the same meshes as REF (e.g. the default-profile export of the same scene): the
+// --same-as REF (a file, or a directory with files of the same names): every file draws the same meshes as REF (e.g. the default-profile export of the same scene): the
 // multiset of (primitive kind and index count, handedness, world-space bounding box) over all drawn copies, instances included, agrees.
 // Exit code: 0 all pass, 1 a check fails, 2 usage or a file that cannot be loaded.
 //
@@ -133,7 +133,12 @@ function sameCopies(a, b, tol) {
   }
   return null;
 }
-const reference = sameAs ? drawnCopies(await parse(sameAs)) : null;
+// REF may be a directory holding a file of the same name as each checked file.
+const referenceFor = async file => {
+  if (!sameAs) return null;
+  const ref = fs.statSync(sameAs).isDirectory() ? path.join(sameAs, path.basename(file)) : sameAs;
+  return drawnCopies(await parse(ref));
+};
 
 let passed = 0, failed = 0, broken = false;
 for (const file of files) {
@@ -158,6 +163,7 @@ for (const file of files) {
     for (let i = 0; i < o.count; ++i) { o.getMatrixAt(i, m); signs.add(Math.sign(m.determinant())); }
     if (signs.size > 1) problems.push(`InstancedMesh '${o.name}' mixes instance handedness`);
   });
+  const reference = await referenceFor(file);
   if (reference) {
     const diff = sameCopies(drawnCopies(gltf), reference, 1e-3);
     if (diff) problems.push(`not the same drawing as ${sameAs}: ${diff}`);

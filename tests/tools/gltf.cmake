@@ -39,3 +39,39 @@ add_test(NAME gltf_samples_blender
 set_tests_properties(gltf_samples_validator gltf_samples_three gltf_samples_blender PROPERTIES
                      FIXTURES_REQUIRED gltf_samples LABELS tools
                      ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
+
+# Real scenes: space groups built by the scene stage and written by the exporter (the code path of `sgv export`).
+add_executable(sgv_gltf_groups ${CMAKE_CURRENT_LIST_DIR}/gltf_groups.cpp)
+target_link_libraries(sgv_gltf_groups PRIVATE sgv_exporters sgv_scene)
+set(SGV_GLTF_GROUPS ${PROJECT_BINARY_DIR}/test-gltf-groups)
+set(SGV_GLTF_SPREAD 1 2 4 14 15 19 62 70 88 141 148 166 167 176 194 205 227 230)  # every crystal system
+add_test(NAME gltf_groups_write_default COMMAND $<TARGET_FILE:sgv_gltf_groups> ${SGV_GLTF_GROUPS}/default all)
+add_test(NAME gltf_groups_write_web
+         COMMAND $<TARGET_FILE:sgv_gltf_groups> ${SGV_GLTF_GROUPS}/web --profile web ${SGV_GLTF_SPREAD})
+set_tests_properties(gltf_groups_write_default gltf_groups_write_web PROPERTIES FIXTURES_SETUP gltf_groups
+                     LABELS tools)
+
+# Issue 4: all 230 groups in the default profile, 0 errors and 0 warnings (one Node process).
+add_test(NAME gltf_groups_validator_all COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_GLTF_GROUPS}/default)
+# The web-profile sample: validator, Draco decoded and compared with the default export's meshes.
+set(_web)
+set(_default)
+foreach(n ${SGV_GLTF_SPREAD})
+  list(APPEND _web ${SGV_GLTF_GROUPS}/web/${n}.glb)
+  list(APPEND _default ${SGV_GLTF_GROUPS}/default/${n}.glb)
+endforeach()
+add_test(NAME gltf_groups_validator_web
+         COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --source ${SGV_GLTF_GROUPS}/default ${_web})
+# three.js: every clip by name, each clip's moving nodes end at G * start; web files draw what the default ones do.
+add_test(NAME gltf_groups_three_default COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs ${_default})
+add_test(NAME gltf_groups_three_web
+         COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs --same-as ${SGV_GLTF_GROUPS}/default ${_web})
+# Debian's Blender 3.4: imports, one action per animated node of each animation, contract at the last frame.
+add_test(NAME gltf_groups_blender
+         COMMAND ${SGV_BLENDER} -b --factory-startup -noaudio
+                 --python ${PROJECT_SOURCE_DIR}/tests/tools/blender_import.py -- --max-checks 6
+                 ${SGV_GLTF_GROUPS}/default/14.glb ${SGV_GLTF_GROUPS}/default/166.glb
+                 ${SGV_GLTF_GROUPS}/default/227.glb)
+set_tests_properties(gltf_groups_validator_all gltf_groups_validator_web gltf_groups_three_default
+                     gltf_groups_three_web gltf_groups_blender PROPERTIES
+                     FIXTURES_REQUIRED gltf_groups LABELS tools TIMEOUT 600)
