@@ -113,7 +113,8 @@ std::vector<double> key_fractions(const Motion& m) {
 
 }  // namespace
 
-void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_start, const StructureInput* structure) {
+void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_start,
+                    const std::vector<DrawnAtom>& structure) {
   int parent = ctx.has_layer(Layer::Motif) ? ctx.layer(Layer::Motif) : ctx.add_node("operations", -1);
   int motif = ctx.meshes.at("motif proper");
   float duration = float(ctx.options.seconds_per_operation);
@@ -147,7 +148,14 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     int n_shape = ctx.add_node("op " + name + " shape", n_copy, hidden(), motif);
     std::vector<int> moving{n_copy};
     std::vector<int> shown{n_shape};
-    (void)structure;
+    if (!structure.empty()) {
+      // The whole structure as one moving parent (one animated node per operation, never per atom).
+      int n_struct = ctx.add_node("op " + name + " structure", n_unpivot);
+      int n_struct_shape = ctx.add_node("op " + name + " structure shape", n_struct, hidden());
+      add_atom_nodes(ctx, structure, n_struct_shape, "op " + name + " ");
+      moving.push_back(n_struct);
+      shown.push_back(n_struct_shape);
+    }
 
     Animation anim;
     anim.name = name;

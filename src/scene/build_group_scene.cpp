@@ -171,9 +171,52 @@ Affine Context::to_scene(const Op& op) const {
 
 }  // namespace detail
 
+namespace detail {
+
+double atom_radius(const std::string& element) { return 0.35 * palette::element_style(element).covalent_radius + 0.1; }
+
+int atom_mesh(Context& ctx, const std::string& element) {
+  std::string key = "atom " + element;
+  return ctx.mesh("sphere " + key, [&] {
+    int mat;
+    auto it = ctx.materials.find(key);
+    if (it != ctx.materials.end()) {
+      mat = it->second;
+    } else {
+      Material m;
+      m.name = key;
+      m.base_color = palette::linear_color(palette::element_style(element).srgb);
+      ctx.scene.materials.push_back(m);
+      mat = int(ctx.scene.materials.size()) - 1;
+      ctx.materials[key] = mat;
+    }
+    return sphere_mesh("", mat, 1.0, 16);
+  });
+}
+
+void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
+  std::map<std::string, int> per_element;
+  for (const auto& a : atoms) {
+    auto it = per_element.find(a.element);
+    if (it == per_element.end()) {
+      int node = ctx.add_node(prefix + a.element, parent, {}, atom_mesh(ctx, a.element));
+      it = per_element.emplace(a.element, node).first;
+    }
+    double r = atom_radius(a.element);
+    Transform tr;
+    tr.translation = a.pos;
+    tr.scale = {r, r, r};
+    ctx.scene.nodes[it->second].instances.push_back(tr);
+    ctx.scene.nodes[it->second].instance_names.push_back(a.name);
+  }
+}
+
+}  // namespace detail
+
 namespace {
 
 using detail::Context;
+using detail::DrawnAtom;
 
 // A rod (the shared unit cylinder) from p to q as a TRS.
 Transform rod_between(const V3& p, const V3& q, double r) {
@@ -319,12 +362,6 @@ void add_vectors(Context& ctx, const SpaceGroup& group, const V3& centre) {
   }
 }
 
-struct DrawnAtom {
-  std::string element;
-  std::string name;
-  V3 pos;
-};
-
 std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s) {
   std::vector<DrawnAtom> out;
   auto [n1, n2, n3] = ctx.options.cells;
@@ -345,44 +382,6 @@ std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s)
         }
   }
   return out;
-}
-
-double atom_radius(const std::string& element) { return 0.35 * palette::element_style(element).covalent_radius + 0.1; }
-
-int atom_mesh(Context& ctx, const std::string& element) {
-  std::string key = "atom " + element;
-  return ctx.mesh("sphere " + key, [&] {
-    int mat;
-    auto it = ctx.materials.find(key);
-    if (it != ctx.materials.end()) {
-      mat = it->second;
-    } else {
-      Material m;
-      m.name = key;
-      m.base_color = palette::linear_color(palette::element_style(element).srgb);
-      ctx.scene.materials.push_back(m);
-      mat = int(ctx.scene.materials.size()) - 1;
-      ctx.materials[key] = mat;
-    }
-    return sphere_mesh("", mat, 1.0, 16);
-  });
-}
-
-// Atoms as one node per element (instances), under `parent`. Returns the nodes.
-void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
-  std::map<std::string, int> per_element;
-  for (const auto& a : atoms) {
-    auto it = per_element.find(a.element);
-    if (it == per_element.end()) {
-      int node = ctx.add_node(prefix + a.element, parent, {}, atom_mesh(ctx, a.element));
-      it = per_element.emplace(a.element, node).first;
-    }
-    double r = atom_radius(a.element);
-    Transform tr = at(a.pos);
-    tr.scale = {r, r, r};
-    ctx.scene.nodes[it->second].instances.push_back(tr);
-    ctx.scene.nodes[it->second].instance_names.push_back(a.name);
-  }
 }
 
 void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms) {
@@ -462,13 +461,15 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   if (ctx.has_layer(Layer::Motif)) add_motif_orbit(ctx, group, motif_proper, motif_improper, motif_start);
   if (ctx.has_layer(Layer::Cluster)) add_cluster(ctx, group, motif_proper, motif_improper, centre);
   if (ctx.has_layer(Layer::Vectors)) add_vectors(ctx, group, centre);
+  std::vector<DrawnAtom> drawn;  // the structure copy each animation moves (--animate structure)
   if (structure) {
     auto atoms = atoms_in_box(ctx, *structure);
-    if (ctx.has_layer(Layer::Atoms)) add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
+    if (ctx.has_layer(Layer::Atoms)) detail::add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
     if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms);
+    if (options.animate == AnimateWhat::Structure) drawn = std::move(atoms);
   }
   detail::add_elements(ctx, group, centre);
-  detail::add_animations(ctx, group, motif_start, structure);
+  detail::add_animations(ctx, group, motif_start, drawn);
 
   // Metadata contract (issue 4): scenes[0].extras.sgv.
   nlohmann::json sgv;

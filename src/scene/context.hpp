@@ -44,10 +44,19 @@ struct Context {
   geom::Affine to_scene(const Op& op) const;
 };
 
+struct DrawnAtom {
+  std::string element;
+  std::string name;
+  geom::V3 pos;  // scene
+};
+// Atoms as one node per element (instances of one sphere mesh), under `parent`, names prefix + element.
+void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix);
+
 // Builders of the parts (one file each).
 // With options.lattice_free, only the elements through `centre` (scene) are drawn.
 void add_elements(Context& ctx, const SpaceGroup& group, const geom::V3& centre);
+// `structure`: atoms moved as one copy per operation (empty: only the general element moves).
 void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,
-                    const StructureInput* structure);
+                    const std::vector<DrawnAtom>& structure);
 
 }  // namespace sgv::scene::detail

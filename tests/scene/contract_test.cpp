@@ -21,10 +21,11 @@ double scene_size(const nlohmann::json& sgv) {
   return s;
 }
 
-void check_contract(const SpaceGroup& g, const scene::SceneOptions& options) {
+void check_contract(const SpaceGroup& g, const scene::SceneOptions& options,
+                    const scene::StructureInput* structure = nullptr) {
   int hall = g.setting.hall_number;
   SCOPED_TRACE("hall " + std::to_string(hall));
-  scene::Scene s = scene::build_group_scene(g, options);
+  scene::Scene s = scene::build_group_scene(g, options, structure);
   const auto& sgv = s.extras.at("sgv");
   EXPECT_EQ(sgv.at("hall_number").get<int>(), hall);
   EXPECT_EQ(sgv.at("number").get<int>(), g.setting.number);
@@ -54,7 +55,7 @@ void check_contract(const SpaceGroup& g, const scene::SceneOptions& options) {
     EXPECT_NEAR(end, options.seconds_per_operation, 1e-6);
     auto w0 = test::world_matrices(s, a, 0.0);
     auto w1 = test::world_matrices(s, a, end);
-    ASSERT_FALSE(x.at("moving_nodes").empty());
+    ASSERT_EQ(x.at("moving_nodes").size(), structure && options.animate == scene::AnimateWhat::Structure ? 2u : 1u);
     for (int node : x.at("moving_nodes")) {
       ASSERT_LT(node, int(s.nodes.size()));
       double d = test::m4_maxdiff(w1[node], test::m4_mul(G, w0[node]));
@@ -95,6 +96,20 @@ TEST(SceneContract, VersorGroupsFromEveryCrystalSystem) {
   for (int hall : {1, 2, 6, 9, 18, 57, 81, 90, 108, 142, 163, 210, 275, 336, 360, 400, 430, 433, 434, 445, 458, 462,
                    477, 488, 501, 517, 525, 526, 529, 530})
     check_contract(make_space_group(hall), o);
+}
+
+// --animate structure: the whole structure moves as one parent node per operation, under the same contract.
+TEST(SceneContract, AnimatedStructure) {
+  scene::StructureInput diamond;
+  for (auto f : {std::array<double, 3>{0.125, 0.125, 0.125}, {0.875, 0.375, 0.375}})
+    diamond.atoms.push_back({"C", "C1", f});
+  scene::SceneOptions o;
+  o.animate = scene::AnimateWhat::Structure;
+  check_contract(make_space_group(525), o, &diamond);
+  scene::Scene s = scene::build_group_scene(make_space_group(525), o, &diamond);
+  // One animated transform node per operation, however many atoms: channels target only the motion node and
+  // the visibility switches.
+  for (const auto& a : s.animations) EXPECT_LE(a.channels.size(), 6u);
 }
 
 // A proper operation moves along its screw: halfway, the motion applied twice gives G (exact between keys).
