@@ -74,10 +74,12 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
     });
     return ctx.add_node("highlight " + name, parent, hidden(), mesh);
   }
+  V3 p0, p1;
+  bool line = m.kind != MotionKind::Inversion;
+  if (line && !clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) return -1;  // misses the box
   int node = ctx.add_node("highlight " + name, parent, hidden());
-  if (m.kind != MotionKind::Inversion) {
-    V3 p0, p1;
-    if (clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) {
+  if (line) {
+    {
       int rod = ctx.mesh("rod highlight", [&] { return cylinder_mesh("", ctx.material("highlight"), 10); });
       V3 d = p1 - p0;
       Transform tr;
@@ -86,8 +88,6 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
       double r = ctx.rod_radius * 2.0;
       tr.scale = {r, geom::norm(d), r};
       ctx.add_node("highlight axis " + name, node, tr, rod);
-    } else {
-      return -1;  // (the node stays, empty and hidden; harmless)
     }
   }
   if (m.kind == MotionKind::Inversion || m.kind == MotionKind::Rotoinversion) {

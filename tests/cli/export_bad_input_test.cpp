@@ -63,3 +63,66 @@ TEST(ExportBadInput, ExistingFileWithUnknownExtensionUntouched) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ExportBadInput, CellsZeroNegativeTooLargeAndUnknownLayer) {
+  fs::path d = fresh_dir("cells");
+  std::string out = (d / "out.glb").string();
+  expect_one_line_refusal(run("227 -o " + out + " --cells 0"), "--cells");
+  expect_one_line_refusal(run("227 -o " + out + " --cells -2"), "--cells");
+  expect_one_line_refusal(run("227 -o " + out + " --cells 1,x,1"), "--cells");
+  auto big = run("227 -o " + out + " --cells 1000");
+  expect_one_line_refusal(big, "at most");
+  auto huge = run("227 -o " + out + " --cells 80,80,80");
+  expect_one_line_refusal(huge, "limit");
+  expect_one_line_refusal(run("227 -o " + out + " --layers cell,mirrorz"), "mirrorz");
+  expect_one_line_refusal(run("227 -o " + out + " --animate everything"), "--animate");
+  EXPECT_TRUE(fs::is_empty(d));
+  fs::remove_all(d);
+}
+
+TEST(ExportBadInput, MissingOrUnwritableDirectory) {
+  fs::path d = fresh_dir("dir");
+  expect_one_line_refusal(run("227 -o " + (d / "no" / "such" / "out.glb").string()), "does not exist");
+  // A parent that is a file, not a directory (permission bits cannot be tested here: the tests may run as root).
+  fs::path file = d / "plain";
+  std::ofstream(file) << "x";
+  expect_one_line_refusal(run("227 -o " + (file / "out.glb").string()), "does not exist");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+  fs::remove_all(d);
+}
+
+TEST(ExportBadInput, ExistingGlbUntouchedOnBadGroup) {
+  fs::path d = fresh_dir("keepglb");
+  fs::path f = d / "scene.glb";
+  std::ofstream(f) << "precious";
+  expect_one_line_refusal(run("NoSuchGroup -o " + f.string()), "NoSuchGroup");
+  expect_one_line_refusal(run("227 -o " + f.string() + " --cells 0"), "--cells");
+  std::ifstream in(f);
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(content, "precious");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+  fs::remove_all(d);
+}
+
+// The good path writes a GLB whose JSON chunk carries the contract (magic "glTF", 192 animations for Fd-3m).
+TEST(Export, GroupPointGroupPlaneGroupWriteFiles) {
+  fs::path d = fresh_dir("good");
+  for (const std::string& args : {std::string("227"), std::string("--point-group m-3m"), std::string("--plane-group 11"),
+                                  std::string("--hall 1 --cells 2,1,1 --layers cell,motif")}) {
+    fs::path f = d / "out.glb";
+    auto r = run(args + " -o " + f.string());
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+    std::ifstream in(f, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    ASSERT_GT(bytes.size(), 20u) << args;
+    EXPECT_EQ(bytes.substr(0, 4), "glTF");
+    EXPECT_NE(bytes.find("\"moving_nodes\""), std::string::npos);
+    EXPECT_NE(bytes.find("\"basis\""), std::string::npos);
+    fs::remove(f);
+  }
+  fs::remove_all(d);
+}
+
+}  // namespace
