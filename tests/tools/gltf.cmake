@@ -40,19 +40,22 @@ set_tests_properties(gltf_samples_validator gltf_samples_three gltf_samples_blen
                      FIXTURES_REQUIRED gltf_samples LABELS tools
                      ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
 
-# Real scenes: space groups built by the scene stage and written by the exporter (the code path of `sgv export`).
-add_executable(sgv_gltf_groups ${CMAKE_CURRENT_LIST_DIR}/gltf_groups.cpp)
-target_link_libraries(sgv_gltf_groups PRIVATE sgv_exporters sgv_scene)
+# Real scenes: `sgv export` of space groups (standard settings, default options).
+set(SGV_EXPORT_GROUPS ${CMAKE_CURRENT_LIST_DIR}/export_groups.sh)
 set(SGV_GLTF_GROUPS ${PROJECT_BINARY_DIR}/test-gltf-groups)
 set(SGV_GLTF_SPREAD 1 2 4 14 15 19 62 70 88 141 148 166 167 176 194 205 227 230)  # every crystal system
-add_test(NAME gltf_groups_write_default COMMAND $<TARGET_FILE:sgv_gltf_groups> ${SGV_GLTF_GROUPS}/default all)
+add_test(NAME gltf_groups_write_default
+         COMMAND bash ${SGV_EXPORT_GROUPS} $<TARGET_FILE:sgv> ${SGV_GLTF_GROUPS}/default glb -- all)
 add_test(NAME gltf_groups_write_web
-         COMMAND $<TARGET_FILE:sgv_gltf_groups> ${SGV_GLTF_GROUPS}/web --profile web ${SGV_GLTF_SPREAD})
-set_tests_properties(gltf_groups_write_default gltf_groups_write_web PROPERTIES FIXTURES_SETUP gltf_groups
+         COMMAND bash ${SGV_EXPORT_GROUPS} $<TARGET_FILE:sgv> ${SGV_GLTF_GROUPS}/web glb --profile web -- ${SGV_GLTF_SPREAD})
+add_test(NAME gltf_groups_write_text
+         COMMAND bash ${SGV_EXPORT_GROUPS} $<TARGET_FILE:sgv> ${SGV_GLTF_GROUPS}/text gltf -- 62 227)
+set_tests_properties(gltf_groups_write_default gltf_groups_write_web gltf_groups_write_text PROPERTIES FIXTURES_SETUP gltf_groups
                      LABELS tools)
 
 # Issue 4: all 230 groups in the default profile, 0 errors and 0 warnings (one Node process).
-add_test(NAME gltf_groups_validator_all COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_GLTF_GROUPS}/default)
+add_test(NAME gltf_groups_validator_all COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_GLTF_GROUPS}/default
+                                                 --dir ${SGV_GLTF_GROUPS}/text)
 # The web-profile sample: validator, Draco decoded and compared with the default export's meshes.
 set(_web)
 set(_default)
@@ -63,7 +66,8 @@ endforeach()
 add_test(NAME gltf_groups_validator_web
          COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --source ${SGV_GLTF_GROUPS}/default ${_web})
 # three.js: every clip by name, each clip's moving nodes end at G * start; web files draw what the default ones do.
-add_test(NAME gltf_groups_three_default COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs ${_default})
+add_test(NAME gltf_groups_three_default COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs ${_default}
+                                                 ${SGV_GLTF_GROUPS}/text/227.gltf)
 add_test(NAME gltf_groups_three_web
          COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs --same-as ${SGV_GLTF_GROUPS}/default ${_web})
 # Debian's Blender 3.4: imports, one action per animated node of each animation, contract at the last frame.
