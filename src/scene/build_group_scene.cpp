@@ -509,6 +509,15 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
       legend.push_back({{"material", key}, {"color", palette::element_style(key.substr(5)).srgb}, {"alpha", 1.0},
                         {"meaning", "atoms of " + key.substr(5)}});
   sgv["legend"] = legend;
+  sgv["crystal_system"] = to_string(group.crystal_system);
+  // The operations again, in animation order: Blender's importer keeps scene extras but drops animation
+  // extras, and the add-on (tools/blender/sgv_blender.py) lists the operations from here.
+  nlohmann::json operations = nlohmann::json::array();
+  for (const auto& a : scene.animations) {
+    const nlohmann::json& e = a.extras["sgv"];
+    operations.push_back({{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
+  }
+  sgv["operations"] = operations;
   scene.extras["sgv"] = sgv;
   return scene;
 }
