@@ -30,3 +30,15 @@ set_tests_properties(html_synthetic_pages PROPERTIES FIXTURES_REQUIRED "html_glb
                      FIXTURES_SETUP html_pages LABELS html)
 set_tests_properties(html_browser_synthetic html_browser_synthetic_draco PROPERTIES
                      FIXTURES_REQUIRED html_pages LABELS html TIMEOUT 300 RUN_SERIAL ON)
+
+# The <model-viewer> example (samples/embed/, docs/embedding.md) on a local static server: every animation offered
+# by its exact name, the chosen one plays, the Draco decoder comes from the site, no request goes elsewhere.
+set(_embed_site ${PROJECT_BINARY_DIR}/test-artifacts/embed-site)
+add_test(NAME html_embed_site
+  COMMAND sh -c "bash '${PROJECT_SOURCE_DIR}/samples/embed/assemble.sh' '${_embed_site}' && cp '${SGV_HTML_ARTIFACTS}/synthetic.glb' '${SGV_HTML_ARTIFACTS}/synthetic-draco.glb' '${_embed_site}/'")
+add_test(NAME html_browser_embed
+  COMMAND ${SGV_NODE} ${PROJECT_SOURCE_DIR}/tests/js/embed_check.mjs --artifacts ${PROJECT_BINARY_DIR}/test-artifacts/embed
+          ${_embed_site} synthetic.glb synthetic-draco.glb)
+set_tests_properties(html_embed_site PROPERTIES FIXTURES_REQUIRED "html_glb;html_draco_glb" FIXTURES_SETUP html_embed
+                     LABELS html)
+set_tests_properties(html_browser_embed PROPERTIES FIXTURES_REQUIRED html_embed LABELS html TIMEOUT 300 RUN_SERIAL ON)
