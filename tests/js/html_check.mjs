@@ -106,6 +106,7 @@ async function checkPage(context, file, serverUrl) {
   fs.mkdirSync(dir, { recursive: true });
   const url = serverUrl || pathToFileURL(path.resolve(file)).href;
   const page = await context.newPage();
+  page.setDefaultTimeout(120000); // software WebGL draws a large scene in seconds per frame
   const requests = []; const errors = [];
   page.on('request', (r) => requests.push(r.url()));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
@@ -149,25 +150,43 @@ async function checkPage(context, file, serverUrl) {
     });
     check(new Set(offered.map((o) => o.xyz)).size === offered.length, 'two operations carry the same data-sgv-op');
 
-    // Choosing an operation changes the picture: up to three non-identity ones, chosen by a real click.
+    // Choosing an operation changes the picture: up to three non-identity ones, chosen by a real click. The
+    // picture part-way through the animation differs from the picture before the choice and from its own start.
+    // (The end may look like the start: the copy lands on a copy of the drawn orbit.)
     const moving = animations.map((a, i) => ({ i, xyz: ((a.extras && a.extras.sgv) || {}).xyz || a.name }))
       .filter((o) => o.xyz.replace(/\s/g, '') !== 'x,y,z');
     const pick = [...new Set([moving[0], moving[Math.floor(moving.length / 2)], moving[moving.length - 1]].filter(Boolean))];
     report.opsChecked = [];
+    // With many layers the moving copy can hide behind symbols and planes: watch it with the general element's
+    // layer alone (where the scene puts the moving copies and their highlights), as a user would.
+    const allLayers = await page.evaluate(() => window.sgv.layers);
+    const solo = 'motif' in allLayers;
+    if (solo) await page.evaluate((ls) => { for (const l of Object.keys(ls)) window.sgv.setLayer(l, l === 'motif'); }, allLayers);
     for (const o of pick) {
+      const unchosen = await shot(`op${o.i}-before`);
       const el = page.locator(`[data-sgv-op="${o.xyz.replace(/"/g, '\\"')}"]`);
       await el.scrollIntoViewIfNeeded();
       await el.click();
       check(await page.evaluate(() => window.sgv.current) === o.i, `clicking ${o.xyz} did not select operation ${o.i}`);
       check(await el.getAttribute('aria-pressed') === 'true', `clicking ${o.xyz} did not mark it as chosen`);
       const duration = await page.evaluate(() => window.sgv.ops[window.sgv.current].duration);
+      check(duration > 0, `operation ${o.xyz}: its animation has no duration`);
       await page.evaluate(() => window.sgv.setTime(0));
       const s0 = await shot(`op${o.i}-start`);
-      await page.evaluate((d) => window.sgv.setTime(d), duration);
-      const s1 = await shot(`op${o.i}-end`);
-      const d = await pixelStats(page, s0, s1);
-      check(d.changed > d.pixels * 0.001, `operation ${o.xyz}: the picture at the end of its animation equals the start (${d.changed} pixels changed)`);
-      report.opsChecked.push({ xyz: o.xyz, changedPixels: d.changed });
+      // Several moments: a copy shrinking through an inversion centre is small at some of them.
+      const dChoice = { changed: 0 }; const dMotion = { changed: 0 };
+      for (const f of [0.15, 0.4, 0.85]) {
+        await page.evaluate((t) => window.sgv.setTime(t), duration * f);
+        const s = await shot(`op${o.i}-at${f}`);
+        dChoice.changed = Math.max(dChoice.changed, (await pixelStats(page, unchosen, s)).changed);
+        dMotion.changed = Math.max(dMotion.changed, (await pixelStats(page, s0, s)).changed);
+      }
+      await page.evaluate((t) => window.sgv.setTime(t), duration);
+      await shot(`op${o.i}-end`);
+      // Rendering is deterministic (an unchanged scene gives 0 changed pixels), so a few dozen pixels are a change.
+      check(dChoice.changed >= 40, `operation ${o.xyz}: choosing it did not change the picture (${dChoice.changed} pixels)`);
+      check(dMotion.changed >= 40, `operation ${o.xyz}: its animation does not move anything (${dMotion.changed} pixels changed)`);
+      report.opsChecked.push({ xyz: o.xyz, changedByChoice: dChoice.changed, changedByMotion: dMotion.changed });
     }
     if (moving.length) {
       // Scrubber seeks, play advances, pause stops.
@@ -176,11 +195,13 @@ async function checkPage(context, file, serverUrl) {
       check(/^\s*[0-9.]+ \//.test(half) && Number(half.split('/')[0]) > 0, `the scrubber did not seek: time shows "${half}"`);
       await page.evaluate(() => window.sgv.setTime(0));
       await page.click('#sgv-play');
-      await page.waitForFunction(() => Number(document.querySelector('#sgv-scrub').value) > 0, null, { timeout: 30000 });
+      await page.waitForFunction(() => Number(document.querySelector('#sgv-scrub').value) > 0);
       await page.click('#sgv-play');
       check(await page.$eval('#sgv-play', (b) => b.getAttribute('aria-pressed')) === 'false', 'pause did not stop the animation');
       await page.evaluate(() => window.sgv.setTime(0));
     }
+
+    if (solo) await page.evaluate((ls) => { for (const [l, v] of Object.entries(ls)) window.sgv.setLayer(l, v); }, allLayers);
 
     // Layers: one toggle per top-level node; hiding one changes the picture, showing it again restores it.
     const layers = await page.$$eval('[data-sgv-layer]', (els) => els.map((e) => e.dataset.sgvLayer));

@@ -69,6 +69,7 @@ const materials = [
   { name: 'cell edges', pbrMetallicRoughness: { baseColorFactor: [0.1, 0.1, 0.12, 1], metallicFactor: 0, roughnessFactor: 1 } },
   { name: '4-fold axis', pbrMetallicRoughness: { baseColorFactor: [0.05, 0.2, 0.8, 1], metallicFactor: 0, roughnessFactor: 0.5 } },
   { name: 'mirror m', pbrMetallicRoughness: { baseColorFactor: [0.85, 0.1, 0.7, 0.35], metallicFactor: 0, roughnessFactor: 0.6 }, alphaMode: 'BLEND', doubleSided: true },
+  { name: 'highlight', pbrMetallicRoughness: { baseColorFactor: [1, 0.8, 0.1, 0.6], metallicFactor: 0, roughnessFactor: 0.5 }, emissiveFactor: [0.6, 0.45, 0], alphaMode: 'BLEND' },
 ];
 const meshes = [];
 const A = 4; // cell edge in scene units; a = +X, b = -Z, c = +Y (issue 4: c up, glTF Y-up)
@@ -78,6 +79,7 @@ const corners = []; for (const x of [0, A]) for (const y of [0, A]) for (const z
 const edges = []; for (let i = 0; i < 8; i++) for (let j = i + 1; j < 8; j++) if ([1, 2, 4].includes(i ^ j)) edges.push(i, j);
 const mCell = addMesh('cell edges', { pos: corners, nrm: [], idx: edges }, 1, 1);
 const mAxis = addMesh('4-fold axis', box(0, A / 2, 0, 0.12, A, 0.12), 2);
+const mHighlight = addMesh('highlight', box(0, A / 2, 0, 0.35, A * 1.02, 0.35), 4);
 const mPlane = addMesh('mirror plane', box(A / 2, A / 2, -A / 2, 0.01, A, A), 3);
 
 const nodes = [
@@ -85,12 +87,15 @@ const nodes = [
   { name: 'cell edges', mesh: mCell },                                    // 1
   { name: 'motif', children: [3, 4] },                                    // 2
   { name: 'motif 1', mesh: mMotif },                                      // 3
-  { name: 'moving copy', mesh: mMotif, rotation: [0, 0, 0, 1] },          // 4 (animated)
+  { name: 'moving copy', children: [9], rotation: [0, 0, 0, 1] },         // 4 (animated)
   { name: 'rotations', children: [6] },                                   // 5
   { name: 'rotation 4 0,0,z', mesh: mAxis },                              // 6
   { name: 'mirrors', children: [8] },                                     // 7
   { name: 'mirror m 1/2,y,z', mesh: mPlane },                             // 8
+  { name: 'moving copy shape', mesh: mMotif, scale: [0, 0, 0] },          // 9 (shown while an operation plays)
+  { name: 'highlight 4 0,0,z', mesh: mHighlight, scale: [0, 0, 0] },           // 10 (shown for 4+, 2, 4-)
 ];
+nodes[5].children.push(10);
 
 const ops = [
   { xyz: 'x,y,z', ita: '1', seitz: '{1|0}', turns: 0 },
@@ -107,11 +112,15 @@ const animations = ops.map((op) => {
   }
   const input = addAccessor(times, 'SCALAR', 5126, undefined, true);
   const output = addAccessor(rot, 'VEC4', 5126, undefined, false);
+  const shown = addAccessor([1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], 'VEC3', 5126, undefined, false);
+  // Like the scene builder: the copy and the element's highlight appear (STEP scale 1) while the animation plays.
+  const channels = [{ sampler: 0, target: { node: 4, path: 'rotation' } }, { sampler: 1, target: { node: 9, path: 'scale' } }];
+  if (op.turns) channels.push({ sampler: 1, target: { node: 10, path: 'scale' } });
   return {
     name: op.ita, // issue 4: named by the ITA symbol, unique
-    samplers: [{ input, output, interpolation: 'LINEAR' }],
-    channels: [{ sampler: 0, target: { node: 4, path: 'rotation' } }],
-    extras: { sgv: { xyz: op.xyz, ita: op.ita, seitz: op.seitz, moving_nodes: [4], element_nodes: op.turns ? [6] : [] } },
+    samplers: [{ input, output, interpolation: 'LINEAR' }, { input, output: shown, interpolation: 'STEP' }],
+    channels,
+    extras: { sgv: { xyz: op.xyz, ita: op.ita, seitz: op.seitz, moving_nodes: [4] } },
   };
 });
 
@@ -121,7 +130,7 @@ const json = {
   scenes: [{
     name: 'P4 (synthetic)', nodes: [0, 2, 5, 7],
     extras: { sgv: { basis: [[A, 0, 0], [0, 0, -A], [0, A, 0]], origin: [0, 0, 0], number: 75, hall_number: 349, hm: 'P4', geometric_symbol: '4̄',
-      legend: [{ label: 'general element', color: [0.9, 0.35, 0.05, 1] }, { label: '4-fold axis', color: [0.05, 0.2, 0.8, 1], symbol: '■' }, { label: 'mirror m', color: [0.85, 0.1, 0.7, 0.35] }] } },
+      legend: [{ meaning: 'general element', color: '#F0A030', alpha: 1 }, { meaning: '4-fold axis', color: '#2040E0', alpha: 1 }, { meaning: 'mirror plane m', color: '#FF00FF', alpha: 0.35 }] } },
   }],
   nodes, meshes, materials, accessors, bufferViews, animations,
   buffers: [{ byteLength: 0 }],

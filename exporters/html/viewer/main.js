@@ -5,7 +5,8 @@
 //
 // What it reads (issue 4's contract, docs/embedding.md):
 //   scenes[0].extras.sgv      basis (a, b, c in scene coordinates), origin, legend (optional)
-//   animations[i].extras.sgv  xyz, ita, moving_nodes, element_nodes (optional: nodes to highlight)
+//   animations[i].extras.sgv  xyz, ita, seitz (the operation's symmetry element is highlighted by the animation
+//                             itself: the scene keys a highlight node's scale)
 //   top-level nodes           the layers (cell, atoms, mirrors, ...), one toggle each
 //
 // Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render), used by
@@ -100,7 +101,7 @@ function legendEntries(sceneExtras, json) {
   if (Array.isArray(legend)) {
     for (const e of legend) {
       if (!e || typeof e !== 'object') continue;
-      entries.push({ label: e.label || e.name || e.kind || '', color: e.color, symbol: e.symbol || '' });
+      entries.push({ label: e.meaning || e.label || e.name || e.material || '', color: e.color, alpha: e.alpha, symbol: e.symbol || '' });
     }
   } else if (legend && typeof legend === 'object') {
     for (const [k, v] of Object.entries(legend)) {
@@ -229,23 +230,6 @@ function main() {
   const timeLabel = $('sgv-time');
   const loopBox = $('sgv-loop');
   const opTitle = $('sgv-op-title');
-  let highlighted = [];
-
-  function setHighlight(objects) {
-    for (const h of highlighted) h.material.emissive.copy(h.saved.color), h.material.emissiveIntensity = h.saved.intensity;
-    highlighted = [];
-    for (const root of objects) {
-      root.traverse((o) => {
-        if (!o.isMesh || !o.material || !o.material.emissive) return;
-        // Each highlighted mesh gets its own material so that other users of the material stay as they are.
-        if (!o.userData.sgvOwnMaterial) { o.material = o.material.clone(); o.userData.sgvOwnMaterial = true; }
-        highlighted.push({ material: o.material, saved: { color: o.material.emissive.clone(), intensity: o.material.emissiveIntensity } });
-        o.material.emissive.set(0xffb000);
-        o.material.emissiveIntensity = 0.9;
-      });
-    }
-  }
-
   function updateTimeUi() {
     const a = state.action;
     const d = a ? a.getClip().duration : 0;
@@ -278,13 +262,15 @@ function main() {
     ita.className = 'sgv-op-ita';
     ita.append(typesetOp(op.ita));
     opTitle.append(ita, `  ·  ${op.xyz}`);
-    setHighlight(op.element);
     updateTimeUi();
     render();
   }
 
   function setTime(t) {
     if (!state.action) throw new Error('no operation chosen');
+    // Seeking plays once (a repeating action would wrap t = duration round to the start); play() sets it back.
+    state.action.setLoop(LoopOnce, Infinity);
+    state.action.enabled = true;
     state.action.paused = false;
     state.action.time = Math.max(0, Math.min(t, state.action.getClip().duration));
     mixer.update(0);
@@ -297,7 +283,8 @@ function main() {
   function play() {
     if (!state.action) { if (state.ops.length) select(0); return; }
     const a = state.action;
-    if (a.time >= a.getClip().duration - 1e-6 && !loopBox.checked) { a.reset(); a.play(); }
+    a.setLoop(loopBox.checked ? LoopRepeat : LoopOnce, Infinity);
+    if (a.time >= a.getClip().duration - 1e-6) { a.reset(); a.play(); }
     a.paused = false;
     a.enabled = true;
     state.playing = true;
@@ -342,13 +329,6 @@ function main() {
     const root = gltf.scene;
     scene.add(root);
 
-    // node index -> object, for moving_nodes / element_nodes
-    const byNode = new Map();
-    root.traverse((o) => {
-      const m = gltf.parser.associations.get(o);
-      if (m && m.nodes !== undefined) byNode.set(m.nodes, o);
-    });
-
     // Layers: the scene's top-level nodes.
     const layerList = $('sgv-layers');
     const tops = [...root.children].sort((x, y) => {
@@ -382,6 +362,7 @@ function main() {
       const sw = document.createElement('span');
       sw.className = 'sgv-swatch';
       sw.style.background = cssColor(e.color);
+      if (typeof e.alpha === 'number' && e.alpha < 1) sw.style.opacity = String(Math.max(e.alpha, 0.35) + 0.25);
       const text = document.createElement('span');
       text.textContent = e.symbol ? `${e.symbol}  ${e.label}` : e.label;
       li.append(sw, text);
@@ -396,7 +377,6 @@ function main() {
       const clip = gltf.animations[i];
       const op = {
         index: i, name: clip.name, clip, xyz: x.xyz || clip.name, ita: x.ita || clip.name, seitz: x.seitz || '',
-        element: (x.element_nodes || []).map((n) => byNode.get(n)).filter(Boolean),
       };
       state.ops.push(op);
       const btn = document.createElement('button');
@@ -428,8 +408,9 @@ function main() {
       }
     });
 
-    // Frame the scene at rest.
-    const box = new Box3().setFromObject(root);
+    // Frame the cells (the cell layer) when there is one: symbols and arrows may reach far out of them.
+    const box = new Box3().setFromObject(layerNodes.cell || root);
+    if (box.isEmpty()) box.setFromObject(root);
     if (box.isEmpty()) box.set(new Vector3(-1, -1, -1), new Vector3(1, 1, 1));
     box.getCenter(center);
     radius = Math.max(box.getSize(new Vector3()).length() / 2, 1e-3);
