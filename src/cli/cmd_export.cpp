@@ -19,6 +19,7 @@
 #include "gltf/gltf_exporter.hpp"
 #define SGV_HAVE_GLTF 1
 #endif
+#include "html/html.hpp"
 
 namespace sgv::cli {
 
@@ -32,12 +33,21 @@ struct WriteSettings {
 using Writer = void (*)(const scene::Scene&, const std::string& path, const WriteSettings&);
 
 #ifdef SGV_HAVE_GLTF
-void write_gltf_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+exporters::GltfOptions gltf_options(const WriteSettings& w) {
   exporters::GltfOptions o = exporters::gltf_profile(w.profile);
   o.draco = o.draco || w.draco;
   o.instancing = o.instancing || w.instancing;
   o.quantize = o.quantize || w.quantize;
-  exporters::write_gltf(s, path, o);
+  return o;
+}
+
+// One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html, docs/embedding.md).
+void write_html_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w))));
+}
+
+void write_gltf_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+  exporters::write_gltf(s, path, gltf_options(w));
 }
 #endif
 
@@ -50,6 +60,7 @@ const Format kFormats[] = {
 #ifdef SGV_HAVE_GLTF
     {".glb", write_gltf_file},
     {".gltf", write_gltf_file},
+    {".html", write_html_file},
 #endif
     {nullptr, nullptr},
 };
@@ -180,7 +191,7 @@ void add_export_command(CLI::App& app) {
   sub->add_option("--point-group", o->point_group, "a crystallographic point group (HM or geometric symbol)");
   sub->add_option("--plane-group", o->plane_group, "a plane group 1..17");
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
-  sub->add_option("-o,--output", o->out, "output file: .glb or .gltf (+ .bin)")->required();
+  sub->add_option("-o,--output", o->out, "output file: .glb, .gltf (+ .bin) or .html (a self-contained page)")->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
   sub->add_option("--layers", o->layers,
                   "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
