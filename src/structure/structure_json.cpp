@@ -18,6 +18,9 @@ nlohmann::json structure_json(const Structure& s) {
   j["hm_full"] = t.hm_full;
   j["hall"] = t.hall;
   j["choice"] = t.choice;
+  j["geometric_symbol"] = s.group.geometric_symbol;
+  j["crystal_system"] = to_string(s.group.crystal_system);
+  j["point_group"] = s.group.point_group_hm;
   j["symmetry_from"] = s.symmetry_from;
   // x_listed = P x_file + p; identity when the file is exactly in the listed setting
   json P = json::array();
@@ -28,6 +31,9 @@ nlohmann::json structure_json(const Structure& s) {
   json ops = json::array();
   for (const auto& op : s.ops) ops.push_back(op.triplet());
   j["file_operations"] = ops;
+  json group_ops = json::array();  // the versor group's, in the file's setting
+  for (const auto& o : s.group.operations) group_ops.push_back(o.op.triplet());
+  j["operations"] = group_ops;
   json sites = json::array();
   for (const auto& a : s.sites)
     sites.push_back({{"label", a.label},

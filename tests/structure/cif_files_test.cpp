@@ -266,6 +266,9 @@ TEST(CifJson, AtomsOfOneCell) {
   EXPECT_EQ(si, 4);
   EXPECT_EQ(c, 4);
   EXPECT_EQ(j["file_operations"].size(), 96u);
+  EXPECT_EQ(j["operations"].size(), 96u);
+  EXPECT_EQ(j["crystal_system"], "cubic");
+  EXPECT_EQ(j["point_group"], "-43m");
 }
 
 }  // namespace
