@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "common/output_file.hpp"
 #include "sgv/scene/build.hpp"
+#include "sgv/structure/bonds.hpp"
 #include "sgv/structure/structure.hpp"
 #include "sgv/symmetry/plane_group.hpp"
 #include "sgv/symmetry/point_group.hpp"
@@ -125,7 +126,9 @@ std::array<int, 3> parse_cells(const std::string& text) {
 struct Opts {
   std::string group, point_group, cif, out, cells, layers, profile = "default", animate = "general";
   int hall = 0, plane_group = 0;
-  bool draco = false, instancing = false, quantize = false, one_cell = false;
+  std::string block;
+  bool draco = false, instancing = false, quantize = false, one_cell = false, no_bonds = false;
+  double bond_factor = 1.15;
   double seconds = 2.0;
 };
 
@@ -147,20 +150,24 @@ void run_export(const Opts& o) {
   int sources = !o.group.empty() + (o.hall != 0) + !o.point_group.empty() + (o.plane_group != 0);
   if (sources > 1) throw UserError("give one of GROUP, --hall, --point-group, --plane-group");
   if (sources == 0 && o.cif.empty()) throw UserError("export needs a GROUP, --hall N, --point-group, --plane-group or --cif");
+  if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
+  if (!o.block.empty() && o.cif.empty()) throw UserError("--block needs --cif FILE");
   if (so.animate == scene::AnimateWhat::Structure && o.cif.empty())
     throw UserError("--animate structure needs --cif FILE");
 
   // 2. The group (and structure).
   SpaceGroup g;
   std::unique_ptr<scene::StructureInput> structure;
+  std::unique_ptr<Structure> cif_structure;
   if (!o.cif.empty()) {
-    Structure s = load_structure(o.cif);
+    Structure s = load_structure(o.cif, o.block);
     for (const auto& w : s.warnings) std::fprintf(stderr, "sgv: warning: %s\n", w.c_str());
     if (sources > 0) throw UserError("--cif gives the group; do not also give GROUP, --hall or another group");
     g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
     structure = std::make_unique<scene::StructureInput>();
     structure->name = s.name;
-    for (const auto& a : s.atoms) structure->atoms.push_back({a.element, a.label, a.fract});
+    for (const auto& a : s.atoms) structure->atoms.push_back({a.element, a.label, a.fract, a.occupancy});
+    cif_structure = std::make_unique<Structure>(std::move(s));
   } else if (!o.group.empty()) {
     g = make_space_group(find_hall_number(o.group));
   } else if (o.hall != 0) {
@@ -173,7 +180,26 @@ void run_export(const Opts& o) {
     if (o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
     g = scene::plane_group_as_space_group(make_plane_group(o.plane_group));
   }
-  scene::check_scene_options(g, so, structure.get());
+  scene::check_scene_options(g, so, structure.get());  // refuses a block too large, before any layout
+  if (cif_structure) {
+    // The structure stage lays the atoms out in the block (boundary repeats as crystallographers draw cells)
+    // and finds the bonds from covalent radii; the scene draws them.
+    const auto& [n1, n2, n3] = so.cells;
+    std::vector<DisplayAtom> shown = display_atoms(*cif_structure, {n1, n2, n3});
+    structure->atoms.clear();
+    structure->placed = true;
+    for (const auto& d : shown) {
+      const Atom& a = cif_structure->atoms[d.atom];
+      structure->atoms.push_back({a.element, a.label + " [" + std::to_string(d.offset[0]) + "," +
+                                                 std::to_string(d.offset[1]) + "," + std::to_string(d.offset[2]) + "]",
+                                  d.fract, a.occupancy});
+    }
+    if (!o.no_bonds) {
+      BondOptions bo;
+      bo.factor = o.bond_factor;
+      for (const Bond& b : find_bonds(*cif_structure, shown, bo)) structure->bonds.push_back({b.a, b.b});
+    }
+  }
 
   // 3. Scene and file.
   scene::Scene s = scene::build_group_scene(g, so, structure.get());
@@ -196,6 +222,10 @@ void add_export_command(CLI::App& app) {
   sub->add_option("--layers", o->layers,
                   "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
                   "inversions,rotoinversions (default all)");
+  sub->add_option("--block", o->block, "with --cif: the data block to read (default: the first with atoms)");
+  sub->add_flag("--no-bonds", o->no_bonds, "with --cif: draw no bonds");
+  sub->add_option("--bond-factor", o->bond_factor,
+                  "with --cif: bonded when d <= factor * (r_a + r_b), covalent radii (default 1.15)");
   sub->add_flag("--elements-one-cell", o->one_cell, "symmetry elements of one cell only, atoms fill the block");
   sub->add_option("--profile", o->profile, "default (opens everywhere) or web (draco + instancing + quantize)");
   sub->add_flag("--draco", o->draco, "KHR_draco_mesh_compression");

@@ -3,6 +3,7 @@
 // animation per operation.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -74,7 +75,8 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
               n3 = std::size_t(std::max(o.cells[2], 0));
   std::size_t cells = n1 * n2 * n3;
   std::size_t ops = std::max<std::size_t>(group.operations.size(), 1);
-  std::size_t atoms = s ? s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1) : 0;
+  std::size_t atoms = !s ? 0 : s->placed ? s->atoms.size() + s->bonds.size() / 2
+                                        : s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
   std::size_t lattice = group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
   std::size_t edges = (n1 + 1) * (n2 + 1) + (n2 + 1) * (n3 + 1) + (n1 + 1) * (n3 + 1);
   std::size_t element_cells = o.elements_in_one_cell ? 1 : cells;
@@ -175,8 +177,16 @@ namespace detail {
 
 double atom_radius(const std::string& element) { return 0.35 * palette::element_style(element).covalent_radius + 0.1; }
 
-int atom_mesh(Context& ctx, const std::string& element) {
-  std::string key = "atom " + element;
+// Partial occupancy (a mixed or split site) is drawn translucent, with the occupancy as opacity.
+std::string occupancy_text(double occupancy) {
+  if (occupancy >= 1 - 1e-6) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " occupancy %.3g", occupancy);
+  return buf;
+}
+
+int atom_mesh(Context& ctx, const std::string& element, double occupancy) {
+  std::string key = "atom " + element + occupancy_text(occupancy);
   return ctx.mesh("sphere " + key, [&] {
     int mat;
     auto it = ctx.materials.find(key);
@@ -186,6 +196,10 @@ int atom_mesh(Context& ctx, const std::string& element) {
       Material m;
       m.name = key;
       m.base_color = palette::linear_color(palette::element_style(element).srgb);
+      if (occupancy < 1 - 1e-6) {
+        m.base_color.a = static_cast<float>(std::clamp(occupancy, 0.15, 1.0));
+        m.blend = true;
+      }
       ctx.scene.materials.push_back(m);
       mat = int(ctx.scene.materials.size()) - 1;
       ctx.materials[key] = mat;
@@ -197,10 +211,11 @@ int atom_mesh(Context& ctx, const std::string& element) {
 void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
   std::map<std::string, int> per_element;
   for (const auto& a : atoms) {
-    auto it = per_element.find(a.element);
+    std::string key = a.element + occupancy_text(a.occupancy);
+    auto it = per_element.find(key);
     if (it == per_element.end()) {
-      int node = ctx.add_node(prefix + a.element, parent, {}, atom_mesh(ctx, a.element));
-      it = per_element.emplace(a.element, node).first;
+      int node = ctx.add_node(prefix + key, parent, {}, atom_mesh(ctx, a.element, a.occupancy));
+      it = per_element.emplace(key, node).first;
     }
     double r = atom_radius(a.element);
     Transform tr;
@@ -364,6 +379,12 @@ void add_vectors(Context& ctx, const SpaceGroup& group, const V3& centre) {
 
 std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s) {
   std::vector<DrawnAtom> out;
+  if (s.placed) {  // laid out by the structure stage
+    for (const auto& a : s.atoms)
+      out.push_back({a.element, a.label.empty() ? a.element : a.label, ctx.to_scene(V3{a.fract[0], a.fract[1], a.fract[2]}),
+                     a.occupancy});
+    return out;
+  }
   auto [n1, n2, n3] = ctx.options.cells;
   const std::array<int, 3> n{n1, n2, n3};
   for (const auto& a : s.atoms) {
@@ -384,10 +405,15 @@ std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s)
   return out;
 }
 
-void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms) {
+void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms, const StructureInput& s) {
   int root = ctx.layer(Layer::Bonds);
   int cyl = ctx.mesh("rod bond", [&] { return cylinder_mesh("", ctx.material("bond"), 10); });
   int node = ctx.add_node("bonds", root, {}, cyl);
+  if (s.placed) {  // bonds from the structure stage (covalent radii, its cut-off factor)
+    for (auto [i, j] : s.bonds)
+      ctx.scene.nodes[node].instances.push_back(rod_between(atoms[i].pos, atoms[j].pos, ctx.rod_radius * 1.5));
+    return;
+  }
   // Spatial hash with cells of the longest possible bond.
   double maxr = 0;
   for (const auto& a : atoms) maxr = std::max(maxr, palette::element_style(a.element).covalent_radius);
@@ -465,7 +491,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   if (structure) {
     auto atoms = atoms_in_box(ctx, *structure);
     if (ctx.has_layer(Layer::Atoms)) detail::add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
-    if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms);
+    if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms, *structure);
     if (options.animate == AnimateWhat::Structure) drawn = std::move(atoms);
   }
   detail::add_elements(ctx, group, centre);
@@ -505,9 +531,12 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
     if (ctx.materials.count(std::string(e->key)))
       legend.push_back({{"material", e->key}, {"color", e->srgb}, {"alpha", e->alpha}, {"meaning", e->meaning}});
   for (const auto& [key, idx] : ctx.materials)
-    if (key.rfind("atom ", 0) == 0)
-      legend.push_back({{"material", key}, {"color", palette::element_style(key.substr(5)).srgb}, {"alpha", 1.0},
+    if (key.rfind("atom ", 0) == 0) {
+      std::string element = key.substr(5, key.find(' ', 5) - 5);
+      const Material& m = scene.materials[idx];
+      legend.push_back({{"material", key}, {"color", palette::element_style(element).srgb}, {"alpha", m.base_color.a},
                         {"meaning", "atoms of " + key.substr(5)}});
+    }
   sgv["legend"] = legend;
   sgv["crystal_system"] = to_string(group.crystal_system);
   // The operations again, in animation order: Blender's importer keeps scene extras but drops animation

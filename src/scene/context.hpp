@@ -48,6 +48,7 @@ struct DrawnAtom {
   std::string element;
   std::string name;
   geom::V3 pos;  // scene
+  double occupancy = 1;
 };
 // Atoms as one node per element (instances of one sphere mesh), under `parent`, names prefix + element.
 void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix);

@@ -35,10 +35,16 @@ struct StructureAtom {
   std::string element;  // "C", "Na", ...
   std::string label;    // "C1"
   std::array<double, 3> fract{};
+  double occupancy = 1;  // partial occupancy is drawn translucent
 };
 struct StructureInput {
   std::string name;
-  std::vector<StructureAtom> atoms;  // the full cell content (the asymmetric unit expanded)
+  // Either the full cell content (the asymmetric unit expanded; the builder repeats it over the block), or,
+  // with `placed`, the atoms already laid out in the block of cells (fract in [0, n], boundary repeats
+  // included) together with their bonds, as the structure stage computes them (display_atoms, find_bonds).
+  std::vector<StructureAtom> atoms;
+  bool placed = false;
+  std::vector<std::array<int, 2>> bonds;  // indices into `atoms` (used with `placed`)
 };
 
 enum class AnimateWhat { General, Structure };
