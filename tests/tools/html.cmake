@@ -42,3 +42,16 @@ add_test(NAME html_browser_embed
 set_tests_properties(html_embed_site PROPERTIES FIXTURES_REQUIRED "html_glb;html_draco_glb" FIXTURES_SETUP html_embed
                      LABELS html)
 set_tests_properties(html_browser_embed PROPERTIES FIXTURES_REQUIRED html_embed LABELS html TIMEOUT 300 RUN_SERIAL ON)
+
+# Pages written by `sgv export` itself: P2_1/c in the default profile, Pnma in the web profile (Draco decoder
+# inside the page); every operation of the group offered (orders from the International Tables: 4 and 8).
+add_test(NAME html_export_pages
+  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export 14 -o '${SGV_HTML_ARTIFACTS}/p2_1c.html' && '$<TARGET_FILE:sgv>' export 62 --profile web -o '${SGV_HTML_ARTIFACTS}/pnma-web.html'")
+add_test(NAME html_browser_export_p2_1c
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 4 ${SGV_HTML_ARTIFACTS}/p2_1c.html)
+add_test(NAME html_browser_export_pnma_web
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 8 --expect-draco
+          ${SGV_HTML_ARTIFACTS}/pnma-web.html)
+set_tests_properties(html_export_pages PROPERTIES FIXTURES_SETUP html_export LABELS html)
+set_tests_properties(html_browser_export_p2_1c html_browser_export_pnma_web PROPERTIES FIXTURES_REQUIRED html_export
+                     LABELS html TIMEOUT 600 RUN_SERIAL ON)
