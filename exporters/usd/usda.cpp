@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string_view>
 #include <stdexcept>
 
 #include "usd/usd.hpp"
@@ -23,7 +24,7 @@ struct Out {
   int depth = 0;
 
   void indent() { s.append(static_cast<size_t>(depth) * 4, ' '); }
-  void line(const std::string& text) {
+  void line(std::string_view text) {
     indent();
     s += text;
     s += '\n';
@@ -80,19 +81,38 @@ void put_tuple(std::string& s, const V& v, size_t n) {
   s += ')';
 }
 
-// "[(x, y, z), ...]" of the first n components of each element, each mapped by f.
+// One line "head[(x, y, z), ...]tail" of the first n components of each item mapped by f, appended in place
+// (the big arrays of a scene are written once, never copied).
 template <class C, class F>
-std::string tuple_list(const C& items, size_t n, F f) {
-  std::string s = "[";
+void mapped_tuple_array(Out& o, std::string_view head, const C& items, size_t n, F f, std::string_view tail = "") {
+  o.indent();
+  o.s += head;
+  o.s += '[';
   for (size_t i = 0; i < items.size(); ++i) {
-    if (i) s += ", ";
-    put_tuple(s, f(items[i]), n);
+    if (i) o.s += ", ";
+    put_tuple(o.s, f(items[i]), n);
   }
-  return s + "]";
+  o.s += ']';
+  o.s += tail;
+  o.s += '\n';
 }
 template <class C>
-std::string tuple_list(const C& items, size_t n) {
-  return tuple_list(items, n, [](const auto& x) { return x; });
+void tuple_array(Out& o, std::string_view head, const C& items, size_t n, std::string_view tail = "") {
+  mapped_tuple_array(o, head, items, n, [](const auto& x) -> const auto& { return x; }, tail);
+}
+// One line "head[v(0), v(1), ...]" of count integers.
+template <class F>
+void int_array(Out& o, std::string_view head, size_t count, F v) {
+  o.indent();
+  o.s += head;
+  o.s += '[';
+  char buf[24];
+  for (size_t i = 0; i < count; ++i) {
+    if (i) o.s += ", ";
+    auto r = std::to_chars(buf, buf + sizeof buf, v(i));
+    o.s.append(buf, r.ptr);
+  }
+  o.s += "]\n";
 }
 
 bool is_identifier(const std::string& k) {
@@ -439,15 +459,13 @@ struct Writer {
       const float width = 0.02f;
       const size_t nseg = mesh.indices.size() / 2;
       o.line("uniform token type = \"linear\"");
-      s = "int[] curveVertexCounts = [";
-      for (size_t i = 0; i < nseg; ++i) s += i ? ", 2" : "2";
-      o.line(s + "]");
+      int_array(o, "int[] curveVertexCounts = ", nseg, [](size_t) { return 2; });
       std::vector<scene::Vec3f> pts;
       for (auto i : mesh.indices) pts.push_back(mesh.positions[i]);
       s.clear();
       put_extent(s, pts, width / 2);
       o.line(s);
-      o.line("point3f[] points = " + tuple_list(pts, 3));
+      tuple_array(o, "point3f[] points = ", pts, 3);
       o.line("float[] widths = [" + num(width) + "] (");
       o.line("    interpolation = \"constant\"");
       o.line(")");
@@ -456,18 +474,14 @@ struct Writer {
       o.line(std::string("uniform bool doubleSided = ") + (mat.double_sided ? "1" : "0"));
       put_extent(s, mesh.positions, 0);
       o.line(s);
-      s = "int[] faceVertexCounts = [";
-      for (size_t i = 0; i < mesh.indices.size() / 3; ++i) s += i ? ", 3" : "3";
-      o.line(s + "]");
-      s = "int[] faceVertexIndices = [";
-      for (size_t i = 0; i < mesh.indices.size(); ++i) s += (i ? ", " : "") + std::to_string(mesh.indices[i]);
-      o.line(s + "]");
+      int_array(o, "int[] faceVertexCounts = ", mesh.indices.size() / 3, [](size_t) { return 3; });
+      int_array(o, "int[] faceVertexIndices = ", mesh.indices.size(), [&](size_t i) { return mesh.indices[i]; });
       if (!mesh.normals.empty()) {
-        o.line("normal3f[] normals = " + tuple_list(mesh.normals, 3) + " (");
+        tuple_array(o, "normal3f[] normals = ", mesh.normals, 3, " (");
         o.line("    interpolation = \"vertex\"");
         o.line(")");
       }
-      o.line("point3f[] points = " + tuple_list(mesh.positions, 3));
+      tuple_array(o, "point3f[] points = ", mesh.positions, 3);
       o.line("uniform token subdivisionScheme = \"none\"");
     }
     write_material_binding(mesh);
@@ -479,16 +493,14 @@ struct Writer {
     const std::string proto = usd_identifier(mesh.name.empty() ? "mesh" : mesh.name);
     o.open("def PointInstancer " + usd_string(name));
     const auto& inst = node.instances;
-    o.line("point3f[] positions = " + tuple_list(inst, 3, [](const scene::Transform& t) -> const scene::Vec3d& { return t.translation; }));
-    o.line("quath[] orientations = " + tuple_list(inst, 4, [](const scene::Transform& t) {
-             const auto& q = t.rotation;
-             return std::array<double, 4>{q[3], q[0], q[1], q[2]};  // (w, x, y, z)
-           }));
-    o.line("float3[] scales = " + tuple_list(inst, 3, [](const scene::Transform& t) -> const scene::Vec3d& { return t.scale; }));
+    mapped_tuple_array(o, "point3f[] positions = ", inst, 3, [](const scene::Transform& t) -> const scene::Vec3d& { return t.translation; });
+    mapped_tuple_array(o, "quath[] orientations = ", inst, 4, [](const scene::Transform& t) {
+      const auto& q = t.rotation;
+      return std::array<double, 4>{q[3], q[0], q[1], q[2]};  // (w, x, y, z)
+    });
+    mapped_tuple_array(o, "float3[] scales = ", inst, 3, [](const scene::Transform& t) -> const scene::Vec3d& { return t.scale; });
     std::string s;
-    s = "int[] protoIndices = [";
-    for (size_t i = 0; i < node.instances.size(); ++i) s += i ? ", 0" : "0";
-    o.line(s + "]");
+    int_array(o, "int[] protoIndices = ", inst.size(), [](size_t) { return 0; });
     o.line("rel prototypes = [<" + path + "/Prototypes/" + proto + ">]");
     o.open("def Scope \"Prototypes\"");
     write_mesh(mesh, proto);
@@ -647,7 +659,16 @@ struct Writer {
     const std::string root_name = usd_identifier(sc.name.empty() ? "Scene" : sc.name);
     const std::string root = "/" + root_name;
 
-    // Prims first (node paths are needed by the layer metadata), then the header in front.
+    // Prims first (node paths are needed by the layer metadata), then the header in front. Reserve roughly
+    // what the big arrays take, so that the text is not copied while it grows.
+    size_t estimate = 4096;
+    for (const auto& n : sc.nodes) {
+      estimate += 400 + n.instances.size() * 100;
+      if (n.mesh >= 0) estimate += sc.meshes[static_cast<size_t>(n.mesh)].positions.size() * 70 + sc.meshes[static_cast<size_t>(n.mesh)].indices.size() * 8;
+    }
+    for (const auto& a : sc.animations)
+      for (const auto& ch : a.channels) estimate += ch.times.size() * 160;
+    o.s.reserve(estimate);
     o.depth = 0;
     o.line("def Xform " + usd_string(root_name) + " (");
     o.line("    kind = \"assembly\"");
@@ -680,7 +701,8 @@ struct Writer {
     --o.depth;
     o.line(")");
     o.line("");
-    return o.s + body;
+    o.s += body;
+    return std::move(o.s);
   }
 };
 

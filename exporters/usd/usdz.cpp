@@ -43,6 +43,9 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
 
 std::vector<std::uint8_t> usdz_package(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::uint8_t> zip, central;
+  size_t total = 22;
+  for (const auto& f : files) total += 2 * (30 + 46 + 2 * f.first.size()) + 128 + f.second.size();
+  zip.reserve(total);
   if (files.empty()) throw std::invalid_argument("USDZ: a package needs at least its default layer");
   for (const auto& [name, data] : files) {
     if (name.empty() || name.size() > 0xFFFF) throw std::invalid_argument("USDZ: bad file name '" + name + "'");

@@ -28,6 +28,11 @@ struct Value {
       if (k == key) return &v;
     return nullptr;
   }
+  Value* find(const std::string& key) {
+    for (auto& [k, v] : entries)
+      if (k == key) return &v;
+    return nullptr;
+  }
   const Value& at(const std::string& key) const {
     if (auto* v = find(key)) return *v;
     throw std::runtime_error("no entry '" + key + "'");

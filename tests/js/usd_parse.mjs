@@ -1,18 +1,10 @@
-// Parses USD files (.usda, .usdz) with tinyusdz (npm `tinyusdz`, WebAssembly) and fails on any parse error.
+// Parses USD files (.usda, .usdz) with tinyusdz and fails on any parse error.
 //   node tests/js/usd_parse.mjs [--min-meshes N] [--verbose] FILE_OR_DIRECTORY...
 // A directory stands for the .usda and .usdz files in it. Exit status 0 only if every file loaded (and, with
 // --min-meshes, tinyusdz found at least N meshes in each); prints one line per failure and a summary.
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-// The package is built for browsers (-sENVIRONMENT=web): present Node as a browser-like "renderer" process and
-// hand the module its .wasm bytes directly, so that it needs neither fetch nor file URLs.
-process.type = 'renderer';
-globalThis.window ??= globalThis;
-const pkgDir = path.dirname(fileURLToPath(import.meta.resolve('tinyusdz')));
-const init = (await import(path.join(pkgDir, 'tinyusdz.js'))).default;
-const tinyusdz = await init({ wasmBinary: fs.readFileSync(path.join(pkgDir, 'tinyusdz.wasm')) });
+import { parseUsdFile } from './tinyusdz_node.mjs';
 
 let minMeshes = 0, verbose = false;
 const files = [];
@@ -29,34 +21,16 @@ if (files.length === 0) {
   process.exit(2);
 }
 
-let failed = 0, bytes = 0;
-const t0 = performance.now();
+let failed = 0, bytes = 0, ms = 0;
 for (const f of files) {
-  let data;
-  try {
-    data = new Uint8Array(fs.readFileSync(f));
-  } catch (e) {
-    console.error(`${f}: cannot read: ${e.message}`);
-    ++failed;
-    continue;
-  }
-  bytes += data.length;
-  const t = performance.now();
-  const usd = new tinyusdz.TinyUSDZLoaderNative();
-  const ok = usd.loadFromBinary(data, path.basename(f));
-  const ms = performance.now() - t;
-  if (!ok) {
-    console.error(`${f}: tinyusdz parse error:\n${usd.error()}`);
-    ++failed;
-  } else if (usd.numMeshes() < minMeshes) {
-    console.error(`${f}: tinyusdz found ${usd.numMeshes()} meshes, expected at least ${minMeshes}`);
-    ++failed;
-  } else if (verbose) {
-    console.log(`${f}: ${data.length} bytes, ${usd.numMeshes()} meshes, ${ms.toFixed(1)} ms`);
-  }
-  usd.delete?.();
+  const r = parseUsdFile(f);
+  bytes += r.bytes;
+  ms += r.ms;
+  if (!r.ok) console.error(`${f}: ${r.error}`);
+  else if (r.meshes < minMeshes) console.error(`${f}: tinyusdz found ${r.meshes} meshes, expected at least ${minMeshes}`);
+  else if (verbose) console.log(`${f}: ${r.bytes} bytes, ${r.meshes} meshes, ${r.ms.toFixed(1)} ms`);
+  if (!r.ok || r.meshes < minMeshes) ++failed;
 }
-const total = performance.now() - t0;
 console.log(`usd_parse: ${files.length - failed}/${files.length} files parsed by tinyusdz, ` +
-            `${(bytes / 1e6).toFixed(2)} MB in ${(total / 1000).toFixed(2)} s`);
+            `${(bytes / 1e6).toFixed(2)} MB in ${(ms / 1000).toFixed(2)} s`);
 process.exit(failed ? 1 : 0);

@@ -21,3 +21,4 @@ file(WRITE ${_usd_dir}/broken.usda "#usda 1.0\ndef Xform \"W\"\n{\n    double3 x
 add_test(NAME usd_tinyusdz_rejects_broken
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_parse.mjs ${_usd_dir}/broken.usda)
 set_tests_properties(usd_tinyusdz_rejects_broken PROPERTIES PASS_REGULAR_EXPRESSION "broken.usda: tinyusdz parse error" LABELS tools)
+
