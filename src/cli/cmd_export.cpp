@@ -19,6 +19,7 @@
 #include "gltf/gltf_exporter.hpp"
 #define SGV_HAVE_GLTF 1
 #endif
+#include "usd/usd.hpp"
 
 namespace sgv::cli {
 
@@ -41,6 +42,10 @@ void write_gltf_file(const scene::Scene& s, const std::string& path, const Write
 }
 #endif
 
+void write_usd_file(const scene::Scene& s, const std::string& path, const WriteSettings&) {
+  exporters::write_usd(s, path);
+}
+
 struct Format {
   const char* extension;
   Writer write;
@@ -51,6 +56,8 @@ const Format kFormats[] = {
     {".glb", write_gltf_file},
     {".gltf", write_gltf_file},
 #endif
+    {".usda", write_usd_file},
+    {".usdz", write_usd_file},
     {nullptr, nullptr},
 };
 

@@ -22,3 +22,9 @@ add_test(NAME usd_tinyusdz_rejects_broken
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_parse.mjs ${_usd_dir}/broken.usda)
 set_tests_properties(usd_tinyusdz_rejects_broken PROPERTIES PASS_REGULAR_EXPRESSION "broken.usda: tinyusdz parse error" LABELS tools)
 
+
+# Issue 6: all 230 groups through `sgv export` to .usda and .usdz, each parsed by tinyusdz (one Node process).
+add_test(NAME usd_tinyusdz_all_groups
+         COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_all_groups.mjs $<TARGET_FILE:sgv>
+                 ${_usd_dir}/groups)
+set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 1500 LABELS tools)
