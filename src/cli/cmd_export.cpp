@@ -180,7 +180,7 @@ void run_export(const Opts& o) {
 
 void add_export_command(CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "export", "export a group or a structure as an animated scene (.glb, .gltf; .usda, .usdz, .html to come)");
+      "export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz; .html to come)");
   auto o = std::make_shared<Opts>();
   sub->add_option("group", o->group, "space group: number, 227:1, Fd-3m, 'F d -3 m', a Hall or geometric symbol");
   sub->add_option("--hall", o->hall, "space-group setting by Hall number 1..530");

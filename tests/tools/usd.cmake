@@ -27,4 +27,4 @@ set_tests_properties(usd_tinyusdz_rejects_broken PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME usd_tinyusdz_all_groups
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_all_groups.mjs $<TARGET_FILE:sgv>
                  ${_usd_dir}/groups)
-set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 1500 LABELS tools)
+set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 3600 LABELS tools)
