@@ -20,6 +20,7 @@
 #define SGV_HAVE_GLTF 1
 #endif
 #include "html/html.hpp"
+#include "usd/usd.hpp"
 
 namespace sgv::cli {
 
@@ -51,6 +52,10 @@ void write_gltf_file(const scene::Scene& s, const std::string& path, const Write
 }
 #endif
 
+void write_usd_file(const scene::Scene& s, const std::string& path, const WriteSettings&) {
+  exporters::write_usd(s, path);
+}
+
 struct Format {
   const char* extension;
   Writer write;
@@ -62,6 +67,8 @@ const Format kFormats[] = {
     {".gltf", write_gltf_file},
     {".html", write_html_file},
 #endif
+    {".usda", write_usd_file},
+    {".usdz", write_usd_file},
     {nullptr, nullptr},
 };
 
@@ -184,14 +191,14 @@ void run_export(const Opts& o) {
 
 void add_export_command(CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "export", "export a group or a structure as an animated scene (.glb, .gltf; .usda, .usdz, .html to come)");
+      "export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html)");
   auto o = std::make_shared<Opts>();
   sub->add_option("group", o->group, "space group: number, 227:1, Fd-3m, 'F d -3 m', a Hall or geometric symbol");
   sub->add_option("--hall", o->hall, "space-group setting by Hall number 1..530");
   sub->add_option("--point-group", o->point_group, "a crystallographic point group (HM or geometric symbol)");
   sub->add_option("--plane-group", o->plane_group, "a plane group 1..17");
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
-  sub->add_option("-o,--output", o->out, "output file: .glb, .gltf (+ .bin) or .html (a self-contained page)")->required();
+  sub->add_option("-o,--output", o->out, "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
   sub->add_option("--layers", o->layers,
                   "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
