@@ -1,8 +1,9 @@
-# Benchmarks (Google Benchmark): bench/*.cpp -> one binary, sgv_bench. Performance is measured here, not in tests.
+# Benchmarks (Google Benchmark): bench/*.cpp -> one binary, build/sgv-bench (its main is in sgv_bench.cpp:
+# `--json` prints named figures). Performance is measured here, never in pass/fail tests.
 find_package(benchmark REQUIRED)
-file(GLOB _bench CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(_bench)
-  add_executable(sgv_bench ${_bench})
-  target_link_libraries(sgv_bench PRIVATE sgv_scene sgv_exporters benchmark::benchmark benchmark::benchmark_main
-                        PkgConfig::SPGLIB)
-endif()
+file(GLOB _bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(sgv-bench ${_bench_src})
+target_link_libraries(sgv-bench PRIVATE sgv_scene sgv_exporters benchmark::benchmark PkgConfig::SPGLIB
+                      nlohmann_json::nlohmann_json)
+target_include_directories(sgv-bench PRIVATE ${GEMMI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(sgv-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
