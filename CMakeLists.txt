@@ -69,10 +69,15 @@ target_link_libraries(sgv_exporters PUBLIC TinyGLTF::TinyGLTF draco::draco nlohm
 target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
 include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild) into sgv_exporters
 
+# The CLI: src/cli/*.cpp but main.cpp is a library (sgv::cli::run, also driven by the fuzz harness).
 file(GLOB _cli_src CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(sgv ${_cli_src})
-target_link_libraries(sgv PRIVATE sgv_scene sgv_exporters CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(sgv PRIVATE SGV_VERSION="${PROJECT_VERSION}")
+list(REMOVE_ITEM _cli_src ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
+add_library(sgv_cli STATIC ${_cli_src})
+target_link_libraries(sgv_cli PUBLIC sgv_scene sgv_exporters CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(sgv_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+target_compile_definitions(sgv_cli PRIVATE SGV_VERSION="${PROJECT_VERSION}")
+add_executable(sgv src/cli/main.cpp)
+target_link_libraries(sgv PRIVATE sgv_cli)
 set_target_properties(sgv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(SGV_BUILD_TESTS)

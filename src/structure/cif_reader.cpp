@@ -67,6 +67,8 @@ int row_line(const Source& src, int loop_line, int after_line, const std::string
   return loop_line;
 }
 
+constexpr double kMinCellLength = 0.1, kMaxCellLength = 1e5;  // angstrom
+
 Cell read_cell(const cif::Block& b, const Source& src, std::vector<std::string>& warnings) {
   Cell c;
   double* fields[6] = {&c.a, &c.b, &c.c, &c.alpha, &c.beta, &c.gamma};
@@ -85,6 +87,10 @@ Cell read_cell(const cif::Block& b, const Source& src, std::vector<std::string>&
     double v = number(src, it->line_number, tag, it->pair[1]);
     if (k < 3 && !(v > 0))
       throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) + " is not positive");
+    // Beyond any crystal (and where the metric's products overflow): refuse rather than draw nonsense.
+    if (k < 3 && !(v >= kMinCellLength && v <= kMaxCellLength))
+      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
+                                  " angstrom is outside 0.1..100000 angstrom");
     if (k >= 3 && !(v > 0 && v < 180))
       throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
                                   " is not an angle between 0 and 180 degrees");
