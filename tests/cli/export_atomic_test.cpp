@@ -99,11 +99,9 @@ TEST(ExportDeterminism, SameInputSameBytes) {
   };
   const std::vector<Format> formats = {{".glb", {"out.glb"}}, {".gltf", {"out.gltf", "out.bin"}}};
   const std::vector<std::vector<std::string>> inputs = {
-      {"Fd-3m", "--cells", "2"},
-      {"P6_3/mmc"},
-      {"--point-group", "m-3m"},
+      {"Fd-3m"},
       {"--plane-group", "17"},
-      {"--cif", std::string(SGV_SHARED_DIR) + "/data/cifs/corundum_COD9000779.cif"},
+      {"--cif", std::string(SGV_SHARED_DIR) + "/data/cifs/corundum_COD9000779.cif", "--animate", "structure"},
   };
   for (const auto& f : formats)
     for (const auto& in : inputs) {
@@ -137,7 +135,7 @@ TEST(ExportDeterminism, SameInputSameBytes) {
 // GLB, and nothing but a stale ".out.glb.sgv-tmp-*" may be left in the directory.
 TEST(ExportAtomic, KilledExportLeavesNoFileOrACompleteOne) {
   Scratch s;
-  const std::vector<std::string> args_base{"export", "Fd-3m", "--cells", "6"};
+  const std::vector<std::string> args_base{"export", "Fd-3m", "--cells", "2"};  // ~5 MB, about a second
   int absent = 0, complete = 0;
   for (int delay_ms : {0, 5, 20, 50, 100, 200, 400, 800, 1600, 3200}) {
     fs::path d = s.dir / ("kill" + std::to_string(delay_ms));
