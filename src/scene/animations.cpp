@@ -74,10 +74,12 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
     });
     return ctx.add_node("highlight " + name, parent, hidden(), mesh);
   }
+  V3 p0, p1;
+  bool line = m.kind != MotionKind::Inversion;
+  if (line && !clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) return -1;  // misses the box
   int node = ctx.add_node("highlight " + name, parent, hidden());
-  if (m.kind != MotionKind::Inversion) {
-    V3 p0, p1;
-    if (clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) {
+  if (line) {
+    {
       int rod = ctx.mesh("rod highlight", [&] { return cylinder_mesh("", ctx.material("highlight"), 10); });
       V3 d = p1 - p0;
       Transform tr;
@@ -86,8 +88,6 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
       double r = ctx.rod_radius * 2.0;
       tr.scale = {r, geom::norm(d), r};
       ctx.add_node("highlight axis " + name, node, tr, rod);
-    } else {
-      return -1;  // (the node stays, empty and hidden; harmless)
     }
   }
   if (m.kind == MotionKind::Inversion || m.kind == MotionKind::Rotoinversion) {
@@ -113,7 +113,8 @@ std::vector<double> key_fractions(const Motion& m) {
 
 }  // namespace
 
-void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_start, const StructureInput* structure) {
+void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_start,
+                    const std::vector<DrawnAtom>& structure) {
   int parent = ctx.has_layer(Layer::Motif) ? ctx.layer(Layer::Motif) : ctx.add_node("operations", -1);
   int motif = ctx.meshes.at("motif proper");
   float duration = float(ctx.options.seconds_per_operation);
@@ -147,7 +148,14 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     int n_shape = ctx.add_node("op " + name + " shape", n_copy, hidden(), motif);
     std::vector<int> moving{n_copy};
     std::vector<int> shown{n_shape};
-    (void)structure;
+    if (!structure.empty()) {
+      // The whole structure as one moving parent (one animated node per operation, never per atom).
+      int n_struct = ctx.add_node("op " + name + " structure", n_unpivot);
+      int n_struct_shape = ctx.add_node("op " + name + " structure shape", n_struct, hidden());
+      add_atom_nodes(ctx, structure, n_struct_shape, "op " + name + " ");
+      moving.push_back(n_struct);
+      shown.push_back(n_struct_shape);
+    }
 
     Animation anim;
     anim.name = name;
