@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   bool exited = false;  // false: killed by a signal (a crash)
   int status = -1;
   std::string err;
@@ -32,10 +32,10 @@ std::string slurp(const fs::path& p) {
 
 void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
-Run run_sgv(const std::string& args, const fs::path& errfile) {
+CliRun run_sgv(const std::string& args, const fs::path& errfile) {
   std::string cmd = std::string(SGV_BINARY) + " " + args + " 2>'" + errfile.string() + "' >/dev/null </dev/null";
   int st = std::system(cmd.c_str());
-  Run r;
+  CliRun r;
   r.exited = WIFEXITED(st);
   r.status = r.exited ? WEXITSTATUS(st) : -1;
   r.err = slurp(errfile);
@@ -62,7 +62,7 @@ std::set<std::string> listing(const fs::path& d) {
   return names;
 }
 
-void expect_short_reason(const Run& r, const std::string& what) {
+void expect_short_reason(const CliRun& r, const std::string& what) {
   EXPECT_TRUE(r.exited) << what << ": killed by a signal\n" << r.err;
   EXPECT_NE(r.status, 0) << what;
   EXPECT_NE(r.status, 134) << what << ": abort";
@@ -92,9 +92,11 @@ void check_case(const Case& c, const fs::path& dir) {
 
   // 1. Nothing at the destination: nothing appears anywhere in the directory.
   std::set<std::string> before = listing(dir);
-  Run r = run_sgv(args, errfile);
+  CliRun r = run_sgv(args, errfile);
   expect_short_reason(r, c.what);
-  if (!c.needle.empty()) EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.what << ": " << r.err;
+  if (!c.needle.empty()) {
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.what << ": " << r.err;
+  }
   EXPECT_FALSE(fs::exists(out)) << c.what << ": output file written";
   EXPECT_EQ(listing(dir), before) << c.what << ": files left behind";
 
@@ -183,7 +185,7 @@ TEST(BadInput, TheValidTemplateCifExports) {
   Scratch s;
   spit(s.dir / "good.cif", cif());
   fs::path errfile = s.dir / "err";
-  Run r = run_sgv("export --cif '" + (s.dir / "good.cif").string() + "' -o '" + (s.dir / "good.glb").string() + "'",
+  CliRun r = run_sgv("export --cif '" + (s.dir / "good.cif").string() + "' -o '" + (s.dir / "good.glb").string() + "'",
                   errfile);
   EXPECT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0) << r.err;
@@ -255,7 +257,7 @@ TEST(BadInput, ContradictorySymmetryWarnsAndTheLoopWins) {
   fs::path f = s.dir / "contradiction.cif";
   spit(f, cif("5.64", "Na1 Na 0.1 0.2 0.3\n", "loop_\n_symmetry_equiv_pos_as_xyz\nx,y,z\n-x,-y,-z\n"));
   fs::path out = s.dir / "out.glb";
-  Run r = run_sgv("export --cif '" + f.string() + "' -o '" + out.string() + "'", s.dir / "err");
+  CliRun r = run_sgv("export --cif '" + f.string() + "' -o '" + out.string() + "'", s.dir / "err");
   EXPECT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
