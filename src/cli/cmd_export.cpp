@@ -19,6 +19,8 @@
 #include "gltf/gltf_exporter.hpp"
 #define SGV_HAVE_GLTF 1
 #endif
+#include "html/html.hpp"
+#include "usd/usd.hpp"
 
 namespace sgv::cli {
 
@@ -32,14 +34,27 @@ struct WriteSettings {
 using Writer = void (*)(const scene::Scene&, const std::string& path, const WriteSettings&);
 
 #ifdef SGV_HAVE_GLTF
-void write_gltf_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+exporters::GltfOptions gltf_options(const WriteSettings& w) {
   exporters::GltfOptions o = exporters::gltf_profile(w.profile);
   o.draco = o.draco || w.draco;
   o.instancing = o.instancing || w.instancing;
   o.quantize = o.quantize || w.quantize;
-  exporters::write_gltf(s, path, o);
+  return o;
+}
+
+// One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html, docs/embedding.md).
+void write_html_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w))));
+}
+
+void write_gltf_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
+  exporters::write_gltf(s, path, gltf_options(w));
 }
 #endif
+
+void write_usd_file(const scene::Scene& s, const std::string& path, const WriteSettings&) {
+  exporters::write_usd(s, path);
+}
 
 struct Format {
   const char* extension;
@@ -50,7 +65,10 @@ const Format kFormats[] = {
 #ifdef SGV_HAVE_GLTF
     {".glb", write_gltf_file},
     {".gltf", write_gltf_file},
+    {".html", write_html_file},
 #endif
+    {".usda", write_usd_file},
+    {".usdz", write_usd_file},
     {nullptr, nullptr},
 };
 
@@ -173,14 +191,14 @@ void run_export(const Opts& o) {
 
 void add_export_command(CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "export", "export a group or a structure as an animated scene (.glb, .gltf; .usda, .usdz, .html to come)");
+      "export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html)");
   auto o = std::make_shared<Opts>();
   sub->add_option("group", o->group, "space group: number, 227:1, Fd-3m, 'F d -3 m', a Hall or geometric symbol");
   sub->add_option("--hall", o->hall, "space-group setting by Hall number 1..530");
   sub->add_option("--point-group", o->point_group, "a crystallographic point group (HM or geometric symbol)");
   sub->add_option("--plane-group", o->plane_group, "a plane group 1..17");
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
-  sub->add_option("-o,--output", o->out, "output file: .glb or .gltf (+ .bin)")->required();
+  sub->add_option("-o,--output", o->out, "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
   sub->add_option("--layers", o->layers,
                   "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
