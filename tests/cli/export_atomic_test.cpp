@@ -97,7 +97,9 @@ TEST(ExportDeterminism, SameInputSameBytes) {
     std::string ext;
     std::vector<std::string> files;  // what an export to out<ext> writes
   };
-  const std::vector<Format> formats = {{".glb", {"out.glb"}}, {".gltf", {"out.gltf", "out.bin"}}};
+  const std::vector<Format> formats = {{".glb", {"out.glb"}},   {".gltf", {"out.gltf", "out.bin"}},
+                                       {".usda", {"out.usda"}}, {".usdz", {"out.usdz"}},
+                                       {".html", {"out.html"}}};
   const std::vector<std::vector<std::string>> inputs = {
       {"Fd-3m"},
       {"--plane-group", "17"},
