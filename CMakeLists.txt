@@ -60,6 +60,11 @@ sgv_library(sgv_symmetry src/symmetry)
 target_link_libraries(sgv_symmetry PUBLIC sgv_ga PRIVATE PkgConfig::SPGLIB)
 target_include_directories(sgv_symmetry PRIVATE ${GEMMI_INCLUDE_DIR})
 sgv_library(sgv_structure src/structure)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # gemmi 0.5.7's cifdoc.hpp uses std::vector<Item> while Item is incomplete, which clang 14 refuses in C++20
+  # (constexpr destructors); the one file that reads CIF with gemmi is compiled as C++17 there (the fuzz build).
+  set_source_files_properties(src/structure/cif_reader.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+endif()
 target_link_libraries(sgv_structure PUBLIC sgv_symmetry PRIVATE PkgConfig::SPGLIB)
 target_include_directories(sgv_structure PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 sgv_library(sgv_scene src/scene)
@@ -69,10 +74,15 @@ target_link_libraries(sgv_exporters PUBLIC TinyGLTF::TinyGLTF draco::draco nlohm
 target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
 include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild) into sgv_exporters
 
+# The CLI: src/cli/*.cpp but main.cpp is a library (sgv::cli::run, also driven by the fuzz harness).
 file(GLOB _cli_src CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(sgv ${_cli_src})
-target_link_libraries(sgv PRIVATE sgv_scene sgv_exporters CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(sgv PRIVATE SGV_VERSION="${PROJECT_VERSION}")
+list(REMOVE_ITEM _cli_src ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
+add_library(sgv_cli STATIC ${_cli_src})
+target_link_libraries(sgv_cli PUBLIC sgv_scene sgv_exporters CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(sgv_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+target_compile_definitions(sgv_cli PRIVATE SGV_VERSION="${PROJECT_VERSION}")
+add_executable(sgv src/cli/main.cpp)
+target_link_libraries(sgv PRIVATE sgv_cli)
 set_target_properties(sgv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(SGV_BUILD_TESTS)

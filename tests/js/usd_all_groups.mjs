@@ -1,12 +1,25 @@
 // Issue 6: every one of the 230 space groups exports to .usda and .usdz (`sgv export N -o DIR/N.usd?`), and
 // tinyusdz parses each file without error (and finds its meshes). One process for all.
-//   node tests/js/usd_all_groups.mjs SGV_BINARY DIR
+//   node tests/js/usd_all_groups.mjs SGV_BINARY DIR [--groups 1-230|14,62,227] [-- EXTRA EXPORT ARGS...]
+// e.g. `-- --layers cell,motif,cluster,vectors` to leave out the symmetry-element meshes (see docs/usd.md: with
+// every layer the largest groups give 30+ MB layers that tinyusdz's WebAssembly build parses slowly).
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { parseUsdFile } from './tinyusdz_node.mjs';
 
-const [sgv, dir] = process.argv.slice(2);
+const argv = process.argv.slice(2);
+const dashdash = argv.indexOf('--');
+const extra = dashdash >= 0 ? argv.slice(dashdash + 1) : [];
+const args = dashdash >= 0 ? argv.slice(0, dashdash) : argv;
+const [sgv, dir] = args;
+let groups = Array.from({ length: 230 }, (_, i) => i + 1);
+const gi = args.indexOf('--groups');
+if (gi >= 0) {
+  const spec = args[gi + 1] ?? '';
+  const m = spec.match(/^(\d+)-(\d+)$/);
+  groups = m ? Array.from({ length: +m[2] - +m[1] + 1 }, (_, i) => +m[1] + i) : spec.split(',').map(Number);
+}
 if (!sgv || !dir) {
   console.error('usage: node usd_all_groups.mjs SGV_BINARY DIR');
   process.exit(2);
@@ -15,12 +28,12 @@ fs.rmSync(dir, { recursive: true, force: true });
 fs.mkdirSync(dir, { recursive: true });
 
 let failed = 0, bytes = { usda: 0, usdz: 0 }, exportMs = 0, parseMs = 0, largest = { bytes: 0 };
-for (let n = 1; n <= 230; ++n) {
+for (const n of groups) {
   for (const ext of ['usda', 'usdz']) {
     const file = path.join(dir, `${n}.${ext}`);
     const t = performance.now();
     try {
-      execFileSync(sgv, ['export', String(n), '-o', file], { stdio: ['ignore', 'ignore', 'pipe'] });
+      execFileSync(sgv, ['export', String(n), ...extra, '-o', file], { stdio: ['ignore', 'ignore', 'pipe'] });
     } catch (e) {
       console.error(`group ${n}: sgv export -o ${file} failed: ${e.stderr?.toString().trim() || e.message}`);
       ++failed;
@@ -41,7 +54,8 @@ for (let n = 1; n <= 230; ++n) {
     fs.rmSync(file);  // keep the disk footprint small
   }
 }
-console.log(`usd_all_groups: ${460 - failed}/460 files exported and parsed; ` +
+const total = 2 * groups.length;
+console.log(`usd_all_groups: ${total - failed}/${total} files exported and parsed; ` +
             `usda ${(bytes.usda / 1e6).toFixed(1)} MB, usdz ${(bytes.usdz / 1e6).toFixed(1)} MB in total, ` +
             `largest ${(largest.bytes / 1e6).toFixed(2)} MB (${path.basename(largest.file ?? '')}); ` +
             `export ${(exportMs / 1000).toFixed(1)} s, tinyusdz parse ${(parseMs / 1000).toFixed(1)} s`);

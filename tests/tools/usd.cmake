@@ -23,8 +23,16 @@ add_test(NAME usd_tinyusdz_rejects_broken
 set_tests_properties(usd_tinyusdz_rejects_broken PROPERTIES PASS_REGULAR_EXPRESSION "broken.usda: tinyusdz parse error" LABELS tools)
 
 
-# Issue 6: all 230 groups through `sgv export` to .usda and .usdz, each parsed by tinyusdz (one Node process).
+# Issue 6: all 230 groups through `sgv export` to .usda and .usdz, each parsed by tinyusdz (one Node process):
+# every group with the cell, the general element's orbit and all its operations' animations, the point-group
+# cluster and the characteristic vectors; and a spread of groups from every crystal system with every layer.
+# (With every layer, the element meshes are copied per node and the largest groups reach 30+ MB: parsing all 460
+# such files takes hours in tinyusdz's WebAssembly build. See docs/usd.md.)
 add_test(NAME usd_tinyusdz_all_groups
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_all_groups.mjs $<TARGET_FILE:sgv>
-                 ${_usd_dir}/groups)
-set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 3600 LABELS tools)
+                 ${_usd_dir}/groups -- --layers cell,motif,cluster,vectors)
+set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 2400 LABELS tools)
+add_test(NAME usd_tinyusdz_all_layers_spread
+         COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_all_groups.mjs $<TARGET_FILE:sgv>
+                 ${_usd_dir}/spread --groups 1,2,4,14,19,62,76,92,136,146,152,167,176,186,191,198,212)
+set_tests_properties(usd_tinyusdz_all_layers_spread PROPERTIES TIMEOUT 2400 LABELS tools)

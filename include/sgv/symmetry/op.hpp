@@ -34,8 +34,14 @@ struct Op {
   // Order k of the linear part (W^k = I).
   int rotation_order() const;
 
+#if __cplusplus >= 202002L
   bool operator==(const Op&) const = default;
   auto operator<=>(const Op&) const = default;
+#else  // the CIF reader's translation unit is C++17 under clang (see CMakeLists.txt: gemmi 0.5.7 and clang 14)
+  bool operator==(const Op& o) const { return rot == o.rot && tran == o.tran; }
+  bool operator!=(const Op& o) const { return !(*this == o); }
+  bool operator<(const Op& o) const { return rot != o.rot ? rot < o.rot : tran < o.tran; }
+#endif
 
   // "-y+1/4,x+1/4,z+1/4": the ITA coordinate triplet, translations as reduced fractions (not wrapped).
   std::string triplet(char style = 'x') const;  // style 'x' -> x,y,z ; 'a' -> a,b,c (basis changes)
