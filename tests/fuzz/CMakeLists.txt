@@ -8,6 +8,8 @@ foreach(src ${_fuzz})
   set(_lib sgv_symmetry)
   if(name MATCHES "cif|structure")
     set(_lib sgv_structure)
+  elseif(name MATCHES "point_group")
+    set(_lib sgv_scene)  # also parses scene layer names
   elseif(name MATCHES "cli")
     set(_lib sgv_cli)
   endif()
