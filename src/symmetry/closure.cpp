@@ -1,8 +1,11 @@
 // Versor generators and their closure modulo the lattice with exact keys (seed appendix A.4).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
-#include <unordered_map>
+
+#include "sgv/ga/euclidean.hpp"
 
 #include "tables.hpp"
 
@@ -66,64 +69,322 @@ std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat
   return v;
 }
 
-ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
-                       const ga::Vec3& t) {
-  ga::Versor v;  // identity
+ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
+                                        const ga::Vec3& through, const ga::Vec3& t) {
+  ga::EuclideanVersor v;  // identity
   for (char ch : word) {
     const ga::Vec3& n = vectors[ch - 'a'];
-    v = ga::compose(v, ga::versor_of_plane(n, dot(n, through)));  // reflect in the plane n.x = n.o, then ...
+    // reflect in the plane n.x = n.o (n + d einf, seed eq. A.9), then ...
+    v = v * ga::EuclideanVersor{{n[0], n[1], n[2], 0, dot(n, through), 0, 0, 0}, 1};
   }
-  if (dot(t, t) > 0) v = ga::compose(v, ga::versor_of_translation(t));
+  if (dot(t, t) > 0) v = v * ga::euclidean_translator(t);
   return ga::normalized(v);
 }
 
-Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv) {
-  const ga::Mat4 m = ga::to_matrix(v);
-  ga::Mat3 w{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) w[i][j] = m[i][j];
-  const ga::Mat3 f = mat_mul(basis_inv, mat_mul(w, basis));
-  const ga::Vec3 t = mat_vec(basis_inv, {m[0][3], m[1][3], m[2][3]});
-  Op op;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      double r = std::round(f[i][j]);
-      if (std::abs(r - f[i][j]) > 1e-6)
-        throw std::runtime_error("versor product is not a lattice symmetry (matrix entry " + std::to_string(f[i][j]) +
-                                 "): the cell lacks the group's symmetry");
-      op.rot[i][j] = static_cast<int>(r);
+ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
+                       const ga::Vec3& t) {
+  return ga::to_versor(word_versor_compact(word, vectors, through, t));
+}
+
+namespace {
+
+// x -> nearest integer r (round half to even by the 1.5 * 2^52 shift; |x| < 2^31), and whether |x - r| < 1e-6.
+inline bool round_exact(double x, int& r) {
+  constexpr double kShift = 6755399441055744.0;
+  const double y = (x + kShift) - kShift;
+  r = static_cast<int>(y);
+  const double d = x - y;
+  return d < 1e-6 && d > -1e-6;
+}
+inline int wrap24(int n) {
+  const int m = n % kDen;
+  return m < 0 ? m + kDen : m;
+}
+inline IVec3 wrap(const IVec3& t) { return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])}; }
+inline IVec3 add(const IVec3& a, const IVec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline IVec3 sub(const IVec3& a, const IVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+// The exact key of a linear part: its nine integers, 7 bits each.
+constexpr int kKeyBits = 7, kKeyBias = 1 << (kKeyBits - 1);
+
+constexpr std::uint64_t identity_key() {
+  std::uint64_t key = 0;
+  for (int k = 0; k < 9; ++k) key = key << kKeyBits | static_cast<std::uint64_t>((k % 4 == 0) + kKeyBias);
+  return key;
+}
+
+// Per basis B (columns = cell vectors) and B^-1: the versor -> exact Op step of the closure. cell_basis() puts
+// a along x and b in the xy plane, so B and B^-1 are upper triangular, and diagonal for orthogonal axes; these
+// shapes skip the products with their zeros (entries below 1e-13 of the largest count as zero).
+struct Frame {
+  enum class Shape { General, Triangular, Diagonal };
+  double b[3][3], bi[3][3];
+  double ratio[3][3];  // b_jj / b_ii (diagonal shape)
+  Shape shape = Shape::General;
+  Frame(const ga::Mat3& basis, const ga::Mat3& binv) {
+    double big = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        b[i][j] = basis[i][j], bi[i][j] = binv[i][j];
+        big = std::max(big, std::abs(basis[i][j]));
+      }
+    auto zero = [&](double x) { return std::abs(x) <= 1e-13 * big; };
+    if (zero(b[1][0]) && zero(b[2][0]) && zero(b[2][1])) {
+      shape = zero(b[0][1]) && zero(b[0][2]) && zero(b[1][2]) ? Shape::Diagonal : Shape::Triangular;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < i; ++j) b[i][j] = bi[i][j] = 0;
     }
-    double r = std::round(t[i] * kDen);
-    if (std::abs(r - t[i] * kDen) > 1e-6)
-      throw std::runtime_error("versor translation " + std::to_string(t[i]) + " is not a multiple of 1/24");
-    op.tran[i] = static_cast<int>(r);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) ratio[i][j] = b[j][j] / b[i][i];
   }
+  // The exact op of a versor (translation not wrapped): W_frac = B^-1 W B, w_frac = B^-1 t, from the versor's
+  // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
+  // Returns the key of the linear part; throws std::runtime_error if the versor is no lattice symmetry.
+  std::uint64_t op_of(const ga::EuclideanVersor& v, Op& op) const {
+    ga::Mat3 w;
+    ga::Vec3 t;
+    ga::affine_parts(v, w, t);
+    double f[12];  // W_frac row by row, then 24 w_frac
+    if (shape == Shape::Diagonal) {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) f[3 * i + j] = w[i][j] * ratio[i][j];
+      for (int i = 0; i < 3; ++i) f[9 + i] = kDen * bi[i][i] * t[i];
+    } else if (shape == Shape::Triangular) {
+      double wb[3][3];  // W B: column j of B has j + 1 entries
+      for (int i = 0; i < 3; ++i) {
+        wb[i][0] = w[i][0] * b[0][0];
+        wb[i][1] = w[i][0] * b[0][1] + w[i][1] * b[1][1];
+        wb[i][2] = w[i][0] * b[0][2] + w[i][1] * b[1][2] + w[i][2] * b[2][2];
+      }
+      for (int j = 0; j < 3; ++j) {  // B^-1 (W B): row i of B^-1 has 3 - i entries
+        f[j] = bi[0][0] * wb[0][j] + bi[0][1] * wb[1][j] + bi[0][2] * wb[2][j];
+        f[3 + j] = bi[1][1] * wb[1][j] + bi[1][2] * wb[2][j];
+        f[6 + j] = bi[2][2] * wb[2][j];
+      }
+      f[9] = kDen * (bi[0][0] * t[0] + bi[0][1] * t[1] + bi[0][2] * t[2]);
+      f[10] = kDen * (bi[1][1] * t[1] + bi[1][2] * t[2]);
+      f[11] = kDen * bi[2][2] * t[2];
+    } else {
+      double wb[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) wb[i][j] = w[i][0] * b[0][j] + w[i][1] * b[1][j] + w[i][2] * b[2][j];
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) f[3 * i + j] = bi[i][0] * wb[0][j] + bi[i][1] * wb[1][j] + bi[i][2] * wb[2][j];
+        f[9 + i] = kDen * (bi[i][0] * t[0] + bi[i][1] * t[1] + bi[i][2] * t[2]);
+      }
+    }
+    // nearest integers by the 1.5 * 2^52 shift (round half to even); the deviations are summed so that a NaN
+    // propagates, and the linear part must fit the key
+    constexpr double kShift = 6755399441055744.0;
+    double deviation = 0, largest = 0;
+    int r[12];
+    for (int k = 0; k < 12; ++k) {
+      const double y = (f[k] + kShift) - kShift;
+      deviation += std::abs(f[k] - y);
+      if (k < 9) largest = std::max(std::abs(y), largest);
+      r[k] = static_cast<int>(y);
+    }
+    if (!(deviation <= 1e-6) || largest >= kKeyBias) fail(w, t);
+    std::uint64_t key = 0;
+    for (int k = 0; k < 9; ++k) key = key << kKeyBits | static_cast<std::uint64_t>(r[k] + kKeyBias);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) op.rot[i][j] = r[3 * i + j];
+      op.tran[i] = r[9 + i];
+    }
+    return key;
+  }
+  // Reports the first entry that is not an integer (a multiple of 1/24), with the full products.
+  [[noreturn]] void fail(const ga::Mat3& w, const ga::Vec3& t) const {
+    double wb[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) wb[i][j] = w[i][0] * b[0][j] + w[i][1] * b[1][j] + w[i][2] * b[2][j];
+    for (int i = 0; i < 3; ++i) {
+      int r;
+      for (int j = 0; j < 3; ++j) {
+        const double f = bi[i][0] * wb[0][j] + bi[i][1] * wb[1][j] + bi[i][2] * wb[2][j];
+        if (!round_exact(f, r) || r < -kKeyBias || r >= kKeyBias)
+          throw std::runtime_error("versor product is not a lattice symmetry (matrix entry " + std::to_string(f) +
+                                   "): the cell lacks the group's symmetry");
+      }
+      const double f = bi[i][0] * t[0] + bi[i][1] * t[1] + bi[i][2] * t[2];
+      if (!round_exact(f * kDen, r))
+        throw std::runtime_error("versor translation " + std::to_string(f) + " is not a multiple of 1/24");
+    }
+    throw std::runtime_error("versor product is not a lattice symmetry (within 1e-6): the cell lacks the group's symmetry");
+  }
+  // V followed by the translation n/24 (fractional).
+  ga::EuclideanVersor translated(const ga::EuclideanVersor& v, const IVec3& n24) const {
+    const double f[3] = {double(n24[0]) / kDen, double(n24[1]) / kDen, double(n24[2]) / kDen};
+    ga::Vec3 c;
+    for (int i = 0; i < 3; ++i) c[i] = b[i][0] * f[0] + b[i][1] * f[1] + b[i][2] * f[2];
+    return ga::translated(v, c);
+  }
+};
+
+// Open addressing on the linear part's key: slots hold index + 1 of the element (0 = empty).
+struct KeyTable {
+  std::vector<std::uint32_t> slots;
+  std::size_t mask;
+  explicit KeyTable(std::size_t capacity) {
+    std::size_t n = 64;
+    while (n < 2 * capacity) n *= 2;
+    slots.assign(n, 0);
+    mask = n - 1;
+  }
+};
+
+// An element of the point group with its lift: the op (translation wrapped) and the versor reproducing it.
+struct Lift {
+  std::uint64_t key;
+  Op op;
+  ga::EuclideanVersor versor;
+};
+
+// The state of a closure modulo Z^3: the lifts of the linear parts found so far, keyed by W, and T, the group's
+// pure translations mod Z^3 found so far.
+struct Closure {
+  const Frame& frame;
+  std::size_t max_order;
+  std::vector<Lift> lifts;
+  KeyTable table;
+  std::vector<IVec3> lattice{{0, 0, 0}};  // T: wrapped, 0 first
+  std::vector<IMat3> linear_parts;        // of the generators: T must be invariant under them
+
+  Closure(const Frame& f, std::size_t max)
+      : frame(f), max_order(max), table(std::min<std::size_t>(max, 1024)) {
+    lifts.reserve(48);
+    insert({identity_key(), Op::identity(), ga::EuclideanVersor{}});
+  }
+  void check_order() const {
+    if (lifts.size() * lattice.size() > max_order)
+      throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");
+    if (lifts.size() * 2 > table.slots.size()) throw std::logic_error("close_group: key table full");
+  }
+  std::size_t slot_of(std::uint64_t key) const {  // the key's slot, or the empty slot where it belongs
+    std::size_t s = (key * 0x9E3779B97F4A7C15ull) >> 40 & table.mask;
+    while (table.slots[s] != 0 && lifts[table.slots[s] - 1].key != key) s = (s + 1) & table.mask;
+    return s;
+  }
+  void insert(const Lift& l) {
+    table.slots[slot_of(l.key)] = static_cast<std::uint32_t>(lifts.size() + 1);
+    lifts.push_back(l);
+    check_order();
+  }
+  bool in_lattice(const IVec3& d) const { return std::find(lattice.begin(), lattice.end(), d) != lattice.end(); }
+  // T <- the smallest group containing T and d that the generators' linear parts map to itself.
+  void join_lattice(const IVec3& d0) {
+    std::vector<IVec3> pending{wrap(d0)};
+    while (!pending.empty()) {
+      const IVec3 d = pending.back();
+      pending.pop_back();
+      if (in_lattice(d)) continue;
+      const std::size_t n = lattice.size();  // T + <d>
+      for (IVec3 kd = d; !in_lattice(kd); kd = wrap(add(kd, d)))
+        for (std::size_t j = 0; j < n; ++j) lattice.push_back(wrap(add(lattice[j], kd)));
+      for (const IMat3& m : linear_parts) {
+        IVec3 md{};
+        for (int i = 0; i < 3; ++i) md[i] = m[i][0] * d[0] + m[i][1] * d[1] + m[i][2] * d[2];
+        pending.push_back(wrap(md));
+      }
+      check_order();
+    }
+  }
+  // The lift of the product v: a new linear part is inserted (its translation wrapped, the versor multiplied by
+  // the matching lattice translator) and true returned; a known one adds w - w_W to T.
+  bool add_product(const ga::EuclideanVersor& v) {
+    Lift l;
+    l.key = frame.op_of(v, l.op);
+    const std::size_t s = slot_of(l.key);
+    const IVec3 w = wrap(l.op.tran);
+    if (table.slots[s] != 0) {
+      const IVec3 d = wrap(sub(w, lifts[table.slots[s] - 1].op.tran));
+      if (!in_lattice(d)) join_lattice(d);
+      return false;
+    }
+    l.versor = w == l.op.tran ? ga::normalized(v) : ga::normalized(frame.translated(v, sub(w, l.op.tran)));
+    l.op.tran = w;
+    table.slots[s] = static_cast<std::uint32_t>(lifts.size() + 1);
+    lifts.push_back(l);
+    check_order();
+    return true;
+  }
+};
+
+}  // namespace
+
+Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv) {
+  Op op;
+  Frame(basis, basis_inv).op_of(v, op);
   return op;
+}
+Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv) {
+  return op_of_versor(ga::euclidean_versor(v), basis, basis_inv);
+}
+
+// Dimino's algorithm (Butler, Fundamental Algorithms for Permutation Groups, 1991, ch. 7) on the linear parts,
+// with the translations tracked modulo Z^3: the group is a union of cosets lift(W) + T. H_0 = {1}; for each
+// generator g not yet in H_{i-1}, H_i = <H_{i-1}, g> is built coset by coset: each new coset H_{i-1} r adds
+// the versor products h r (new by construction), and r s for every generator s so far is looked up: a new W
+// starts another coset, a known W gives a translation w - w_W of the group (a Schreier generator of T). Every
+// product is a geometric product of compact versors, every key the exact Op of the product's own matrix. A
+// generator that is a pure translation adds its translation to T. At the end each lift is multiplied by the
+// translators of T (the identity's coset first, then each centring translation's, as ITA lists them).
+std::vector<Operation> close_group(const std::vector<ga::EuclideanVersor>& generators, const ga::Mat3& basis,
+                                   const ga::Mat3& basis_inv, std::size_t max_order, std::vector<Op>* generator_ops) {
+  const Frame frame(basis, basis_inv);
+  Closure cl(frame, max_order);
+  std::vector<const ga::EuclideanVersor*> gens;  // those with a linear part
+  std::vector<IVec3> translations;
+  for (const ga::EuclideanVersor& g : generators) {
+    Op op;
+    const std::uint64_t key = frame.op_of(g, op);
+    if (generator_ops) generator_ops->push_back(op);
+    if (key == cl.lifts[0].key) {
+      translations.push_back(op.tran);
+    } else {
+      gens.push_back(&g);
+      cl.linear_parts.push_back(op.rot);
+    }
+  }
+  for (const IVec3& t : translations) cl.join_lattice(t);
+
+  std::vector<std::size_t> reps;  // coset representatives of the current step (indices into lifts)
+  for (std::size_t i = 0; i < gens.size(); ++i) {
+    const std::size_t prev = cl.lifts.size();  // |H_{i-1}|
+    auto add_coset = [&](std::size_t rep) {    // H_{i-1} rep, all at once (h = 0 is rep itself)
+      reps.push_back(rep);
+      for (std::size_t h = 1; h < prev; ++h)
+        if (!cl.add_product(cl.lifts[h].versor * cl.lifts[rep].versor))
+          throw std::logic_error("close_group: a coset element was already there");
+    };
+    if (!cl.add_product(*gens[i])) continue;  // g already in H_{i-1} (its translation joined T)
+    reps.clear();
+    add_coset(prev);
+    for (std::size_t r = 0; r < reps.size(); ++r)
+      for (std::size_t s = 0; s <= i; ++s) {
+        const std::size_t next = cl.lifts.size();
+        if (cl.add_product(cl.lifts[reps[r]].versor * *gens[s])) add_coset(next);
+      }
+  }
+
+  std::vector<Operation> ops;
+  ops.reserve(cl.lifts.size() * cl.lattice.size());
+  for (const IVec3& t : cl.lattice)
+    for (const Lift& l : cl.lifts) {
+      Operation& o = ops.emplace_back();
+      o.op.rot = l.op.rot;
+      o.op.tran = wrap(add(l.op.tran, t));
+      o.versor = ga::to_versor(&t == &cl.lattice[0] ? l.versor : frame.translated(l.versor, sub(o.op.tran, l.op.tran)));
+    }
+  return ops;
 }
 
 std::vector<Operation> close_group(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                    std::size_t max_order) {
-  const ga::Mat3 binv = mat_inverse(basis);
-  std::vector<Operation> ops{{Op::identity(), ga::Versor{}}};
-  std::unordered_map<Op, std::size_t, OpHash> index{{Op::identity(), 0}};
-  for (std::size_t i = 0; i < ops.size(); ++i) {  // BFS: ops grows while we walk it
-    for (const ga::Versor& g : generators) {
-      ga::Versor v = ga::normalized(ga::compose(ops[i].versor, g));  // ops[i], then g
-      Op op = op_of_versor(v, basis, binv);
-      Op w = op.wrapped();
-      if (index.count(w)) continue;
-      if (w.tran != op.tran) {  // bring the versor back into the cell: translate by -(lattice vector)
-        ga::Vec3 n{};
-        for (int k = 0; k < 3; ++k) n[k] = double(w.tran[k] - op.tran[k]) / kDen;
-        v = ga::normalized(ga::compose(v, ga::versor_of_translation(mat_vec(basis, n))));
-      }
-      index.emplace(w, ops.size());
-      ops.push_back({w, v});
-      if (ops.size() > max_order)
-        throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");
-    }
-  }
-  return ops;
+  std::vector<ga::EuclideanVersor> gens;
+  gens.reserve(generators.size());
+  for (const ga::Versor& g : generators) gens.push_back(ga::normalized(ga::euclidean_versor(g)));
+  return close_group(gens, basis, mat_inverse(basis), max_order);
 }
 
 namespace {

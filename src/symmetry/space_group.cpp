@@ -9,6 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "sgv/ga/euclidean.hpp"
 #include "sgv/symmetry/point_group.hpp"
 #include "tables.hpp"
 
@@ -109,6 +110,78 @@ int parse_number(std::string_view s) {
   return n >= 1 && n <= 230 ? n : -1;
 }
 
+// Text and integer constants of a setting that do not depend on the cell: computed once for all 530.
+struct SettingConstants {
+  std::string geometric_symbol;
+  std::string point_group_hm;
+  CrystalSystem crystal_system;
+  Op cob;                                  // x_set = Q x_ref + q
+  detail::GeneratorRule rule;              // words over {a, b, c}, p and q
+  double want_ab, want_bc;                 // cos(pi/p), cos(pi/q): the characteristic vectors' angles
+  std::vector<IVec3> translations;         // each word's translator, 1/24 in the setting
+  std::vector<std::string> generator_names;  // the words', then the centring translators'
+  std::vector<IVec3> centring;             // identity included
+  IVec3 invariant_point;                   // wrapped, 1/24
+  Cell cell;                               // default_cell()
+};
+
+std::string compute_geometric_symbol(int hall_number) {
+  const detail::SettingRow& s = row_of(hall_number);
+  const detail::TypeRow& t = detail::type_row(s.number);
+  const Op cob = detail::change_of_basis(s);
+  const std::string pg = t.pg_geometric;
+  std::string sym = std::string(1, s.hm[0]) + pg;
+  if (orientation_matters(pg)) sym += " a" + detail::vector_text(t.vec[0], cob.rot);
+  const detail::GeneratorRule rule = detail::generator_rule(pg);
+  std::string gens;
+  bool translated = false;
+  for (std::size_t g = 0; g < rule.words.size(); ++g) {
+    IVec3 tr = mul(cob.rot, t.trans[g]);
+    gens += (g ? "," : "") + rule.words[g];
+    if (!is_zero(tr)) gens += "T" + detail::fraction_vector(tr), translated = true;
+  }
+  if (translated) sym += " {" + gens + "}";
+  IVec3 o = mul(cob.rot, t.point);
+  for (int i = 0; i < 3; ++i) o[i] = modulo24(o[i] + cob.tran[i]);
+  if (!is_zero(o)) sym += " @" + detail::fraction_vector(o);
+  if (*s.choice) sym += std::string(" :") + s.choice;
+  return sym;
+}
+
+const SettingConstants& constants_of(int hall_number) {
+  static const std::vector<SettingConstants> table = [] {
+    std::vector<SettingConstants> v;
+    v.reserve(530);
+    for (int h = 1; h <= 530; ++h) {
+      const detail::SettingRow& s = row_of(h);
+      const detail::TypeRow& t = detail::type_row(s.number);
+      SettingConstants c;
+      c.geometric_symbol = compute_geometric_symbol(h);
+      c.point_group_hm = point_group_hm_of_geometric(t.pg_geometric);
+      c.crystal_system = crystal_system_of(s.number);
+      c.cob = detail::change_of_basis(s);
+      c.rule = detail::generator_rule(t.pg_geometric);
+      c.want_ab = std::cos(M_PI / c.rule.p);
+      c.want_bc = std::cos(M_PI / c.rule.q);
+      for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
+        const IVec3 tr = mul(c.cob.rot, t.trans[k]);
+        c.translations.push_back(tr);
+        c.generator_names.push_back(c.rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
+      }
+      c.centring = centring_of(s.hall);
+      for (const IVec3& cv : c.centring)
+        if (!is_zero(cv)) c.generator_names.push_back("T" + detail::fraction_vector(cv));
+      const IVec3 o = mul(c.cob.rot, t.point);
+      for (int i = 0; i < 3; ++i) c.invariant_point[i] = modulo24(o[i] + c.cob.tran[i]);
+      c.cell = default_cell(h);
+      v.push_back(std::move(c));
+    }
+    return v;
+  }();
+  row_of(hall_number);  // range check
+  return table[hall_number - 1];
+}
+
 }  // namespace
 
 const std::vector<Setting>& all_settings() {
@@ -162,87 +235,65 @@ int find_hall_number(std::string_view spec) {
   unknown(spec, "");
 }
 
-std::string geometric_symbol(int hall_number) {
-  const detail::SettingRow& s = row_of(hall_number);
-  const detail::TypeRow& t = detail::type_row(s.number);
-  const Op cob = detail::change_of_basis(s);
-  const std::string pg = t.pg_geometric;
-  std::string sym = std::string(1, s.hm[0]) + pg;
-  if (orientation_matters(pg)) sym += " a" + detail::vector_text(t.vec[0], cob.rot);
-  const detail::GeneratorRule rule = detail::generator_rule(pg);
-  std::string gens;
-  bool translated = false;
-  for (std::size_t g = 0; g < rule.words.size(); ++g) {
-    IVec3 tr = mul(cob.rot, t.trans[g]);
-    gens += (g ? "," : "") + rule.words[g];
-    if (!is_zero(tr)) gens += "T" + detail::fraction_vector(tr), translated = true;
-  }
-  if (translated) sym += " {" + gens + "}";
-  IVec3 o = mul(cob.rot, t.point);
-  for (int i = 0; i < 3; ++i) o[i] = modulo24(o[i] + cob.tran[i]);
-  if (!is_zero(o)) sym += " @" + detail::fraction_vector(o);
-  if (*s.choice) sym += std::string(" :") + s.choice;
-  return sym;
-}
+std::string geometric_symbol(int hall_number) { return constants_of(hall_number).geometric_symbol; }
 
 std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                      std::size_t max_order) {
   return detail::close_group(generators, basis, max_order);
 }
 
-SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_number, default_cell(hall_number)); }
+SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_number, constants_of(hall_number).cell); }
 
 SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   const detail::SettingRow& s = row_of(hall_number);
   const detail::TypeRow& t = detail::type_row(s.number);
+  const SettingConstants& k = constants_of(hall_number);
   SpaceGroup g;
   g.setting = all_settings()[hall_number - 1];
-  g.geometric_symbol = geometric_symbol(hall_number);
-  g.crystal_system = crystal_system_of(s.number);
+  g.geometric_symbol = k.geometric_symbol;
+  g.crystal_system = k.crystal_system;
   g.lattice = s.hm[0];
   g.point_group_geometric = t.pg_geometric;
-  g.point_group_hm = point_group_hm_of_geometric(t.pg_geometric);
+  g.point_group_hm = k.point_group_hm;
   g.cell = cell;
   g.basis = cell_basis(cell);
 
   // The row is expressed in the reference setting; x_set = Q x_ref + q. In the setting's Cartesian frame the
   // reference cell is B Q and the reference origin sits at B q, so the versors are built there directly.
-  const Op cob = detail::change_of_basis(s);
-  const ga::Mat3 b_ref = detail::mat_mul(g.basis, detail::to_mat3(cob.rot));
+  const ga::Mat3 b_ref = detail::mat_mul(g.basis, detail::to_mat3(k.cob.rot));
   g.characteristic_vectors = detail::characteristic_vectors(t, b_ref);
-  IVec3 o = mul(cob.rot, t.point);
-  for (int i = 0; i < 3; ++i) o[i] += cob.tran[i];
-  for (int i = 0; i < 3; ++i) g.invariant_point[i] = double(modulo24(o[i])) / kDen;
+  for (int i = 0; i < 3; ++i) g.invariant_point[i] = double(k.invariant_point[i]) / kDen;
   const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
 
   const ga::Mat3 binv = detail::mat_inverse(g.basis);
-  std::vector<ga::Versor> versors;
-  const detail::GeneratorRule rule = detail::generator_rule(t.pg_geometric);
+  std::vector<ga::EuclideanVersor> versors;
+  versors.reserve(k.generator_names.size());
   try {
     // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
     // angle(a,c) = pi/2 (for one-digit symbols c is only kept perpendicular to a and b)
     const auto& v = g.characteristic_vectors;
-    const double want[3] = {std::cos(M_PI / rule.p), rule.p == 1 ? -detail::dot(v[0], v[2]) : std::cos(M_PI / rule.q), 0};
+    const double want[3] = {k.want_ab, k.rule.p == 1 ? -detail::dot(v[0], v[2]) : k.want_bc, 0};
     const double have[3] = {detail::dot(v[0], v[1]), detail::dot(v[1], v[2]), detail::dot(v[0], v[2])};
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(want[k] - have[k]) > 1e-7) throw std::runtime_error("the characteristic vectors' angles differ");
-    for (std::size_t k = 0; k < rule.words.size(); ++k) {
-      const IVec3 tr = mul(cob.rot, t.trans[k]);
-      ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-      ga::Versor v = detail::word_versor(rule.words[k], g.characteristic_vectors, through, detail::mat_vec(g.basis, tf));
-      std::string name = rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr));
-      g.generators.push_back({name, detail::op_of_versor(v, g.basis, binv), v});
-      versors.push_back(v);
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(want[i] - have[i]) > 1e-7) throw std::runtime_error("the characteristic vectors' angles differ");
+    for (std::size_t w = 0; w < k.rule.words.size(); ++w) {
+      const IVec3& tr = k.translations[w];
+      const ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
+      versors.push_back(detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf)));
     }
-    for (const IVec3& c : centring_of(s.hall)) {
+    g.centring.reserve(k.centring.size());
+    for (const IVec3& c : k.centring) {
       g.centring.push_back(Op::translation(c));
       if (is_zero(c)) continue;
-      ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
-      ga::Versor v = ga::versor_of_translation(detail::mat_vec(g.basis, cf));
-      g.generators.push_back({"T" + detail::fraction_vector(c), Op::translation(c), v});
-      versors.push_back(v);
+      const ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
+      versors.push_back(ga::euclidean_translator(detail::mat_vec(g.basis, cf)));
     }
-    g.operations = detail::close_group(versors, g.basis);
+    std::vector<Op> ops;
+    ops.reserve(versors.size());
+    g.operations = detail::close_group(versors, g.basis, binv, 192, &ops);
+    g.generators.reserve(versors.size());
+    for (std::size_t i = 0; i < versors.size(); ++i)
+      g.generators.push_back({k.generator_names[i], ops[i], ga::to_versor(versors[i])});
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument("cell '" + std::to_string(cell.a) + " " + std::to_string(cell.b) + " " +
                                 std::to_string(cell.c) + " " + std::to_string(cell.alpha) + " " +

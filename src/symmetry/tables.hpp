@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sgv/ga/conformal.hpp"
+#include "sgv/ga/euclidean.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
@@ -69,16 +70,24 @@ std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat
 // Versor of a generator word through the Cartesian point `through`, followed by the translator `t` (Cartesian).
 ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
                        const ga::Vec3& t);
+ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
+                                        const ga::Vec3& through, const ga::Vec3& t);  // the same, normalised
 
 // The exact op of a versor in the fractional basis `basis` (columns = cell vectors); throws
 // std::runtime_error if the isometry is not an integer matrix with a translation in 1/24.
 Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv);
+Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv);
 
 // Closure of `generators` modulo the lattice Z^3 of `basis` (exact keys, translations wrapped to [0,1)); each
 // Operation keeps its versor, re-multiplied by a translator to match the wrapped op. Throws if the group
 // exceeds max_order.
 std::vector<Operation> close_group(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                    std::size_t max_order = 192);
+// The same on compact versors (normalised), with basis_inv = B^-1: the hot path of make_space_group. The
+// generators' exact ops (translations not wrapped) are appended to *generator_ops if given.
+std::vector<Operation> close_group(const std::vector<ga::EuclideanVersor>& generators, const ga::Mat3& basis,
+                                   const ga::Mat3& basis_inv, std::size_t max_order = 192,
+                                   std::vector<Op>* generator_ops = nullptr);
 
 // A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with Q.
 std::string vector_text(const VecRow& v, const IMat3& q);
