@@ -129,25 +129,27 @@ def setup_render(scene, args):
             obj.rotation_euler = Vector(d).to_track_quat("Z", "Y").to_euler()
 
 
-def place_camera(scene, meta, view):
+def place_camera(scene, meta, view, frame="cell"):
     basis = meta.get("basis") or [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
     a, b, c = (gltf_to_blender(v) for v in basis)
     origin = gltf_to_blender(meta.get("origin") or [0, 0, 0])
     u, v, w = view
     direction = (u * a + v * b + w * c).normalized()  # the camera looks along -direction
-    # Frame the cell layer (or everything) in an orthographic view.
-    cell = layer_roots(scene).get("cell")
-    objs = [o for o in (descendants(cell) if cell else scene.objects) if o.type == "MESH"]
+    # Frame one layer (the cell; the cluster for its own figure), or everything, in an orthographic view.
+    root = layer_roots(scene).get(frame)
+    objs = [o for o in (descendants(root) if root else scene.objects) if o.type == "MESH"]
     if not objs:
         objs = [o for o in scene.objects if o.type == "MESH"]
     pts = [o.matrix_world @ Vector(corner) for o in objs for corner in o.bound_box]
     if not pts:
         pts = [origin, origin + a + b + c]
     center = sum(pts, Vector()) / len(pts)
-    cam_data = bpy.data.cameras.new("sgv camera")
+    cam = bpy.data.objects.get("sgv camera")
+    if cam is None:
+        cam = bpy.data.objects.new("sgv camera", bpy.data.cameras.new("sgv camera"))
+        scene.collection.objects.link(cam)
+    cam_data = cam.data
     cam_data.type = "ORTHO"
-    cam = bpy.data.objects.new("sgv camera", cam_data)
-    scene.collection.objects.link(cam)
     up = Vector((0, 0, 1)) if abs(direction.z) < 0.95 else Vector((0, 1, 0))
     rot = direction.to_track_quat("Z", "Y")  # camera's local +Z points back at the viewer
     right = (up.cross(direction)).normalized()
@@ -176,9 +178,10 @@ def main():
     scene.frame_set(scene.frame_start)
     prepare_materials()
     setup_render(scene, args)
-    place_camera(scene, meta, [float(x) for x in args.view.split(",")])
+    view = [float(x) for x in args.view.split(",")]
     os.makedirs(args.outdir, exist_ok=True)
     for name, layers in FIGURES.items():
+        place_camera(scene, meta, view, frame="cluster" if name == "cluster" else "cell")
         show_only(scene, layers)
         scene.render.filepath = os.path.join(args.outdir, name + ".png")
         bpy.ops.render.render(write_still=True)
