@@ -215,7 +215,7 @@ void run_export(const Opts& o) {
 
 }  // namespace
 
-void add_export_command(CLI::App& app) {
+void add_export_command(CLI::App& app, bool execute) {
   auto* sub = app.add_subcommand(
       "export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html)");
   auto o = std::make_shared<Opts>();
@@ -240,7 +240,8 @@ void add_export_command(CLI::App& app) {
   sub->add_flag("--quantize", o->quantize, "KHR_mesh_quantization");
   sub->add_option("--animate", o->animate, "general (a copy of the general element) or structure");
   sub->add_option("--seconds", o->seconds, "seconds per operation (default 2)");
-  sub->callback([o] {
+  sub->callback([o, execute] {
+    if (!execute) return;
     try {
       run_export(*o);
     } catch (const std::invalid_argument& e) {

@@ -26,7 +26,7 @@ void info_cif(const std::string& path, const std::string& block, bool json) {
 
 }  // namespace
 
-void add_info_command(CLI::App& app) {
+void add_info_command(CLI::App& app, bool execute) {
   auto* sub = app.add_subcommand("info", "describe a group: symbols, generators, operations, symmetry elements");
   struct Opts {
     std::string group, point_group, cif, block;
@@ -41,7 +41,8 @@ void add_info_command(CLI::App& app) {
   sub->add_option("--cif", o->cif, "describe the structure in a CIF file instead of a group");
   sub->add_option("--block", o->block, "the CIF data block (default: the first with atoms)");
   sub->add_flag("--json", o->json, "print JSON");
-  sub->callback([o, sub] {
+  sub->callback([o, sub, execute] {
+    if (!execute) return;
     int given = !o->group.empty() + (sub->count("--hall") > 0) + !o->point_group.empty() +
                 (sub->count("--plane-group") > 0) + !o->cif.empty();
     if (given != 1)

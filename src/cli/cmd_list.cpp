@@ -40,11 +40,13 @@ void print_list(bool json) {
 }
 }  // namespace
 
-void add_list_command(CLI::App& app) {
+void add_list_command(CLI::App& app, bool execute) {
   auto* sub = app.add_subcommand("list", "list all 530 space-group settings (ITA / spglib Hall numbers)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print a JSON array of {number, hall_number, hm, hall, geometric_symbol}");
-  sub->callback([json] { print_list(*json); });
+  sub->callback([json, execute] {
+    if (execute) print_list(*json);
+  });
 }
 
 }  // namespace sgv::cli

@@ -5,10 +5,11 @@
 
 namespace sgv::cli {
 
-// Each adds its subcommand (options and callback) to `app`.
-void add_list_command(CLI::App& app);
-void add_info_command(CLI::App& app);
-void add_export_command(CLI::App& app);
+// Each adds its subcommand (options and callback) to `app`. With execute = false the callback does nothing
+// (parsing and option conversion only, for the command-line fuzz harness); the options stay owned by it.
+void add_list_command(CLI::App& app, bool execute = true);
+void add_info_command(CLI::App& app, bool execute = true);
+void add_export_command(CLI::App& app, bool execute = true);
 
 // Thrown for bad input: main prints "sgv: <what>" and exits with 1.
 struct UserError : std::runtime_error {

@@ -32,11 +32,9 @@ int run(int argc, const char* const* argv, bool execute) {
     CLI::App app{"sgv - crystal symmetry from versors, as animated 3D scenes (glTF, USD, HTML)", "sgv"};
     app.set_version_flag("--version", std::string("sgv ") + SGV_VERSION);
     app.require_subcommand(1);
-    add_list_command(app);
-    add_info_command(app);
-    add_export_command(app);
-    if (!execute)
-      for (CLI::App* sub : app.get_subcommands({})) sub->callback(std::function<void()>{});
+    add_list_command(app, execute);
+    add_info_command(app, execute);
+    add_export_command(app, execute);
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
