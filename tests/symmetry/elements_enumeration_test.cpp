@@ -15,25 +15,12 @@ extern "C" {
 #include <vector>
 
 #include "sgv/symmetry/elements.hpp"
+#include "spglib_support.hpp"
 
 namespace sgv {
 namespace {
+using test::spglib_op_list;
 
-std::vector<Op> spglib_ops(int hall) {
-  int rot[192][3][3];
-  double tr[192][3];
-  int n = spg_get_symmetry_from_database(rot, tr, hall);
-  std::vector<Op> ops;
-  for (int k = 0; k < n; ++k) {
-    Op op;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) op.rot[i][j] = rot[k][i][j];
-      op.tran[i] = static_cast<int>(std::lround(tr[k][i] * kDen));
-    }
-    ops.push_back(op.wrapped());
-  }
-  return ops;
-}
 
 using Count = std::map<std::string, int>;  // "kind symbol" -> number of elements
 
@@ -55,7 +42,7 @@ TEST(ElementsEnumeration, P21c) {
   // -x,y+1/2,-z+1/2 + t: screw (0,1/2+t2,0) never a lattice vector -> only 2_1 axes, at x = t1/2, z = 1/4 + t3/2:
   //   x in {0,1/2,1}, z in {1/4,3/4}: 6 segments in the closed cell (ITA's diagram: 2_1 at x = 0, 1/2, z = 1/4).
   // x,-y+1/2,z+1/2 + t: plane y = 1/4 + t2/2 with glide (t1,0,1/2+t3) -> c glides at y = 1/4, 3/4; no mirror.
-  auto els = enumerate_elements(spglib_ops(81));
+  auto els = enumerate_elements(spglib_op_list(81));
   Count c = count(els);
   EXPECT_EQ(c, (Count{{"inversion -1", 27}, {"screw 2_1", 6}, {"glide c", 2}}));
   int inv = 0;
@@ -77,7 +64,7 @@ TEST(ElementsEnumeration, Pnma) {
   //   (3): x, z in {0,1/2,1} -> 9 2_1 along b;  (4): y, z in {1/4,3/4} -> 4 2_1 along a;
   //   (5): 27 centres; (6) a planes z = 1/4, 3/4; (7) mirrors y = 1/4, 3/4; (8) n planes x = 1/4, 3/4.
   //   No screw part is ever a lattice vector: no 2-fold rotation axis (P 2_1/n 2_1/m 2_1/a).
-  Count c = count(enumerate_elements(spglib_ops(292)));
+  Count c = count(enumerate_elements(spglib_op_list(292)));
   EXPECT_EQ(c, (Count{{"inversion -1", 27}, {"screw 2_1", 19}, {"glide a", 2}, {"mirror m", 2}, {"glide n", 2}}));
 }
 
@@ -96,7 +83,7 @@ TEST(ElementsEnumeration, P42mnm) {
   //   (9): 27 centres. (10): mirrors z = 0, 1/2, 1: 3. (13),(14): n planes at 1/4, 3/4: 2 + 2.
   //   (15): x + y = (t1+t2)/2 with glide (t1-t2)/2 [1-10]: a mirror where x + y is an integer (x + y = 1), a
   //       glide (1/2,-1/2,0) - ITA's g - where it is half-integral (1/2, 3/2); (16) likewise: 1 mirror, 2 g.
-  Count c = count(enumerate_elements(spglib_ops(419)));
+  Count c = count(enumerate_elements(spglib_op_list(419)));
   EXPECT_EQ(c, (Count{{"rotation 2", 15},
                       {"screw 4_2", 4},
                       {"screw 2_1", 20},
@@ -109,7 +96,7 @@ TEST(ElementsEnumeration, P42mnm) {
 
 TEST(ElementsEnumeration, Fd3mOrigin2) {
   // Fd-3m origin 2 (227, Hall 526); origin at -3m.
-  auto els = enumerate_elements(spglib_ops(526));
+  auto els = enumerate_elements(spglib_op_list(526));
   // Inversion centres: the Wyckoff positions whose site symmetry contains -1 are 16c (0,0,0) and 16d
   // (1/2,1/2,1/2) (.-3m); all others (8a, 8b -43m, 32e .3m, 48f 2.mm, ...) lack -1: 32 in [0,1)^3.
   int inv = 0;
@@ -161,7 +148,7 @@ TEST(ElementsEnumeration, Fd3mOrigin1HasDiamondGlidesAtThreeEighths) {
   // Origin 1 (Hall 525) is origin 2 shifted by (1/8,1/8,1/8): the d planes normal to b move from y = n/4 to
   // y = 1/8 + n/4, giving ITA's 'd (1/4,0,3/4) x,3/8,z'-type elements.
   bool found = false;
-  for (const auto& e : enumerate_elements(spglib_ops(525)))
+  for (const auto& e : enumerate_elements(spglib_op_list(525)))
     if (e.kind == ElementKind::Glide && e.location.text == "x,3/8,z") {
       found = true;
       EXPECT_EQ(e.symbol, "d");
@@ -174,7 +161,7 @@ TEST(ElementsEnumeration, Fd3mOrigin1HasDiamondGlidesAtThreeEighths) {
 
 TEST(ElementsEnumeration, MirrorAndGlideShareOnePlane) {
   // Cmmm (65, Hall 310): the plane x,y,0 carries the mirror x,y,-z and the n glide x+1/2,y+1/2,-z.
-  for (const auto& e : enumerate_elements(spglib_ops(310)))
+  for (const auto& e : enumerate_elements(spglib_op_list(310)))
     if (e.location.text == "x,y,0") {
       EXPECT_EQ(e.kind, ElementKind::Mirror);
       ASSERT_EQ(e.operations.size(), 2u);
@@ -187,7 +174,7 @@ TEST(ElementsEnumeration, ScrewAndRotationOnOneLineAreTwoElements) {
   // P6_3/mmc (194, Hall 488): the line 0,0,z carries 6_3+ = -y... (x-y,x,z+1/2), its square 3+ (screw 1 = a lattice
   // vector: a rotation), its cube 2_1. Elements: "3-fold 0,0,z" {3+, 3-} and "screw 6_3 0,0,z" {6_3+, 2_1, 6_3-}.
   int seen = 0;
-  for (const auto& e : enumerate_elements(spglib_ops(488))) {
+  for (const auto& e : enumerate_elements(spglib_op_list(488))) {
     if (e.location.text != "0,0,z" || e.kind == ElementKind::Rotoinversion) continue;
     ++seen;
     std::vector<std::string> ita;
@@ -204,7 +191,7 @@ TEST(ElementsEnumeration, ScrewAndRotationOnOneLineAreTwoElements) {
   EXPECT_EQ(seen, 2);
   // Im-3m (229, Hall 529): 3+(1/2,1/2,1/2) x,x,x is a rotation times the I-centring along the axis: it belongs to
   // the rotation axis, not to a screw axis.
-  for (const auto& e : enumerate_elements(spglib_ops(529)))
+  for (const auto& e : enumerate_elements(spglib_op_list(529)))
     if (e.location.text == "x,x,x" && e.kind != ElementKind::Rotoinversion) {
       EXPECT_EQ(e.kind, ElementKind::Rotation);
       EXPECT_EQ(e.operations.size(), 4u);
@@ -215,7 +202,7 @@ TEST(ElementsEnumeration, DoubleGlidePlaneOfAem2) {
   // Aem2 (39, Hall 191): the plane 0,y,z carries b and c glides (A centring): one element e.
   ASSERT_EQ(spg_get_spacegroup_type(191).number, 39);
   bool found = false;
-  for (const auto& e : enumerate_elements(spglib_ops(191)))
+  for (const auto& e : enumerate_elements(spglib_op_list(191)))
     if (e.location.text == "0,y,z") {
       found = true;
       EXPECT_EQ(e.kind, ElementKind::Glide);
@@ -229,7 +216,7 @@ TEST(ElementsEnumeration, DoubleGlidePlaneOfAem2) {
 // translation), and every operation of an element maps its clipped item into the element's plane/line/point.
 TEST(ElementsEnumeration, EveryOperationOnAnElementAndElementsInvariant) {
   for (int hall : {1, 2, 81, 108, 191, 292, 310, 419, 427, 430, 458, 459, 485, 488, 500, 510, 517, 525, 526, 530}) {
-    auto ops = spglib_ops(hall);
+    auto ops = spglib_op_list(hall);
     auto els = enumerate_elements(ops, Box{{0, 0, 0}, {1, 1, 1}});
     for (const Op& op : ops) {
       if (op.rot == Op{}.rot) continue;
@@ -276,9 +263,9 @@ TEST(ElementsEnumeration, EveryOperationOnAnElementAndElementsInvariant) {
 TEST(ElementsEnumeration, BiggerBoxHasMoreElements) {
   // 2 x 2 x 1 cells of P2_1/c: centres x, y in {0,...,4}/2, z in {0,1/2,1}: 5*5*3 = 75; 2_1 axes x in
   // {0,...,2} (5 values), z in {1/4, 3/4}: 10; c planes y = 1/4, 3/4, 5/4, 7/4: 4.
-  Count c = count(enumerate_elements(spglib_ops(81), Box{{0, 0, 0}, {2, 2, 1}}));
+  Count c = count(enumerate_elements(spglib_op_list(81), Box{{0, 0, 0}, {2, 2, 1}}));
   EXPECT_EQ(c, (Count{{"inversion -1", 75}, {"screw 2_1", 10}, {"glide c", 4}}));
-  EXPECT_THROW(enumerate_elements(spglib_ops(81), Box{{0, 0, 0}, {0, 1, 1}}), std::invalid_argument);
+  EXPECT_THROW(enumerate_elements(spglib_op_list(81), Box{{0, 0, 0}, {0, 1, 1}}), std::invalid_argument);
 }
 
 }  // namespace
@@ -286,13 +273,14 @@ TEST(ElementsEnumeration, BiggerBoxHasMoreElements) {
 
 namespace sgv {
 namespace {
+using test::spglib_op_list;
 
 // All 530 settings: the analysis of every operation is self-consistent (the location is fixed by the reduced
 // operation, the intrinsic part is invariant, k applications give the translation k w_g) and the enumeration
 // handles every setting's plane and axis orientations.
 TEST(ElementsEnumeration, AllSettingsAnalyseAndEnumerate) {
   for (int hall = 1; hall <= 530; ++hall) {
-    auto ops = spglib_ops(hall);
+    auto ops = spglib_op_list(hall);
     std::vector<Op> centring;
     for (const Op& op : ops)
       if (op.rot == Op{}.rot) centring.push_back(op);

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "sgv/symmetry/space_group.hpp"
 
@@ -16,21 +17,28 @@ inline void PrintTo(const Op& op, std::ostream* os) { *os << op.triplet(); }
 
 namespace sgv::test {
 
-// spg_get_symmetry_from_database: the conventional cell's general position (centring included), wrapped.
-inline std::set<Op> spglib_ops(int hall) {
+// spg_get_symmetry_from_database: the conventional cell's general position (centring included), wrapped, in
+// spglib's order.
+inline std::vector<Op> spglib_op_list(int hall) {
   static int rot[192][3][3];
   static double tr[192][3];
   int n = spg_get_symmetry_from_database(rot, tr, hall);
-  std::set<Op> s;
+  std::vector<Op> ops;
   for (int i = 0; i < n; ++i) {
     Op o;
     for (int a = 0; a < 3; ++a) {
       for (int b = 0; b < 3; ++b) o.rot[a][b] = rot[i][a][b];
       o.tran[a] = static_cast<int>(std::lround(tr[i][a] * kDen));
     }
-    s.insert(o.wrapped());
+    ops.push_back(o.wrapped());
   }
-  return s;
+  return ops;
+}
+
+// The same as a set.
+inline std::set<Op> spglib_ops(int hall) {
+  std::vector<Op> ops = spglib_op_list(hall);
+  return std::set<Op>(ops.begin(), ops.end());
 }
 
 inline std::set<IMat3> spglib_rotations(int hall) {
