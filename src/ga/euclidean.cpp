@@ -64,13 +64,8 @@ Mat4 to_matrix(const EuclideanVersor& v) {
   return affine(w, t);
 }
 
-EuclideanVersor normalized(const EuclideanVersor& v) {
-  const double n = norm2(v);
-  if (!(n > 0) || !std::isfinite(n)) throw std::invalid_argument("normalized: not a Euclidean versor (A ~A = 0)");
-  EuclideanVersor r = v;
-  const double k = 1 / std::sqrt(n);
-  for (double& x : r.c) x *= k;
-  return r;
+void euclidean_detail::throw_not_a_versor() {
+  throw std::invalid_argument("normalized: not a Euclidean versor (A ~A = 0)");
 }
 
 }  // namespace sgv::ga

@@ -11,7 +11,7 @@ using geom::V3;
 
 Motion motion_of(const Operation& operation, const M3& basis, const M3& P, const V3& origin) {
   const Op& op = operation.op;
-  const ga::Versor& v = operation.versor;
+  const ga::Versor v = ga::to_versor(operation.versor);
   bool have_versor = !(v.parity == 0 && ga::is_zero(v.mv - ga::Multivector(1.0), 1e-12)) || op == Op::identity();
   // Cartesian matrix of the operation in the group's frame: B W B^-1, B w.
   ga::Mat4 cart{};

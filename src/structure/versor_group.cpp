@@ -44,12 +44,11 @@ Operation conjugate(const Operation& g, const SettingTransform& t, const Cell& f
   Operation r;
   Op unwrapped = transform_op(g.op, t);
   r.op = unwrapped.wrapped();
-  r.versor = ga::compose(ga::compose(vm, g.versor), ga::inverse(vm));
+  ga::Versor v = ga::compose(ga::compose(vm, ga::to_versor(g.versor)), ga::inverse(vm));
   Vec3 shift{};
   for (int i = 0; i < 3; ++i) shift[i] = (r.op.tran[i] - unwrapped.tran[i]) / double(kDen);
-  if (shift != Vec3{0, 0, 0})
-    r.versor = ga::compose(r.versor, ga::versor_of_translation(mul(cell_basis(file_cell), shift)));
-  r.versor = ga::normalized(r.versor);
+  if (shift != Vec3{0, 0, 0}) v = ga::compose(v, ga::versor_of_translation(mul(cell_basis(file_cell), shift)));
+  r.versor = ga::normalized(ga::euclidean_versor(v));
   return r;
 }
 
@@ -71,9 +70,9 @@ SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTra
   }
   g.operations = std::move(ops);
   for (auto& gen : g.generators) {
-    Operation c = conjugate({gen.op, gen.versor}, t, file_cell);
+    Operation c = conjugate({gen.op, ga::euclidean_versor(gen.versor)}, t, file_cell);
     gen.op = c.op;
-    gen.versor = c.versor;
+    gen.versor = ga::to_versor(c.versor);
   }
   std::set<Op> centring;
   for (const auto& c : g.centring) centring.insert(transform_op(c, t).wrapped());

@@ -101,16 +101,30 @@ inline int wrap24(int n) {
   return m < 0 ? m + kDen : m;
 }
 inline IVec3 wrap(const IVec3& t) { return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])}; }
-inline IVec3 add(const IVec3& a, const IVec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline IVec3 sub(const IVec3& a, const IVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+// a + b and a - b for wrapped a, b (components in [0, kDen)): one conditional step instead of a division
+inline int wrap_once(int n) { return n >= kDen ? n - kDen : n < 0 ? n + kDen : n; }
+inline IVec3 add_wrapped(const IVec3& a, const IVec3& b) {
+  return {wrap_once(a[0] + b[0]), wrap_once(a[1] + b[1]), wrap_once(a[2] + b[2])};
+}
+inline IVec3 sub_wrapped(const IVec3& a, const IVec3& b) {
+  return {wrap_once(a[0] - b[0]), wrap_once(a[1] - b[1]), wrap_once(a[2] - b[2])};
+}
+inline bool same(const IVec3& a, const IVec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
 
-// The exact key of a linear part: its nine integers, 7 bits each.
+// The exact key of a linear part: its nine integers, 7 bits each. Returns false if an entry does not fit.
 constexpr int kKeyBits = 7, kKeyBias = 1 << (kKeyBits - 1);
 
-constexpr std::uint64_t identity_key() {
-  std::uint64_t key = 0;
-  for (int k = 0; k < 9; ++k) key = key << kKeyBits | static_cast<std::uint64_t>((k % 4 == 0) + kKeyBias);
-  return key;
+inline bool key_of(const IMat3& m, std::uint64_t& key) {
+  key = 0;
+  unsigned out = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const unsigned e = static_cast<unsigned>(m[i][j] + kKeyBias);
+      out |= e;
+      key = key << kKeyBits | e;
+    }
+  return out < (1u << kKeyBits);
 }
 
 // Per basis B (columns = cell vectors) and B^-1: the versor -> exact Op step of the closure. cell_basis() puts
@@ -221,92 +235,116 @@ struct Frame {
   }
 };
 
-// Open addressing on the linear part's key: slots hold index + 1 of the element (0 = empty).
-struct KeyTable {
-  std::vector<std::uint32_t> slots;
-  std::size_t mask;
-  explicit KeyTable(std::size_t capacity) {
-    std::size_t n = 64;
-    while (n < 2 * capacity) n *= 2;
-    slots.assign(n, 0);
-    mask = n - 1;
-  }
-};
+// Capacities: a finite group of integer 3x3 matrices has at most 48 elements (the holohedry m-3m), a
+// conventional cell's general position at most 192 (Fm-3m), a group at most 8 generators here. Fixed arrays:
+// the closure allocates nothing but its result.
+constexpr std::size_t kMaxLinear = 48, kMaxOrder = 192, kMaxGenerators = 8;
 
-// An element of the point group with its lift: the op (translation wrapped) and the versor reproducing it.
+// An element of the point group with its lift: the key of W, the exact op (translation wrapped) and the
+// versor's coefficients (plain arrays, so that the fixed tables below start uninitialised).
 struct Lift {
   std::uint64_t key;
-  Op op;
-  ga::EuclideanVersor versor;
+  IMat3 rot;
+  IVec3 tran;
+  std::array<double, 8> c;
+  int parity;
+  ga::EuclideanVersor versor() const { return {c, parity}; }
 };
 
-// The state of a closure modulo Z^3: the lifts of the linear parts found so far, keyed by W, and T, the group's
-// pure translations mod Z^3 found so far.
+// The exact op of `then` after `first` (as the versor product first * then): W = W_then W_first,
+// w = W_then w_first + w_then.
+inline void compose(const Lift& first, const Lift& then, IMat3& rot, IVec3& tran) {
+  for (int i = 0; i < 3; ++i) {
+    int t = then.tran[i];
+    for (int j = 0; j < 3; ++j) {
+      rot[i][j] = then.rot[i][0] * first.rot[0][j] + then.rot[i][1] * first.rot[1][j] + then.rot[i][2] * first.rot[2][j];
+      t += then.rot[i][j] * first.tran[j];
+    }
+    tran[i] = t;
+  }
+}
+
+// The state of a closure modulo Z^3: the lifts of the linear parts found so far, keyed by W in an open-
+// addressing table (slots hold index + 1, 0 = empty), and T, the group's pure translations mod Z^3 so far.
 struct Closure {
   const Frame& frame;
   std::size_t max_order;
-  std::vector<Lift> lifts;
-  KeyTable table;
-  std::vector<IVec3> lattice{{0, 0, 0}};  // T: wrapped, 0 first
-  std::vector<IMat3> linear_parts;        // of the generators: T must be invariant under them
+  std::size_t n_lifts = 0, n_lattice = 1, n_linear = 0;
+  Lift lifts[kMaxLinear];
+  std::array<std::uint8_t, 128> slots{};
+  IVec3 lattice[kMaxOrder];        // T: wrapped, 0 first
+  IMat3 linear_parts[kMaxGenerators];  // of the generators: T must be invariant under them
 
-  Closure(const Frame& f, std::size_t max)
-      : frame(f), max_order(max), table(std::min<std::size_t>(max, 1024)) {
-    lifts.reserve(48);
-    insert({identity_key(), Op::identity(), ga::EuclideanVersor{}});
+  Closure(const Frame& f, std::size_t max) : frame(f), max_order(max) {
+    if (max_order > kMaxOrder)
+      throw std::invalid_argument("closure: max_order " + std::to_string(max) + " exceeds " +
+                                  std::to_string(kMaxOrder));
+    lattice[0] = {0, 0, 0};
+    Lift& e = lifts[0];
+    e.rot = Op::identity().rot;
+    e.tran = {0, 0, 0};
+    e.c = ga::EuclideanVersor{}.c;
+    e.parity = 0;
+    key_of(e.rot, e.key);
+    slots[slot_of(e.key)] = 1;
+    n_lifts = 1;
   }
-  void check_order() const {
-    if (lifts.size() * lattice.size() > max_order)
-      throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");
-    if (lifts.size() * 2 > table.slots.size()) throw std::logic_error("close_group: key table full");
+  [[noreturn]] void exceeded() const {
+    throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");
   }
   std::size_t slot_of(std::uint64_t key) const {  // the key's slot, or the empty slot where it belongs
-    std::size_t s = (key * 0x9E3779B97F4A7C15ull) >> 40 & table.mask;
-    while (table.slots[s] != 0 && lifts[table.slots[s] - 1].key != key) s = (s + 1) & table.mask;
+    std::size_t s = (key * 0x9E3779B97F4A7C15ull) >> 57;
+    while (slots[s] != 0 && lifts[slots[s] - 1].key != key) s = (s + 1) & (slots.size() - 1);
     return s;
   }
-  void insert(const Lift& l) {
-    table.slots[slot_of(l.key)] = static_cast<std::uint32_t>(lifts.size() + 1);
-    lifts.push_back(l);
-    check_order();
+  bool in_lattice(const IVec3& d) const {
+    for (std::size_t k = 0; k < n_lattice; ++k)
+      if (same(lattice[k], d)) return true;
+    return false;
   }
-  bool in_lattice(const IVec3& d) const { return std::find(lattice.begin(), lattice.end(), d) != lattice.end(); }
   // T <- the smallest group containing T and d that the generators' linear parts map to itself.
   void join_lattice(const IVec3& d0) {
-    std::vector<IVec3> pending{wrap(d0)};
-    while (!pending.empty()) {
-      const IVec3 d = pending.back();
-      pending.pop_back();
-      if (in_lattice(d)) continue;
-      const std::size_t n = lattice.size();  // T + <d>
-      for (IVec3 kd = d; !in_lattice(kd); kd = wrap(add(kd, d)))
-        for (std::size_t j = 0; j < n; ++j) lattice.push_back(wrap(add(lattice[j], kd)));
-      for (const IMat3& m : linear_parts) {
-        IVec3 md{};
-        for (int i = 0; i < 3; ++i) md[i] = m[i][0] * d[0] + m[i][1] * d[1] + m[i][2] * d[2];
-        pending.push_back(wrap(md));
-      }
-      check_order();
+    const IVec3 d = wrap(d0);
+    if (in_lattice(d)) return;
+    const std::size_t n = n_lattice;  // T + <d>
+    for (IVec3 kd = d; !in_lattice(kd); kd = add_wrapped(kd, d)) {
+      if (n_lattice + n > max_order / n_lifts) exceeded();
+      for (std::size_t j = 0; j < n; ++j) lattice[n_lattice++] = add_wrapped(lattice[j], kd);
+    }
+    for (std::size_t g = 0; g < n_linear; ++g) {
+      const IMat3& m = linear_parts[g];
+      IVec3 md{};
+      for (int i = 0; i < 3; ++i) md[i] = m[i][0] * d[0] + m[i][1] * d[1] + m[i][2] * d[2];
+      join_lattice(md);
     }
   }
-  // The lift of the product v: a new linear part is inserted (its translation wrapped, the versor multiplied by
-  // the matching lattice translator) and true returned; a known one adds w - w_W to T.
-  bool add_product(const ga::EuclideanVersor& v) {
-    Lift l;
-    l.key = frame.op_of(v, l.op);
-    const std::size_t s = slot_of(l.key);
-    const IVec3 w = wrap(l.op.tran);
-    if (table.slots[s] != 0) {
-      const IVec3 d = wrap(sub(w, lifts[table.slots[s] - 1].op.tran));
+  // The element with exact op (rot, tran), whose versor is product() (called only if the element is new): a
+  // new linear part is inserted (its translation wrapped, the versor multiplied by the matching lattice
+  // translator) and true returned; a known one adds w - w_W to T.
+  template <class Product>
+  bool insert(const IMat3& rot, const IVec3& tran, Product&& product) {
+    std::uint64_t key;
+    if (!key_of(rot, key)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
+    const std::size_t s = slot_of(key);
+    const IVec3 w = wrap(tran);
+    if (slots[s] != 0) {
+      const IVec3 d = sub_wrapped(w, lifts[slots[s] - 1].tran);
       if (!in_lattice(d)) join_lattice(d);
       return false;
     }
-    l.versor = w == l.op.tran ? ga::normalized(v) : ga::normalized(frame.translated(v, sub(w, l.op.tran)));
-    l.op.tran = w;
-    table.slots[s] = static_cast<std::uint32_t>(lifts.size() + 1);
-    lifts.push_back(l);
-    check_order();
+    if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
+    const ga::EuclideanVersor p = product();
+    const ga::EuclideanVersor v = ga::normalized(same(w, tran) ? p : frame.translated(p, sub(w, tran)));
+    Lift& l = lifts[n_lifts];
+    l.key = key, l.rot = rot, l.tran = w, l.c = v.c, l.parity = v.parity;
+    slots[s] = static_cast<std::uint8_t>(++n_lifts);
     return true;
+  }
+  bool add_product(const Lift& first, const Lift& then) {
+    IMat3 rot;
+    IVec3 tran;
+    compose(first, then, rot, tran);
+    return insert(rot, tran, [&] { return first.versor() * then.versor(); });
   }
 };
 
@@ -325,66 +363,80 @@ Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basi
 // with the translations tracked modulo Z^3: the group is a union of cosets lift(W) + T. H_0 = {1}; for each
 // generator g not yet in H_{i-1}, H_i = <H_{i-1}, g> is built coset by coset: each new coset H_{i-1} r adds
 // the versor products h r (new by construction), and r s for every generator s so far is looked up: a new W
-// starts another coset, a known W gives a translation w - w_W of the group (a Schreier generator of T). Every
-// product is a geometric product of compact versors, every key the exact Op of the product's own matrix. A
-// generator that is a pure translation adds its translation to T. At the end each lift is multiplied by the
-// translators of T (the identity's coset first, then each centring translation's, as ITA lists them).
-std::vector<Operation> close_group(const std::vector<ga::EuclideanVersor>& generators, const ga::Mat3& basis,
-                                   const ga::Mat3& basis_inv, std::size_t max_order, std::vector<Op>* generator_ops) {
+// starts another coset, a known W gives a translation w - w_W of the group (a Schreier generator of T). Each
+// generator's exact op is rounded from its versor's matrix (Frame::op_of, which rejects a versor that is no
+// lattice symmetry); every new element's versor is the geometric product of its factors' versors and its op
+// the exact product of their ops (so the product's matrix need not be rounded again; tests check that every
+// versor reproduces its op). A generator that is a pure translation adds its translation to T. At the end each
+// lift is multiplied by the translators of T (the identity's coset first, then each centring translation's, as
+// ITA lists them).
+std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
+                                   const ga::Mat3& basis_inv, std::size_t max_order, Op* generator_ops) {
+  if (generators.size() > kMaxGenerators)
+    throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
   const Frame frame(basis, basis_inv);
   Closure cl(frame, max_order);
-  std::vector<const ga::EuclideanVersor*> gens;  // those with a linear part
-  std::vector<IVec3> translations;
-  for (const ga::EuclideanVersor& g : generators) {
+  Lift gens[kMaxGenerators];  // those with a linear part: exact op (translation not wrapped) and versor
+  std::size_t n_gens = 0;
+  IVec3 translations[kMaxGenerators];
+  std::size_t n_translations = 0;
+  for (std::size_t k = 0; k < generators.size(); ++k) {
     Op op;
-    const std::uint64_t key = frame.op_of(g, op);
-    if (generator_ops) generator_ops->push_back(op);
+    const std::uint64_t key = frame.op_of(generators[k], op);
+    if (generator_ops) generator_ops[k] = op;
     if (key == cl.lifts[0].key) {
-      translations.push_back(op.tran);
+      translations[n_translations++] = op.tran;
     } else {
-      gens.push_back(&g);
-      cl.linear_parts.push_back(op.rot);
+      Lift& g = gens[n_gens++];
+      g.key = key, g.rot = op.rot, g.tran = op.tran, g.c = generators[k].c, g.parity = generators[k].parity;
+      cl.linear_parts[cl.n_linear++] = op.rot;
     }
   }
-  for (const IVec3& t : translations) cl.join_lattice(t);
+  for (std::size_t k = 0; k < n_translations; ++k) cl.join_lattice(translations[k]);
 
-  std::vector<std::size_t> reps;  // coset representatives of the current step (indices into lifts)
-  for (std::size_t i = 0; i < gens.size(); ++i) {
-    const std::size_t prev = cl.lifts.size();  // |H_{i-1}|
-    auto add_coset = [&](std::size_t rep) {    // H_{i-1} rep, all at once (h = 0 is rep itself)
-      reps.push_back(rep);
+  std::size_t reps[kMaxLinear];  // coset representatives of the current step (indices into lifts)
+  for (std::size_t i = 0; i < n_gens; ++i) {
+    const std::size_t prev = cl.n_lifts;  // |H_{i-1}|
+    std::size_t n_reps = 0;
+    auto add_coset = [&](std::size_t rep) {  // H_{i-1} rep, all at once (h = 0 is rep itself)
+      reps[n_reps++] = rep;
       for (std::size_t h = 1; h < prev; ++h)
-        if (!cl.add_product(cl.lifts[h].versor * cl.lifts[rep].versor))
+        if (!cl.add_product(cl.lifts[h], cl.lifts[rep]))
           throw std::logic_error("close_group: a coset element was already there");
     };
-    if (!cl.add_product(*gens[i])) continue;  // g already in H_{i-1} (its translation joined T)
-    reps.clear();
+    const Lift& g = gens[i];
+    if (!cl.insert(g.rot, g.tran, [&] { return g.versor(); })) continue;  // g already in H_{i-1} (its translation joined T)
     add_coset(prev);
-    for (std::size_t r = 0; r < reps.size(); ++r)
+    for (std::size_t r = 0; r < n_reps; ++r)
       for (std::size_t s = 0; s <= i; ++s) {
-        const std::size_t next = cl.lifts.size();
-        if (cl.add_product(cl.lifts[reps[r]].versor * *gens[s])) add_coset(next);
+        const std::size_t next = cl.n_lifts;
+        if (cl.add_product(cl.lifts[reps[r]], gens[s])) add_coset(next);
       }
   }
 
   std::vector<Operation> ops;
-  ops.reserve(cl.lifts.size() * cl.lattice.size());
-  for (const IVec3& t : cl.lattice)
-    for (const Lift& l : cl.lifts) {
-      Operation& o = ops.emplace_back();
-      o.op.rot = l.op.rot;
-      o.op.tran = wrap(add(l.op.tran, t));
-      o.versor = ga::to_versor(&t == &cl.lattice[0] ? l.versor : frame.translated(l.versor, sub(o.op.tran, l.op.tran)));
+  ops.reserve(cl.n_lifts * cl.n_lattice);
+  for (std::size_t j = 0; j < cl.n_lifts; ++j) {
+    const Lift& l = cl.lifts[j];
+    ops.push_back({{l.rot, l.tran}, l.versor()});
+  }
+  for (std::size_t k = 1; k < cl.n_lattice; ++k)
+    for (std::size_t j = 0; j < cl.n_lifts; ++j) {
+      const Lift& l = cl.lifts[j];
+      const IVec3 w = add_wrapped(l.tran, cl.lattice[k]);
+      ops.push_back({{l.rot, w}, frame.translated(l.versor(), sub(w, l.tran))});
     }
   return ops;
 }
 
-std::vector<Operation> close_group(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
+std::vector<Operation> close_group(std::span<const ga::Versor> generators, const ga::Mat3& basis,
                                    std::size_t max_order) {
-  std::vector<ga::EuclideanVersor> gens;
-  gens.reserve(generators.size());
-  for (const ga::Versor& g : generators) gens.push_back(ga::normalized(ga::euclidean_versor(g)));
-  return close_group(gens, basis, mat_inverse(basis), max_order);
+  if (generators.size() > kMaxGenerators)
+    throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
+  ga::EuclideanVersor gens[kMaxGenerators];
+  for (std::size_t k = 0; k < generators.size(); ++k) gens[k] = ga::normalized(ga::euclidean_versor(generators[k]));
+  return close_group(std::span<const ga::EuclideanVersor>(gens, generators.size()), basis, mat_inverse(basis),
+                     max_order);
 }
 
 namespace {

@@ -30,21 +30,6 @@ int Op::det() const {
 
 int Op::trace() const { return rot[0][0] + rot[1][1] + rot[2][2]; }
 
-Op Op::operator*(const Op& b) const {
-  Op r;
-  for (int i = 0; i < 3; ++i) {
-    int t = tran[i];
-    for (int j = 0; j < 3; ++j) {
-      int s = 0;
-      for (int k = 0; k < 3; ++k) s += rot[i][k] * b.rot[k][j];
-      r.rot[i][j] = s;
-      t += rot[i][j] * b.tran[j];
-    }
-    r.tran[i] = t;
-  }
-  return r;
-}
-
 Op Op::inverse() const {
   // W is unimodular for every crystallographic operation: the adjugate divided by det is integral.
   const auto& m = rot;

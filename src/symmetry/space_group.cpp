@@ -266,8 +266,8 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
 
   const ga::Mat3 binv = detail::mat_inverse(g.basis);
-  std::vector<ga::EuclideanVersor> versors;
-  versors.reserve(k.generator_names.size());
+  ga::EuclideanVersor versors[8];  // the words' versors, then the centring translators (at most 3 + 3)
+  std::size_t n = 0;
   try {
     // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
     // angle(a,c) = pi/2 (for one-digit symbols c is only kept perpendicular to a and b)
@@ -279,20 +279,19 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     for (std::size_t w = 0; w < k.rule.words.size(); ++w) {
       const IVec3& tr = k.translations[w];
       const ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-      versors.push_back(detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf)));
+      versors[n++] = detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf));
     }
     g.centring.reserve(k.centring.size());
     for (const IVec3& c : k.centring) {
       g.centring.push_back(Op::translation(c));
       if (is_zero(c)) continue;
       const ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
-      versors.push_back(ga::euclidean_translator(detail::mat_vec(g.basis, cf)));
+      versors[n++] = ga::euclidean_translator(detail::mat_vec(g.basis, cf));
     }
-    std::vector<Op> ops;
-    ops.reserve(versors.size());
-    g.operations = detail::close_group(versors, g.basis, binv, 192, &ops);
-    g.generators.reserve(versors.size());
-    for (std::size_t i = 0; i < versors.size(); ++i)
+    Op ops[8];
+    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors, n), g.basis, binv, 192, ops);
+    g.generators.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
       g.generators.push_back({k.generator_names[i], ops[i], ga::to_versor(versors[i])});
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument("cell '" + std::to_string(cell.a) + " " + std::to_string(cell.b) + " " +

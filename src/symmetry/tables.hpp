@@ -81,13 +81,14 @@ Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::M
 // Closure of `generators` modulo the lattice Z^3 of `basis` (exact keys, translations wrapped to [0,1)); each
 // Operation keeps its versor, re-multiplied by a translator to match the wrapped op. Throws if the group
 // exceeds max_order.
-std::vector<Operation> close_group(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
+std::vector<Operation> close_group(std::span<const ga::Versor> generators, const ga::Mat3& basis,
                                    std::size_t max_order = 192);
 // The same on compact versors (normalised), with basis_inv = B^-1: the hot path of make_space_group. The
-// generators' exact ops (translations not wrapped) are appended to *generator_ops if given.
-std::vector<Operation> close_group(const std::vector<ga::EuclideanVersor>& generators, const ga::Mat3& basis,
+// generators' exact ops (translations not wrapped) are written to generator_ops[0 .. generators.size()) if
+// given. At most 8 generators, max_order at most 192.
+std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
                                    const ga::Mat3& basis_inv, std::size_t max_order = 192,
-                                   std::vector<Op>* generator_ops = nullptr);
+                                   Op* generator_ops = nullptr);
 
 // A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with Q.
 std::string vector_text(const VecRow& v, const IMat3& q);

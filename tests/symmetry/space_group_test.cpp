@@ -34,18 +34,24 @@ TEST(SpaceGroup, All530SettingsEqualSpglib) {
   }
 }
 
+// Each operation's versor, read two ways (the compact form's affine parts, and the sandwich X -> V^-1 X V of
+// the full Cl(4,1) multivector), is its exact op: the closure composes exact ops alongside the versor products.
 TEST(SpaceGroup, EveryVersorReproducesItsExactMatrix) {
-  double worst = 0;
+  double worst = 0, worst_full = 0;
   for (int h = 1; h <= 530; ++h) {
     SpaceGroup g = make_space_group(h);
     for (const Operation& o : g.operations) {
-      worst = std::max(worst, test::max_diff(ga::to_matrix(o.versor), cartesian(o.op, g.basis)));
+      const ga::Mat4 exact = cartesian(o.op, g.basis);
+      worst = std::max(worst, test::max_diff(ga::to_matrix(o.versor), exact));
+      worst_full = std::max(worst_full, test::max_diff(ga::to_matrix(ga::to_versor(o.versor)), exact));
+      EXPECT_NEAR(ga::norm2(o.versor), 1.0, 1e-12) << h << " " << o.op.triplet();
     }
     for (const Generator& gen : g.generators) {
       worst = std::max(worst, test::max_diff(ga::to_matrix(gen.versor), cartesian(gen.op, g.basis)));
     }
   }
   EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_full, 1e-9);
 }
 
 TEST(SpaceGroup, ClosureAssociativityInverses) {
@@ -67,7 +73,7 @@ TEST(SpaceGroup, ClosureAssociativityInverses) {
     for (std::size_t i = 0; i < g.operations.size(); i += 3) {
       const Operation& a = g.operations[i];
       const Operation& b = g.operations[(i * 7 + 1) % g.operations.size()];
-      ga::Mat4 m = ga::to_matrix(ga::compose(b.versor, a.versor));  // b, then a
+      ga::Mat4 m = ga::to_matrix(ga::compose(ga::to_versor(b.versor), ga::to_versor(a.versor)));  // b, then a
       ga::Mat4 e = cartesian(a.op * b.op, g.basis);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[r][c], e[r][c], 1e-9);

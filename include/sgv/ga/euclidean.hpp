@@ -12,6 +12,7 @@
 // T_t = 1 + 1/2 t einf (seed eq. A.10), so the linear part is A's rotation (a quaternion) and t = 2 A^-1 B.
 #pragma once
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "sgv/ga/conformal.hpp"
@@ -163,6 +164,19 @@ inline void affine_parts(const EuclideanVersor& v, Mat3& w, Vec3& t) {
 EuclideanVersor euclidean_versor(const Versor& v);
 Versor to_versor(const EuclideanVersor& v);
 Mat4 to_matrix(const EuclideanVersor& v);
-EuclideanVersor normalized(const EuclideanVersor& v);  // A ~A = 1
+
+namespace euclidean_detail {
+[[noreturn]] void throw_not_a_versor();
+}
+// Scaled so that A ~A = 1; throws std::invalid_argument if A ~A is 0 or not finite. Inline: every new element
+// of a closure is normalised.
+inline EuclideanVersor normalized(const EuclideanVersor& v) {
+  const double n = norm2(v);
+  if (!(n > 0) || !std::isfinite(n)) euclidean_detail::throw_not_a_versor();
+  EuclideanVersor r = v;
+  const double k = 1 / std::sqrt(n);
+  for (double& x : r.c) x *= k;
+  return r;
+}
 
 }  // namespace sgv::ga

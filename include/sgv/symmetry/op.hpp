@@ -26,8 +26,19 @@ struct Op {
   int trace() const;
   bool is_proper() const { return det() > 0; }
 
-  // (this * other)(x) = this(other(x)): apply `other` first.
-  Op operator*(const Op& other) const;
+  // (this * other)(x) = this(other(x)): apply `other` first. Inline: the closure composes exact ops.
+  Op operator*(const Op& other) const {
+    Op r;
+    for (int i = 0; i < 3; ++i) {
+      int t = tran[i];
+      for (int j = 0; j < 3; ++j) {
+        r.rot[i][j] = rot[i][0] * other.rot[0][j] + rot[i][1] * other.rot[1][j] + rot[i][2] * other.rot[2][j];
+        t += rot[i][j] * other.tran[j];
+      }
+      r.tran[i] = t;
+    }
+    return r;
+  }
   Op inverse() const;
   // Translation reduced to [0, 1): components in [0, kDen).
   Op wrapped() const;

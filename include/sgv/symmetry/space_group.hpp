@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sgv/ga/conformal.hpp"
+#include "sgv/ga/euclidean.hpp"
 #include "sgv/symmetry/op.hpp"
 
 namespace sgv {
@@ -46,8 +47,9 @@ int standard_hall_number(int number);  // the standard (reference) setting of a 
 std::string geometric_symbol(int hall_number);
 
 struct Operation {
-  Op op;             // exact, translation wrapped to [0,1)
-  ga::Versor versor; // the same isometry in Cartesian coordinates of the group's cell
+  Op op;                       // exact, translation wrapped to [0,1)
+  ga::EuclideanVersor versor;  // the same isometry in Cartesian coordinates of the group's cell, in the compact
+                               // form (ga/euclidean.hpp); ga::to_versor gives the full Cl(4,1) multivector
 };
 
 struct Generator {
@@ -80,10 +82,11 @@ Cell reference_cell(CrystalSystem system);  // the display cell of the reference
 SpaceGroup make_space_group(int hall_number);
 SpaceGroup make_space_group(int hall_number, const Cell& cell);
 
-// The closure itself, for any generator versors: breadth-first products, each rounded to an exact Op in the
-// fractional basis `basis` (columns = cell vectors), translations wrapped to [0,1) (the versor multiplied by
-// the matching translator), deduplicated by key. Throws std::runtime_error if a product is not a lattice
-// symmetry or the group exceeds max_order.
+// The closure itself, for any generator versors: each generator's versor is rounded to an exact Op in the
+// fractional basis `basis` (columns = cell vectors); the group is closed by versor products, each product's Op
+// the exact product of its factors' Ops, translations wrapped to [0,1) (the versor multiplied by the matching
+// translator), deduplicated by the exact key of the linear part. Throws std::runtime_error if a generator is
+// not a lattice symmetry or the group exceeds max_order (at most 192, the general position of Fm-3m).
 std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                      std::size_t max_order = 192);
 
