@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,8 +21,9 @@ std::string temp_path_for(const std::string& path) {
   return (dir / ("." + p.filename().string() + ".sgv-tmp-XXXXXX")).string();
 }
 
-// Writes bytes to a fresh temporary next to `path`; returns the temporary's name.
-std::string write_temp(const std::string& path, std::span<const std::uint8_t> bytes) {
+// Writes the pieces to a fresh temporary next to `path` (writev(2), a batch of pieces per call); returns the
+// temporary's name.
+std::string write_temp(const std::string& path, const std::vector<std::span<const std::uint8_t>>& pieces) {
   std::filesystem::path p(path);
   if (p.filename().empty()) throw std::runtime_error("cannot write '" + path + "': not a file name");
   std::string tmpl = temp_path_for(path);
@@ -31,19 +33,26 @@ std::string write_temp(const std::string& path, std::span<const std::uint8_t> by
   if (fd < 0) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
   std::string tmp(name.data());
   ::fchmod(fd, 0644);
-  const std::uint8_t* data = bytes.data();
-  size_t left = bytes.size();
-  while (left > 0) {
-    ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      int err = errno;
+  std::vector<iovec> iov;
+  for (const auto& piece : pieces)
+    if (!piece.empty()) iov.push_back({const_cast<std::uint8_t*>(piece.data()), piece.size()});
+  std::size_t next = 0;  // first iovec not fully written
+  while (next < iov.size()) {
+    int batch = static_cast<int>(std::min<std::size_t>(iov.size() - next, 1024));  // IOV_MAX
+    ssize_t n = ::writev(fd, iov.data() + next, batch);
+    if (n <= 0) {
+      if (n < 0 && errno == EINTR) continue;
+      int err = n < 0 ? errno : EIO;
       ::close(fd);
       ::unlink(tmp.c_str());
       throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
     }
-    data += n;
-    left -= static_cast<size_t>(n);
+    auto left = static_cast<std::size_t>(n);  // skip what was written, maybe ending inside a piece
+    while (next < iov.size() && left >= iov[next].iov_len) left -= iov[next++].iov_len;
+    if (left > 0) {
+      iov[next].iov_base = static_cast<std::uint8_t*>(iov[next].iov_base) + left;
+      iov[next].iov_len -= left;
+    }
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     int err = errno;
@@ -64,7 +73,7 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
   }
   std::vector<std::string> temps;
   try {
-    for (const auto& f : files) temps.push_back(write_temp(f.path, f.bytes));
+    for (const auto& f : files) temps.push_back(write_temp(f.path, f.pieces));
   } catch (...) {
     for (const auto& t : temps) ::unlink(t.c_str());
     throw;
@@ -79,7 +88,7 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
 }
 
 void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes) {
-  write_files_atomically({OutputFile{path, std::vector<std::uint8_t>(bytes.begin(), bytes.end())}});
+  write_files_atomically({OutputFile{path, {bytes}}});
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

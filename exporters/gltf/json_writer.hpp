@@ -1,0 +1,132 @@
+// Streaming JSON text for the glTF document: written straight into one string, no DOM. Numbers in the shortest
+// form that reads back to the same double (std::to_chars), so the same scene gives the same bytes.
+// Internal to exporters/gltf.
+#pragma once
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace sgv::exporters::detail {
+
+struct JsonWriter {
+  std::string out;
+  bool pretty = false;  // one member per line, indented (the .gltf text)
+  int depth = 0;
+  bool first = true;  // nothing written yet at this level (no comma needed)
+
+  void newline() {
+    out += '\n';
+    out.append(static_cast<std::size_t>(depth), ' ');
+  }
+  // Before a value or a key: the comma, and in pretty mode the line break before keys.
+  void separate(bool is_key) {
+    if (!first) out += ',';
+    first = false;
+    if (pretty && is_key) newline();
+  }
+  JsonWriter& key(std::string_view k) {
+    separate(true);
+    string_text(k);
+    out += ':';
+    first = true;  // the value follows the colon directly
+    return *this;
+  }
+  JsonWriter& begin_object() {
+    separate(false);
+    out += '{';
+    ++depth;
+    first = true;
+    return *this;
+  }
+  JsonWriter& end_object() {
+    --depth;
+    if (pretty && !first) newline();
+    out += '}';
+    first = false;
+    return *this;
+  }
+  JsonWriter& begin_array() {
+    separate(false);
+    out += '[';
+    ++depth;
+    first = true;
+    return *this;
+  }
+  JsonWriter& end_array() {
+    --depth;
+    out += ']';
+    first = false;
+    return *this;
+  }
+  JsonWriter& value(std::string_view s) {
+    separate(false);
+    string_text(s);
+    return *this;
+  }
+  JsonWriter& value(const char* s) { return value(std::string_view(s)); }
+  JsonWriter& value(bool b) {
+    separate(false);
+    out += b ? "true" : "false";
+    return *this;
+  }
+  JsonWriter& value(std::int64_t v) {
+    separate(false);
+    char buf[24];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    return *this;
+  }
+  JsonWriter& value(int v) { return value(static_cast<std::int64_t>(v)); }
+  JsonWriter& value(std::size_t v) { return value(static_cast<std::int64_t>(v)); }
+  JsonWriter& value(double d) {
+    if (!std::isfinite(d)) throw std::invalid_argument("bad scene: a number is not finite");
+    separate(false);
+    char buf[32];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, d).ptr);
+    return *this;
+  }
+  // Already serialised JSON (e.g. nlohmann's dump of extras).
+  JsonWriter& raw(std::string_view json) {
+    separate(false);
+    out += json;
+    return *this;
+  }
+  template <typename Range>
+  JsonWriter& numbers(const Range& r) {
+    begin_array();
+    for (const auto& x : r) value(x);
+    return end_array();
+  }
+
+ private:
+  // JSON string with the escapes RFC 8259 requires; UTF-8 must be valid (glTF JSON is UTF-8).
+  void string_text(std::string_view s) {
+    static const char* hex = "0123456789abcdef";
+    out += '"';
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      auto c = static_cast<unsigned char>(s[i]);
+      if (c == '"' || c == '\\') {
+        out += '\\';
+        out += static_cast<char>(c);
+      } else if (c < 0x20) {
+        out += "\\u00";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+      } else if (c < 0x80) {
+        out += static_cast<char>(c);
+      } else {
+        std::size_t len = c >= 0xF5 ? 0 : c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+        bool ok = len > 0 && i + len <= s.size();
+        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xC0) == 0x80;
+        if (!ok) throw std::invalid_argument("bad scene: the name '" + std::string(s) + "' is not valid UTF-8");
+        out.append(s.data() + i, len);
+        i += len - 1;
+      }
+    }
+    out += '"';
+  }
+};
+
+}  // namespace sgv::exporters::detail
