@@ -19,6 +19,6 @@ for t in $targets; do
   mkdir -p build-fuzz/corpus/$name
   cp -n tests/fuzz/$name/corpus/* build-fuzz/corpus/$name/ 2>/dev/null || true
   echo "fuzz: $t for ${FUZZ_SECONDS:-60} s"
-  ./build-fuzz/$t -max_total_time="${FUZZ_SECONDS:-60}" -max_len=100000 -artifact_prefix=build-fuzz/artifacts/ \
+  ./build-fuzz/$t -max_total_time="${FUZZ_SECONDS:-60}" -max_len=100000 -close_fd_mask=3 -artifact_prefix=build-fuzz/artifacts/ \
     build-fuzz/corpus/$name
 done

@@ -183,7 +183,9 @@ void run_export(const Opts& o) {
   } else if (!o.point_group.empty()) {
     g = scene::point_group_as_space_group(make_point_group(o.point_group));
     so.lattice_free = true;
+    so.kind = scene::GroupKind::Point;
   } else {
+    so.kind = scene::GroupKind::Plane;
     if (o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
     g = scene::plane_group_as_space_group(make_plane_group(o.plane_group));
   }

@@ -506,7 +506,10 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   }
   sgv["basis"] = basis;
   sgv["origin"] = {ctx.origin[0], ctx.origin[1], ctx.origin[2]};
-  sgv["number"] = group.setting.number;
+  sgv["kind"] = options.kind == GroupKind::Point   ? "point group"
+                : options.kind == GroupKind::Plane ? "plane group"
+                                                   : "space group";
+  sgv["number"] = group.setting.number;  // within its kind: 1..230, 1..17 or 1..32
   sgv["hall_number"] = group.setting.hall_number;
   sgv["hm"] = group.setting.hm;
   sgv["hm_full"] = group.setting.hm_full;

@@ -7,6 +7,7 @@ namespace sgv::scene {
 // A point group as a lattice-free "space group" about the centre of its reference cell.
 SpaceGroup point_group_as_space_group(const PointGroup& pg) {
   SpaceGroup g;
+  g.setting.number = pg.number;  // the class 1..32; no Hall number (hall_number stays 0)
   g.setting.hm = pg.hm;
   g.geometric_symbol = pg.geometric_symbol;
   g.point_group_hm = pg.hm;

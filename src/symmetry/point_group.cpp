@@ -98,6 +98,8 @@ PointGroup make_point_group(std::string_view name) {
                                 "a geometric symbol (43, 4~3~, (42)~, 1~)");
   const detail::TypeRow& t = detail::type_row(number);
   pg.geometric_symbol = t.pg_geometric;
+  for (int i = 0; i < 32; ++i)
+    if (t.pg_geometric == std::string_view(kClasses[i].geometric)) pg.number = i + 1;
   pg.crystal_system = crystal_system_of(number);
   pg.representative_number = number;
   pg.cell = reference_cell(pg.crystal_system);

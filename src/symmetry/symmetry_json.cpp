@@ -152,7 +152,8 @@ json xyz_list(const std::vector<Operation>& ops, bool plane) {
 }  // namespace
 
 json point_group_json(const PointGroup& g) {
-  return {{"hm", g.hm},
+  return {{"number", g.number},
+          {"hm", g.hm},
           {"geometric_symbol", g.geometric_symbol},
           {"crystal_system", to_string(g.crystal_system)},
           {"order", g.order},
@@ -160,7 +161,7 @@ json point_group_json(const PointGroup& g) {
 }
 
 std::string point_group_text(const PointGroup& g) {
-  std::string s = "point group " + g.hm + " (geometric " + g.geometric_symbol + "), " + to_string(g.crystal_system) +
+  std::string s = "point group " + std::to_string(g.number) + " " + g.hm + " (geometric " + g.geometric_symbol + "), " + to_string(g.crystal_system) +
                   ", order " + std::to_string(g.order) + "\n";
   for (const auto& o : g.operations) s += "  " + o.op.triplet() + "    " + analyze_op(o.op).ita + "\n";
   return s;

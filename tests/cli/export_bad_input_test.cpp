@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -121,6 +123,28 @@ TEST(Export, GroupPointGroupPlaneGroupWriteFiles) {
     EXPECT_NE(bytes.find("\"moving_nodes\""), std::string::npos);
     EXPECT_NE(bytes.find("\"basis\""), std::string::npos);
     fs::remove(f);
+  }
+  fs::remove_all(d);
+}
+
+// scenes[0].extras.sgv says what kind of group the file shows, and `number` counts within that kind
+// (ITA: point-group classes 1..32 in Table 3.2.1.2 order, -42m/-4m2 = 14, m-3m = 32; plane groups 1..17).
+TEST(Export, KindAndNumberInTheMetadata) {
+  fs::path d = fresh_dir("kind");
+  for (auto [args, kind, number] : {std::tuple{"227", "space group", 227}, std::tuple{"--point-group m-3m", "point group", 32},
+                                    std::tuple{"--point-group -4m2", "point group", 14},
+                                    std::tuple{"--point-group 312", "point group", 18},
+                                    std::tuple{"--plane-group 11", "plane group", 11}}) {
+    fs::path f = d / "out.gltf";
+    auto r = run(std::string(args) + " --layers cell -o " + f.string());
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    std::ifstream in(f);
+    nlohmann::json g = nlohmann::json::parse(in);
+    const auto& sgv = g["scenes"][0]["extras"]["sgv"];
+    EXPECT_EQ(sgv["kind"], kind) << args;
+    EXPECT_EQ(sgv["number"], number) << args;
+    fs::remove_all(d);
+    fs::create_directories(d);
   }
   fs::remove_all(d);
 }

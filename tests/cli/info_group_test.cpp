@@ -83,6 +83,26 @@ TEST(CliInfo, SpellingsAndHallNumbersAgree) {
   EXPECT_NE(text.out.find("2 (0,1/2,0) 0,y,1/4"), std::string::npos) << text.out;
 }
 
+// A Hall symbol that starts with '-' needs no "--" in front (CLI11 alone would read "-F" as an option), in any
+// position; an option's value glued to it ("-o/tmp/a b.glb") stays that option's value.
+TEST(CliInfo, HallSymbolWithLeadingMinus) {
+  EXPECT_EQ(json_of("info '-F 4vw 2vw 3' --json")["hall_number"], 526);
+  EXPECT_EQ(json_of("info --json '-P 2ac 2n'")["number"], 62);
+  EXPECT_EQ(json_of("info --json -- '-P 2ac 2n'")["number"], 62);  // the old spelling still works
+  SgvRun unknown = run_sgv("info '-Q 1'");  // not a Hall symbol: reported as an unknown group, not a crash
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_NE(unknown.err.find("'-Q 1'"), std::string::npos) << unknown.err;
+  char dir[] = "/tmp/sgv_info_minus_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  std::string out = std::string(dir) + "/a b.glb";
+  SgvRun glued = run_sgv("export '-P 1' --layers cell '-o" + out + "'");
+  EXPECT_EQ(glued.code, 0) << glued.err;
+  std::ifstream f(out, std::ios::binary);
+  EXPECT_TRUE(f.good()) << out;
+  std::remove(out.c_str());
+  rmdir(dir);
+}
+
 TEST(CliInfo, PointAndPlaneGroups) {
   auto pg = json_of("info --point-group m-3m --json");
   EXPECT_EQ(pg["hm"], "m-3m");

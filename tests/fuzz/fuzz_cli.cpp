@@ -1,19 +1,13 @@
 // libFuzzer harness: the command line. The input is split at newlines into argv (argv[0] = "sgv") and parsed and
 // checked by sgv::cli::run without running the subcommand (no work, no file). run must return, never throw or
-// crash, whatever the arguments.
+// crash, whatever the arguments. The --help text and the one-line reasons are silenced by running with
+// -close_fd_mask=3 (libFuzzer and the sanitizers keep reporting on a duplicate of stderr).
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "run.hpp"
-
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  std::freopen("/dev/null", "w", stdout);  // --help text
-  std::freopen("/dev/null", "w", stderr);  // the one-line reasons; libFuzzer's own reports use its own stream
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> args{"sgv"};

@@ -47,6 +47,23 @@ TEST(PointGroup, All32) {
   }
 }
 
+// The class number (1..32, ITA order) is spglib's: spg_get_pointgroup returns it for the rotations.
+TEST(PointGroup, NumberIsSpglibs) {
+  for (const char* name : {"1", "-1", "2", "m", "2/m", "222", "mm2", "mmm", "4", "-4", "4/m", "422", "4mm", "-42m",
+                           "-4m2", "4/mmm", "3", "-3", "321", "312", "3m1", "31m", "-3m1", "-31m", "6", "-6", "6/m",
+                           "622", "6mm", "-6m2", "-62m", "6/mmm", "23", "m-3", "432", "-43m", "m-3m"}) {
+    PointGroup pg = make_point_group(name);
+    std::vector<IMat3> rot;
+    for (const Operation& o : pg.operations) rot.push_back(o.op.rot);
+    char symbol[6];
+    int trans[3][3];
+    int number = spg_get_pointgroup(symbol, trans, reinterpret_cast<int(*)[3][3]>(rot.data()),
+                                    static_cast<int>(rot.size()));
+    EXPECT_EQ(pg.number, number) << name << " (spglib: " << symbol << ")";
+    EXPECT_GE(pg.number, 1);
+  }
+}
+
 TEST(PointGroup, OrientationsAndSpellings) {
   // the second orientation of a class is that of its own space-group type (P-4m2 = 115, P312 = 149, ...)
   for (auto [name, number] : std::vector<std::pair<const char*, int>>{

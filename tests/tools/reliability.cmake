@@ -1,5 +1,6 @@
 # Reliability (issue 9): the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a bounded
-# libFuzzer run of every harness. scripts/test.sh builds build-asan/ and build-fuzz/ before running CTest; a
+# libFuzzer run of every harness (-close_fd_mask=3: the harness's own stdout/stderr are closed, libFuzzer's and
+# the sanitizers' reports still print). scripts/test.sh builds build-asan/ and build-fuzz/ before running CTest; a
 # missing build makes these tests fail, never skip.
 set(_asan_dir ${PROJECT_SOURCE_DIR}/build-asan)
 set(_fuzz_dir ${PROJECT_SOURCE_DIR}/build-fuzz)
@@ -15,6 +16,6 @@ foreach(src ${_fuzz_src})
   string(REPLACE "fuzz_" "" name ${t})
   set(_corpus ${CMAKE_BINARY_DIR}/fuzz-corpus/${name})
   add_test(NAME fuzz.${name}
-           COMMAND sh -c "mkdir -p '${_corpus}' '${CMAKE_BINARY_DIR}/fuzz-artifacts' && cp ${PROJECT_SOURCE_DIR}/tests/fuzz/${name}/corpus/* '${_corpus}/' && '${_fuzz_dir}/${t}' -max_total_time=${SGV_FUZZ_SECONDS} -max_len=100000 -timeout=20 -rss_limit_mb=4096 -artifact_prefix='${CMAKE_BINARY_DIR}/fuzz-artifacts/${name}-' '${_corpus}'")
+           COMMAND sh -c "mkdir -p '${_corpus}' '${CMAKE_BINARY_DIR}/fuzz-artifacts' && cp ${PROJECT_SOURCE_DIR}/tests/fuzz/${name}/corpus/* '${_corpus}/' && '${_fuzz_dir}/${t}' -max_total_time=${SGV_FUZZ_SECONDS} -max_len=100000 -timeout=20 -rss_limit_mb=4096 -close_fd_mask=3 -artifact_prefix='${CMAKE_BINARY_DIR}/fuzz-artifacts/${name}-' '${_corpus}'")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()

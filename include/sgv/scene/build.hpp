@@ -49,6 +49,9 @@ struct StructureInput {
 
 enum class AnimateWhat { General, Structure };
 
+// What the scene shows; written as `kind` in the metadata ("space group", "plane group", "point group").
+enum class GroupKind { Space, Plane, Point };
+
 struct SceneOptions {
   std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
   std::vector<Layer> layers = all_layers();
@@ -58,6 +61,7 @@ struct SceneOptions {
   // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into the
   // cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free = false;
+  GroupKind kind = GroupKind::Space;
 };
 
 // Upper bound of the scene's size (nodes), for refusing a block of cells before allocating anything.

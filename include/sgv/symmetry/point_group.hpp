@@ -13,6 +13,7 @@ namespace sgv {
 
 struct PointGroup {
   std::string hm;                // e.g. "m-3m", "-4m2" (the orientation asked for)
+  int number = 0;                 // the class 1..32 in the International Tables' order (1, -1, 2, m, ..., m-3m)
   std::string geometric_symbol;  // ASCII: "43", "4~3~", "(42)~", "1~"
   CrystalSystem crystal_system = CrystalSystem::Triclinic;
   int order = 1;
