@@ -429,22 +429,26 @@ Structure read_structure(const std::string& text, const std::string& name, const
         }
       return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     };
+    // Within CIF precision (relative 2e-3 of the metric) it fits; up to 2e-2 (about 1% in the lengths) the cell is
+    // symmetrised with a warning (group_in_cell); beyond that the cell and the operations contradict each other.
     const double scale = std::max({s.cell.a, s.cell.b, s.cell.c});
     for (const auto& op : s.ops) {
-      bool fits = true;
-      for (int i = 0; i < 3 && fits; ++i)
-        for (int j = 0; j < 3 && fits; ++j) {
+      double deviation = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
           ga::Vec3 wi{double(op.rot[0][i]), double(op.rot[1][i]), double(op.rot[2][i])};
           ga::Vec3 wj{double(op.rot[0][j]), double(op.rot[1][j]), double(op.rot[2][j])};
           ga::Vec3 ui{}, uj{};
           ui[i] = 1;
           uj[j] = 1;
-          fits = std::abs(g(wi, wj) - g(ui, uj)) < 2e-3 * scale * scale;
+          deviation = std::max(deviation, std::abs(g(wi, wj) - g(ui, uj)) / (scale * scale));
         }
-      if (!fits) {
-        char buf[160];
+      if (deviation >= 2e-3) {
+        char buf[200];
         std::snprintf(buf, sizeof buf, "the cell %g %g %g %g %g %g does not have the symmetry of %s", s.cell.a,
                       s.cell.b, s.cell.c, s.cell.alpha, s.cell.beta, s.cell.gamma, op.triplet().c_str());
+        if (deviation >= 2e-2)
+          throw std::invalid_argument(src.at(0) + buf + ": the cell and the symmetry operations contradict each other");
         s.warnings.push_back(src.at(0) + buf);
         break;
       }

@@ -236,6 +236,13 @@ TEST(BadInput, Cifs) {
       {"no data block", "_cell_length_a 5\n", ""},
       {"unknown symmetry", replace_all(cif(), "P m -3 m", "Q q q q"), ""},
       {"bad operation", cif("5.64", "", "loop_\n_symmetry_equiv_pos_as_xyz\nx,y,z\nx+y+q,1/0,z\n"), ""},
+      // contradictory symmetry (a name that contradicts the loop is only a warning: see below)
+      {"contradictory symmetry: operations that are no group",
+       cif("5.64", "", "loop_\n_symmetry_equiv_pos_as_xyz\nx,y,z\n-y,x,z\n"), "do not form a group"},
+      {"contradictory symmetry: a cubic group in a tetragonal cell",
+       replace_all(cif(), "_cell_length_c 5.64", "_cell_length_c 7.2"), "contradict"},
+      {"contradictory symmetry: a hexagonal loop in a cubic cell",
+       cif("5.64", "", "loop_\n_symmetry_equiv_pos_as_xyz\nx,y,z\n-y,x-y,z\n-x+y,-x,z\n"), "contradict"},
   };
   for (size_t i = 0; i < bad.size(); ++i) {
     fs::path f = cifs / ("bad" + std::to_string(i) + ".cif");

@@ -215,12 +215,16 @@ TEST_F(BadCif, NameContradictsLoop) {
 
 namespace {
 
-// A cubic group in a cell that is not cubic: read, with one warning.
+// A cubic group in a cell that misses cubic by a little more than CIF precision (0.2% in b): read, with one warning
+// and the versors built in the symmetrised cell; by 5% in b: the cell and the operations contradict each other.
 TEST_F(BadCif, CellWithoutTheSymmetry) {
-  std::string t = replace(shared_cif(kNaCl), "_cell_length_b                   5.62", "_cell_length_b 5.9");
-  sgv::Structure s = sgv::load_structure(write("tetragonal.cif", t));
+  std::string t = replace(shared_cif(kNaCl), "_cell_length_b                   5.62", "_cell_length_b 5.633");
+  sgv::Structure s = sgv::load_structure(write("nearly.cif", t));
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].find("does not have the symmetry of"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("symmetrised cell"), std::string::npos) << s.warnings[0];
+  std::string far = replace(shared_cif(kNaCl), "_cell_length_b                   5.62", "_cell_length_b 5.9");
+  expect_error<std::invalid_argument>(write("tetragonal.cif", far), "contradict each other");
 }
 
 }  // namespace
