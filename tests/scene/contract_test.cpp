@@ -37,7 +37,7 @@ void check_contract(const SpaceGroup& g, const scene::SceneOptions& options,
   EXPECT_GT(sgv["basis"][2][1].get<double>(), 0);
   EXPECT_NEAR(sgv["basis"][0][1].get<double>(), 0, 1e-12);
 
-  auto expected = test::spglib_ops(hall);
+  auto expected = test::spglib_op_list(hall);
   std::set<Op> want(expected.begin(), expected.end()), got;
   ASSERT_EQ(s.animations.size(), expected.size());
   std::set<std::string> names;

@@ -56,7 +56,7 @@ TEST(SceneContent, NodeNamesUniqueAndShort) {
 // The orbit of the general element: |G| copies per cell (spglib's count), split by determinant.
 TEST(SceneContent, MotifOrbitHasOneCopyPerOperationAndCell) {
   for (int hall : {1, 2, 81, 458, 525}) {
-    auto ops = test::spglib_ops(hall);
+    auto ops = test::spglib_op_list(hall);
     size_t proper = 0;
     for (const auto& op : ops) proper += op.is_proper();
     scene::SceneOptions o;

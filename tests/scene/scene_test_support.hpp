@@ -14,6 +14,7 @@
 #include "sgv/scene/scene.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
+#include "../symmetry/spglib_support.hpp"
 
 namespace sgv::test {
 
@@ -38,23 +39,6 @@ inline double m4_maxdiff(const M4& a, const M4& b) {
   return d;
 }
 
-// All operations of a Hall setting from spglib, as exact Ops (translations wrapped to [0,1)).
-inline std::vector<Op> spglib_ops(int hall) {
-  static int rot[192][3][3];
-  static double tr[192][3];
-  int n = spg_get_symmetry_from_database(rot, tr, hall);
-  std::vector<Op> ops;
-  for (int k = 0; k < n; ++k) {
-    Op op;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) op.rot[i][j] = rot[k][i][j];
-      op.tran[i] = int(std::lround(tr[k][i] * kDen));
-    }
-    ops.push_back(op.wrapped());
-  }
-  return ops;
-}
-
 // A SpaceGroup from spglib only: operations, centring, setting, and a generic cell whose metric is the average
 // of a generic metric over the point group (so every operation is an isometry). Versors are left empty.
 inline SpaceGroup spglib_group(int hall) {
@@ -66,7 +50,7 @@ inline SpaceGroup spglib_group(int hall) {
   g.setting.hm_full = t.international_full;
   g.setting.hall = t.hall_symbol;
   g.setting.choice = t.choice;
-  auto ops = spglib_ops(hall);
+  auto ops = spglib_op_list(hall);
   // Generic metric: lengths 5, 6.5, 8; angles 80, 95, 103 degrees.
   const double a = 5, b = 6.5, c = 8, al = 80 * M_PI / 180, be = 95 * M_PI / 180, ga = 103 * M_PI / 180;
   double G0[3][3] = {{a * a, a * b * std::cos(ga), a * c * std::cos(be)},
