@@ -524,7 +524,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   sgv["invariant_point"] = {group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]};
   nlohmann::json gens = nlohmann::json::array();
   for (const auto& g : group.generators)
-    gens.push_back({{"name", g.name}, {"xyz", g.op.triplet()}, {"versor", versor_json(g.versor)}});
+    gens.push_back({{"name", g.name}, {"xyz", g.op.triplet()}, {"versor", versor_json(ga::to_versor(g.versor))}});
   sgv["generators"] = gens;
   nlohmann::json layers = nlohmann::json::object();
   for (auto [l, node] : ctx.layer_nodes) layers[std::string(layer_name(l))] = node;

@@ -70,9 +70,9 @@ SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTra
   }
   g.operations = std::move(ops);
   for (auto& gen : g.generators) {
-    Operation c = conjugate({gen.op, ga::euclidean_versor(gen.versor)}, t, file_cell);
+    Operation c = conjugate({gen.op, gen.versor}, t, file_cell);
     gen.op = c.op;
-    gen.versor = ga::to_versor(c.versor);
+    gen.versor = c.versor;
   }
   std::set<Op> centring;
   for (const auto& c : g.centring) centring.insert(transform_op(c, t).wrapped());

@@ -13,6 +13,19 @@ std::string cell_text(const Cell& c) {
   std::snprintf(buf, sizeof buf, "%g %g %g %g %g %g", c.a, c.b, c.c, c.alpha, c.beta, c.gamma);
   return buf;
 }
+// cos and sin of an angle in degrees, exact for the angles of most cells (90, 120, 60): no rounding residue
+// such as cos(pi/2) = 6e-17, and no libm call.
+double cos_deg(double x) {
+  if (x == 90) return 0;
+  if (x == 120) return -0.5;
+  if (x == 60) return 0.5;
+  return std::cos(x * (M_PI / 180));
+}
+double sin_deg(double x) {
+  if (x == 90) return 1;
+  if (x == 120 || x == 60) return 0.86602540378443864676;  // sqrt(3)/2
+  return std::sin(x * (M_PI / 180));
+}
 }  // namespace
 
 ga::Mat3 cell_basis(const Cell& cell) {
@@ -22,9 +35,8 @@ ga::Mat3 cell_basis(const Cell& cell) {
   for (double ang : {cell.alpha, cell.beta, cell.gamma})
     if (!(ang > 0 && ang < 180))
       throw std::invalid_argument("cell '" + cell_text(cell) + "': angles must lie strictly between 0 and 180 degrees");
-  const double d = M_PI / 180;
-  const double ca = std::cos(cell.alpha * d), cb = std::cos(cell.beta * d), cg = std::cos(cell.gamma * d);
-  const double sg = std::sin(cell.gamma * d);
+  const double ca = cos_deg(cell.alpha), cb = cos_deg(cell.beta), cg = cos_deg(cell.gamma);
+  const double sg = sin_deg(cell.gamma);
   const double v2 = 1 - ca * ca - cb * cb - cg * cg + 2 * ca * cb * cg;  // (V / abc)^2
   if (!(v2 > 1e-10))
     throw std::invalid_argument("cell '" + cell_text(cell) +

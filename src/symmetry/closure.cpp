@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <numeric>
 #include <stdexcept>
 
@@ -74,10 +76,9 @@ ga::EuclideanVersor word_versor_compact(const std::string& word, const std::arra
   ga::EuclideanVersor v;  // identity
   for (char ch : word) {
     const ga::Vec3& n = vectors[ch - 'a'];
-    // reflect in the plane n.x = n.o (n + d einf, seed eq. A.9), then ...
-    v = v * ga::EuclideanVersor{{n[0], n[1], n[2], 0, dot(n, through), 0, 0, 0}, 1};
+    v = ga::reflected(v, n, dot(n, through));  // then the reflection in the plane n.x = n.o, ...
   }
-  if (dot(t, t) > 0) v = v * ga::euclidean_translator(t);
+  if (dot(t, t) > 0) v = ga::translated(v, t);
   return ga::normalized(v);
 }
 
@@ -96,9 +97,9 @@ inline bool round_exact(double x, int& r) {
   const double d = x - y;
   return d < 1e-6 && d > -1e-6;
 }
-inline int wrap24(int n) {
-  const int m = n % kDen;
-  return m < 0 ? m + kDen : m;
+inline int wrap24(int n) {  // unsigned remainder by a constant (no sign fix-up) for n >= -24 * 2^20
+  if (n < -kDen * (1 << 20)) return modulo24(n);
+  return static_cast<int>(static_cast<unsigned>(n + kDen * (1 << 20)) % unsigned(kDen));
 }
 inline IVec3 wrap(const IVec3& t) { return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])}; }
 inline IVec3 sub(const IVec3& a, const IVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -134,6 +135,7 @@ struct Frame {
   enum class Shape { General, Triangular, Diagonal };
   double b[3][3], bi[3][3];
   double ratio[3][3];  // b_jj / b_ii (diagonal shape)
+  double b24[3][3];    // B / 24: Cartesian translation of n/24
   Shape shape = Shape::General;
   Frame(const ga::Mat3& basis, const ga::Mat3& binv) {
     double big = 0;
@@ -148,8 +150,9 @@ struct Frame {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < i; ++j) b[i][j] = bi[i][j] = 0;
     }
+    const double inv_diag[3] = {1 / b[0][0], 1 / b[1][1], 1 / b[2][2]};
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) ratio[i][j] = b[j][j] / b[i][i];
+      for (int j = 0; j < 3; ++j) ratio[i][j] = b[j][j] * inv_diag[i], b24[i][j] = b[i][j] * (1.0 / kDen);
   }
   // The exact op of a versor (translation not wrapped): W_frac = B^-1 W B, w_frac = B^-1 t, from the versor's
   // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
@@ -226,12 +229,11 @@ struct Frame {
     }
     throw std::runtime_error("versor product is not a lattice symmetry (within 1e-6): the cell lacks the group's symmetry");
   }
-  // V followed by the translation n/24 (fractional).
-  ga::EuclideanVersor translated(const ga::EuclideanVersor& v, const IVec3& n24) const {
-    const double f[3] = {double(n24[0]) / kDen, double(n24[1]) / kDen, double(n24[2]) / kDen};
+  // V followed by the translation n/24 (fractional), into r (which may be v).
+  void translate(const ga::EuclideanVersor& v, const IVec3& n24, ga::EuclideanVersor& r) const {
     ga::Vec3 c;
-    for (int i = 0; i < 3; ++i) c[i] = b[i][0] * f[0] + b[i][1] * f[1] + b[i][2] * f[2];
-    return ga::translated(v, c);
+    for (int i = 0; i < 3; ++i) c[i] = b24[i][0] * n24[0] + b24[i][1] * n24[1] + b24[i][2] * n24[2];
+    ga::translate(v, c, r);
   }
 };
 
@@ -241,26 +243,21 @@ struct Frame {
 constexpr std::size_t kMaxLinear = 48, kMaxOrder = 192, kMaxGenerators = 8;
 
 // An element of the point group with its lift: the key of W, the exact op (translation wrapped) and the
-// versor's coefficients (plain arrays, so that the fixed tables below start uninitialised).
+// versor reproducing it.
 struct Lift {
+  Op op;
+  ga::EuclideanVersor versor;
   std::uint64_t key;
-  IMat3 rot;
-  IVec3 tran;
-  std::array<double, 8> c;
-  int parity;
-  ga::EuclideanVersor versor() const { return {c, parity}; }
 };
 
-// The exact op of `then` after `first` (as the versor product first * then): W = W_then W_first,
-// w = W_then w_first + w_then.
-inline void compose(const Lift& first, const Lift& then, IMat3& rot, IVec3& tran) {
+// The exact op of `then` after `first` (as the versor product first * then) into r: W = W_then W_first,
+// w = W_then w_first + w_then. Operands copied to locals: r may be any lift.
+inline void compose(const Lift& first, const Lift& then, Lift& r) {
+  const IMat3 a = then.op.rot, b = first.op.rot;
+  const IVec3 u = then.op.tran, v = first.op.tran;
   for (int i = 0; i < 3; ++i) {
-    int t = then.tran[i];
-    for (int j = 0; j < 3; ++j) {
-      rot[i][j] = then.rot[i][0] * first.rot[0][j] + then.rot[i][1] * first.rot[1][j] + then.rot[i][2] * first.rot[2][j];
-      t += then.rot[i][j] * first.tran[j];
-    }
-    tran[i] = t;
+    for (int j = 0; j < 3; ++j) r.op.rot[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+    r.op.tran[i] = u[i] + a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2];
   }
 }
 
@@ -270,7 +267,9 @@ struct Closure {
   const Frame& frame;
   std::size_t max_order;
   std::size_t n_lifts = 0, n_lattice = 1, n_linear = 0;
-  Lift lifts[kMaxLinear];
+  union {  // constructed one at a time (placement new): the closure does not fill 48; the one after the
+    Lift lifts[kMaxLinear + 1];  // last is the candidate that insert() keys and commits or drops
+  };
   std::array<std::uint8_t, 128> slots{};
   IVec3 lattice[kMaxOrder];        // T: wrapped, 0 first
   IMat3 linear_parts[kMaxGenerators];  // of the generators: T must be invariant under them
@@ -280,12 +279,8 @@ struct Closure {
       throw std::invalid_argument("closure: max_order " + std::to_string(max) + " exceeds " +
                                   std::to_string(kMaxOrder));
     lattice[0] = {0, 0, 0};
-    Lift& e = lifts[0];
-    e.rot = Op::identity().rot;
-    e.tran = {0, 0, 0};
-    e.c = ga::EuclideanVersor{}.c;
-    e.parity = 0;
-    key_of(e.rot, e.key);
+    Lift& e = candidate();  // the identity
+    key_of(e.op.rot, e.key);
     slots[slot_of(e.key)] = 1;
     n_lifts = 1;
   }
@@ -318,33 +313,36 @@ struct Closure {
       join_lattice(md);
     }
   }
-  // The element with exact op (rot, tran), whose versor is product() (called only if the element is new): a
-  // new linear part is inserted (its translation wrapped, the versor multiplied by the matching lattice
-  // translator) and true returned; a known one adds w - w_W to T.
+  // The candidate slot, for an element's exact op (translation not wrapped). Everything is written in place:
+  // copying a struct just written field by field stalls on store forwarding.
+  // (default-initialised: std::construct_at would value-initialise, i.e. zero all 128 bytes first)
+  Lift& candidate() { return *::new (static_cast<void*>(lifts + n_lifts)) Lift; }
+  // Keys the candidate c, whose versor product(r) writes (called only if the element is new): a new linear part is
+  // committed (its translation wrapped, the versor multiplied by the matching lattice translator) and true
+  // returned; a known one adds w - w_W to T.
   template <class Product>
-  bool insert(const IMat3& rot, const IVec3& tran, Product&& product) {
-    std::uint64_t key;
-    if (!key_of(rot, key)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
-    const std::size_t s = slot_of(key);
-    const IVec3 w = wrap(tran);
+  bool commit(Lift& c, Product&& product) {
+    if (!key_of(c.op.rot, c.key)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
+    const std::size_t s = slot_of(c.key);
+    const IVec3 w = wrap(c.op.tran);
     if (slots[s] != 0) {
-      const IVec3 d = sub_wrapped(w, lifts[slots[s] - 1].tran);
+      const IVec3 d = sub_wrapped(w, lifts[slots[s] - 1].op.tran);
       if (!in_lattice(d)) join_lattice(d);
       return false;
     }
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
-    const ga::EuclideanVersor p = product();
-    const ga::EuclideanVersor v = ga::normalized(same(w, tran) ? p : frame.translated(p, sub(w, tran)));
-    Lift& l = lifts[n_lifts];
-    l.key = key, l.rot = rot, l.tran = w, l.c = v.c, l.parity = v.parity;
+    // products of unit versors are unit (A ~A is multiplicative; the generators are normalised), and so are
+    // translators: no renormalisation (tests check |A ~A - 1| < 1e-12)
+    product(c.versor);
+    if (!same(w, c.op.tran)) frame.translate(c.versor, sub(w, c.op.tran), c.versor);
+    c.op.tran = w;
     slots[s] = static_cast<std::uint8_t>(++n_lifts);
     return true;
   }
   bool add_product(const Lift& first, const Lift& then) {
-    IMat3 rot;
-    IVec3 tran;
-    compose(first, then, rot, tran);
-    return insert(rot, tran, [&] { return first.versor() * then.versor(); });
+    Lift& c = candidate();
+    compose(first, then, c);
+    return commit(c, [&](ga::EuclideanVersor& r) { ga::multiply(first.versor, then.versor, r); });
   }
 };
 
@@ -388,7 +386,7 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
       translations[n_translations++] = op.tran;
     } else {
       Lift& g = gens[n_gens++];
-      g.key = key, g.rot = op.rot, g.tran = op.tran, g.c = generators[k].c, g.parity = generators[k].parity;
+      g = {op, generators[k], key};
       cl.linear_parts[cl.n_linear++] = op.rot;
     }
   }
@@ -405,7 +403,9 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
           throw std::logic_error("close_group: a coset element was already there");
     };
     const Lift& g = gens[i];
-    if (!cl.insert(g.rot, g.tran, [&] { return g.versor(); })) continue;  // g already in H_{i-1} (its translation joined T)
+    Lift& c = cl.candidate();
+    c.op = g.op;
+    if (!cl.commit(c, [&](ga::EuclideanVersor& r) { r = g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
     add_coset(prev);
     for (std::size_t r = 0; r < n_reps; ++r)
       for (std::size_t s = 0; s <= i; ++s) {
@@ -418,13 +418,19 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
   ops.reserve(cl.n_lifts * cl.n_lattice);
   for (std::size_t j = 0; j < cl.n_lifts; ++j) {
     const Lift& l = cl.lifts[j];
-    ops.push_back({{l.rot, l.tran}, l.versor()});
+    ops.push_back({l.op, l.versor});  // (lifts written long before: whole-struct copies do not stall)
   }
   for (std::size_t k = 1; k < cl.n_lattice; ++k)
     for (std::size_t j = 0; j < cl.n_lifts; ++j) {
       const Lift& l = cl.lifts[j];
-      const IVec3 w = add_wrapped(l.tran, cl.lattice[k]);
-      ops.push_back({{l.rot, w}, frame.translated(l.versor(), sub(w, l.tran))});
+      Operation& o = ops.emplace_back(Operation{l.op, l.versor});  // then translated in place
+      IVec3 shift;
+      for (int i = 0; i < 3; ++i) {
+        const int t = l.op.tran[i] + cl.lattice[k][i];
+        o.op.tran[i] = t >= kDen ? t - kDen : t;
+        shift[i] = t >= kDen ? cl.lattice[k][i] - kDen : cl.lattice[k][i];
+      }
+      frame.translate(l.versor, shift, o.versor);
     }
   return ops;
 }

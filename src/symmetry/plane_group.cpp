@@ -73,7 +73,7 @@ PlaneGroup make_plane_group(int number) {
     std::string name = rule.words[k] + (zero ? "" : " T" + detail::fraction_vector(tr));
     gens += (k ? "," : "") + rule.words[k] + (zero ? "" : "T" + detail::fraction_vector(tr));
     translated = translated || !zero;
-    g.generators.push_back({name, detail::op_of_versor(ver, g.basis, binv), ver});
+    g.generators.push_back({name, detail::op_of_versor(ver, g.basis, binv), ga::euclidean_versor(ver)});
     versors.push_back(ver);
   }
   if (translated) g.geometric_symbol += " {" + gens + "}";
@@ -83,7 +83,7 @@ PlaneGroup make_plane_group(int number) {
     const IVec3 c{12, 12, 0};
     g.centring.push_back(Op::translation(c));
     ga::Versor ver = ga::versor_of_translation(detail::mat_vec(g.basis, {0.5, 0.5, 0}));
-    g.generators.push_back({"T" + detail::fraction_vector(c), Op::translation(c), ver});
+    g.generators.push_back({"T" + detail::fraction_vector(c), Op::translation(c), ga::euclidean_versor(ver)});
     versors.push_back(ver);
   }
   g.operations = detail::close_group(versors, g.basis, 24);

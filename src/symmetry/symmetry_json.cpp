@@ -88,7 +88,9 @@ json space_group_json(const SpaceGroup& g, const Box& box) {
                       {"order", static_cast<int>(rotations.size())}};
   json gens = json::array();
   for (const auto& gen : g.generators)
-    gens.push_back({{"versor", gen.name}, {"xyz", gen.op.triplet()}, {"multivector", ga::to_string(gen.versor.mv)}});
+    gens.push_back({{"versor", gen.name},
+                    {"xyz", gen.op.triplet()},
+                    {"multivector", ga::to_string(ga::to_versor(gen.versor).mv)}});
   j["generators"] = gens;
   std::vector<Op> centring = g.centring;
   if (centring.empty())

@@ -47,7 +47,9 @@ TEST(SpaceGroup, EveryVersorReproducesItsExactMatrix) {
       EXPECT_NEAR(ga::norm2(o.versor), 1.0, 1e-12) << h << " " << o.op.triplet();
     }
     for (const Generator& gen : g.generators) {
-      worst = std::max(worst, test::max_diff(ga::to_matrix(gen.versor), cartesian(gen.op, g.basis)));
+      const ga::Mat4 exact = cartesian(gen.op, g.basis);
+      worst = std::max(worst, test::max_diff(ga::to_matrix(gen.versor), exact));
+      worst_full = std::max(worst_full, test::max_diff(ga::to_matrix(ga::to_versor(gen.versor)), exact));
     }
   }
   EXPECT_LT(worst, 1e-9);

@@ -80,12 +80,18 @@ inline void multiply_unrolled(const double* a, const double* b, double* r, std::
       }(),
       ...);
 }
+// Accumulates in locals and stores each coefficient once into r (which may be a or b).
+template <int PA, int PB, unsigned MaskA = 0xff, unsigned MaskB = 0xff>
+inline void multiply(const EuclideanVersor& a, const EuclideanVersor& b, EuclideanVersor& r) {
+  double acc[8] = {};
+  multiply_unrolled<PA, PB, MaskA, MaskB>(a.c.data(), b.c.data(), acc, std::make_index_sequence<64>{});
+  for (int i = 0; i < 8; ++i) r.c[i] = acc[i];
+  r.parity = (PA + PB) & 1;
+}
 template <int PA, int PB, unsigned MaskA = 0xff, unsigned MaskB = 0xff>
 inline EuclideanVersor multiply(const EuclideanVersor& a, const EuclideanVersor& b) {
   EuclideanVersor r;
-  r.c = {};
-  r.parity = (PA + PB) & 1;
-  multiply_unrolled<PA, PB, MaskA, MaskB>(a.c.data(), b.c.data(), r.c.data(), std::make_index_sequence<64>{});
+  multiply<PA, PB, MaskA, MaskB>(a, b, r);
   return r;
 }
 
@@ -107,22 +113,43 @@ inline void translation_unrolled(const double* c, Vec3& t, std::index_sequence<K
 
 }  // namespace euclidean_detail
 
-// The geometric product a b: "apply a, then b" (as compose()).
-inline EuclideanVersor operator*(const EuclideanVersor& a, const EuclideanVersor& b) {
+// The geometric product a b: "apply a, then b" (as compose()), written straight into r (which may be a or
+// b): hot loops use this form, since a returned temporary may be copied through the stack.
+inline void multiply(const EuclideanVersor& a, const EuclideanVersor& b, EuclideanVersor& r) {
   using namespace euclidean_detail;
   switch (a.parity * 2 + b.parity) {
-    case 0: return multiply<0, 0>(a, b);
-    case 1: return multiply<0, 1>(a, b);
-    case 2: return multiply<1, 0>(a, b);
-    default: return multiply<1, 1>(a, b);
+    case 0: return multiply<0, 0>(a, b, r);
+    case 1: return multiply<0, 1>(a, b, r);
+    case 2: return multiply<1, 0>(a, b, r);
+    default: return multiply<1, 1>(a, b, r);
   }
 }
+inline EuclideanVersor operator*(const EuclideanVersor& a, const EuclideanVersor& b) {
+  EuclideanVersor r;
+  multiply(a, b, r);
+  return r;
+}
 
-// V T_t, V followed by the translation t (Cartesian): only the einf part changes, B -> B + 1/2 A t.
-inline EuclideanVersor translated(const EuclideanVersor& v, const Vec3& t) {
+// V T_t, V followed by the translation t (Cartesian): only the einf part changes, B -> B + 1/2 A t. Into r
+// (which may be v), or returned.
+inline void translate(const EuclideanVersor& v, const Vec3& t, EuclideanVersor& r) {
   using namespace euclidean_detail;
   const EuclideanVersor tr{{1, 0, 0, 0, 0.5 * t[0], 0.5 * t[1], 0.5 * t[2], 0}, 0};
-  return v.parity ? multiply<1, 0, 0xff, 0x71>(v, tr) : multiply<0, 0, 0xff, 0x71>(v, tr);
+  if (v.parity) multiply<1, 0, 0xff, 0x71>(v, tr, r);
+  else multiply<0, 0, 0xff, 0x71>(v, tr, r);
+}
+inline EuclideanVersor translated(const EuclideanVersor& v, const Vec3& t) {
+  EuclideanVersor r;
+  translate(v, t, r);
+  return r;
+}
+
+// V followed by the reflection in the plane n.x = d (the vector n + d einf, seed eq. A.9): the plane's four
+// coefficients e1, e2, e3, einf are the only ones multiplied.
+inline EuclideanVersor reflected(const EuclideanVersor& v, const Vec3& n, double d) {
+  using namespace euclidean_detail;
+  const EuclideanVersor m{{n[0], n[1], n[2], 0, d, 0, 0, 0}, 1};
+  return v.parity ? multiply<1, 1, 0xff, 0x17>(v, m) : multiply<0, 1, 0xff, 0x17>(v, m);
 }
 
 // <V ~V>_0 = A ~A: the sum of squares of the four coefficients without einf (for both parities).

@@ -53,9 +53,9 @@ struct Operation {
 };
 
 struct Generator {
-  std::string name;  // e.g. "a T(1/4,1/4,1/4)" - the characteristic-vector product and its translator
-  Op op;             // the versor's exact isometry (translation not wrapped)
-  ga::Versor versor;
+  std::string name;            // e.g. "a T(1/4,1/4,1/4)" - the characteristic-vector product and its translator
+  Op op;                       // the versor's exact isometry (translation not wrapped)
+  ga::EuclideanVersor versor;  // compact, as in Operation (ga::to_versor for the full multivector)
 };
 
 struct SpaceGroup {
