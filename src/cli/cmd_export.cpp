@@ -3,6 +3,7 @@
 // by the output's extension from one table (add .usda/.usdz/.html writers there).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -194,24 +195,24 @@ void run_export(const Opts& o) {
     // The structure stage lays the atoms out in the block (boundary repeats as crystallographers draw cells)
     // and finds the bonds from covalent radii; the scene draws them.
     const auto& [n1, n2, n3] = so.cells;
-    std::vector<DisplayAtom> shown = display_atoms(*cif_structure, {n1, n2, n3});
-    structure->atoms.clear();
-    structure->placed = true;
-    for (const auto& d : shown) {
-      const Atom& a = cif_structure->atoms[d.atom];
-      structure->atoms.push_back({a.element, a.label + " [" + std::to_string(d.offset[0]) + "," +
-                                                 std::to_string(d.offset[1]) + "," + std::to_string(d.offset[2]) + "]",
-                                  d.fract, a.occupancy});
-    }
-    if (!o.no_bonds) {
+    structure->placed = true;  // atoms: the cell content; copies: the drawn atoms (compact)
+    bool draw_bonds = std::find(so.layers.begin(), so.layers.end(), scene::Layer::Bonds) != so.layers.end();
+    if (!o.no_bonds && draw_bonds) {  // bonds are searched for only when drawn
+      std::vector<DisplayAtom> shown = display_atoms(*cif_structure, {n1, n2, n3});
+      structure->copies.reserve(shown.size());
+      for (const auto& d : shown) structure->copies.push_back({d.atom, d.offset});
       BondOptions bo;
       bo.factor = o.bond_factor;
       for (const Bond& b : find_bonds(*cif_structure, shown, bo)) structure->bonds.push_back({b.a, b.b});
+    } else {
+      structure->copies = display_offsets(*cif_structure, {n1, n2, n3});  // 16 bytes per atom, no positions
     }
   }
 
   // 3. Scene and file.
   scene::Scene s = scene::build_group_scene(g, so, structure.get());
+  structure.reset();  // the scene holds what is drawn: free the input before the file is made
+  cif_structure.reset();
   write(s, o.out, {o.profile, o.draco, o.instancing, o.quantize});
 }
 

@@ -2,6 +2,7 @@
 // (seed Fig. 1), the characteristic vectors (seed Fig. 8 right), atoms and bonds, then symmetry elements and one
 // animation per operation.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -11,6 +12,7 @@
 #include "context.hpp"
 #include "palette.hpp"
 #include "sgv/scene/build.hpp"
+#include "sgv/scene/memory.hpp"
 #include "sgv/scene/meshes.hpp"
 
 namespace sgv::scene {
@@ -71,18 +73,34 @@ std::vector<Layer> parse_layers(std::string_view list) {
 }
 
 std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o, const StructureInput* s) {
+  auto has = [&](Layer l) { return std::find(o.layers.begin(), o.layers.end(), l) != o.layers.end(); };
   std::size_t n1 = std::size_t(std::max(o.cells[0], 0)), n2 = std::size_t(std::max(o.cells[1], 0)),
               n3 = std::size_t(std::max(o.cells[2], 0));
   std::size_t cells = n1 * n2 * n3;
   std::size_t ops = std::max<std::size_t>(group.operations.size(), 1);
-  std::size_t atoms = !s ? 0 : s->placed ? s->atoms.size() + s->bonds.size() / 2
-                                        : s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
-  std::size_t lattice = group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
-  std::size_t edges = (n1 + 1) * (n2 + 1) + (n2 + 1) * (n3 + 1) + (n1 + 1) * (n3 + 1);
-  std::size_t element_cells = o.elements_in_one_cell ? 1 : cells;
-  std::size_t elements = 6 * ops * element_cells;  // parts per element (rod, symbols, arcs) times their count
-  std::size_t anim_copies = o.animate == AnimateWhat::Structure ? ops * (atoms * 3 + 1) : ops;
-  return ops * cells + 2 * ops + lattice + edges + atoms * 4 + elements + 6 * ops + anim_copies + 64;
+  // Atoms and bonds are instances (one node each only where the profile expands instances); about 3 bonds
+  // per atom when the structure stage has not counted them yet.
+  std::size_t atoms = !s                    ? 0
+                      : !s->copies.empty() ? s->copies.size()
+                      : s->placed          ? s->atoms.size()
+                                           : s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
+  std::size_t bonds = !s ? 0 : s->placed ? s->bonds.size() : 3 * atoms;
+  std::size_t n = 64;
+  if (has(Layer::Atoms)) n += atoms;
+  if (has(Layer::Bonds)) n += bonds;
+  if (has(Layer::Cell))
+    n += group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1) +                   // lattice points
+         (n1 + 1) * (n2 + 1) + (n2 + 1) * (n3 + 1) + (n1 + 1) * (n3 + 1);           // cell edges
+  if (has(Layer::Motif)) n += ops * cells;
+  if (has(Layer::Cluster)) n += 2 * ops;
+  bool elements = false;
+  for (Layer l : {Layer::Mirrors, Layer::Glides, Layer::Rotations, Layer::Screws, Layer::Inversions,
+                  Layer::Rotoinversions})
+    elements = elements || has(l);
+  if (elements) n += 6 * ops * (o.elements_in_one_cell ? 1 : cells);  // parts per element (rod, symbols, arcs)
+  // Animations: pivot nodes and the moving copy per operation (with the structure, its atoms too).
+  n += 6 * ops + (o.animate == AnimateWhat::Structure ? ops * (atoms * 3 + 1) : ops);
+  return n;
 }
 
 void check_scene_options(const SpaceGroup& group, const SceneOptions& o, const StructureInput* s) {
@@ -208,22 +226,68 @@ int atom_mesh(Context& ctx, const std::string& element, double occupancy) {
   });
 }
 
-void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
-  std::map<std::string, int> per_element;
-  for (const auto& a : atoms) {
-    std::string key = a.element + occupancy_text(a.occupancy);
-    auto it = per_element.find(key);
-    if (it == per_element.end()) {
-      int node = ctx.add_node(prefix + key, parent, {}, atom_mesh(ctx, a.element, a.occupancy));
-      it = per_element.emplace(key, node).first;
-    }
-    double r = atom_radius(a.element);
-    Transform tr;
-    tr.translation = a.pos;
-    tr.scale = {r, r, r};
-    ctx.scene.nodes[it->second].instances.push_back(tr);
-    ctx.scene.nodes[it->second].instance_names.push_back(a.name);
+// Atoms as one node per element and occupancy (in order of first appearance), each atom an instance of its
+// node. `n` atoms; kind_of(i) indexes `kinds`; pos(i) and name(i) give the atom's scene position and name. Every
+// node's instances are counted first and allocated once (a million atoms: no regrowth, no copies).
+struct AtomKind {
+  std::string element;
+  double occupancy = 1;
+};
+template <typename KindOf, typename Pos, typename Name>
+void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, KindOf kind_of, Pos pos, Name name,
+               int parent, const std::string& prefix) {
+  struct Group {
+    int node = -1;
+    double radius = 0;
+    std::size_t count = 0;
+  };
+  std::map<std::string, int> group_by_key;
+  std::vector<int> group_of_kind;
+  std::vector<Group> groups;
+  for (const auto& k : kinds) {
+    auto [it, fresh] = group_by_key.try_emplace(k.element + occupancy_text(k.occupancy), int(groups.size()));
+    if (fresh) groups.push_back({-1, atom_radius(k.element), 0});
+    group_of_kind.push_back(it->second);
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    int k = kind_of(i);
+    Group& g = groups[group_of_kind[k]];
+    if (g.node < 0)
+      g.node = ctx.add_node(prefix + kinds[k].element + occupancy_text(kinds[k].occupancy), parent, {},
+                            atom_mesh(ctx, kinds[k].element, kinds[k].occupancy));
+    ++g.count;
+  }
+  for (const auto& g : groups) {
+    if (g.node < 0) continue;
+    Node& node = ctx.scene.nodes[g.node];
+    node.instances.reserve(g.count);
+    node.instance_names.reserve(g.count);
+    advise_huge_pages(node.instances);
+    advise_huge_pages(node.instance_names);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Group& g = groups[group_of_kind[kind_of(i)]];
+    Transform tr;
+    tr.translation = pos(i);
+    tr.scale = {g.radius, g.radius, g.radius};
+    Node& node = ctx.scene.nodes[g.node];
+    node.instances.push_back(tr);
+    node.instance_names.push_back(name(i));
+  }
+}
+
+void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
+  std::vector<AtomKind> kinds;
+  std::map<std::pair<std::string, double>, int> kind_index;
+  std::vector<int> kind_of(atoms.size());
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    auto [it, fresh] = kind_index.try_emplace({atoms[i].element, atoms[i].occupancy}, int(kinds.size()));
+    if (fresh) kinds.push_back({atoms[i].element, atoms[i].occupancy});
+    kind_of[i] = it->second;
+  }
+  add_atoms(
+      ctx, atoms.size(), kinds, [&](std::size_t i) { return kind_of[i]; }, [&](std::size_t i) { return atoms[i].pos; },
+      [&](std::size_t i) -> const std::string& { return atoms[i].name; }, parent, prefix);
 }
 
 }  // namespace detail
@@ -377,9 +441,39 @@ void add_vectors(Context& ctx, const SpaceGroup& group, const V3& centre) {
   }
 }
 
+V3 copy_fract(const StructureAtom& a, const AtomCopy& c) {
+  return {a.fract[0] + c.offset[0], a.fract[1] + c.offset[1], a.fract[2] + c.offset[2]};
+}
+// "Na1 [3,0,12]" (std::to_chars: this runs once per atom)
+std::string copy_name(const StructureAtom& a, const AtomCopy& c) {
+  const std::string& label = a.label.empty() ? a.element : a.label;
+  char buf[48];
+  char* p = buf;
+  *p++ = ' ';
+  *p++ = '[';
+  for (int k = 0; k < 3; ++k) {
+    p = std::to_chars(p, buf + sizeof buf - 2, c.offset[k]).ptr;
+    *p++ = k < 2 ? ',' : ']';
+  }
+  std::string name;
+  name.reserve(label.size() + std::size_t(p - buf));
+  name += label;
+  name.append(buf, p);
+  return name;
+}
+
 std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s) {
   std::vector<DrawnAtom> out;
+  if (s.placed && !s.copies.empty()) {  // the compact form: copies of the cell atoms
+    out.reserve(s.copies.size());
+    for (const auto& c : s.copies) {
+      const auto& a = s.atoms.at(c.atom);
+      out.push_back({a.element, copy_name(a, c), ctx.to_scene(copy_fract(a, c)), a.occupancy});
+    }
+    return out;
+  }
   if (s.placed) {  // laid out by the structure stage
+    out.reserve(s.atoms.size());
     for (const auto& a : s.atoms)
       out.push_back({a.element, a.label.empty() ? a.element : a.label, ctx.to_scene(V3{a.fract[0], a.fract[1], a.fract[2]}),
                      a.occupancy});
@@ -488,9 +582,24 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   if (ctx.has_layer(Layer::Cluster)) add_cluster(ctx, group, motif_proper, motif_improper, centre);
   if (ctx.has_layer(Layer::Vectors)) add_vectors(ctx, group, centre);
   std::vector<DrawnAtom> drawn;  // the structure copy each animation moves (--animate structure)
-  if (structure) {
+  bool compact = structure && structure->placed && !structure->copies.empty();
+  if (compact && ctx.has_layer(Layer::Atoms)) {  // a million atoms: straight from the copies into instances
+    const StructureInput& st = *structure;
+    for (const auto& c : st.copies)
+      if (c.atom < 0 || std::size_t(c.atom) >= st.atoms.size())
+        throw std::invalid_argument("structure: atom copy of atom " + std::to_string(c.atom) + " out of range");
+    std::vector<detail::AtomKind> kinds;
+    for (const auto& a : st.atoms) kinds.push_back({a.element, a.occupancy});
+    detail::add_atoms(
+        ctx, st.copies.size(), kinds, [&](std::size_t i) { return st.copies[i].atom; },
+        [&](std::size_t i) { return ctx.to_scene(copy_fract(st.atoms[st.copies[i].atom], st.copies[i])); },
+        [&](std::size_t i) { return copy_name(st.atoms[st.copies[i].atom], st.copies[i]); },
+        ctx.layer(Layer::Atoms), "atoms ");
+  }
+  bool need_list = !compact || ctx.has_layer(Layer::Bonds) || options.animate == AnimateWhat::Structure;
+  if (structure && need_list) {
     auto atoms = atoms_in_box(ctx, *structure);
-    if (ctx.has_layer(Layer::Atoms)) detail::add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
+    if (!compact && ctx.has_layer(Layer::Atoms)) detail::add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
     if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms, *structure);
     if (options.animate == AnimateWhat::Structure) drawn = std::move(atoms);
   }

@@ -2,16 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
+#include "mat3.hpp"
 #include "sgv/structure/periodic_table.hpp"
 
 namespace sgv {
 
-std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol) {
+namespace {
+
+// Calls f(atom index, offset) for every displayed atom, atom by atom; returns an upper bound of their number
+// first through `reserve`.
+template <typename F>
+void for_each_display_atom(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol,
+                           const std::function<void(size_t)>& reserve, F f) {
   for (int n : cells)
     if (n < 1 || n > 1000) throw std::invalid_argument("number of cells " + std::to_string(n) + " is not in 1..1000");
-  std::vector<DisplayAtom> out;
+  reserve(s.atoms.size() * static_cast<size_t>(cells[0] + 1) * static_cast<size_t>(cells[1] + 1) *
+          static_cast<size_t>(cells[2] + 1));
   for (size_t k = 0; k < s.atoms.size(); ++k) {
     const Atom& a = s.atoms[k];
     // Offsets per axis: the cells of the block, plus the far boundary for atoms on a near boundary (x ~ 0),
@@ -24,15 +33,32 @@ std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, b
     }
     for (int i : offs[0])
       for (int j : offs[1])
-        for (int l : offs[2]) {
-          DisplayAtom d;
-          d.atom = static_cast<int>(k);
-          d.offset = {i, j, l};
-          d.fract = {a.fract[0] + i, a.fract[1] + j, a.fract[2] + l};
-          d.cart = cartesian(s.cell, d.fract);
-          out.push_back(d);
-        }
+        for (int l : offs[2]) f(static_cast<int>(k), IVec3{i, j, l});
   }
+}
+
+}  // namespace
+
+std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol) {
+  const ga::Mat3 B = cell_basis(s.cell);  // once, not per atom (cos/sin of the cell angles)
+  std::vector<DisplayAtom> out;
+  for_each_display_atom(s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
+                        [&](int k, const IVec3& o) {
+                          const Atom& a = s.atoms[k];
+                          DisplayAtom d;
+                          d.atom = k;
+                          d.offset = o;
+                          d.fract = {a.fract[0] + o[0], a.fract[1] + o[1], a.fract[2] + o[2]};
+                          d.cart = mat3::mul(B, d.fract);  // = cartesian(s.cell, d.fract)
+                          out.push_back(d);
+                        });
+  return out;
+}
+
+std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol) {
+  std::vector<AtomOffset> out;
+  for_each_display_atom(s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
+                        [&](int k, const IVec3& o) { out.push_back({k, o}); });
   return out;
 }
 

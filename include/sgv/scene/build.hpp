@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sgv/scene/scene.hpp"
+#include "sgv/structure/bonds.hpp"
 #include "sgv/symmetry/plane_group.hpp"
 #include "sgv/symmetry/point_group.hpp"
 #include "sgv/symmetry/space_group.hpp"
@@ -37,14 +38,20 @@ struct StructureAtom {
   std::array<double, 3> fract{};
   double occupancy = 1;  // partial occupancy is drawn translucent
 };
+// One drawn copy of a cell atom (index into StructureInput::atoms): the atom's fract plus a lattice offset,
+// named "label [i,j,k]"; the structure stage's display_offsets lists them.
+using AtomCopy = AtomOffset;
 struct StructureInput {
   std::string name;
   // Either the full cell content (the asymmetric unit expanded; the builder repeats it over the block), or,
   // with `placed`, the atoms already laid out in the block of cells (fract in [0, n], boundary repeats
   // included) together with their bonds, as the structure stage computes them (display_atoms, find_bonds).
+  // With `placed` and non-empty `copies`, `atoms` stays the cell content and `copies` lists the drawn atoms
+  // (16 bytes each: the compact form for millions of atoms).
   std::vector<StructureAtom> atoms;
   bool placed = false;
-  std::vector<std::array<int, 2>> bonds;  // indices into `atoms` (used with `placed`)
+  std::vector<AtomCopy> copies;
+  std::vector<std::array<int, 2>> bonds;  // indices into the drawn atoms (`copies`, else `atoms`; with `placed`)
 };
 
 enum class AnimateWhat { General, Structure };

@@ -20,6 +20,15 @@ struct DisplayAtom {
 std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells = {1, 1, 1},
                                        bool boundary_repeats = true, double tol = kPositionTolerance);
 
+// The same atoms, in the same order, as (atom index, lattice offset) only: 16 bytes each instead of 64, for
+// blocks of millions of atoms that need no Cartesian positions here.
+struct AtomOffset {
+  int atom = 0;
+  IVec3 offset{0, 0, 0};
+};
+std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells = {1, 1, 1},
+                                        bool boundary_repeats = true, double tol = kPositionTolerance);
+
 struct Bond {
   int a = 0, b = 0;   // indices into the DisplayAtom list, a < b
   double length = 0;  // angstrom
