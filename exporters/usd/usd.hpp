@@ -9,8 +9,9 @@
 // - one Xform per node (layers are the children of the default prim), named after the node (made a valid,
 //   sibling-unique prim identifier; the original name is kept as displayName); meshes as Mesh, lines as linear
 //   BasisCurves, node instances as a PointInstancer; materials as UsdPreviewSurface bound with MaterialBindingAPI.
-//   A mesh shown by several nodes is written under each of them (tinyusdz and three's loader do not compose
-//   internal references, so a reference would show nothing there).
+//   A mesh shown by several nodes is written once, under the abstract `class Scope "Prototypes"` of the default
+//   prim, and each prim that shows it keeps its name and type and gets its content through an internal reference
+//   (`prepend references = </Root/Prototypes/name>`), the way USD shares geometry within one layer.
 // - animation: a stage has one timeline, so the animations play one after another; see UsdTimeline.
 #pragma once
 #include <cstdint>

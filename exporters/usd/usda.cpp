@@ -362,6 +362,7 @@ struct Writer {
   std::vector<std::string> material_paths;
   std::vector<std::string> node_paths;  // filled while writing
   std::vector<bool> visited;
+  std::vector<std::string> prototype_paths;  // per scene mesh: its prototype prim, "" if shown by one node only
 
   void write_value_tuple(std::string& s, const std::array<double, 4>& v, Path p) {
     if (p == Path::Rotation) {
@@ -441,6 +442,27 @@ struct Writer {
     s += "]";
   }
 
+  // A mesh shown by several nodes: the prim keeps its name and type, its content comes from the one prototype
+  // (an internal reference; Pcp keeps paths outside the referenced prim, so the prototype's material binding
+  // holds for every prim that references it).
+  void write_mesh_reference(const scene::Mesh& mesh, const std::string& name, const std::string& prototype) {
+    const bool lines = mesh.mode == scene::PrimitiveMode::Lines;
+    o.line(std::string("def ") + (lines ? "BasisCurves " : "Mesh ") + usd_string(name) + " (");
+    o.line("    prepend references = <" + prototype + ">");
+    o.line(")");
+    o.line("{");
+    o.line("}");
+  }
+
+  void write_scene_mesh(int m, const std::string& name) {
+    const auto& mesh = sc.meshes[static_cast<size_t>(m)];
+    const std::string& proto = prototype_paths[static_cast<size_t>(m)];
+    if (proto.empty())
+      write_mesh(mesh, name);
+    else
+      write_mesh_reference(mesh, name, proto);
+  }
+
   void write_mesh(const scene::Mesh& mesh, const std::string& name) {
     const bool lines = mesh.mode == scene::PrimitiveMode::Lines;
     const bool has_material = mesh.material >= 0;
@@ -503,7 +525,7 @@ struct Writer {
     int_array(o, "int[] protoIndices = ", inst.size(), [](size_t) { return 0; });
     o.line("rel prototypes = [<" + path + "/Prototypes/" + proto + ">]");
     o.open("def Scope \"Prototypes\"");
-    write_mesh(mesh, proto);
+    write_scene_mesh(node.mesh, proto);
     o.close();
     o.close();
   }
@@ -538,7 +560,7 @@ struct Writer {
     for (int c : node.children) child_names.push_back(names.take(sc.nodes[static_cast<size_t>(c)].name));
     if (node.mesh >= 0) {
       if (node.instances.empty())
-        write_mesh(sc.meshes[static_cast<size_t>(node.mesh)], geom);
+        write_scene_mesh(node.mesh, geom);
       else
         write_instancer(node, geom, path + "/" + geom);
     }
@@ -571,6 +593,26 @@ struct Writer {
       o.line("token outputs:surface");
       o.close();
       o.close();
+    }
+    o.close();
+  }
+
+  // Every mesh that more than one node shows (directly or as a PointInstancer's prototype) is written once, under
+  // a `class` scope: abstract, so USD neither draws nor traverses it (UsdPrimDefaultPredicate), while the prims
+  // that show the mesh reference it (write_mesh_reference).
+  void write_prototypes(const std::string& path) {
+    std::vector<int> uses(sc.meshes.size(), 0);
+    for (const auto& n : sc.nodes)
+      if (n.mesh >= 0) ++uses[static_cast<size_t>(n.mesh)];
+    prototype_paths.assign(sc.meshes.size(), "");
+    if (std::none_of(uses.begin(), uses.end(), [](int u) { return u > 1; })) return;
+    o.open("class Scope " + usd_string(path.substr(path.rfind('/') + 1)));
+    Names names;
+    for (size_t m = 0; m < sc.meshes.size(); ++m) {
+      if (uses[m] < 2) continue;
+      const std::string name = names.take(sc.meshes[m].name.empty() ? "mesh" : sc.meshes[m].name);
+      write_mesh(sc.meshes[m], name);
+      prototype_paths[m] = path + "/" + name;
     }
     o.close();
   }
@@ -680,6 +722,7 @@ struct Writer {
     names.take("Materials");
     std::vector<std::string> root_names;
     for (int r : sc.roots) root_names.push_back(names.take(sc.nodes[static_cast<size_t>(r)].name));
+    write_prototypes(root + "/" + names.take("Prototypes"));
     for (size_t i = 0; i < sc.roots.size(); ++i) write_node(sc.roots[i], root_names[i], root + "/" + root_names[i]);
     o.close();
     std::string body = std::move(o.s);
@@ -742,7 +785,7 @@ std::vector<UsdRange> usd_timeline(const Scene& sc, const UsdOptions& opt) {
 std::string to_usda(const Scene& scene, const UsdOptions& options) {
   if (!(options.meters_per_unit > 0) || !std::isfinite(options.meters_per_unit))
     throw std::invalid_argument("USD export: metersPerUnit must be positive, not " + std::to_string(options.meters_per_unit));
-  Writer w{scene, options, {}, {}, {}, {}, {}};
+  Writer w{scene, options, {}, {}, {}, {}, {}, {}};
   return w.run();
 }
 

@@ -295,10 +295,96 @@ struct Parser {
   }
 };
 
-inline Layer parse_usda(const std::string& text) {
+// The layer as written (references not composed).
+inline Layer parse_usda_layer(const std::string& text) {
   Parser ps;
   ps.t = tokenize(text);
   return ps.run();
+}
+
+// ---------------------------------------------------------------- internal references
+
+// Maps a path inside the referenced prim `from` to the referencing prim `to`; other paths stay (an internal
+// reference keeps the identity mapping of the root: Pcp, "internal references maintain full namespace
+// visibility outside the source & target").
+inline std::string map_path(const std::string& p, const std::string& from, const std::string& to) {
+  if (p == from) return to;
+  if (p.size() > from.size() && p.compare(0, from.size(), from) == 0 && (p[from.size()] == '/' || p[from.size()] == '.'))
+    return to + p.substr(from.size());
+  return p;
+}
+inline Value map_paths(Value v, const std::string& from, const std::string& to) {
+  if (v.kind == Value::Path) v.text = map_path(v.text, from, to);
+  for (auto& i : v.items) i = map_paths(i, from, to);
+  return v;
+}
+
+// Adds the opinions of prim `src` that `dst` lacks (type, metadata, attributes, child prims, recursively): the
+// referencing prim's own opinions are stronger.
+inline void graft(Layer& l, const std::string& src, const std::string& dst, const std::string& from, const std::string& to) {
+  const Prim s = l.prims.at(src);  // a copy: l.prims grows below
+  Prim& d = l.prims.at(dst);
+  if (d.type.empty()) d.type = s.type;
+  for (size_t i = 0; i < s.meta.entries.size(); ++i)
+    if (s.meta.entries[i].first != "references" && !d.meta.find(s.meta.entries[i].first)) {
+      d.meta.kind = Value::Dict;
+      d.meta.types.push_back(s.meta.types[i]);
+      d.meta.entries.push_back({s.meta.entries[i].first, map_paths(s.meta.entries[i].second, from, to)});
+    }
+  for (const auto& [name, a] : s.attrs)
+    if (!d.attrs.count(name)) {
+      Attr m = a;
+      m.value = map_paths(a.value, from, to);
+      d.attrs[name] = m;
+    }
+  for (const auto& c : s.children) {
+    const Prim& sc = l.prims.at(c);
+    const std::string cp = dst + "/" + sc.name;
+    if (!l.prims.count(cp)) {
+      Prim n;
+      n.specifier = sc.specifier, n.name = sc.name, n.path = cp, n.parent = dst;
+      l.prims[cp] = n;
+      l.prims.at(dst).children.push_back(cp);
+    }
+    graft(l, c, cp, from, to);
+  }
+}
+
+// Composes every prim's internal references (`references = </path>` or a list of them, the first strongest).
+// Throws for a reference to a prim the layer does not have, to another layer, or in a cycle.
+inline void compose_references(Layer& l) {
+  std::vector<std::string> paths;
+  for (const auto& [path, p] : l.prims) paths.push_back(path);
+  std::map<std::string, int> state;  // 1 composing, 2 done
+  auto compose = [&](auto& self, const std::string& path) -> void {
+    if (state[path] == 2) return;
+    if (state[path] == 1) throw std::runtime_error("reference cycle at " + path);
+    state[path] = 1;
+    const Value* refs = l.prims.at(path).meta.find("references");
+    std::vector<std::string> targets;
+    if (refs) {
+      if (refs->kind == Value::Path) targets.push_back(refs->text);
+      for (const auto& r : refs->items) {
+        if (r.kind != Value::Path) throw std::runtime_error(path + ": only internal references are read");
+        targets.push_back(r.text);
+      }
+      if (refs->kind != Value::Path && refs->kind != Value::List) throw std::runtime_error(path + ": only internal references are read");
+    }
+    for (const auto& t : targets) {
+      if (!l.prims.count(t)) throw std::runtime_error(path + " references " + t + ", which the layer does not have");
+      self(self, t);
+      graft(l, t, path, t, path);
+    }
+    state[path] = 2;
+  };
+  for (const auto& p : paths) compose(compose, p);
+}
+
+// The layer with its internal references composed, as a USD stage would show it.
+inline Layer parse_usda(const std::string& text) {
+  Layer l = parse_usda_layer(text);
+  compose_references(l);
+  return l;
 }
 
 // ---------------------------------------------------------------- evaluation

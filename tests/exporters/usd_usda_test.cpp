@@ -1,6 +1,7 @@
 // The .usda layer of a synthetic scene, read back with the tests' own USDA reader (usd_reader.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <set>
 
@@ -152,8 +153,9 @@ TEST(UsdaLayer, MeshesWithNormalsAndBoundPreviewSurfaces) {
   EXPECT_EQ(floats_of(mesh.attrs.at("normals").value).size(), 12u);
   EXPECT_EQ(floats_of(mesh.attrs.at("extent").value), (std::vector<double>{0, 0, 0, 1, 1, 1}));
   EXPECT_EQ(mesh.meta.at("apiSchemas").items.at(0).text, "MaterialBindingAPI");
-  // The shared tetrahedron is written under each node that shows it.
+  // The shared tetrahedron, composed through its reference, under each node that shows it.
   EXPECT_EQ(f.prim(r + "motif_2/tetra").attrs.at("points").value.items.size(), 4u);
+  EXPECT_EQ(f.prim(r + "motif_2/tetra").type, "Mesh");
 
   const auto& plane = f.prim(r + "cell/mirror_x_y_0/mirror_plane");
   EXPECT_EQ(plane.attrs.at("doubleSided").value.text, "1");
@@ -170,6 +172,63 @@ TEST(UsdaLayer, MeshesWithNormalsAndBoundPreviewSurfaces) {
   EXPECT_FLOAT_EQ(static_cast<float>(opaque.attrs.at("inputs:metallic").value.number()), 0.2f);
   const auto& glow = f.prim(f.prim(r + "cell/cell_edges/edges").attrs.at("material:binding").value.text + "/PreviewSurface");
   EXPECT_EQ(glow.attrs.at("inputs:emissiveColor").value.numbers(), (std::vector<double>{0.5, 0.5, 0}));
+}
+
+TEST(UsdaLayer, SharedMeshWrittenOnceAndReferenced) {
+  Fixture f;
+  const auto raw = usd_test::parse_usda_layer(f.text);
+  const std::string r = "/synthetic_test/";
+  // The tetrahedron (nodes copy, motif_2, 1st..., and the PointInstancer's prototype) is one prim under an
+  // abstract `class` scope; the mirror plane and the edges, each shown by one node, stay where they are.
+  const auto& scope = raw.prims.at(r + "Prototypes");
+  EXPECT_EQ(scope.specifier, "class");
+  ASSERT_EQ(scope.children, std::vector<std::string>{r + "Prototypes/tetra"});
+  const auto& proto = raw.prims.at(r + "Prototypes/tetra");
+  EXPECT_EQ(proto.type, "Mesh");
+  EXPECT_EQ(proto.attrs.at("points").value.items.size(), 4u);
+  EXPECT_EQ(proto.attrs.at("material:binding").value.text, r + "Materials/opaque_red");
+  size_t referencing = 0;
+  for (const auto& [path, p] : raw.prims) {
+    if (p.type == "Mesh" && path != proto.path) {
+      if (const auto* ref = p.meta.find("references")) {
+        EXPECT_EQ(ref->text, proto.path) << path;
+        EXPECT_TRUE(p.attrs.empty()) << path << ": a referencing prim carries no copy";
+        ++referencing;
+      } else {
+        EXPECT_EQ(p.name, "mirror_plane") << path;
+      }
+    }
+  }
+  EXPECT_EQ(referencing, 4u);
+  size_t pos = 0, copies = 0;
+  while ((pos = f.text.find("faceVertexIndices = [0, 2, 1, 0, 1, 3", pos)) != std::string::npos) ++copies, ++pos;
+  EXPECT_EQ(copies, 1u);
+  // Composed (the tests' reader maps the reference as USD does): the same mesh, bound to the same material, at
+  // every prim; the PointInstancer's prototype is a Mesh too.
+  for (const char* p : {"motif/pivot_2_0_y_0/copy/tetra", "motif_2/tetra", "_1st_x_y_z_2/tetra", "atoms/tetra_instances/Prototypes/tetra"}) {
+    const auto& m = f.prim(r + p);
+    EXPECT_EQ(m.type, "Mesh") << p;
+    EXPECT_EQ(m.attrs.at("faceVertexIndices").value.numbers(), proto.attrs.at("faceVertexIndices").value.numbers()) << p;
+    EXPECT_EQ(m.attrs.at("material:binding").value.text, r + "Materials/opaque_red") << p;
+    EXPECT_EQ(m.meta.at("apiSchemas").items.at(0).text, "MaterialBindingAPI") << p;
+  }
+}
+
+TEST(UsdaLayer, ReaderComposesReferencesAndRejectsDanglingOnes) {
+  // The tests' own reader: local opinions win, children are grafted with paths inside the target remapped.
+  const std::string text = "#usda 1.0\n"
+                           "class \"P\" { def Mesh \"M\" { int a = 1\n int b = 2\n rel r = </P/M/C>\n def Xform \"C\" { int c = 3 } } }\n"
+                           "def Xform \"X\" { def \"N\" ( references = </P/M> ) { int b = 5 } }\n";
+  const auto l = usd_test::parse_usda(text);
+  const auto& n = l.prims.at("/X/N");
+  EXPECT_EQ(n.type, "Mesh");
+  EXPECT_EQ(n.attrs.at("a").value.text, "1");
+  EXPECT_EQ(n.attrs.at("b").value.text, "5");
+  EXPECT_EQ(n.attrs.at("r").value.text, "/X/N/C");
+  EXPECT_EQ(l.prims.at("/X/N/C").attrs.at("c").value.text, "3");
+  std::string dangling = text;
+  dangling.replace(dangling.find("</P/M>"), 6, "</P/Q>");
+  EXPECT_THROW(usd_test::parse_usda(dangling), std::runtime_error);
 }
 
 TEST(UsdaLayer, LinesAreLinearBasisCurves) {

@@ -1,10 +1,11 @@
 // Parses USD files (.usda, .usdz) with tinyusdz and fails on any parse error.
 //   node tests/js/usd_parse.mjs [--min-meshes N] [--verbose] FILE_OR_DIRECTORY...
-// A directory stands for the .usda and .usdz files in it. Exit status 0 only if every file loaded (and, with
-// --min-meshes, tinyusdz found at least N meshes in each); prints one line per failure and a summary.
+// A directory stands for the .usda and .usdz files in it. Exit status 0 only if every file loaded and its
+// references composed (and, with --min-meshes, tinyusdz found at least N meshes in each; for a .usda also one for
+// every Mesh prim outside PointInstancers); prints one line per failure and a summary.
 import fs from 'node:fs';
 import path from 'node:path';
-import { parseUsdFile } from './tinyusdz_node.mjs';
+import { countMeshPrims, parseUsdFile } from './tinyusdz_node.mjs';
 
 let minMeshes = 0, verbose = false;
 const files = [];
@@ -26,10 +27,14 @@ for (const f of files) {
   const r = parseUsdFile(f);
   bytes += r.bytes;
   ms += r.ms;
+  const expected = r.ok && minMeshes > 0 && /\.usda$/i.test(f) ? countMeshPrims(fs.readFileSync(f, 'utf8')) : -1;
+  let bad = true;
   if (!r.ok) console.error(`${f}: ${r.error}`);
   else if (r.meshes < minMeshes) console.error(`${f}: tinyusdz found ${r.meshes} meshes, expected at least ${minMeshes}`);
-  else if (verbose) console.log(`${f}: ${r.bytes} bytes, ${r.meshes} meshes, ${r.ms.toFixed(1)} ms`);
-  if (!r.ok || r.meshes < minMeshes) ++failed;
+  else if (expected >= 0 && r.meshes !== expected) console.error(`${f}: tinyusdz found ${r.meshes} meshes, the layer has ${expected} Mesh prims`);
+  else bad = false;
+  if (!bad && verbose) console.log(`${f}: ${r.bytes} bytes, ${r.meshes} meshes, ${r.ms.toFixed(1)} ms`);
+  if (bad) ++failed;
 }
 console.log(`usd_parse: ${files.length - failed}/${files.length} files parsed by tinyusdz, ` +
             `${(bytes / 1e6).toFixed(2)} MB in ${(ms / 1000).toFixed(2)} s`);

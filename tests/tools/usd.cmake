@@ -21,18 +21,22 @@ file(WRITE ${_usd_dir}/broken.usda "#usda 1.0\ndef Xform \"W\"\n{\n    double3 x
 add_test(NAME usd_tinyusdz_rejects_broken
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_parse.mjs ${_usd_dir}/broken.usda)
 set_tests_properties(usd_tinyusdz_rejects_broken PROPERTIES PASS_REGULAR_EXPRESSION "broken.usda: tinyusdz parse error" LABELS tools)
+# ... and so is a layer whose reference names a prim it does not have.
+file(WRITE ${_usd_dir}/dangling.usda "#usda 1.0\ndef Xform \"W\"\n{\n    class Scope \"Prototypes\"\n    {\n        def Mesh \"m\"\n        {\n        }\n    }\n    def Mesh \"a\" (\n        prepend references = </W/Prototypes/missing>\n    )\n    {\n    }\n}\n")
+add_test(NAME usd_tinyusdz_rejects_dangling_reference
+         COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_parse.mjs ${_usd_dir}/dangling.usda)
+set_tests_properties(usd_tinyusdz_rejects_dangling_reference PROPERTIES PASS_REGULAR_EXPRESSION "dangling.usda: tinyusdz composition error" LABELS tools)
 
 
-# Issue 6: all 230 groups through `sgv export` to .usda and .usdz, each parsed by tinyusdz (one Node process):
-# every group with the cell, the general element's orbit and all its operations' animations, the point-group
-# cluster and the characteristic vectors; and a spread of groups from every crystal system with every layer.
-# (With every layer, the element meshes are copied per node and the largest groups reach 30+ MB: parsing all 460
-# such files takes hours in tinyusdz's WebAssembly build. See docs/usd.md.)
+# Issue 6: all 230 groups through `sgv export` with every layer to .usda and .usdz, each parsed by tinyusdz and
+# its references composed (one Node process; a few MB per file at most since each shared mesh is written once,
+# see docs/usd.md). A spread of groups from every crystal system, the largest cubic ones included, also goes
+# through tinyusdz's render scene, which must hold a mesh for every Mesh prim of the layer.
 add_test(NAME usd_tinyusdz_all_groups
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_all_groups.mjs $<TARGET_FILE:sgv>
-                 ${_usd_dir}/groups -- --layers cell,motif,cluster,vectors)
-set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 2400 LABELS tools)
-add_test(NAME usd_tinyusdz_all_layers_spread
+                 ${_usd_dir}/groups)
+set_tests_properties(usd_tinyusdz_all_groups PROPERTIES TIMEOUT 900 LABELS tools)
+add_test(NAME usd_tinyusdz_render_spread
          COMMAND ${SGV_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/usd_all_groups.mjs $<TARGET_FILE:sgv>
-                 ${_usd_dir}/spread --groups 1,2,4,14,19,62,76,92,136,146,152,167,176,186,191,198,212)
-set_tests_properties(usd_tinyusdz_all_layers_spread PROPERTIES TIMEOUT 2400 LABELS tools)
+                 ${_usd_dir}/spread --render --groups 1,2,4,14,19,62,76,92,136,146,152,167,176,186,191,198,212,227,230)
+set_tests_properties(usd_tinyusdz_render_spread PROPERTIES TIMEOUT 900 LABELS tools)
