@@ -71,6 +71,10 @@ TEST_F(UsdExport, EachOperationEndsOnTheOperation) {
     EXPECT_GT(r.operations, 0u) << group;
     EXPECT_GE(r.poses, r.operations) << group;
     EXPECT_TRUE(r.failures.empty()) << group << ": " << r.failures.size() << " failures, first: " << r.failures.front();
+    // Every mesh the stage shows has its geometry once the references are composed; most share a prototype.
+    const auto m = usd_test::check_meshes(layer);
+    EXPECT_GT(m.referencing, m.meshes / 2) << group;
+    EXPECT_TRUE(m.empty.empty()) << group << ": " << m.empty.size() << " meshes without geometry, first: " << m.empty.front();
   }
 }
 
@@ -83,6 +87,8 @@ TEST_F(UsdExport, TheCheckCatchesAWrongOperation) {
   ASSERT_GE(list.size(), 2u);
   std::swap(list[0].second.find("xyz")->text, list[1].second.find("xyz")->text);
   EXPECT_FALSE(usd_test::check_group_layer(layer, 1e-6).failures.empty());
+  // The geometry check fails on the layer as written, where the referencing meshes hold no copy.
+  EXPECT_FALSE(usd_test::check_meshes(usd_test::parse_usda_layer(slurp(out))).empty.empty());
 }
 
 TEST_F(UsdExport, UsdzPackagesTheSameLayer) {

@@ -62,6 +62,27 @@ struct GroupCheck {
   std::vector<std::string> failures;
 };
 
+// Geometry of the composed stage (parse_usda composes the layer's internal references): the Mesh prims outside
+// `class` scopes, how many of them got their content through a reference, and those without points/indices.
+struct MeshCheck {
+  size_t meshes = 0, referencing = 0;
+  std::vector<std::string> empty;
+};
+inline MeshCheck check_meshes(const Layer& l) {
+  MeshCheck r;
+  for (const auto& [path, p] : l.prims) {
+    if (p.type != "Mesh") continue;
+    bool abstract = false;
+    for (const Prim* a = &p; a && !abstract; a = a->parent.empty() ? nullptr : &l.prims.at(a->parent)) abstract = a->specifier == "class";
+    if (abstract) continue;
+    ++r.meshes;
+    if (p.meta.find("references")) ++r.referencing;
+    auto has = [&](const char* a) { auto it = p.attrs.find(a); return it != p.attrs.end() && !it->second.value.items.empty(); };
+    if (!has("points") || !has("faceVertexIndices") || !has("faceVertexCounts")) r.empty.push_back(path);
+  }
+  return r;
+}
+
 inline GroupCheck check_group_layer(const Layer& l, double tol) {
   GroupCheck r;
   const Value& d = l.meta.at("customLayerData");
