@@ -31,10 +31,11 @@ ga::Mat3 mat_inverse(const ga::Mat3& a) {
                a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   if (std::abs(det) < 1e-12) throw std::invalid_argument("singular matrix (a degenerate cell)");
   ga::Mat3 inv{};
+  const double k = 1 / det;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
-      inv[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / det;
+      inv[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) * k;
     }
   return inv;
 }
@@ -73,10 +74,11 @@ std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat
 
 ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
                                         const ga::Vec3& through, const ga::Vec3& t) {
-  ga::EuclideanVersor v;  // identity
-  for (char ch : word) {
-    const ga::Vec3& n = vectors[ch - 'a'];
-    v = ga::reflected(v, n, dot(n, through));  // then the reflection in the plane n.x = n.o, ...
+  ga::EuclideanVersor v;  // identity, then the reflections in the planes n.x = n.o (n + d einf, seed eq. A.9)
+  for (std::size_t k = 0; k < word.size(); ++k) {
+    const ga::Vec3& n = vectors[word[k] - 'a'];
+    if (k == 0) v = {{n[0], n[1], n[2], 0, dot(n, through), 0, 0, 0}, 1};  // 1 * plane = plane
+    else v = ga::reflected(v, n, dot(n, through));
   }
   if (dot(t, t) > 0) v = ga::translated(v, t);
   return ga::normalized(v);
@@ -113,19 +115,24 @@ inline IVec3 sub_wrapped(const IVec3& a, const IVec3& b) {
 }
 inline bool same(const IVec3& a, const IVec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
 
-// The exact key of a linear part: its nine integers, 7 bits each. Returns false if an entry does not fit.
-constexpr int kKeyBits = 7, kKeyBias = 1 << (kKeyBits - 1);
-
-inline bool key_of(const IMat3& m, std::uint64_t& key) {
-  key = 0;
+// The exact key of a linear part W: its rows as codes c_i = W_i0 + 2^21 W_i1 + 2^42 W_i2, distinct for
+// entries below 2^20 in magnitude. Lifts keep their entries in [-64, 64) (fits_key), so the key of a product
+// W_then W_first, c_i = sum_k (W_then)_ik c(W_first)_k, is exact before the product's matrix is formed (its
+// entries stay below 3 * 64^2): a product whose W is known costs 9 multiplications, not 27.
+struct Key {
+  std::int64_t c[3];
+  bool operator==(const Key&) const = default;
+};
+inline Key key_of(const IMat3& m) {
+  Key k;
+  for (int i = 0; i < 3; ++i) k.c[i] = m[i][0] + m[i][1] * (std::int64_t(1) << 21) + m[i][2] * (std::int64_t(1) << 42);
+  return k;
+}
+inline bool fits_key(const IMat3& m) {
   unsigned out = 0;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const unsigned e = static_cast<unsigned>(m[i][j] + kKeyBias);
-      out |= e;
-      key = key << kKeyBits | e;
-    }
-  return out < (1u << kKeyBits);
+    for (int j = 0; j < 3; ++j) out |= static_cast<unsigned>(m[i][j] + 64);
+  return out < 128;
 }
 
 // Per basis B (columns = cell vectors) and B^-1: the versor -> exact Op step of the closure. cell_basis() puts
@@ -157,7 +164,7 @@ struct Frame {
   // The exact op of a versor (translation not wrapped): W_frac = B^-1 W B, w_frac = B^-1 t, from the versor's
   // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
   // Returns the key of the linear part; throws std::runtime_error if the versor is no lattice symmetry.
-  std::uint64_t op_of(const ga::EuclideanVersor& v, Op& op) const {
+  Key op_of(const ga::EuclideanVersor& v, Op& op) const {
     ga::Mat3 w;
     ga::Vec3 t;
     ga::affine_parts(v, w, t);
@@ -193,22 +200,19 @@ struct Frame {
     // nearest integers by the 1.5 * 2^52 shift (round half to even); the deviations are summed so that a NaN
     // propagates, and the linear part must fit the key
     constexpr double kShift = 6755399441055744.0;
-    double deviation = 0, largest = 0;
+    double deviation = 0;
     int r[12];
     for (int k = 0; k < 12; ++k) {
       const double y = (f[k] + kShift) - kShift;
       deviation += std::abs(f[k] - y);
-      if (k < 9) largest = std::max(std::abs(y), largest);
       r[k] = static_cast<int>(y);
     }
-    if (!(deviation <= 1e-6) || largest >= kKeyBias) fail(w, t);
-    std::uint64_t key = 0;
-    for (int k = 0; k < 9; ++k) key = key << kKeyBits | static_cast<std::uint64_t>(r[k] + kKeyBias);
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) op.rot[i][j] = r[3 * i + j];
       op.tran[i] = r[9 + i];
     }
-    return key;
+    if (!fits_key(op.rot) || !(deviation <= 1e-6)) fail(w, t);
+    return key_of(op.rot);
   }
   // Reports the first entry that is not an integer (a multiple of 1/24), with the full products.
   [[noreturn]] void fail(const ga::Mat3& w, const ga::Vec3& t) const {
@@ -219,7 +223,7 @@ struct Frame {
       int r;
       for (int j = 0; j < 3; ++j) {
         const double f = bi[i][0] * wb[0][j] + bi[i][1] * wb[1][j] + bi[i][2] * wb[2][j];
-        if (!round_exact(f, r) || r < -kKeyBias || r >= kKeyBias)
+        if (!round_exact(f, r) || r < -64 || r >= 64)
           throw std::runtime_error("versor product is not a lattice symmetry (matrix entry " + std::to_string(f) +
                                    "): the cell lacks the group's symmetry");
       }
@@ -247,18 +251,25 @@ constexpr std::size_t kMaxLinear = 48, kMaxOrder = 192, kMaxGenerators = 8;
 struct Lift {
   Op op;
   ga::EuclideanVersor versor;
-  std::uint64_t key;
+  Key key;
 };
 
-// The exact op of `then` after `first` (as the versor product first * then) into r: W = W_then W_first,
-// w = W_then w_first + w_then. Operands copied to locals: r may be any lift.
-inline void compose(const Lift& first, const Lift& then, Lift& r) {
-  const IMat3 a = then.op.rot, b = first.op.rot;
+// The op of `then` after `first` (as the versor product first * then) into r, exactly: first the key of
+// W = W_then W_first and w = W_then w_first + w_then, then (for a new element only) W itself. Operands are
+// copied to locals: r may be any lift.
+inline void compose_key(const Lift& first, const Lift& then, Lift& r) {
+  const IMat3 a = then.op.rot;
+  const Key b = first.key;
   const IVec3 u = then.op.tran, v = first.op.tran;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.op.rot[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+    r.key.c[i] = a[i][0] * b.c[0] + a[i][1] * b.c[1] + a[i][2] * b.c[2];
     r.op.tran[i] = u[i] + a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2];
   }
+}
+inline void compose_rot(const Lift& first, const Lift& then, Lift& r) {
+  const IMat3 a = then.op.rot, b = first.op.rot;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.op.rot[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
 }
 
 // The state of a closure modulo Z^3: the lifts of the linear parts found so far, keyed by W in an open-
@@ -280,15 +291,17 @@ struct Closure {
                                   std::to_string(kMaxOrder));
     lattice[0] = {0, 0, 0};
     Lift& e = candidate();  // the identity
-    key_of(e.op.rot, e.key);
+    e.key = key_of(e.op.rot);
     slots[slot_of(e.key)] = 1;
     n_lifts = 1;
   }
   [[noreturn]] void exceeded() const {
     throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");
   }
-  std::size_t slot_of(std::uint64_t key) const {  // the key's slot, or the empty slot where it belongs
-    std::size_t s = (key * 0x9E3779B97F4A7C15ull) >> 57;
+  std::size_t slot_of(const Key& key) const {  // the key's slot, or the empty slot where it belongs
+    const std::uint64_t h = std::uint64_t(key.c[0]) * 0x9E3779B97F4A7C15ull ^
+                            std::uint64_t(key.c[1]) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(key.c[2]);
+    std::size_t s = (h * 0x165667B19E3779F9ull) >> 57;
     while (slots[s] != 0 && lifts[slots[s] - 1].key != key) s = (s + 1) & (slots.size() - 1);
     return s;
   }
@@ -317,12 +330,11 @@ struct Closure {
   // copying a struct just written field by field stalls on store forwarding.
   // (default-initialised: std::construct_at would value-initialise, i.e. zero all 128 bytes first)
   Lift& candidate() { return *::new (static_cast<void*>(lifts + n_lifts)) Lift; }
-  // Keys the candidate c, whose versor product(r) writes (called only if the element is new): a new linear part is
-  // committed (its translation wrapped, the versor multiplied by the matching lattice translator) and true
-  // returned; a known one adds w - w_W to T.
-  template <class Product>
-  bool commit(Lift& c, Product&& product) {
-    if (!key_of(c.op.rot, c.key)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
+  // Looks up the candidate c (key and translation set): a known linear part adds w - w_W to T and returns
+  // false; a new one is completed by fill(c) (its W and versor), committed with its translation wrapped (the
+  // versor multiplied by the matching lattice translator), and true returned.
+  template <class Fill>
+  bool commit(Lift& c, Fill&& fill) {
     const std::size_t s = slot_of(c.key);
     const IVec3 w = wrap(c.op.tran);
     if (slots[s] != 0) {
@@ -333,7 +345,8 @@ struct Closure {
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
     // products of unit versors are unit (A ~A is multiplicative; the generators are normalised), and so are
     // translators: no renormalisation (tests check |A ~A - 1| < 1e-12)
-    product(c.versor);
+    fill(c);
+    if (!fits_key(c.op.rot)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
     if (!same(w, c.op.tran)) frame.translate(c.versor, sub(w, c.op.tran), c.versor);
     c.op.tran = w;
     slots[s] = static_cast<std::uint8_t>(++n_lifts);
@@ -341,8 +354,11 @@ struct Closure {
   }
   bool add_product(const Lift& first, const Lift& then) {
     Lift& c = candidate();
-    compose(first, then, c);
-    return commit(c, [&](ga::EuclideanVersor& r) { ga::multiply(first.versor, then.versor, r); });
+    compose_key(first, then, c);
+    return commit(c, [&](Lift& r) {
+      compose_rot(first, then, r);
+      ga::multiply(first.versor, then.versor, r.versor);
+    });
   }
 };
 
@@ -380,7 +396,7 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
   std::size_t n_translations = 0;
   for (std::size_t k = 0; k < generators.size(); ++k) {
     Op op;
-    const std::uint64_t key = frame.op_of(generators[k], op);
+    const Key key = frame.op_of(generators[k], op);
     if (generator_ops) generator_ops[k] = op;
     if (key == cl.lifts[0].key) {
       translations[n_translations++] = op.tran;
@@ -404,8 +420,8 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
     };
     const Lift& g = gens[i];
     Lift& c = cl.candidate();
-    c.op = g.op;
-    if (!cl.commit(c, [&](ga::EuclideanVersor& r) { r = g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
+    c.op = g.op, c.key = g.key;
+    if (!cl.commit(c, [&](Lift& r) { r.versor = g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
     add_coset(prev);
     for (std::size_t r = 0; r < n_reps; ++r)
       for (std::size_t s = 0; s <= i; ++s) {
