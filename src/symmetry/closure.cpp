@@ -201,15 +201,10 @@ struct Frame {
     // propagates, and the linear part must fit the key
     constexpr double kShift = 6755399441055744.0;
     double deviation = 0;
-    int r[12];
-    for (int k = 0; k < 12; ++k) {
+    for (int k = 0; k < 12; ++k) {  // straight into op (an int copy of a temporary stalls on store forwarding)
       const double y = (f[k] + kShift) - kShift;
       deviation += std::abs(f[k] - y);
-      r[k] = static_cast<int>(y);
-    }
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) op.rot[i][j] = r[3 * i + j];
-      op.tran[i] = r[9 + i];
+      (k < 9 ? op.rot[k / 3][k % 3] : op.tran[k - 9]) = static_cast<int>(y);
     }
     if (!fits_key(op.rot) || !(deviation <= 1e-6)) fail(w, t);
     return key_of(op.rot);
@@ -394,9 +389,12 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
   std::size_t n_gens = 0;
   IVec3 translations[kMaxGenerators];
   std::size_t n_translations = 0;
+  Op gen_ops[kMaxGenerators];  // all rounded first: copying an op right after it was written stalls
+  Key keys[kMaxGenerators];
+  for (std::size_t k = 0; k < generators.size(); ++k) keys[k] = frame.op_of(generators[k], gen_ops[k]);
   for (std::size_t k = 0; k < generators.size(); ++k) {
-    Op op;
-    const Key key = frame.op_of(generators[k], op);
+    const Op& op = gen_ops[k];
+    const Key& key = keys[k];
     if (generator_ops) generator_ops[k] = op;
     if (key == cl.lifts[0].key) {
       translations[n_translations++] = op.tran;

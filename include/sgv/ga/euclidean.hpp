@@ -195,14 +195,15 @@ Mat4 to_matrix(const EuclideanVersor& v);
 namespace euclidean_detail {
 [[noreturn]] void throw_not_a_versor();
 }
-// Scaled so that A ~A = 1; throws std::invalid_argument if A ~A is 0 or not finite. Inline: every new element
-// of a closure is normalised.
+// Scaled so that A ~A = 1; throws std::invalid_argument if A ~A is 0 or not finite. Inline: every generator
+// versor is normalised.
 inline EuclideanVersor normalized(const EuclideanVersor& v) {
   const double n = norm2(v);
   if (!(n > 0) || !std::isfinite(n)) euclidean_detail::throw_not_a_versor();
-  EuclideanVersor r = v;
   const double k = 1 / std::sqrt(n);
-  for (double& x : r.c) x *= k;
+  EuclideanVersor r;
+  for (int i = 0; i < 8; ++i) r.c[i] = v.c[i] * k;
+  r.parity = v.parity;
   return r;
 }
 
