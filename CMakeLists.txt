@@ -70,7 +70,9 @@ target_include_directories(sgv_structure PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_IN
 sgv_library(sgv_scene src/scene)
 target_link_libraries(sgv_scene PUBLIC sgv_structure OpenMeshCore)
 sgv_library(sgv_exporters exporters)
-target_link_libraries(sgv_exporters PUBLIC TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
+# The exporter writes glTF JSON itself (exporters/gltf/json_writer.hpp, docs/performance.md); tinygltf reads the
+# files back in the tests (tests/exporters/gltf_tinygltf_read_test.cpp), so sgv itself does not load it.
+target_link_libraries(sgv_exporters PUBLIC draco::draco nlohmann_json::nlohmann_json)
 target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
 include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild) into sgv_exporters
 

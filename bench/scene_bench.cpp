@@ -13,6 +13,14 @@ void BM_BuildScene_Fd3m(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildScene_Fd3m)->Unit(benchmark::kMillisecond);
 
+// The exporter alone (scene built once).
+void BM_ToGlb_Fd3m(benchmark::State& state) {
+  sgv::SpaceGroup g = sgv::make_space_group(sgv::find_hall_number("227"));
+  const sgv::scene::Scene s = sgv::scene::build_group_scene(g, {});
+  for (auto _ : state) benchmark::DoNotOptimize(sgv::exporters::to_glb(s).data());
+}
+BENCHMARK(BM_ToGlb_Fd3m)->Unit(benchmark::kMillisecond);
+
 void BM_GroupSceneGlb_Fd3m(benchmark::State& state) {
   for (auto _ : state) {
     sgv::SpaceGroup g = sgv::make_space_group(sgv::find_hall_number("227"));

@@ -11,6 +11,9 @@ foreach(stage ga symmetry structure scene exporters cli)
     target_link_libraries(sgv_test_${stage} PRIVATE sgv_scene sgv_exporters GTest::gtest GTest::gtest_main
                           PkgConfig::SPGLIB nlohmann_json::nlohmann_json)
     target_include_directories(sgv_test_${stage} PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+    if(stage STREQUAL exporters)
+      target_link_libraries(sgv_test_${stage} PRIVATE TinyGLTF::TinyGLTF)  # an independent glTF reader
+    endif()
     target_compile_definitions(sgv_test_${stage} PRIVATE
       SGV_SHARED_DIR="${SGV_SHARED_DIR}" SGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       SGV_BINARY="$<TARGET_FILE:sgv>")

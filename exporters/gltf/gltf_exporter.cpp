@@ -605,7 +605,7 @@ struct Builder {
   std::string json(bool pretty, const std::string* bin_uri) const {
     JsonWriter w;
     w.pretty = pretty;
-    w.out.reserve(4096 + 160 * scene.nodes.size() + 120 * accessors.size() + 64 * views.size());
+    w.out.reserve(65536 + 256 * (scene.nodes.size() + added.size()) + 160 * accessors.size() + 80 * views.size());
     w.begin_object();
     w.key("asset").begin_object().key("generator").value("sgv").key("version").value("2.0").end_object();
     auto names = [&](const char* key, const std::set<std::string>& set) {

@@ -105,8 +105,13 @@ struct JsonWriter {
   void string_text(std::string_view s) {
     static const char* hex = "0123456789abcdef";
     out += '"';
+    std::size_t plain = 0;  // start of the run of characters copied as they are
+    auto flush = [&](std::size_t i) { out.append(s.data() + plain, i - plain); };
     for (std::size_t i = 0; i < s.size(); ++i) {
       auto c = static_cast<unsigned char>(s[i]);
+      if (c >= 0x20 && c < 0x80 && c != '"' && c != '\\') continue;  // most names: one append at the end
+      flush(i);
+      plain = i + 1;
       if (c == '"' || c == '\\') {
         out += '\\';
         out += static_cast<char>(c);
@@ -114,8 +119,6 @@ struct JsonWriter {
         out += "\\u00";
         out += hex[c >> 4];
         out += hex[c & 15];
-      } else if (c < 0x80) {
-        out += static_cast<char>(c);
       } else {
         std::size_t len = c >= 0xF5 ? 0 : c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
         bool ok = len > 0 && i + len <= s.size();
@@ -123,8 +126,10 @@ struct JsonWriter {
         if (!ok) throw std::invalid_argument("bad scene: the name '" + std::string(s) + "' is not valid UTF-8");
         out.append(s.data() + i, len);
         i += len - 1;
+        plain = i + 1;
       }
     }
+    flush(s.size());
     out += '"';
   }
 };
