@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 file(GLOB _bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sgv-bench ${_bench_src})
-target_link_libraries(sgv-bench PRIVATE sgv_scene sgv_exporters benchmark::benchmark PkgConfig::SPGLIB
+target_link_libraries(sgv-bench PRIVATE sgv_cli sgv_scene sgv_exporters benchmark::benchmark PkgConfig::SPGLIB
                       nlohmann_json::nlohmann_json)
 target_include_directories(sgv-bench PRIVATE ${GEMMI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(sgv-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,70 +1,105 @@
 #!/usr/bin/env bash
-# Measures sgv side by side with its peers, in one run on this machine, and prints one markdown table.
-#   bash bench/compare.sh [> docs/performance.md-table]
-# Needs build/sgv and build/sgv-bench (bash scripts/build.sh) and the npm tools (scripts/install-deps.sh).
-# Timings are wall-clock on a shared machine: read them as figures of this run, not as limits.
+# Measures sgv side by side with its peers, in one run on this machine, and prints the machine and one markdown
+# table (issue 8):
+#   bash bench/compare.sh > table.md      (progress goes to stderr; takes a few minutes)
+# Needs build/sgv and build/sgv-bench (cmake --build build) and the npm tools (scripts/install-deps.sh, npm ci).
+# Timings are wall-clock on a shared machine: read them as figures of this run, not as limits; the load average
+# is printed with them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SGV=./build/sgv
 BENCH=./build/sgv-bench
 NACL=${NACL:-../shared/data/cifs/NaCl_halite_COD1000041.cif}
+for f in "$SGV" "$BENCH" "$NACL"; do
+  [ -e "$f" ] || { echo "compare.sh: missing $f (build first: cmake --build build)" >&2; exit 1; }
+done
+command -v node >/dev/null || { echo "compare.sh: node is needed" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-now_ns() { date +%s%N; }
-ms_since() { echo $(( ($(now_ns) - $1) / 1000000 )); }
-# peak resident memory (kB) and wall time (s) of a command, via GNU time
-measure() {
-  /usr/bin/time -f "%e %M" -o "$tmp/time.txt" "$@" >/dev/null
-  cat "$tmp/time.txt"
-}
+# Wall clock without forking (bash 5 $EPOCHREALTIME, microseconds): a `date` per run would cost more than a
+# small group's export. Use as  t0=${EPOCHREALTIME/./}; ...; t=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))  (ms).
+load() { cut -d' ' -f1-3 /proc/loadavg; }
+load_start=$(load)
 
-echo "Running sgv-bench (generation vs gemmi and spglib) ..." >&2
+echo "Running sgv-bench (generation vs gemmi and spglib, elements, exports in one process) ..." >&2
 "$BENCH" --json --benchmark_min_time=1 > "$tmp/bench.json" 2>/dev/null
-fig() { node -e "const j=require('$tmp/bench.json'); const v=j['$1']; console.log(v===undefined?'n/a':(+v).toFixed(2))"; }
+fig() { node -e "const j=require('$tmp/bench.json'); const v=j['$1']; console.log(v===undefined?'n/a':(+v).toFixed(${2:-2}))"; }
 
 echo "Exporting Fd-3m with all layers, 11 runs ..." >&2
-best=999999
+times=()
 for i in $(seq 11); do
-  t0=$(now_ns); "$SGV" export 227 -o "$tmp/fd3m.glb"; t=$(ms_since "$t0")
-  [ "$t" -lt "$best" ] && best=$t
+  t0=${EPOCHREALTIME/./}; "$SGV" export 227 -o "$tmp/fd3m.glb"; times+=("$(( (${EPOCHREALTIME/./} - t0) / 1000 ))")
 done
-fd3m_ms=$best
+sorted=$(printf '%s\n' "${times[@]}" | sort -n)
+fd3m_best=$(echo "$sorted" | head -1)
+fd3m_median=$(echo "$sorted" | sed -n 6p)
 fd3m_bytes=$(stat -c %s "$tmp/fd3m.glb")
+/usr/bin/time -f "%M" -o "$tmp/mem.txt" "$SGV" export 227 -o "$tmp/fd3m.glb"; fd3m_kb=$(cat "$tmp/mem.txt")
 anims=$(node -e "const fs=require('fs');const b=fs.readFileSync('$tmp/fd3m.glb');const n=b.readUInt32LE(12);console.log(JSON.parse(b.subarray(20,20+n)).animations.length)")
 
-echo "Exporting all 230 groups ..." >&2
+echo "Exporting all 230 groups, one process each ..." >&2
 slow_ms=0; slow_g=0
-t_all=$(now_ns)
+t_all=${EPOCHREALTIME/./}
 for g in $(seq 230); do
-  t0=$(now_ns); "$SGV" export "$g" -o "$tmp/g.glb"; t=$(ms_since "$t0")
+  t0=${EPOCHREALTIME/./}; "$SGV" export "$g" -o "$tmp/g.glb"; t=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
   if [ "$t" -gt "$slow_ms" ]; then slow_ms=$t; slow_g=$g; fi
 done
-all_ms=$(ms_since "$t_all")
+all_ms=$(( (${EPOCHREALTIME/./} - t_all) / 1000 ))
 
 echo "Web profile vs gltf-transform draco of the default file ..." >&2
 "$SGV" export 227 -o "$tmp/fd3m-web.glb" --profile web
 web_bytes=$(stat -c %s "$tmp/fd3m-web.glb")
+t0=${EPOCHREALTIME/./}
 npx --no-install gltf-transform draco "$tmp/fd3m.glb" "$tmp/fd3m-gt.glb" >/dev/null 2>&1
+gt_ms=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
 gt_bytes=$(stat -c %s "$tmp/fd3m-gt.glb")
+t0=${EPOCHREALTIME/./}; "$SGV" export 227 -o "$tmp/fd3m-web.glb" --profile web; web_ms=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
 
-echo "Supercells of rock salt ..." >&2
+echo "Supercells of rock salt (best of 3 each) ..." >&2
 super_rows=""
+prev_atoms=0; prev_ms=0
 for n in 5 11 23 50; do
-  atoms=$((8 * n * n * n))
-  read -r secs kb < <(measure "$SGV" export --cif "$NACL" --cells "$n,$n,$n" --layers atoms --profile web -o "$tmp/nacl.glb")
+  best=999999999; kb=0
+  for i in 1 2 3; do
+    t0=${EPOCHREALTIME/./}
+    /usr/bin/time -f "%M" -o "$tmp/mem.txt" "$SGV" export --cif "$NACL" --cells "$n,$n,$n" --layers atoms \
+      --profile web -o "$tmp/nacl.glb"
+    t=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
+    if [ "$t" -lt "$best" ]; then best=$t; kb=$(cat "$tmp/mem.txt"); fi
+  done
   bytes=$(stat -c %s "$tmp/nacl.glb")
-  # the machine's own rate for writing the same number of bytes (fsync'ed)
-  t0=$(now_ns); head -c "$bytes" /dev/zero > "$tmp/zero.bin"; sync "$tmp/zero.bin"; wms=$(ms_since "$t0")
-  super_rows+="| supercell ${n}x${n}x${n} (${atoms} atoms) | $(echo "$secs*1000/1" | bc) ms, peak $((kb / 1024)) MB, $((bytes / 1024)) KiB | writing the same bytes: ${wms} ms |"$'\n'
+  atoms=$(node -e "const fs=require('fs');const b=fs.readFileSync('$tmp/nacl.glb');const n=b.readUInt32LE(12);const j=JSON.parse(b.subarray(20,20+n));let c=0;for(const x of j.nodes)if(/^atoms /.test(x.name||'')&&x.extensions)c+=j.accessors[x.extensions.EXT_mesh_gpu_instancing.attributes.TRANSLATION].count;console.log(c)")
+  # the machine's own time for writing the same number of bytes to the same disk, fsync'ed (best of 3)
+  wbest=999999999
+  for i in 1 2 3; do
+    t0=${EPOCHREALTIME/./}; head -c "$bytes" /dev/zero > "$tmp/zero.bin"; sync "$tmp/zero.bin"; w=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
+    [ "$w" -lt "$wbest" ] && wbest=$w
+    rm -f "$tmp/zero.bin"
+  done
+  [ "$wbest" -lt 1 ] && wbest=1
+  limit_mb=$(( 3 * bytes / 1048576 + 100 ))
+  ratio=$(echo "scale=1; $best / $wbest" | bc)
+  if [ "$prev_atoms" -gt 0 ]; then
+    slope="$(echo "scale=0; ($best - $prev_ms) * 1000000 / ($atoms - $prev_atoms)" | bc) ns/atom since the previous size"
+  else
+    slope="(startup and fixed scene)"
+  fi
+  super_rows+="| supercell ${n}x${n}x${n}, ${atoms} atoms, web | ${best} ms, peak $((kb / 1024)) MB (limit ${limit_mb} MB), $((bytes / 1024)) KiB; ${slope} | writing the same bytes (fsync): ${wbest} ms, sgv = ${ratio}x |"$'\n'
+  prev_atoms=$atoms; prev_ms=$best
 done
 
+cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+echo "Machine: $(nproc) cores, ${cpu}; load average at start ${load_start}, at end $(load); $(date -u '+%Y-%m-%d %H:%M UTC')"
+echo
 cat <<EOT
 | figure | sgv | peer, same run |
 |---|---|---|
 | generation of all 530 settings | $(fig sgv_generate_530_ms) ms (sgv_generate_530_ms) | gemmi $(fig gemmi_generate_530_ms) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms) ms (spglib_decode_530_ms) |
-| Fd-3m export, all layers, ${anims} animations (process start to file) | ${fd3m_ms} ms, $((fd3m_bytes / 1024)) KiB | |
-| export of all 230 groups (one process each) | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |
-| Fd-3m web profile | $((web_bytes / 1024)) KiB | gltf-transform draco of the default file: $((gt_bytes / 1024)) KiB |
+| element enumeration, one cell of each of the 230 groups | $(fig Elements230OneCell_ms) ms, $(fig Elements230OneCell_elements 0) elements (Elements230OneCell_ms) | |
+| Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
+| export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |
+| export of all 230 groups, one process for all (scene + GLB in memory) | $(fig AllGroupsGlb_ms 0) ms, slowest No. $(fig AllGroupsGlb_slowest_group 0) $(fig AllGroupsGlb_slowest_ms 1) ms | |
+| Fd-3m web profile (Draco, instancing, quantization) | $((web_bytes / 1024)) KiB in ${web_ms} ms | gltf-transform draco of the default file: $((gt_bytes / 1024)) KiB in ${gt_ms} ms |
 ${super_rows}
 EOT

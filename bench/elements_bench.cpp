@@ -6,9 +6,11 @@ extern "C" {
 }
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "sgv/symmetry/elements.hpp"
+#include "sgv/symmetry/space_group.hpp"
 
 namespace {
 
@@ -38,6 +40,19 @@ void BM_ElementsFd3m(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ElementsFd3m)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Element enumeration for one cell of every group (standard settings), as the scene of each group needs it.
+void BM_Elements230OneCell(benchmark::State& state) {
+  std::vector<std::vector<sgv::Op>> groups;
+  for (int n = 1; n <= 230; ++n) groups.push_back(ops_of(sgv::find_hall_number(std::to_string(n))));
+  std::size_t total = 0;
+  for (auto _ : state) {
+    total = 0;
+    for (const auto& ops : groups) total += sgv::enumerate_elements(ops, sgv::Box{{0, 0, 0}, {1, 1, 1}}).size();
+  }
+  state.counters["elements"] = static_cast<double>(total);
+}
+BENCHMARK(BM_Elements230OneCell)->Unit(benchmark::kMillisecond);
 
 void BM_AnalyzeOp(benchmark::State& state) {
   auto ops = ops_of(526);

@@ -82,7 +82,15 @@ struct NamedFigures : benchmark::BenchmarkReporter {
     for (const Run& r : runs) {
       std::string name = r.benchmark_name();
       if (name.rfind("BM_", 0) == 0) name = name.substr(3);
-      if (auto slash = name.find('/'); slash != std::string::npos) name.resize(slash);
+      // "SupercellNaCl/50" -> "SupercellNaCl_50"; settings like "/min_time:1.000" are dropped
+      std::string base = name.substr(0, name.find('/'));
+      for (std::size_t at = name.find('/'); at != std::string::npos;) {
+        std::size_t next = name.find('/', at + 1);
+        std::string part = name.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1);
+        if (!part.empty() && part.find_first_not_of("0123456789") == std::string::npos) base += "_" + part;
+        at = next;
+      }
+      name = base;
       double t = r.GetAdjustedRealTime();  // in the benchmark's unit (ms)
       ms[name + "_ms"] = t;
       for (const auto& [k, c] : r.counters) extra[name + "_" + k] = c.value;
