@@ -51,8 +51,8 @@ ga::Mat3 to_mat3(const IMat3& m) {
 }
 double dot(const ga::Vec3& a, const ga::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 ga::Vec3 unit(const ga::Vec3& v) {
-  double n = std::sqrt(dot(v, v));
-  return {v[0] / n, v[1] / n, v[2] / n};
+  const double k = 1 / std::sqrt(dot(v, v));
+  return {v[0] * k, v[1] * k, v[2] * k};
 }
 ga::Vec3 cross(const ga::Vec3& a, const ga::Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
