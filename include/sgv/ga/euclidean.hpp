@@ -67,15 +67,30 @@ constexpr ProductTable make_product_table(int pa, int pb) {
 template <int PA, int PB>
 inline constexpr ProductTable kProduct = make_product_table(PA, PB);
 
-// One statement per non-vanishing term, signs and targets fixed at compile time; coefficients outside the
-// masks (bit i = coefficient i may be non-zero) are known zeros and skipped.
+// The first term (in the order K = 8 i + j) that writes coefficient `index`, 64 if none: it assigns, the
+// others accumulate. Coefficients outside the masks (bit i = coefficient i may be non-zero) are known zeros.
+template <int PA, int PB, unsigned MaskA, unsigned MaskB>
+constexpr std::size_t first_term(int index) {
+  for (std::size_t k = 0; k < 64; ++k) {
+    const Term t = kProduct<PA, PB>.t[k / 8][k % 8];
+    if ((MaskA >> (k / 8) & 1) && (MaskB >> (k % 8) & 1) && t.sign != 0 && t.index == index) return k;
+  }
+  return 64;
+}
+// One statement per non-vanishing term, signs and targets fixed at compile time; r need not be initialised.
 template <int PA, int PB, unsigned MaskA, unsigned MaskB, std::size_t... K>
 inline void multiply_unrolled(const double* a, const double* b, double* r, std::index_sequence<K...>) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {  // coefficients no term writes
+    ((first_term<PA, PB, MaskA, MaskB>(I) == 64 ? void(r[I] = 0) : void()), ...);
+  }(std::make_index_sequence<8>{});
   (
       [&] {
         constexpr Term term = kProduct<PA, PB>.t[K / 8][K % 8];
         constexpr bool live = (MaskA >> (K / 8) & 1) && (MaskB >> (K % 8) & 1);
-        if constexpr (live && term.sign > 0) r[term.index] += a[K / 8] * b[K % 8];
+        constexpr bool first = live && term.sign != 0 && first_term<PA, PB, MaskA, MaskB>(term.index) == K;
+        if constexpr (first && term.sign > 0) r[term.index] = a[K / 8] * b[K % 8];
+        else if constexpr (first) r[term.index] = -(a[K / 8] * b[K % 8]);
+        else if constexpr (live && term.sign > 0) r[term.index] += a[K / 8] * b[K % 8];
         else if constexpr (live && term.sign < 0) r[term.index] -= a[K / 8] * b[K % 8];
       }(),
       ...);
@@ -83,7 +98,7 @@ inline void multiply_unrolled(const double* a, const double* b, double* r, std::
 // Accumulates in locals and stores each coefficient once into r (which may be a or b).
 template <int PA, int PB, unsigned MaskA = 0xff, unsigned MaskB = 0xff>
 inline void multiply(const EuclideanVersor& a, const EuclideanVersor& b, EuclideanVersor& r) {
-  double acc[8] = {};
+  double acc[8];
   multiply_unrolled<PA, PB, MaskA, MaskB>(a.c.data(), b.c.data(), acc, std::make_index_sequence<64>{});
   for (int i = 0; i < 8; ++i) r.c[i] = acc[i];
   r.parity = (PA + PB) & 1;
