@@ -123,6 +123,7 @@ struct View {
 
 struct Accessor {
   int view = -1;  // -1: none (Draco)
+  std::size_t offset = 0;  // byteOffset within the view
   int component = kFloat;
   const char* type = "SCALAR";
   std::size_t count = 0;
@@ -163,6 +164,8 @@ struct Builder {
   std::vector<AddedNode> added;
   std::vector<std::vector<std::array<int, 2>>> samplers;  // per animation, per channel: input, output
   std::map<std::vector<float>, int> time_accessors;       // animation inputs shared between channels
+  std::vector<float> animation_data;  // every animation input and output, in one buffer view
+  int animation_view = -1;
   std::set<std::string> used, required;
 
   Builder(const Scene& s, const GltfOptions& o) : scene(s), opt(o) {}
@@ -390,21 +393,33 @@ struct Builder {
     }
   }
 
+  // An accessor of float data in the animations' one buffer view (animation accessors have no byteStride, so
+  // they can share it; one view instead of one per channel keeps about 60 bytes of JSON per channel).
+  template <typename Values>
+  int animation_accessor(const Values& values, const char* type, std::size_t count) {
+    Accessor a;
+    a.view = animation_view;
+    a.offset = animation_data.size() * sizeof(float);
+    for (auto v : values) animation_data.push_back(static_cast<float>(v));  // glTF animation data are float
+    a.type = type;
+    a.count = count;
+    return add_accessor(a);
+  }
+
   int time_accessor(const std::vector<float>& times) {
     auto it = time_accessors.find(times);
     if (it != time_accessors.end()) return it->second;
-    Accessor a;
-    a.view = add_view(bin.add(bytes_of(times)), times.size() * sizeof(float), 0);
-    a.count = times.size();
-    a.bounds = 1;
-    a.min[0] = times.front();
-    a.max[0] = times.back();
-    int index = add_accessor(a);
+    int index = animation_accessor(times, "SCALAR", times.size());
+    accessors[index].bounds = 1;
+    accessors[index].min[0] = times.front();
+    accessors[index].max[0] = times.back();
     time_accessors.emplace(times, index);
     return index;
   }
 
   void add_animations() {
+    if (scene.animations.empty()) return;
+    animation_view = add_view(0, 0, 0);  // offset and length once the data are known
     std::set<std::string> names;
     for (const auto& s : scene.animations) {
       if (!names.insert(s.name).second) bad_scene("two animations named '" + s.name + "'");
@@ -425,15 +440,12 @@ struct Builder {
           fail("has " + std::to_string(c.values.size()) + " values for " + std::to_string(c.times.size()) +
                " keys");
         int input = time_accessor(c.times);
-        std::vector<float> values(c.values.begin(), c.values.end());  // glTF animation outputs are float
-        std::size_t length = values.size() * sizeof(float);
-        Accessor a;
-        a.view = add_view(bin.add_owned(std::move(values)), length, 0);
-        a.type = width == 4 ? "VEC4" : "VEC3";
-        a.count = c.times.size();
-        out.push_back({input, add_accessor(a)});
+        out.push_back({input, animation_accessor(c.values, width == 4 ? "VEC4" : "VEC3", c.times.size())});
       }
     }
+    std::size_t length = animation_data.size() * sizeof(float);
+    views[animation_view].offset = bin.add_owned(std::move(animation_data));
+    views[animation_view].length = length;
   }
 
   void build() {
@@ -547,6 +559,7 @@ struct Builder {
     for (const auto& a : accessors) {
       w.begin_object();
       if (a.view >= 0) w.key("bufferView").value(a.view);
+      if (a.offset) w.key("byteOffset").value(a.offset);
       w.key("componentType").value(a.component);
       if (a.normalized) w.key("normalized").value(true);
       w.key("count").value(a.count);

@@ -135,7 +135,7 @@ TEST(GltfExporter, AnimationAccessors) {
   const auto& out = j["accessors"][j["animations"][0]["samplers"][0]["output"].get<int>()];
   const auto& view = j["bufferViews"][out["bufferView"].get<int>()];
   float q[4];
-  std::memcpy(q, bin.data() + view.value("byteOffset", 0) + 2 * 16, 16);
+  std::memcpy(q, bin.data() + view.value("byteOffset", 0) + out.value("byteOffset", 0) + 2 * 16, 16);
   EXPECT_NEAR(q[1], 1.0f, 1e-7);
   EXPECT_NEAR(q[3], 0.0f, 1e-7);
 }
