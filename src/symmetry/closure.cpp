@@ -165,6 +165,9 @@ struct Frame {
   // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
   // Returns the key of the linear part; throws std::runtime_error if the versor is no lattice symmetry.
   Key op_of(const ga::EuclideanVersor& v, Op& op) const {
+    const double* c = v.c.data();
+    if (v.parity == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0 && c[7] == 0 && c[0] != 0)
+      return translator_op(v, op);
     ga::Mat3 w;
     ga::Vec3 t;
     ga::affine_parts(v, w, t);
@@ -207,6 +210,23 @@ struct Frame {
       (k < 9 ? op.rot[k / 3][k % 3] : op.tran[k - 9]) = static_cast<int>(y);
     }
     if (!fits_key(op.rot) || !(deviation <= 1e-6)) fail(w, t);
+    return key_of(op.rot);
+  }
+  // The same for a translator V = a (1 + 1/2 t einf) (the centring generators): W = 1 exactly, t = 2 B / a,
+  // so only the translation is rounded.
+  Key translator_op(const ga::EuclideanVersor& v, Op& op) const {
+    const double k = 2 / v.c[0];
+    const ga::Vec3 t{k * v.c[4], k * v.c[5], k * v.c[6]};
+    constexpr double kShift = 6755399441055744.0;
+    double deviation = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double f = kDen * (bi[i][0] * t[0] + bi[i][1] * t[1] + bi[i][2] * t[2]);
+      const double y = (f + kShift) - kShift;
+      deviation += std::abs(f - y);
+      op.tran[i] = static_cast<int>(y);
+    }
+    op.rot = Op::identity().rot;
+    if (!(deviation <= 1e-6)) fail(ga::Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, t);
     return key_of(op.rot);
   }
   // Reports the first entry that is not an integer (a multiple of 1/24), with the full products.
