@@ -3,8 +3,6 @@
 // content there (it must stay byte for byte the same). Each run must exit non-zero by itself (no signal), with a
 // short one-line reason on stderr: no stack dump, no "terminate called", no CLI11 help text.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,46 +13,17 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  bool exited = false;  // false: killed by a signal (a crash)
-  int status = -1;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
-
-CliRun run_sgv(const std::string& args, const fs::path& errfile) {
-  std::string cmd = std::string(SGV_BINARY) + " " + args + " 2>'" + errfile.string() + "' >/dev/null </dev/null";
-  int st = std::system(cmd.c_str());
-  CliRun r;
-  r.exited = WIFEXITED(st);
-  r.status = r.exited ? WEXITSTATUS(st) : -1;
-  r.err = slurp(errfile);
-  fs::remove(errfile);
-  return r;
-}
-
-// A fresh scratch directory per test; bad CIFs are generated in it.
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    char tmpl[] = "/tmp/sgv-badinput-XXXXXX";
-    dir = ::mkdtemp(tmpl);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
+using sgv::cli_test::run_sgv;
+using sgv::cli_test::Scratch;
+using sgv::cli_test::SgvRun;
+using sgv::cli_test::slurp;
+using sgv::cli_test::spit;
 
 std::set<std::string> listing(const fs::path& d) {
   std::set<std::string> names;
@@ -62,7 +31,7 @@ std::set<std::string> listing(const fs::path& d) {
   return names;
 }
 
-void expect_short_reason(const CliRun& r, const std::string& what) {
+void expect_short_reason(const SgvRun& r, const std::string& what) {
   EXPECT_TRUE(r.exited) << what << ": killed by a signal\n" << r.err;
   EXPECT_NE(r.status, 0) << what;
   EXPECT_NE(r.status, 134) << what << ": abort";
@@ -88,11 +57,10 @@ void check_case(const Case& c, const fs::path& dir) {
   std::string args = c.args;
   for (size_t p; (p = args.find("{out}")) != std::string::npos;) args.replace(p, 5, "'" + out.string() + "'");
   for (size_t p; (p = args.find("{dir}")) != std::string::npos;) args.replace(p, 5, dir.string());
-  fs::path errfile = fs::temp_directory_path() / ("sgv-badinput-err-" + std::to_string(::getpid()));
 
   // 1. Nothing at the destination: nothing appears anywhere in the directory.
   std::set<std::string> before = listing(dir);
-  CliRun r = run_sgv(args, errfile);
+  SgvRun r = run_sgv(args);
   expect_short_reason(r, c.what);
   if (!c.needle.empty()) {
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.what << ": " << r.err;
@@ -105,7 +73,7 @@ void check_case(const Case& c, const fs::path& dir) {
   const std::string precious = "precious bytes\n\x01\x02 must survive";
   spit(out, precious);
   before = listing(dir);
-  r = run_sgv(args, errfile);
+  r = run_sgv(args);
   expect_short_reason(r, c.what + " (existing file)");
   EXPECT_EQ(slurp(out), precious) << c.what << ": existing file changed";
   EXPECT_EQ(listing(dir), before) << c.what << ": files left behind";
@@ -113,7 +81,7 @@ void check_case(const Case& c, const fs::path& dir) {
 }
 
 TEST(BadInput, GroupsSymbolsAndOptions) {
-  Scratch s;
+  Scratch s("sgv-badinput");
   spit(s.dir / "a-file", "not a directory");
   const std::vector<Case> cases = {
       {"group number 0", "export 0 -o {out}", "out.glb", "0"},
@@ -181,18 +149,16 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 
 TEST(BadInput, TheValidTemplateCifExports) {
   // The rows below are bad only by what they change.
-  Scratch s;
+  Scratch s("sgv-badinput");
   spit(s.dir / "good.cif", cif());
-  fs::path errfile = s.dir / "err";
-  CliRun r = run_sgv("export --cif '" + (s.dir / "good.cif").string() + "' -o '" + (s.dir / "good.glb").string() + "'",
-                  errfile);
+  SgvRun r = run_sgv("export --cif '" + (s.dir / "good.cif").string() + "' -o '" + (s.dir / "good.glb").string() + "'");
   EXPECT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp(s.dir / "good.glb").substr(0, 4), "glTF");
 }
 
 TEST(BadInput, Cifs) {
-  Scratch s;
+  Scratch s("sgv-badinput");
   fs::path cifs = s.dir / "cifs";
   fs::path outdir = s.dir / "out";
   fs::create_directories(cifs);
@@ -259,22 +225,19 @@ TEST(BadInput, Cifs) {
 
 // A name that contradicts the operation loop is not fatal: a warning, and the loop wins (the file is written).
 TEST(BadInput, ContradictorySymmetryWarnsAndTheLoopWins) {
-  Scratch s;
+  Scratch s("sgv-badinput");
   fs::path f = s.dir / "contradiction.cif";
   spit(f, cif("5.64", "Na1 Na 0.1 0.2 0.3\n", "loop_\n_symmetry_equiv_pos_as_xyz\nx,y,z\n-x,-y,-z\n"));
   fs::path out = s.dir / "out.glb";
-  CliRun r = run_sgv("export --cif '" + f.string() + "' -o '" + out.string() + "'", s.dir / "err");
+  SgvRun r = run_sgv("export --cif '" + f.string() + "' -o '" + out.string() + "'");
   EXPECT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(out).substr(0, 4), "glTF");
   // info: the loop's group (P -1, number 2) is reported, not the name's.
-  fs::path json = s.dir / "info.json";
-  int st = std::system((std::string(SGV_BINARY) + " info --cif '" + f.string() + "' --json >'" + json.string() +
-                        "' 2>/dev/null")
-                           .c_str());
-  EXPECT_EQ(st, 0);
-  std::string j = slurp(json);
+  SgvRun info = run_sgv("info --cif '" + f.string() + "' --json");
+  EXPECT_EQ(info.status, 0) << info.err;
+  const std::string& j = info.out;
   EXPECT_NE(j.find("\"number\": 2"), std::string::npos) << j.substr(0, 400);
 }
 

@@ -2,37 +2,24 @@
 // on stderr).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using sgv::cli_test::run_sgv;
+using sgv::cli_test::SgvRun;
+using sgv::cli_test::slurp;
+using sgv::cli_test::shell_quote;
 
 class CifCli : public ::testing::Test {
  protected:
@@ -42,15 +29,6 @@ class CifCli : public ::testing::Test {
     dir = tmpl;
   }
   void TearDown() override { fs::remove_all(dir); }
-  CliRun run(const std::string& args) {
-    std::string cmd = quote(SGV_BINARY) + " " + args + " >" + dir + "/out 2>" + dir + "/err";
-    CliRun r;
-    int st = std::system(cmd.c_str());
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    r.out = slurp(dir + "/out");
-    r.err = slurp(dir + "/err");
-    return r;
-  }
   std::string write(const std::string& name, const std::string& text) {
     std::string p = dir + "/" + name;
     std::ofstream(p, std::ios::binary) << text;
@@ -72,7 +50,7 @@ TEST_F(CifCli, JsonAtomsForEverySharedFile) {
       {"graphite-2H_COD1200017.cif", 186, 4},          {"moissanite-3C_SiC_COD1011031.cif", 216, 8},
       {"spinel_MgAl2O4_origin2_COD9002741.cif", 227, 80}};
   for (const auto& [f, number, atoms] : files) {
-    CliRun r = run("info --cif " + quote(cif(f)) + " --json");
+    SgvRun r = run_sgv("info --cif " + shell_quote(cif(f)) + " --json");
     ASSERT_EQ(r.status, 0) << f << ": " << r.err;
     EXPECT_EQ(r.err, "") << f;
     nlohmann::json j = nlohmann::json::parse(r.out);
@@ -84,7 +62,7 @@ TEST_F(CifCli, JsonAtomsForEverySharedFile) {
       ASSERT_EQ(a["fract"].size(), 3u);
     }
   }
-  CliRun t = run("info --cif " + quote(cif("diamond_COD9008564.cif")));
+  SgvRun t = run_sgv("info --cif " + shell_quote(cif("diamond_COD9008564.cif")));
   EXPECT_EQ(t.status, 0);
   EXPECT_NE(t.out.find("227"), std::string::npos) << t.out;
 }
@@ -103,7 +81,7 @@ TEST_F(CifCli, BadInputFailsWithOneLine) {
       {dir + "/missing.cif", "cannot open"},
   };
   for (const auto& [path, part] : bad) {
-    CliRun r = run("info --cif " + quote(path) + " --json");
+    SgvRun r = run_sgv("info --cif " + shell_quote(path) + " --json");
     EXPECT_NE(r.status, 0) << path;
     EXPECT_EQ(r.out, "") << path;
     EXPECT_EQ(lines(r.err), 1) << path << ": " << r.err;
@@ -115,7 +93,7 @@ TEST_F(CifCli, BadInputFailsWithOneLine) {
 TEST_F(CifCli, ContradictingNameWarnsOnceAndTheLoopWins) {
   std::string t = slurp(cif("barite_COD1000037.cif"));
   t.replace(t.find("'P n m a'"), 9, "'P 21 21 21'");
-  CliRun r = run("info --cif " + quote(write("contra.cif", t)) + " --json");
+  SgvRun r = run_sgv("info --cif " + shell_quote(write("contra.cif", t)) + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("sgv: warning: "), std::string::npos) << r.err;
@@ -128,9 +106,9 @@ TEST_F(CifCli, ContradictingNameWarnsOnceAndTheLoopWins) {
 TEST_F(CifCli, BlockOption) {
   std::string text = slurp(cif("diamond_COD9008564.cif")) + slurp(cif("NaCl_halite_COD1000041.cif"));
   std::string p = write("two.cif", text);
-  EXPECT_EQ(nlohmann::json::parse(run("info --cif " + quote(p) + " --json").out)["number"], 227);
-  EXPECT_EQ(nlohmann::json::parse(run("info --cif " + quote(p) + " --block 1000041 --json").out)["number"], 225);
-  CliRun r = run("info --cif " + quote(p) + " --block nope");
+  EXPECT_EQ(nlohmann::json::parse(run_sgv("info --cif " + shell_quote(p) + " --json").out)["number"], 227);
+  EXPECT_EQ(nlohmann::json::parse(run_sgv("info --cif " + shell_quote(p) + " --block 1000041 --json").out)["number"], 225);
+  SgvRun r = run_sgv("info --cif " + shell_quote(p) + " --block nope");
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }

@@ -15,26 +15,14 @@
 #include <thread>
 #include <vector>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    char tmpl[] = "/tmp/sgv-atomic-XXXXXX";
-    dir = ::mkdtemp(tmpl);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
+using sgv::cli_test::Scratch;
+using sgv::cli_test::slurp;
 
 // Starts build/sgv with `args` (stdout/stderr to /dev/null); returns the child's pid.
 pid_t spawn(const std::vector<std::string>& args) {
@@ -92,7 +80,7 @@ std::uint32_t u32(const std::string& s, size_t at) {
 
 // Every format the CLI writes, exported twice from the same input: the same bytes, in every file written.
 TEST(ExportDeterminism, SameInputSameBytes) {
-  Scratch s;
+  Scratch s("sgv-atomic");
   struct Format {
     std::string ext;
     std::vector<std::string> files;  // what an export to out<ext> writes
@@ -136,7 +124,7 @@ TEST(ExportDeterminism, SameInputSameBytes) {
 // SIGKILL an export of a large supercell after a range of delays: the destination is either absent or a complete
 // GLB, and nothing but a stale ".out.glb.sgv-tmp-*" may be left in the directory.
 TEST(ExportAtomic, KilledExportLeavesNoFileOrACompleteOne) {
-  Scratch s;
+  Scratch s("sgv-atomic");
   const std::vector<std::string> args_base{"export", "Fd-3m", "--cells", "2"};  // ~5 MB, about a second
   int absent = 0, complete = 0;
   for (int delay_ms : {0, 5, 20, 50, 100, 200, 400, 800, 1600, 3200}) {

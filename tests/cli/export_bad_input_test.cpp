@@ -9,25 +9,15 @@
 #include <string>
 #include <tuple>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = 0;
-  std::string err;
-};
+using sgv::cli_test::SgvRun;
 
-Result run(const std::string& args) {
-  fs::path errfile = fs::temp_directory_path() / ("sgv_export_err_" + std::to_string(::getpid()));
-  std::string cmd = std::string(SGV_BINARY) + " export " + args + " 2>" + errfile.string() + " >/dev/null";
-  Result r;
-  r.status = std::system(cmd.c_str());
-  std::ifstream in(errfile);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(errfile);
-  return r;
-}
+SgvRun run(const std::string& args) { return sgv::cli_test::run_sgv("export " + args); }
 
 fs::path fresh_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("sgv_export_" + name + "_" + std::to_string(::getpid()));
@@ -36,7 +26,7 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-void expect_one_line_refusal(const Result& r, const std::string& needle) {
+void expect_one_line_refusal(const SgvRun& r, const std::string& needle) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
   ASSERT_FALSE(r.err.empty());

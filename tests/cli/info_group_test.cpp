@@ -1,46 +1,21 @@
 // `sgv info` run as a user would: the real binary (SGV_BINARY), its JSON parsed with nlohmann-json.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
+
+#include "cli_support.hpp"
 
 namespace {
 
-struct SgvRun {
-  int code = -1;
-  std::string out, err;
-};
-
-SgvRun run_sgv(const std::string& args) {
-  char errpath[] = "/tmp/sgv_info_test_XXXXXX";
-  int fd = mkstemp(errpath);
-  if (fd >= 0) close(fd);
-  std::string cmd = std::string(SGV_BINARY) + " " + args + " 2>" + errpath;
-  SgvRun r;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[65536];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    int st = pclose(p);
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  }
-  std::ifstream in(errpath);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  std::remove(errpath);
-  return r;
-}
+using sgv::cli_test::run_sgv;
+using sgv::cli_test::SgvRun;
 
 nlohmann::json json_of(const std::string& args) {
   SgvRun r = run_sgv(args);
-  EXPECT_EQ(r.code, 0) << args << ": " << r.err;
+  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
   return nlohmann::json::parse(r.out);
 }
 
@@ -78,7 +53,7 @@ TEST(CliInfo, SpellingsAndHallNumbersAgree) {
   // -1 centres 27, 2_1 axes 6, c planes 2 in the closed cell (tests/symmetry/elements_enumeration_test.cpp)
   EXPECT_EQ(p21c["elements"].size(), 35u);
   SgvRun text = run_sgv("info 14");
-  EXPECT_EQ(text.code, 0);
+  EXPECT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("No. 14"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("2 (0,1/2,0) 0,y,1/4"), std::string::npos) << text.out;
 }
@@ -90,17 +65,13 @@ TEST(CliInfo, HallSymbolWithLeadingMinus) {
   EXPECT_EQ(json_of("info --json '-P 2ac 2n'")["number"], 62);
   EXPECT_EQ(json_of("info --json -- '-P 2ac 2n'")["number"], 62);  // the old spelling still works
   SgvRun unknown = run_sgv("info '-Q 1'");  // not a Hall symbol: reported as an unknown group, not a crash
-  EXPECT_EQ(unknown.code, 1);
+  EXPECT_EQ(unknown.status, 1);
   EXPECT_NE(unknown.err.find("'-Q 1'"), std::string::npos) << unknown.err;
-  char dir[] = "/tmp/sgv_info_minus_XXXXXX";
-  ASSERT_NE(mkdtemp(dir), nullptr);
-  std::string out = std::string(dir) + "/a b.glb";
+  sgv::cli_test::Scratch s("sgv-info-minus");
+  const std::string out = (s.dir / "a b.glb").string();
   SgvRun glued = run_sgv("export '-P 1' --layers cell '-o" + out + "'");
-  EXPECT_EQ(glued.code, 0) << glued.err;
-  std::ifstream f(out, std::ios::binary);
-  EXPECT_TRUE(f.good()) << out;
-  std::remove(out.c_str());
-  rmdir(dir);
+  EXPECT_EQ(glued.status, 0) << glued.err;
+  EXPECT_TRUE(std::filesystem::exists(out)) << out;
 }
 
 TEST(CliInfo, PointAndPlaneGroups) {
@@ -121,7 +92,7 @@ TEST(CliInfo, BadInputGivesOneLineReasonAndFails) {
   for (const char* args : {"info 0", "info 231", "info --hall 531", "info --hall 0", "info Qq-9x",
                            "info --plane-group 18", "info --point-group 7", "info", "info 227 --hall 1"}) {
     SgvRun r = run_sgv(args);
-    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.status, 0) << args;
     EXPECT_TRUE(r.out.empty()) << args << ": " << r.out;
     ASSERT_FALSE(r.err.empty()) << args;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << ": " << r.err;

@@ -3,32 +3,21 @@
 // tests' own USDA reader), the .usdz holds the same layer; bad input leaves no file.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "cli_support.hpp"
 #include "usd_group_check.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using sgv::cli_test::run_sgv;
+using sgv::cli_test::slurp;
 
 class UsdExport : public ::testing::Test {
  protected:
@@ -40,10 +29,9 @@ class UsdExport : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
   // Exit status; stderr in `err`.
   int run(const std::string& args) {
-    const std::string cmd = shell_quote(SGV_BINARY) + " export " + args + " >/dev/null 2>" + dir + "/err";
-    const int st = std::system(cmd.c_str());
-    err = slurp(dir + "/err");
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    const auto r = run_sgv("export " + args);
+    err = r.err;
+    return r.status;
   }
   size_t files() const { return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
   std::string dir, err;
@@ -107,12 +95,12 @@ TEST_F(UsdExport, BadInputLeavesNoFile) {
   EXPECT_FALSE(err.empty());
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(run("227 -o " + dir + "/missing/a.usda"), 0);
-  EXPECT_EQ(files(), 1u);  // only the captured stderr
+  EXPECT_EQ(files(), 0u);  // (stdout and stderr are captured elsewhere)
   // An existing file stays untouched when the export fails.
   const std::string keep = dir + "/keep.usdz";
   std::ofstream(keep) << "old";
   EXPECT_NE(run("999 -o " + keep), 0);
   EXPECT_NE(err.find("999"), std::string::npos) << err;
   EXPECT_EQ(slurp(keep), "old");
-  EXPECT_EQ(files(), 2u);
+  EXPECT_EQ(files(), 1u);  // only keep.usdz
 }
