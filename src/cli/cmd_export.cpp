@@ -183,7 +183,6 @@ void run_export(const Opts& o) {
     g = make_space_group(o.hall);
   } else if (!o.point_group.empty()) {
     g = scene::point_group_as_space_group(make_point_group(o.point_group));
-    so.lattice_free = true;
     so.kind = scene::GroupKind::Point;
   } else {
     so.kind = scene::GroupKind::Plane;

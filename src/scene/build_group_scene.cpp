@@ -333,7 +333,7 @@ void add_cell(Context& ctx, const SpaceGroup& group) {
         ctx.scene.nodes[node].instances.push_back(rod_between(ctx.to_scene(f), ctx.to_scene(g), ctx.rod_radius * 0.6));
       }
   }
-  if (ctx.options.lattice_free) return;  // point groups: no lattice
+  if (ctx.options.lattice_free()) return;  // point groups: no lattice
   int ball = ctx.mesh("sphere lattice point", [&] { return sphere_mesh("", ctx.material("lattice point"), 1.0, 12); });
   int node = ctx.add_node("lattice points", root, {}, ball);
   double r = ctx.rod_radius * 2.2;
@@ -376,9 +376,9 @@ void add_motif_orbit(Context& ctx, const SpaceGroup& group, int motif_proper, in
     }
     IVec3 base{};
     for (int i = 0; i < 3; ++i) base[i] = -int(std::floor(img[i] + 1e-9)) * kDen;
-    if (ctx.options.lattice_free) base = {0, 0, 0};
-    int m1 = ctx.options.lattice_free ? 1 : n1, m2 = ctx.options.lattice_free ? 1 : n2,
-        m3 = ctx.options.lattice_free ? 1 : n3;
+    if (ctx.options.lattice_free()) base = {0, 0, 0};
+    int m1 = ctx.options.lattice_free() ? 1 : n1, m2 = ctx.options.lattice_free() ? 1 : n2,
+        m3 = ctx.options.lattice_free() ? 1 : n3;
     for (int i = 0; i < m1; ++i)
       for (int j = 0; j < m2; ++j)
         for (int k = 0; k < m3; ++k) {
@@ -574,7 +574,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   Affine motif_start;
   motif_start.t = ctx.to_scene(kMotifFract);
   V3 centre = ctx.to_scene(V3{group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]});
-  if (options.lattice_free)  // next to the invariant point, off every plane and axis through it
+  if (options.lattice_free())  // next to the invariant point, off every plane and axis through it
     motif_start.t = centre + (0.28 * std::min({la, lb, lc})) * geom::normalized(V3{0.53, 0.31, 0.79});
 
   if (ctx.has_layer(Layer::Cell)) add_cell(ctx, group);

@@ -54,7 +54,7 @@ struct DrawnAtom {
 void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix);
 
 // Builders of the parts (one file each).
-// With options.lattice_free, only the elements through `centre` (scene) are drawn.
+// With options.lattice_free(), only the elements through `centre` (scene) are drawn.
 void add_elements(Context& ctx, const SpaceGroup& group, const geom::V3& centre);
 // `structure`: atoms moved as one copy per operation (empty: only the general element moves).
 void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,

@@ -211,7 +211,7 @@ void add_elements(Context& ctx, const SpaceGroup& group, const V3& centre) {
   Box box;
   if (!ctx.options.elements_in_one_cell) box.hi = {ctx.options.cells[0], ctx.options.cells[1], ctx.options.cells[2]};
   for (const auto& e : enumerate_elements(ops, box)) {
-    if (ctx.options.lattice_free && !passes_through(ctx, e, centre)) continue;
+    if (ctx.options.lattice_free() && !passes_through(ctx, e, centre)) continue;
     switch (e.kind) {
       case ElementKind::Mirror:
       case ElementKind::Glide: add_plane(ctx, e); break;

@@ -141,7 +141,7 @@ TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
     SCOPED_TRACE(name);
     PointGroup pg = make_point_group(name);
     scene::SceneOptions o;
-    o.lattice_free = true;
+    o.kind = scene::GroupKind::Point;
     scene::Scene s = scene::build_group_scene(scene::point_group_as_space_group(pg), o);
     EXPECT_EQ(count_instances(s, "motif proper copies") + count_instances(s, "motif improper copies"),
               size_t(pg.order));
@@ -167,7 +167,7 @@ TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
   // m-3m: 9 mirror planes through the point, 3 + 4 + 6 rotation axes, one inversion centre; -1: only the centre.
   PointGroup pg = make_point_group("m-3m");
   scene::SceneOptions o;
-  o.lattice_free = true;
+  o.kind = scene::GroupKind::Point;
   scene::Scene s = scene::build_group_scene(scene::point_group_as_space_group(pg), o);
   auto children = [&](const std::string& layer) { return s.nodes[s.extras["sgv"]["layers"][layer].get<int>()].children.size(); };
   size_t highlights = 0;

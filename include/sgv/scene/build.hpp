@@ -65,10 +65,10 @@ struct SceneOptions {
   double seconds_per_operation = 2.0;
   bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
   AnimateWhat animate = AnimateWhat::General;
+  GroupKind kind = GroupKind::Space;
   // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into the
   // cell), the motif sits next to the invariant point, and only elements through that point are drawn.
-  bool lattice_free = false;
-  GroupKind kind = GroupKind::Space;
+  bool lattice_free() const { return kind == GroupKind::Point; }
 };
 
 // Upper bound of the scene's size (nodes), for refusing a block of cells before allocating anything.
@@ -82,7 +82,7 @@ void check_scene_options(const SpaceGroup& group, const SceneOptions& options,
                          const StructureInput* structure = nullptr);
 
 // A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point; operations
-// conjugated there, versors too); build it with SceneOptions::lattice_free. A plane group as the space group of its
+// conjugated there, versors too); build it with SceneOptions::kind = GroupKind::Point. A plane group as the space group of its
 // slab (c = 1, all operations keep z).
 SpaceGroup point_group_as_space_group(const PointGroup& pg);
 SpaceGroup plane_group_as_space_group(const PlaneGroup& pg);
