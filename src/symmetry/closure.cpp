@@ -113,21 +113,44 @@ inline IVec3 add_wrapped(const IVec3& a, const IVec3& b) {
 inline IVec3 sub_wrapped(const IVec3& a, const IVec3& b) {
   return {wrap_once(a[0] - b[0]), wrap_once(a[1] - b[1]), wrap_once(a[2] - b[2])};
 }
-inline bool same(const IVec3& a, const IVec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
+// Comparisons without early exits: one branch on the combined result (the closure's data-dependent branches
+// are what the benchmark's interleaved groups cannot predict).
+inline bool same(const IVec3& a, const IVec3& b) { return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2])) == 0; }
 
-// The exact key of a linear part W: its rows as codes c_i = W_i0 + 2^21 W_i1 + 2^42 W_i2, distinct for
-// entries below 2^20 in magnitude. Lifts keep their entries in [-64, 64) (fits_key), so the key of a product
-// W_then W_first, c_i = sum_k (W_then)_ik c(W_first)_k, is exact before the product's matrix is formed (its
-// entries stay below 3 * 64^2): a product whose W is known costs 9 multiplications, not 27.
+// An op as three integers, one per row of the augmented matrix [W | 24 w]: code_i = W_i0 + 2^16 W_i1 +
+// 2^32 W_i2 + 2^48 (24 w)_i, fields signed (arithmetic mod 2^64). The code of a product is linear in the codes of
+// its first factor: code(then after first)_i = sum_k (W_then)_ik code(first)_k + 2^48 (24 w_then)_i, so 9
+// multiplications give the product's linear part and translation together. Every field stays below 2^15 in
+// magnitude: lifts keep their entries in [-64, 64) (fits_key) and their translations wrapped to [0, 24), a
+// generator's translation is below 2^10 (close_group wraps larger ones), so a product's entries are below
+// 3 * 64^2 and its translation below 3 * 64 * 24 + 2^10. The low 48 bits of the three codes identify W: the key.
+using Code = std::uint64_t;
+constexpr Code kLow48 = (Code(1) << 48) - 1;
+constexpr int kMaxGeneratorShift = 1 << 10;  // |24 w| of a generator inside the closure
 struct Key {
-  std::int64_t c[3];
-  bool operator==(const Key&) const = default;
+  Code c[3];
+  bool operator==(const Key& o) const { return ((c[0] ^ o.c[0]) | (c[1] ^ o.c[1]) | (c[2] ^ o.c[2])) == 0; }
 };
-inline Key key_of(const IMat3& m) {
-  Key k;
-  for (int i = 0; i < 3; ++i) k.c[i] = m[i][0] + m[i][1] * (std::int64_t(1) << 21) + m[i][2] * (std::int64_t(1) << 42);
-  return k;
+inline Code code_of(const IMat3& m, const IVec3& t, int i) {
+  return Code(std::int64_t(m[i][0])) + (Code(std::int64_t(m[i][1])) << 16) + (Code(std::int64_t(m[i][2])) << 32) +
+         (Code(std::int64_t(t[i])) << 48);
 }
+inline std::int64_t linear_field(Code c) { return std::int64_t(c << 16) >> 16; }  // W_i0 + 2^16 W_i1 + 2^32 W_i2
+inline int translation_field(Code c) { return static_cast<int>(std::int64_t(c - Code(linear_field(c))) >> 48); }
+inline void decode_row(Code c, int* w) {
+  std::int64_t x = linear_field(c);
+  w[0] = static_cast<std::int16_t>(x);  // the low 16 bits, sign-extended
+  x = (x - w[0]) >> 16;
+  w[1] = static_cast<std::int16_t>(x);
+  w[2] = static_cast<int>((x - w[1]) >> 16);
+}
+inline Key key_of(const Code* c) { return {{c[0] & kLow48, c[1] & kLow48, c[2] & kLow48}}; }
+inline Key key_of(const IMat3& m) {
+  const IVec3 zero{0, 0, 0};
+  const Code c[3] = {code_of(m, zero, 0), code_of(m, zero, 1), code_of(m, zero, 2)};
+  return key_of(c);
+}
+constexpr Key identity_key{{1, Code(1) << 16, Code(1) << 32}};
 inline bool fits_key(const IMat3& m) {
   unsigned out = 0;
   for (int i = 0; i < 3; ++i)
@@ -163,8 +186,8 @@ struct Frame {
   }
   // The exact op of a versor (translation not wrapped): W_frac = B^-1 W B, w_frac = B^-1 t, from the versor's
   // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
-  // Returns the key of the linear part; throws std::runtime_error if the versor is no lattice symmetry.
-  Key op_of(const ga::EuclideanVersor& v, Op& op) const {
+  // Throws std::runtime_error if the versor is no lattice symmetry.
+  void op_of(const ga::EuclideanVersor& v, Op& op) const {
     const double* c = v.c.data();
     if (v.parity == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0 && c[7] == 0 && c[0] != 0)
       return translator_op(v, op);
@@ -210,11 +233,10 @@ struct Frame {
       (k < 9 ? op.rot[k / 3][k % 3] : op.tran[k - 9]) = static_cast<int>(y);
     }
     if (!fits_key(op.rot) || !(deviation <= 1e-6)) fail(w, t);
-    return key_of(op.rot);
   }
   // The same for a translator V = a (1 + 1/2 t einf) (the centring generators): W = 1 exactly, t = 2 B / a,
   // so only the translation is rounded.
-  Key translator_op(const ga::EuclideanVersor& v, Op& op) const {
+  void translator_op(const ga::EuclideanVersor& v, Op& op) const {
     const double k = 2 / v.c[0];
     const ga::Vec3 t{k * v.c[4], k * v.c[5], k * v.c[6]};
     constexpr double kShift = 6755399441055744.0;
@@ -227,7 +249,6 @@ struct Frame {
     }
     op.rot = Op::identity().rot;
     if (!(deviation <= 1e-6)) fail(ga::Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, t);
-    return key_of(op.rot);
   }
   // Reports the first entry that is not an integer (a multiple of 1/24), with the full products.
   [[noreturn]] void fail(const ga::Mat3& w, const ga::Vec3& t) const {
@@ -261,43 +282,19 @@ struct Frame {
 // the closure allocates nothing but its result.
 constexpr std::size_t kMaxLinear = 48, kMaxOrder = 192, kMaxGenerators = 8;
 
-// An element of the point group with its lift: the key of W, the exact op (translation wrapped) and the
-// versor reproducing it.
-struct Lift {
-  Op op;
-  ga::EuclideanVersor versor;
-  Key key;
-};
-
-// The op of `then` after `first` (as the versor product first * then) into r, exactly: first the key of
-// W = W_then W_first and w = W_then w_first + w_then, then (for a new element only) W itself. Operands are
-// copied to locals: r may be any lift.
-inline void compose_key(const Lift& first, const Lift& then, Lift& r) {
-  const IMat3 a = then.op.rot;
-  const Key b = first.key;
-  const IVec3 u = then.op.tran, v = first.op.tran;
-  for (int i = 0; i < 3; ++i) {
-    r.key.c[i] = a[i][0] * b.c[0] + a[i][1] * b.c[1] + a[i][2] * b.c[2];
-    r.op.tran[i] = u[i] + a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2];
-  }
-}
-inline void compose_rot(const Lift& first, const Lift& then, Lift& r) {
-  const IMat3 a = then.op.rot, b = first.op.rot;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.op.rot[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
-}
-
-// The state of a closure modulo Z^3: the lifts of the linear parts found so far, keyed by W in an open-
-// addressing table (slots hold index + 1, 0 = empty), and T, the group's pure translations mod Z^3 so far.
+// The state of a closure modulo Z^3: the lifts of the linear parts found so far (exact op, translation wrapped,
+// and the versor reproducing it) with their codes, keyed by W in an open-addressing table (slots hold index + 1,
+// 0 = empty), and T, the group's pure translations mod Z^3 so far.
 struct Closure {
   const Frame& frame;
   std::size_t max_order;
   std::size_t n_lifts = 0, n_lattice = 1, n_linear = 0;
-  union {  // constructed one at a time (placement new): the closure does not fill 48; the one after the
-    Lift lifts[kMaxLinear + 1];  // last is the candidate that insert() keys and commits or drops
+  union {  // constructed one at a time (placement new) when found new: the closure does not fill 48
+    Operation lifts[kMaxLinear];
   };
+  Code codes[kMaxLinear + 1][3];  // of the lifts; the one after the last is the candidate's
   std::array<std::uint8_t, 128> slots{};
-  IVec3 lattice[kMaxOrder];        // T: wrapped, 0 first
+  IVec3 lattice[kMaxOrder];            // T: wrapped, 0 first
   IMat3 linear_parts[kMaxGenerators];  // of the generators: T must be invariant under them
 
   Closure(const Frame& f, std::size_t max) : frame(f), max_order(max) {
@@ -305,19 +302,18 @@ struct Closure {
       throw std::invalid_argument("closure: max_order " + std::to_string(max) + " exceeds " +
                                   std::to_string(kMaxOrder));
     lattice[0] = {0, 0, 0};
-    Lift& e = candidate();  // the identity
-    e.key = key_of(e.op.rot);
-    slots[slot_of(e.key)] = 1;
+    Operation& e = *::new (static_cast<void*>(lifts)) Operation;  // the identity
+    for (int i = 0; i < 3; ++i) codes[0][i] = code_of(e.op.rot, e.op.tran, i);
+    slots[slot_of(key_of(codes[0]))] = 1;
     n_lifts = 1;
   }
   [[noreturn]] void exceeded() const {
     throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");
   }
   std::size_t slot_of(const Key& key) const {  // the key's slot, or the empty slot where it belongs
-    const std::uint64_t h = std::uint64_t(key.c[0]) * 0x9E3779B97F4A7C15ull ^
-                            std::uint64_t(key.c[1]) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(key.c[2]);
+    const std::uint64_t h = key.c[0] * 0x9E3779B97F4A7C15ull ^ key.c[1] * 0xC2B2AE3D27D4EB4Full ^ key.c[2];
     std::size_t s = (h * 0x165667B19E3779F9ull) >> 57;
-    while (slots[s] != 0 && lifts[slots[s] - 1].key != key) s = (s + 1) & (slots.size() - 1);
+    while (slots[s] != 0 && key_of(codes[slots[s] - 1]) != key) s = (s + 1) & (slots.size() - 1);
     return s;
   }
   bool in_lattice(const IVec3& d) const {
@@ -341,39 +337,42 @@ struct Closure {
       join_lattice(md);
     }
   }
-  // The candidate slot, for an element's exact op (translation not wrapped). Everything is written in place:
-  // copying a struct just written field by field stalls on store forwarding.
-  // (default-initialised: std::construct_at would value-initialise, i.e. zero all 128 bytes first)
-  Lift& candidate() { return *::new (static_cast<void*>(lifts + n_lifts)) Lift; }
-  // Looks up the candidate c (key and translation set): a known linear part adds w - w_W to T and returns
-  // false; a new one is completed by fill(c) (its W and versor), committed with its translation wrapped (the
-  // versor multiplied by the matching lattice translator), and true returned.
+  // Looks up the candidate (codes[n_lifts], translation not wrapped): a known linear part adds w - w_W to T
+  // and returns false; a new one gets its W from the codes and its versor from fill(versor), is committed with
+  // its translation wrapped (the versor multiplied by the matching lattice translator), and true returned.
   template <class Fill>
-  bool commit(Lift& c, Fill&& fill) {
-    const std::size_t s = slot_of(c.key);
-    const IVec3 w = wrap(c.op.tran);
+  bool commit(Fill&& fill) {
+    Code* c = codes[n_lifts];
+    const Key key = key_of(c);
+    const std::size_t s = slot_of(key);
+    const IVec3 t{translation_field(c[0]), translation_field(c[1]), translation_field(c[2])};
+    const IVec3 w = wrap(t);
     if (slots[s] != 0) {
       const IVec3 d = sub_wrapped(w, lifts[slots[s] - 1].op.tran);
       if (!in_lattice(d)) join_lattice(d);
       return false;
     }
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
+    Operation& r = *::new (static_cast<void*>(lifts + n_lifts)) Operation;
+    for (int i = 0; i < 3; ++i) decode_row(c[i], r.op.rot[i].data());
+    if (!fits_key(r.op.rot)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
     // products of unit versors are unit (A ~A is multiplicative; the generators are normalised), and so are
     // translators: no renormalisation (tests check |A ~A - 1| < 1e-12)
-    fill(c);
-    if (!fits_key(c.op.rot)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
-    if (!same(w, c.op.tran)) frame.translate(c.versor, sub(w, c.op.tran), c.versor);
-    c.op.tran = w;
+    fill(r.versor);
+    if (!same(w, t)) frame.translate(r.versor, sub(w, t), r.versor);
+    r.op.tran = w;
+    for (int i = 0; i < 3; ++i) c[i] = Code(linear_field(c[i])) + (Code(std::int64_t(w[i])) << 48);
     slots[s] = static_cast<std::uint8_t>(++n_lifts);
     return true;
   }
-  bool add_product(const Lift& first, const Lift& then) {
-    Lift& c = candidate();
-    compose_key(first, then, c);
-    return commit(c, [&](Lift& r) {
-      compose_rot(first, then, r);
-      ga::multiply(first.versor, then.versor, r.versor);
-    });
+  // then after first: first is a lift (its codes), then any op with its versor.
+  bool add_product(std::size_t first, const Op& then, const ga::EuclideanVersor& then_versor) {
+    const Code* f = codes[first];
+    Code* r = codes[n_lifts];
+    for (int i = 0; i < 3; ++i)
+      r[i] = Code(std::int64_t(then.rot[i][0])) * f[0] + Code(std::int64_t(then.rot[i][1])) * f[1] +
+             Code(std::int64_t(then.rot[i][2])) * f[2] + (Code(std::int64_t(then.tran[i])) << 48);
+    return commit([&](ga::EuclideanVersor& v) { ga::multiply(lifts[first].versor, then_versor, v); });
   }
 };
 
@@ -405,24 +404,29 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
     throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
   const Frame frame(basis, basis_inv);
   Closure cl(frame, max_order);
-  Lift gens[kMaxGenerators];  // those with a linear part: exact op (translation not wrapped) and versor
+  Uninitialized<Operation, kMaxGenerators> gens;  // those with a linear part: exact op (translation not wrapped), versor
   std::size_t n_gens = 0;
   IVec3 translations[kMaxGenerators];
   std::size_t n_translations = 0;
-  Op gen_ops[kMaxGenerators];  // all rounded first: copying an op right after it was written stalls
-  Key keys[kMaxGenerators];
-  for (std::size_t k = 0; k < generators.size(); ++k) keys[k] = frame.op_of(generators[k], gen_ops[k]);
+  Uninitialized<Op, kMaxGenerators> local_ops;  // all rounded first: copying an op right after it was written stalls
+  for (std::size_t k = 0; k < generators.size(); ++k) frame.op_of(generators[k], local_ops.emplace(k));
   for (std::size_t k = 0; k < generators.size(); ++k) {
-    const Op& op = gen_ops[k];
-    const Key& key = keys[k];
-    if (generator_ops) generator_ops[k] = op;
-    if (key == cl.lifts[0].key) {
+    const Op& op = local_ops[k];
+    if (generator_ops) ::new (static_cast<void*>(generator_ops + k)) Op(op);  // (may be raw storage)
+    if (key_of(op.rot) == identity_key) {
       translations[n_translations++] = op.tran;
-    } else {
-      Lift& g = gens[n_gens++];
-      g = {op, generators[k], key};
-      cl.linear_parts[cl.n_linear++] = op.rot;
+      continue;
     }
+    Operation& g = gens.emplace(n_gens++);
+    g = {op, generators[k]};
+    for (int& t : g.op.tran)  // keeps the codes' translation field in range (the versor follows)
+      if (t <= -kMaxGeneratorShift || t >= kMaxGeneratorShift) {
+        const IVec3 w = wrap(g.op.tran);
+        frame.translate(g.versor, sub(w, g.op.tran), g.versor);
+        g.op.tran = w;
+        break;
+      }
+    cl.linear_parts[cl.n_linear++] = op.rot;
   }
   for (std::size_t k = 0; k < n_translations; ++k) cl.join_lattice(translations[k]);
 
@@ -433,36 +437,33 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
     auto add_coset = [&](std::size_t rep) {  // H_{i-1} rep, all at once (h = 0 is rep itself)
       reps[n_reps++] = rep;
       for (std::size_t h = 1; h < prev; ++h)
-        if (!cl.add_product(cl.lifts[h], cl.lifts[rep]))
+        if (!cl.add_product(h, cl.lifts[rep].op, cl.lifts[rep].versor))
           throw std::logic_error("close_group: a coset element was already there");
     };
-    const Lift& g = gens[i];
-    Lift& c = cl.candidate();
-    c.op = g.op, c.key = g.key;
-    if (!cl.commit(c, [&](Lift& r) { r.versor = g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
+    const Operation& g = gens[i];
+    for (int r = 0; r < 3; ++r) cl.codes[cl.n_lifts][r] = code_of(g.op.rot, g.op.tran, r);
+    if (!cl.commit([&](ga::EuclideanVersor& v) { v = g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
     add_coset(prev);
     for (std::size_t r = 0; r < n_reps; ++r)
       for (std::size_t s = 0; s <= i; ++s) {
         const std::size_t next = cl.n_lifts;
-        if (cl.add_product(cl.lifts[reps[r]], gens[s])) add_coset(next);
+        if (cl.add_product(reps[r], gens[s].op, gens[s].versor)) add_coset(next);
       }
   }
 
   std::vector<Operation> ops;
   ops.reserve(cl.n_lifts * cl.n_lattice);
-  for (std::size_t j = 0; j < cl.n_lifts; ++j) {
-    const Lift& l = cl.lifts[j];
-    ops.push_back({l.op, l.versor});  // (lifts written long before: whole-struct copies do not stall)
-  }
+  ops.insert(ops.end(), cl.lifts, cl.lifts + cl.n_lifts);  // (written long before: whole copies do not stall)
   for (std::size_t k = 1; k < cl.n_lattice; ++k)
     for (std::size_t j = 0; j < cl.n_lifts; ++j) {
-      const Lift& l = cl.lifts[j];
-      Operation& o = ops.emplace_back(Operation{l.op, l.versor});  // then translated in place
+      const Operation& l = cl.lifts[j];
+      Operation& o = ops.emplace_back(l);  // then translated in place
       IVec3 shift;
       for (int i = 0; i < 3; ++i) {
         const int t = l.op.tran[i] + cl.lattice[k][i];
-        o.op.tran[i] = t >= kDen ? t - kDen : t;
-        shift[i] = t >= kDen ? cl.lattice[k][i] - kDen : cl.lattice[k][i];
+        const int over = -int(t >= kDen) & kDen;  // wrapped without a branch
+        o.op.tran[i] = t - over;
+        shift[i] = cl.lattice[k][i] - over;
       }
       frame.translate(l.versor, shift, o.versor);
     }

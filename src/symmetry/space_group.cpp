@@ -266,7 +266,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
 
   const ga::Mat3 binv = detail::mat_inverse(g.basis);
-  ga::EuclideanVersor versors[8];  // the words' versors, then the centring translators (at most 3 + 3)
+  detail::Uninitialized<ga::EuclideanVersor, 8> versors;  // the words' versors, then the centring translators (<= 3 + 3)
   std::size_t n = 0;
   try {
     // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
@@ -279,17 +279,17 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     for (std::size_t w = 0; w < k.rule.words.size(); ++w) {
       const IVec3& tr = k.translations[w];
       const ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-      versors[n++] = detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf));
+      versors.emplace(n++) = detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf));
     }
     g.centring.reserve(k.centring.size());
     for (const IVec3& c : k.centring) {
       g.centring.push_back(Op::translation(c));
       if (is_zero(c)) continue;
       const ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
-      versors[n++] = ga::euclidean_translator(detail::mat_vec(g.basis, cf));
+      versors.emplace(n++) = ga::euclidean_translator(detail::mat_vec(g.basis, cf));
     }
-    Op ops[8];
-    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors, n), g.basis, binv, 192, ops);
+    detail::Uninitialized<Op, 8> ops;
+    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());
     g.generators.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
       g.generators.push_back({k.generator_names[i], ops[i], versors[i]});

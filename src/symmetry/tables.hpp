@@ -2,6 +2,7 @@
 // space-, point- and plane-group builders. Not part of the public API.
 #pragma once
 #include <array>
+#include <new>
 #include <span>
 #include <string>
 #include <vector>
@@ -63,6 +64,21 @@ ga::Mat3 to_mat3(const IMat3& m);
 ga::Vec3 unit(const ga::Vec3& v);
 ga::Vec3 cross(const ga::Vec3& a, const ga::Vec3& b);
 double dot(const ga::Vec3& a, const ga::Vec3& b);
+
+// Room for up to N values of T, left unconstructed: T's member initialisers would otherwise write all N
+// (the hot path uses a few of 8). emplace(i) default-constructs element i before it is written field by field.
+template <class T, std::size_t N>
+struct Uninitialized {
+  union {
+    T v[N];
+  };
+  Uninitialized() {}
+  T& emplace(std::size_t i) { return *::new (static_cast<void*>(v + i)) T; }
+  T& operator[](std::size_t i) { return v[i]; }
+  const T& operator[](std::size_t i) const { return v[i]; }
+  T* data() { return v; }
+  const T* data() const { return v; }
+};
 
 // Cartesian unit vectors of a row's characteristic vectors; b_ref = Cartesian basis of the row's setting.
 std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat3& b_ref);

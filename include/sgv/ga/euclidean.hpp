@@ -145,13 +145,18 @@ inline EuclideanVersor operator*(const EuclideanVersor& a, const EuclideanVersor
   return r;
 }
 
-// V T_t, V followed by the translation t (Cartesian): only the einf part changes, B -> B + 1/2 A t. Into r
-// (which may be v), or returned.
+// V T_t, V followed by the translation t (Cartesian): V T_t = A + (B + 1/2 A t) einf, so only B changes. The
+// Cl(3) product A t has the same coefficients in the blade slots of both parities (even A on 1, e12, e13, e23
+// gives e1, e2, e3, e123; odd A on e1, e2, e3, e123 gives 1, e12, e13, e23): no branch on the parity. Into r
+// (which may be v).
 inline void translate(const EuclideanVersor& v, const Vec3& t, EuclideanVersor& r) {
-  using namespace euclidean_detail;
-  const EuclideanVersor tr{{1, 0, 0, 0, 0.5 * t[0], 0.5 * t[1], 0.5 * t[2], 0}, 0};
-  if (v.parity) multiply<1, 0, 0xff, 0x71>(v, tr, r);
-  else multiply<0, 0, 0xff, 0x71>(v, tr, r);
+  const double* c = v.c.data();
+  const double x = 0.5 * t[0], y = 0.5 * t[1], z = 0.5 * t[2];
+  const double b4 = c[4] + (c[0] * x + c[1] * y + c[2] * z), b5 = c[5] + (c[0] * y - c[1] * x + c[3] * z),
+               b6 = c[6] + (c[0] * z - c[2] * x - c[3] * y), b7 = c[7] + (c[1] * z - c[2] * y + c[3] * x);
+  r.c[0] = c[0], r.c[1] = c[1], r.c[2] = c[2], r.c[3] = c[3];
+  r.c[4] = b4, r.c[5] = b5, r.c[6] = b6, r.c[7] = b7;
+  r.parity = v.parity;
 }
 inline EuclideanVersor translated(const EuclideanVersor& v, const Vec3& t) {
   EuclideanVersor r;
