@@ -58,18 +58,31 @@ ga::Vec3 cross(const ga::Vec3& a, const ga::Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat3& b_ref) {
-  // normal of (hkl) = B^-T h; direction [uvw] = B u
-  const ga::Mat3 bit = mat_transpose(mat_inverse(b_ref));
+std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, const ga::Mat3& basis,
+                                               const ga::Mat3& basis_inv) {
+  // normal of (hkl) = B^-T h (row j of B^-1 weighted by h_j); direction [uvw] = B u
   std::array<ga::Vec3, 3> v{};
   for (int n = 0; n < 3; ++n) {
-    const VecRow& r = row.vec[n];
-    ga::Vec3 x{double(r.i), double(r.j), double(r.k)};
-    if (r.kind == 'h') v[n] = unit(mat_vec(bit, x));
-    else if (r.kind == 'u') v[n] = unit(mat_vec(b_ref, x));
-    else v[n] = unit(cross(v[0], v[1]));
+    const ga::Vec3& x = rows.vec[n];
+    if (rows.kind[n] == 'h') {
+      for (int i = 0; i < 3; ++i) v[n][i] = basis_inv[0][i] * x[0] + basis_inv[1][i] * x[1] + basis_inv[2][i] * x[2];
+      v[n] = unit(v[n]);
+    } else if (rows.kind[n] == 'u') {
+      v[n] = unit(mat_vec(basis, x));
+    } else {
+      v[n] = unit(cross(v[0], v[1]));
+    }
   }
   return v;
+}
+std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat3& b_ref) {
+  CharacteristicRows rows;
+  for (int n = 0; n < 3; ++n) {
+    const VecRow& r = row.vec[n];
+    rows.kind[n] = r.kind;
+    rows.vec[n] = {double(r.i), double(r.j), double(r.k)};
+  }
+  return characteristic_vectors(rows, b_ref, mat_inverse(b_ref));
 }
 
 ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
@@ -145,12 +158,16 @@ inline void decode_row(Code c, int* w) {
   w[2] = static_cast<int>((x - w[1]) >> 16);
 }
 inline Key key_of(const Code* c) { return {{c[0] & kLow48, c[1] & kLow48, c[2] & kLow48}}; }
-inline Key key_of(const IMat3& m) {
-  const IVec3 zero{0, 0, 0};
-  const Code c[3] = {code_of(m, zero, 0), code_of(m, zero, 1), code_of(m, zero, 2)};
-  return key_of(c);
+// Every linear field of the codes in [-64, 64): biased by 64 each must leave bits 7..15 of each field clear (a
+// field out of range sets them; the fields below it, in range, carry nothing into it).
+inline bool fits_key(const Code* c) {
+  constexpr Code kBias = 64 + (Code(64) << 16) + (Code(64) << 32);
+  constexpr Code kHigh = 0xFF80 + (Code(0xFF80) << 16) + (Code(0xFF80) << 32);
+  return (((c[0] + kBias) | (c[1] + kBias) | (c[2] + kBias)) & kHigh) == 0;
 }
-constexpr Key identity_key{{1, Code(1) << 16, Code(1) << 32}};
+inline bool is_identity(const IMat3& m) {
+  return ((m[0][0] - 1) | m[0][1] | m[0][2] | m[1][0] | (m[1][1] - 1) | m[1][2] | m[2][0] | m[2][1] | (m[2][2] - 1)) == 0;
+}
 inline bool fits_key(const IMat3& m) {
   unsigned out = 0;
   for (int i = 0; i < 3; ++i)
@@ -180,9 +197,11 @@ struct Frame {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < i; ++j) b[i][j] = bi[i][j] = 0;
     }
-    const double inv_diag[3] = {1 / b[0][0], 1 / b[1][1], 1 / b[2][2]};
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) ratio[i][j] = b[j][j] * inv_diag[i], b24[i][j] = b[i][j] * (1.0 / kDen);
+      for (int j = 0; j < 3; ++j) b24[i][j] = b[i][j] * (1.0 / kDen);
+    if (shape == Shape::Diagonal)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) ratio[i][j] = b[j][j] * bi[i][i];
   }
   // The exact op of a versor (translation not wrapped): W_frac = B^-1 W B, w_frac = B^-1 t, from the versor's
   // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
@@ -289,9 +308,7 @@ struct Closure {
   const Frame& frame;
   std::size_t max_order;
   std::size_t n_lifts = 0, n_lattice = 1, n_linear = 0;
-  union {  // constructed one at a time (placement new) when found new: the closure does not fill 48
-    Operation lifts[kMaxLinear];
-  };
+  Uninitialized<Operation, kMaxLinear> lifts;  // written one at a time as found: the closure does not fill 48
   Code codes[kMaxLinear + 1][3];  // of the lifts; the one after the last is the candidate's
   std::array<std::uint8_t, 128> slots{};
   IVec3 lattice[kMaxOrder];            // T: wrapped, 0 first
@@ -302,7 +319,9 @@ struct Closure {
       throw std::invalid_argument("closure: max_order " + std::to_string(max) + " exceeds " +
                                   std::to_string(kMaxOrder));
     lattice[0] = {0, 0, 0};
-    Operation& e = *::new (static_cast<void*>(lifts)) Operation;  // the identity
+    Operation& e = lifts[0];  // the identity
+    e.op = Op::identity();
+    e.versor = ga::EuclideanVersor{};
     for (int i = 0; i < 3; ++i) codes[0][i] = code_of(e.op.rot, e.op.tran, i);
     slots[slot_of(key_of(codes[0]))] = 1;
     n_lifts = 1;
@@ -353,9 +372,9 @@ struct Closure {
       return false;
     }
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
-    Operation& r = *::new (static_cast<void*>(lifts + n_lifts)) Operation;
+    if (!fits_key(c)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
+    Operation& r = lifts[n_lifts];
     for (int i = 0; i < 3; ++i) decode_row(c[i], r.op.rot[i].data());
-    if (!fits_key(r.op.rot)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
     // products of unit versors are unit (A ~A is multiplicative; the generators are normalised), and so are
     // translators: no renormalisation (tests check |A ~A - 1| < 1e-12)
     fill(r.versor);
@@ -404,28 +423,35 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
     throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
   const Frame frame(basis, basis_inv);
   Closure cl(frame, max_order);
-  Uninitialized<Operation, kMaxGenerators> gens;  // those with a linear part: exact op (translation not wrapped), versor
+  Uninitialized<Op, kMaxGenerators> local_ops;  // all rounded first: copying an op right after it was written stalls
+  Op* gen_ops = generator_ops ? generator_ops : local_ops.data();
+  for (std::size_t k = 0; k < generators.size(); ++k) frame.op_of(generators[k], gen_ops[k]);
+  struct Gen {  // a generator with a linear part: its exact op (translation not wrapped) and versor
+    const Op* op;
+    const ga::EuclideanVersor* versor;
+  };
+  Gen gens[kMaxGenerators];
   std::size_t n_gens = 0;
+  Uninitialized<Operation, kMaxGenerators> wrapped;  // the rare generators moved back by lattice vectors
   IVec3 translations[kMaxGenerators];
   std::size_t n_translations = 0;
-  Uninitialized<Op, kMaxGenerators> local_ops;  // all rounded first: copying an op right after it was written stalls
-  for (std::size_t k = 0; k < generators.size(); ++k) frame.op_of(generators[k], local_ops.emplace(k));
   for (std::size_t k = 0; k < generators.size(); ++k) {
-    const Op& op = local_ops[k];
-    if (generator_ops) ::new (static_cast<void*>(generator_ops + k)) Op(op);  // (may be raw storage)
-    if (key_of(op.rot) == identity_key) {
+    const Op& op = gen_ops[k];
+    if (is_identity(op.rot)) {
       translations[n_translations++] = op.tran;
       continue;
     }
-    Operation& g = gens.emplace(n_gens++);
-    g = {op, generators[k]};
-    for (int& t : g.op.tran)  // keeps the codes' translation field in range (the versor follows)
+    gens[n_gens] = {&op, &generators[k]};
+    for (int t : op.tran)  // keeps the codes' translation field in range (the versor follows)
       if (t <= -kMaxGeneratorShift || t >= kMaxGeneratorShift) {
-        const IVec3 w = wrap(g.op.tran);
-        frame.translate(g.versor, sub(w, g.op.tran), g.versor);
-        g.op.tran = w;
+        Operation& g = wrapped[n_gens];
+        g.op = op;
+        g.op.tran = wrap(op.tran);
+        frame.translate(generators[k], sub(g.op.tran, op.tran), g.versor);
+        gens[n_gens] = {&g.op, &g.versor};
         break;
       }
+    ++n_gens;
     cl.linear_parts[cl.n_linear++] = op.rot;
   }
   for (std::size_t k = 0; k < n_translations; ++k) cl.join_lattice(translations[k]);
@@ -440,20 +466,20 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
         if (!cl.add_product(h, cl.lifts[rep].op, cl.lifts[rep].versor))
           throw std::logic_error("close_group: a coset element was already there");
     };
-    const Operation& g = gens[i];
-    for (int r = 0; r < 3; ++r) cl.codes[cl.n_lifts][r] = code_of(g.op.rot, g.op.tran, r);
-    if (!cl.commit([&](ga::EuclideanVersor& v) { v = g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
+    const Gen& g = gens[i];
+    for (int r = 0; r < 3; ++r) cl.codes[cl.n_lifts][r] = code_of(g.op->rot, g.op->tran, r);
+    if (!cl.commit([&](ga::EuclideanVersor& v) { v = *g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
     add_coset(prev);
     for (std::size_t r = 0; r < n_reps; ++r)
       for (std::size_t s = 0; s <= i; ++s) {
         const std::size_t next = cl.n_lifts;
-        if (cl.add_product(reps[r], gens[s].op, gens[s].versor)) add_coset(next);
+        if (cl.add_product(reps[r], *gens[s].op, *gens[s].versor)) add_coset(next);
       }
   }
 
   std::vector<Operation> ops;
   ops.reserve(cl.n_lifts * cl.n_lattice);
-  ops.insert(ops.end(), cl.lifts, cl.lifts + cl.n_lifts);  // (written long before: whole copies do not stall)
+  ops.insert(ops.end(), cl.lifts.data(), cl.lifts.data() + cl.n_lifts);  // (written long before: whole copies do not stall)
   for (std::size_t k = 1; k < cl.n_lattice; ++k)
     for (std::size_t j = 0; j < cl.n_lifts; ++j) {
       const Operation& l = cl.lifts[j];

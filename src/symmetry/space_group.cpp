@@ -118,6 +118,7 @@ struct SettingConstants {
   Op cob;                                  // x_set = Q x_ref + q
   detail::GeneratorRule rule;              // words over {a, b, c}, p and q
   double want_ab, want_bc;                 // cos(pi/p), cos(pi/q): the characteristic vectors' angles
+  detail::CharacteristicRows vectors;      // the row's characteristic vectors in the setting: Q^-T h, Q u
   std::vector<IVec3> translations;         // each word's translator, 1/24 in the setting
   std::vector<std::string> generator_names;  // the words', then the centring translators'
   std::vector<IVec3> centring;             // identity included
@@ -161,6 +162,15 @@ const SettingConstants& constants_of(int hall_number) {
       c.crystal_system = crystal_system_of(s.number);
       c.cob = detail::change_of_basis(s);
       c.rule = detail::generator_rule(t.pg_geometric);
+      const ga::Mat3 q = detail::to_mat3(c.cob.rot), q_inv = detail::mat_inverse(q);
+      for (int n = 0; n < 3; ++n) {  // (hkl) transforms with Q^-T, [uvw] with Q
+        const detail::VecRow& r = t.vec[n];
+        const ga::Vec3 x{double(r.i), double(r.j), double(r.k)};
+        c.vectors.kind[n] = r.kind;
+        for (int i = 0; i < 3; ++i)
+          c.vectors.vec[n][i] = r.kind == 'h' ? q_inv[0][i] * x[0] + q_inv[1][i] * x[1] + q_inv[2][i] * x[2]
+                                               : q[i][0] * x[0] + q[i][1] * x[1] + q[i][2] * x[2];
+      }
       c.want_ab = std::cos(M_PI / c.rule.p);
       c.want_bc = std::cos(M_PI / c.rule.q);
       for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
@@ -258,14 +268,14 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   g.cell = cell;
   g.basis = cell_basis(cell);
 
-  // The row is expressed in the reference setting; x_set = Q x_ref + q. In the setting's Cartesian frame the
-  // reference cell is B Q and the reference origin sits at B q, so the versors are built there directly.
-  const ga::Mat3 b_ref = detail::mat_mul(g.basis, detail::to_mat3(k.cob.rot));
-  g.characteristic_vectors = detail::characteristic_vectors(t, b_ref);
+  // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written in
+  // the setting once (SettingConstants::vectors), and its invariant point give the versors in the setting's
+  // Cartesian frame directly.
+  const ga::Mat3 binv = detail::mat_inverse(g.basis);
+  g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
   for (int i = 0; i < 3; ++i) g.invariant_point[i] = double(k.invariant_point[i]) / kDen;
   const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
 
-  const ga::Mat3 binv = detail::mat_inverse(g.basis);
   detail::Uninitialized<ga::EuclideanVersor, 8> versors;  // the words' versors, then the centring translators (<= 3 + 3)
   std::size_t n = 0;
   try {
@@ -279,14 +289,14 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     for (std::size_t w = 0; w < k.rule.words.size(); ++w) {
       const IVec3& tr = k.translations[w];
       const ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-      versors.emplace(n++) = detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf));
+      versors[n++] = detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf));
     }
     g.centring.reserve(k.centring.size());
     for (const IVec3& c : k.centring) {
       g.centring.push_back(Op::translation(c));
       if (is_zero(c)) continue;
       const ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
-      versors.emplace(n++) = ga::euclidean_translator(detail::mat_vec(g.basis, cf));
+      versors[n++] = ga::euclidean_translator(detail::mat_vec(g.basis, cf));
     }
     detail::Uninitialized<Op, 8> ops;
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());

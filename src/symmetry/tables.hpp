@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <new>
+#include <type_traits>
 #include <span>
 #include <string>
 #include <vector>
@@ -65,23 +66,30 @@ ga::Vec3 unit(const ga::Vec3& v);
 ga::Vec3 cross(const ga::Vec3& a, const ga::Vec3& b);
 double dot(const ga::Vec3& a, const ga::Vec3& b);
 
-// Room for up to N values of T, left unconstructed: T's member initialisers would otherwise write all N
-// (the hot path uses a few of 8). emplace(i) default-constructs element i before it is written field by field.
+// Room for up to N values of T, left unwritten: T's member initialisers would otherwise write all N (the hot
+// path uses a few of 8, or of 48). T is an implicit-lifetime type (an aggregate), so its objects come into being
+// in the bytes as they are written (C++20 implicit object creation, P0593); each is written before it is read.
 template <class T, std::size_t N>
 struct Uninitialized {
-  union {
-    T v[N];
-  };
+  static_assert(std::is_aggregate_v<T> && std::is_trivially_copyable_v<T>);
+  alignas(T) unsigned char bytes[N * sizeof(T)];
   Uninitialized() {}
-  T& emplace(std::size_t i) { return *::new (static_cast<void*>(v + i)) T; }
-  T& operator[](std::size_t i) { return v[i]; }
-  const T& operator[](std::size_t i) const { return v[i]; }
-  T* data() { return v; }
-  const T* data() const { return v; }
+  T* data() { return std::launder(reinterpret_cast<T*>(bytes)); }
+  const T* data() const { return std::launder(reinterpret_cast<const T*>(bytes)); }
+  T& operator[](std::size_t i) { return data()[i]; }
+  const T& operator[](std::size_t i) const { return data()[i]; }
 };
 
 // Cartesian unit vectors of a row's characteristic vectors; b_ref = Cartesian basis of the row's setting.
 std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat3& b_ref);
+// The same from rows already written in the coordinates of `basis` (its inverse given): kind 'h' a plane
+// (normal B^-T h), 'u' a direction (B u), 'x' the cross product of the first two.
+struct CharacteristicRows {
+  char kind[3];
+  ga::Vec3 vec[3];
+};
+std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, const ga::Mat3& basis,
+                                               const ga::Mat3& basis_inv);
 
 // Versor of a generator word through the Cartesian point `through`, followed by the translator `t` (Cartesian).
 ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
