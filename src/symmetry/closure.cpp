@@ -93,8 +93,10 @@ ga::EuclideanVersor word_versor_compact(const std::string& word, const std::arra
     if (k == 0) v = {{n[0], n[1], n[2], 0, dot(n, through), 0, 0, 0}, 1};  // 1 * plane = plane
     else v = ga::reflected(v, n, dot(n, through));
   }
-  if (dot(t, t) > 0) v = ga::translated(v, t);
-  return ga::normalized(v);
+  ga::translate(v, t, v);  // (exact for t = 0: no branch)
+  // unit without renormalising: the planes' normals are unit and a translator has A = 1, so A ~A = 1 to
+  // rounding (tests check |A ~A - 1| < 1e-12); a NaN from a degenerate cell fails in the rounding to an Op
+  return v;
 }
 
 ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,

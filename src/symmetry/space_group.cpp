@@ -119,9 +119,12 @@ struct SettingConstants {
   detail::GeneratorRule rule;              // words over {a, b, c}, p and q
   double want_ab, want_bc;                 // cos(pi/p), cos(pi/q): the characteristic vectors' angles
   detail::CharacteristicRows vectors;      // the row's characteristic vectors in the setting: Q^-T h, Q u
-  std::vector<IVec3> translations;         // each word's translator, 1/24 in the setting
+  std::string point_group_geometric;       // TypeRow::pg_geometric
+  std::vector<ga::Vec3> translations;      // each word's translator, fractional in the setting
+  std::vector<Op> centring_ops;            // the centring translations as ops (identity included)
+  std::vector<ga::Vec3> centring_frac;     // the centring vectors other than 0, as fractions
+  ga::Vec3 invariant_frac;                 // invariant_point as fractions
   std::vector<std::string> generator_names;  // the words', then the centring translators'
-  std::vector<IVec3> centring;             // identity included
   IVec3 invariant_point;                   // wrapped, 1/24
   Cell cell;                               // default_cell()
 };
@@ -175,14 +178,20 @@ const SettingConstants& constants_of(int hall_number) {
       c.want_bc = std::cos(M_PI / c.rule.q);
       for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
         const IVec3 tr = mul(c.cob.rot, t.trans[k]);
-        c.translations.push_back(tr);
+        c.translations.push_back({double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen});
         c.generator_names.push_back(c.rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
       }
-      c.centring = centring_of(s.hall);
-      for (const IVec3& cv : c.centring)
+      const std::vector<IVec3> centring = centring_of(s.hall);
+      for (const IVec3& cv : centring) {
+        c.centring_ops.push_back(Op::translation(cv));
+        if (!is_zero(cv)) c.centring_frac.push_back({double(cv[0]) / kDen, double(cv[1]) / kDen, double(cv[2]) / kDen});
+      }
+      c.point_group_geometric = t.pg_geometric;
+      for (const IVec3& cv : centring)
         if (!is_zero(cv)) c.generator_names.push_back("T" + detail::fraction_vector(cv));
       const IVec3 o = mul(c.cob.rot, t.point);
       for (int i = 0; i < 3; ++i) c.invariant_point[i] = modulo24(o[i] + c.cob.tran[i]);
+      for (int i = 0; i < 3; ++i) c.invariant_frac[i] = double(c.invariant_point[i]) / kDen;
       c.cell = default_cell(h);
       v.push_back(std::move(c));
     }
@@ -263,7 +272,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   g.geometric_symbol = k.geometric_symbol;
   g.crystal_system = k.crystal_system;
   g.lattice = s.hm[0];
-  g.point_group_geometric = t.pg_geometric;
+  g.point_group_geometric = k.point_group_geometric;
   g.point_group_hm = k.point_group_hm;
   g.cell = cell;
   g.basis = cell_basis(cell);
@@ -273,7 +282,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   // Cartesian frame directly.
   const ga::Mat3 binv = detail::mat_inverse(g.basis);
   g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
-  for (int i = 0; i < 3; ++i) g.invariant_point[i] = double(k.invariant_point[i]) / kDen;
+  g.invariant_point = k.invariant_frac;
   const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8> versors;  // the words' versors, then the centring translators (<= 3 + 3)
@@ -286,18 +295,11 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     const double have[3] = {detail::dot(v[0], v[1]), detail::dot(v[1], v[2]), detail::dot(v[0], v[2])};
     for (int i = 0; i < 3; ++i)
       if (std::abs(want[i] - have[i]) > 1e-7) throw std::runtime_error("the characteristic vectors' angles differ");
-    for (std::size_t w = 0; w < k.rule.words.size(); ++w) {
-      const IVec3& tr = k.translations[w];
-      const ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-      versors[n++] = detail::word_versor_compact(k.rule.words[w], v, through, detail::mat_vec(g.basis, tf));
-    }
-    g.centring.reserve(k.centring.size());
-    for (const IVec3& c : k.centring) {
-      g.centring.push_back(Op::translation(c));
-      if (is_zero(c)) continue;
-      const ga::Vec3 cf{double(c[0]) / kDen, double(c[1]) / kDen, double(c[2]) / kDen};
-      versors[n++] = ga::euclidean_translator(detail::mat_vec(g.basis, cf));
-    }
+    for (std::size_t w = 0; w < k.rule.words.size(); ++w)
+      versors[n++] = detail::word_versor_compact(k.rule.words[w], v, through,
+                                                  detail::mat_vec(g.basis, k.translations[w]));
+    g.centring = k.centring_ops;
+    for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(detail::mat_vec(g.basis, c));
     detail::Uninitialized<Op, 8> ops;
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());
     g.generators.reserve(n);

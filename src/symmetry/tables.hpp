@@ -95,7 +95,7 @@ std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, c
 ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
                        const ga::Vec3& t);
 ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
-                                        const ga::Vec3& through, const ga::Vec3& t);  // the same, normalised
+                                        const ga::Vec3& through, const ga::Vec3& t);  // the same, compact (unit vectors)
 
 // The exact op of a versor in the fractional basis `basis` (columns = cell vectors); throws
 // std::runtime_error if the isometry is not an integer matrix with a translation in 1/24.
