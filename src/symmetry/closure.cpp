@@ -27,6 +27,12 @@ ga::Mat3 mat_transpose(const ga::Mat3& a) {
   return t;
 }
 ga::Mat3 mat_inverse(const ga::Mat3& a) {
+  if (a[1][0] == 0 && a[2][0] == 0 && a[2][1] == 0 && std::abs(a[0][0] * a[1][1] * a[2][2]) >= 1e-12) {
+    // upper triangular, as cell_basis() makes every cell: three reciprocals and back substitution
+    const double d0 = 1 / a[0][0], d1 = 1 / a[1][1], d2 = 1 / a[2][2];
+    const double v12 = -a[1][2] * d1 * d2;
+    return {{{d0, -a[0][1] * d0 * d1, -(a[0][1] * v12 + a[0][2] * d2) * d0}, {0, d1, v12}, {0, 0, d2}}};
+  }
   double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   if (std::abs(det) < 1e-12) throw std::invalid_argument("singular matrix (a degenerate cell)");
@@ -210,7 +216,7 @@ struct Frame {
   // Throws std::runtime_error if the versor is no lattice symmetry.
   void op_of(const ga::EuclideanVersor& v, Op& op) const {
     const double* c = v.c.data();
-    if (v.parity == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0 && c[7] == 0 && c[0] != 0)
+    if ((v.parity == 0) & (c[1] == 0) & (c[2] == 0) & (c[3] == 0) & (c[7] == 0) & (c[0] != 0))  // one branch
       return translator_op(v, op);
     ga::Mat3 w;
     ga::Vec3 t;
