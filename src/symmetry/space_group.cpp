@@ -304,7 +304,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());
     g.generators.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
-      g.generators.push_back({k.generator_names[i], ops[i], versors[i]});
+      g.generators.emplace_back(k.generator_names[i], ops[i], versors[i]);
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument("cell '" + std::to_string(cell.a) + " " + std::to_string(cell.b) + " " +
                                 std::to_string(cell.c) + " " + std::to_string(cell.alpha) + " " +
