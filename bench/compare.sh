@@ -23,7 +23,12 @@ load() { cut -d' ' -f1-3 /proc/loadavg; }
 load_start=$(load)
 
 echo "Running sgv-bench (generation vs gemmi and spglib, elements, exports in one process) ..." >&2
-"$BENCH" --json --benchmark_min_time=1 > "$tmp/bench.json" 2>/dev/null
+"$BENCH" --json --benchmark_min_time=1 --benchmark_filter=-_530 > "$tmp/bench.json" 2>/dev/null
+# generation against its peers: 7 repetitions each, in random order, so that the load of the moment falls on
+# all three alike; the figures are the medians
+"$BENCH" --json --benchmark_filter=_530 --benchmark_repetitions=7 --benchmark_enable_random_interleaving=true \
+  > "$tmp/bench530.json" 2>/dev/null
+node -e "const f=require('fs'); const a=JSON.parse(f.readFileSync('$tmp/bench.json')); Object.assign(a, JSON.parse(f.readFileSync('$tmp/bench530.json'))); f.writeFileSync('$tmp/bench.json', JSON.stringify(a))"
 fig() { node -e "const j=require('$tmp/bench.json'); const v=j['$1']; console.log(v===undefined?'n/a':(+v).toFixed(${2:-2}))"; }
 
 echo "Exporting Fd-3m with all layers, 11 runs ..." >&2
@@ -95,7 +100,7 @@ echo
 cat <<EOT
 | figure | sgv | peer, same run |
 |---|---|---|
-| generation of all 530 settings | $(fig sgv_generate_530_ms) ms (sgv_generate_530_ms) | gemmi $(fig gemmi_generate_530_ms) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms) ms (spglib_decode_530_ms) |
+| generation of all 530 settings (median of 7, interleaved) | $(fig sgv_generate_530_ms 3) ms (sgv_generate_530_ms) | gemmi $(fig gemmi_generate_530_ms 3) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms 3) ms (spglib_decode_530_ms) |
 | element enumeration, one cell of each of the 230 groups | $(fig Elements230OneCell_ms) ms, $(fig Elements230OneCell_elements 0) elements (Elements230OneCell_ms) | |
 | Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
 | export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |

@@ -73,13 +73,16 @@ BENCHMARK(BM_sgv_generate_530)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_gemmi_generate_530)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_spglib_decode_530)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-// Collects each benchmark's mean real time per iteration, in ms, under its figure name.
+// Collects each benchmark's real time per iteration, in ms, under its figure name (the median of the
+// repetitions if there are any).
 struct NamedFigures : benchmark::BenchmarkReporter {
   std::map<std::string, double> ms;
   std::map<std::string, double> extra;
   bool ReportContext(const Context&) override { return true; }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
+      // with --benchmark_repetitions the median stands for the figure (it is reported after the repetitions)
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
       std::string name = r.benchmark_name();
       if (name.rfind("BM_", 0) == 0) name = name.substr(3);
       // "SupercellNaCl/50" -> "SupercellNaCl_50"; settings like "/min_time:1.000" are dropped
