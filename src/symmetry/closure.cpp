@@ -138,40 +138,40 @@ inline IVec3 sub_wrapped(const IVec3& a, const IVec3& b) {
 // are what the benchmark's interleaved groups cannot predict).
 inline bool same(const IVec3& a, const IVec3& b) { return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2])) == 0; }
 
-// An op as three integers, one per row of the augmented matrix [W | 24 w]: code_i = W_i0 + 2^16 W_i1 +
-// 2^32 W_i2 + 2^48 (24 w)_i, fields signed (arithmetic mod 2^64). The code of a product is linear in the codes of
-// its first factor: code(then after first)_i = sum_k (W_then)_ik code(first)_k + 2^48 (24 w_then)_i, so 9
+// An op as three integers, one per row of the augmented matrix [W | 24 w]: code_i = (24 w)_i + 2^16 W_i0 +
+// 2^32 W_i1 + 2^48 W_i2, fields signed (arithmetic mod 2^64). The code of a product is linear in the codes of
+// its first factor: code(then after first)_i = sum_k (W_then)_ik code(first)_k + (24 w_then)_i, so 9
 // multiplications give the product's linear part and translation together. Every field stays below 2^15 in
 // magnitude: lifts keep their entries in [-64, 64) (fits_key) and their translations wrapped to [0, 24), a
 // generator's translation is below 2^10 (close_group wraps larger ones), so a product's entries are below
-// 3 * 64^2 and its translation below 3 * 64 * 24 + 2^10. The low 48 bits of the three codes identify W: the key.
+// 3 * 64^2 and its translation below 3 * 64 * 24 + 2^10. The translation is the low field sign-extended; the
+// code less its translation identifies W: the key.
 using Code = std::uint64_t;
-constexpr Code kLow48 = (Code(1) << 48) - 1;
 constexpr int kMaxGeneratorShift = 1 << 10;  // |24 w| of a generator inside the closure
 struct Key {
   Code c[3];
   bool operator==(const Key& o) const { return ((c[0] ^ o.c[0]) | (c[1] ^ o.c[1]) | (c[2] ^ o.c[2])) == 0; }
 };
 inline Code code_of(const IMat3& m, const IVec3& t, int i) {
-  return Code(std::int64_t(m[i][0])) + (Code(std::int64_t(m[i][1])) << 16) + (Code(std::int64_t(m[i][2])) << 32) +
-         (Code(std::int64_t(t[i])) << 48);
+  return Code(std::int64_t(t[i])) + (Code(std::int64_t(m[i][0])) << 16) + (Code(std::int64_t(m[i][1])) << 32) +
+         (Code(std::int64_t(m[i][2])) << 48);
 }
-inline std::int64_t linear_field(Code c) { return std::int64_t(c << 16) >> 16; }  // W_i0 + 2^16 W_i1 + 2^32 W_i2
-inline int translation_field(Code c) { return static_cast<int>(std::int64_t(c - Code(linear_field(c))) >> 48); }
-inline void decode_row(Code c, int* w) {
-  std::int64_t x = linear_field(c);
-  w[0] = static_cast<std::int16_t>(x);  // the low 16 bits, sign-extended
+inline int translation_field(Code c) { return static_cast<std::int16_t>(c); }  // the low 16 bits, sign-extended
+inline Code linear_field(Code c) { return c - Code(std::int64_t(translation_field(c))); }
+inline void decode_row(Code linear, int* w) {
+  std::int64_t x = std::int64_t(linear) >> 16;  // W_i0 + 2^16 W_i1 + 2^32 W_i2 (exact: the low field is 0)
+  w[0] = static_cast<std::int16_t>(x);
   x = (x - w[0]) >> 16;
   w[1] = static_cast<std::int16_t>(x);
   w[2] = static_cast<int>((x - w[1]) >> 16);
 }
-inline Key key_of(const Code* c) { return {{c[0] & kLow48, c[1] & kLow48, c[2] & kLow48}}; }
-// Every linear field of the codes in [-64, 64): biased by 64 each must leave bits 7..15 of each field clear (a
+inline Key key_of(const Code* c) { return {{linear_field(c[0]), linear_field(c[1]), linear_field(c[2])}}; }
+// Every linear field of a key in [-64, 64): biased by 64 each must leave bits 7..15 of each field clear (a
 // field out of range sets them; the fields below it, in range, carry nothing into it).
-inline bool fits_key(const Code* c) {
-  constexpr Code kBias = 64 + (Code(64) << 16) + (Code(64) << 32);
-  constexpr Code kHigh = 0xFF80 + (Code(0xFF80) << 16) + (Code(0xFF80) << 32);
-  return (((c[0] + kBias) | (c[1] + kBias) | (c[2] + kBias)) & kHigh) == 0;
+inline bool fits_key(const Key& k) {
+  constexpr Code kBias = (Code(64) << 16) + (Code(64) << 32) + (Code(64) << 48);
+  constexpr Code kHigh = (Code(0xFF80) << 16) + (Code(0xFF80) << 32) + (Code(0xFF80) << 48);
+  return (((k.c[0] + kBias) | (k.c[1] + kBias) | (k.c[2] + kBias)) & kHigh) == 0;
 }
 inline bool is_identity(const IMat3& m) {
   return ((m[0][0] - 1) | m[0][1] | m[0][2] | m[1][0] | (m[1][1] - 1) | m[1][2] | m[2][0] | m[2][1] | (m[2][2] - 1)) == 0;
@@ -318,6 +318,7 @@ struct Closure {
   std::size_t n_lifts = 0, n_lattice = 1, n_linear = 0;
   Uninitialized<Operation, kMaxLinear> lifts;  // written one at a time as found: the closure does not fill 48
   Code codes[kMaxLinear + 1][3];  // of the lifts; the one after the last is the candidate's
+  Key keys[kMaxLinear];           // of the lifts, for the lookups
   std::array<std::uint8_t, 128> slots{};
   IVec3 lattice[kMaxOrder];            // T: wrapped, 0 first
   IMat3 linear_parts[kMaxGenerators];  // of the generators: T must be invariant under them
@@ -331,7 +332,8 @@ struct Closure {
     e.op = Op::identity();
     e.versor = ga::EuclideanVersor{};
     for (int i = 0; i < 3; ++i) codes[0][i] = code_of(e.op.rot, e.op.tran, i);
-    slots[slot_of(key_of(codes[0]))] = 1;
+    keys[0] = key_of(codes[0]);
+    slots[slot_of(keys[0])] = 1;
     n_lifts = 1;
   }
   [[noreturn]] void exceeded() const {
@@ -340,7 +342,7 @@ struct Closure {
   std::size_t slot_of(const Key& key) const {  // the key's slot, or the empty slot where it belongs
     const std::uint64_t h = key.c[0] * 0x9E3779B97F4A7C15ull ^ key.c[1] * 0xC2B2AE3D27D4EB4Full ^ key.c[2];
     std::size_t s = (h * 0x165667B19E3779F9ull) >> 57;
-    while (slots[s] != 0 && key_of(codes[slots[s] - 1]) != key) s = (s + 1) & (slots.size() - 1);
+    while (slots[s] != 0 && keys[slots[s] - 1] != key) s = (s + 1) & (slots.size() - 1);
     return s;
   }
   bool in_lattice(const IVec3& d) const {
@@ -380,15 +382,16 @@ struct Closure {
       return false;
     }
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
-    if (!fits_key(c)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
+    if (!fits_key(key)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
     Operation& r = lifts[n_lifts];
-    for (int i = 0; i < 3; ++i) decode_row(c[i], r.op.rot[i].data());
+    for (int i = 0; i < 3; ++i) decode_row(key.c[i], r.op.rot[i].data());
     // products of unit versors are unit (A ~A is multiplicative; the generators are normalised), and so are
     // translators: no renormalisation (tests check |A ~A - 1| < 1e-12)
     fill(r.versor);
     if (!same(w, t)) frame.translate(r.versor, sub(w, t), r.versor);
     r.op.tran = w;
-    for (int i = 0; i < 3; ++i) c[i] = Code(linear_field(c[i])) + (Code(std::int64_t(w[i])) << 48);
+    for (int i = 0; i < 3; ++i) c[i] = key.c[i] + Code(std::int64_t(w[i]));
+    keys[n_lifts] = key;
     slots[s] = static_cast<std::uint8_t>(++n_lifts);
     return true;
   }
@@ -398,7 +401,7 @@ struct Closure {
     Code* r = codes[n_lifts];
     for (int i = 0; i < 3; ++i)
       r[i] = Code(std::int64_t(then.rot[i][0])) * f[0] + Code(std::int64_t(then.rot[i][1])) * f[1] +
-             Code(std::int64_t(then.rot[i][2])) * f[2] + (Code(std::int64_t(then.tran[i])) << 48);
+             Code(std::int64_t(then.rot[i][2])) * f[2] + Code(std::int64_t(then.tran[i]));
     return commit([&](ga::EuclideanVersor& v) { ga::multiply(lifts[first].versor, then_versor, v); });
   }
 };

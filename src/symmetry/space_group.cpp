@@ -265,7 +265,6 @@ SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_numb
 
 SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   const detail::SettingRow& s = row_of(hall_number);
-  const detail::TypeRow& t = detail::type_row(s.number);
   const SettingConstants& k = constants_of(hall_number);
   SpaceGroup g;
   g.setting = all_settings()[hall_number - 1];
@@ -304,7 +303,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());
     g.generators.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
-      g.generators.emplace_back(k.generator_names[i], ops[i], versors[i]);
+      g.generators.push_back({k.generator_names[i], ops[i], versors[i]});  // (no emplace: clang 14 lacks P0960)
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument("cell '" + std::to_string(cell.a) + " " + std::to_string(cell.b) + " " +
                                 std::to_string(cell.c) + " " + std::to_string(cell.alpha) + " " +
