@@ -44,6 +44,7 @@ IVec3 mul(const IMat3& m, const int* v) {
   return r;
 }
 bool is_zero(const IVec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+ga::Vec3 fractional(const IVec3& t24) { return {double(t24[0]) / kDen, double(t24[1]) / kDen, double(t24[2]) / kDen}; }
 
 // Point classes whose two orientations in the lattice share the geometric symbol (P-42m / P-4m2, P321 /
 // P312, P3m1 / P31m, P-3m1 / P-31m, P-6m2 / P-62m): their symbols carry the vector a.
@@ -123,9 +124,8 @@ struct SettingConstants {
   std::vector<ga::Vec3> translations;      // each word's translator, fractional in the setting
   std::vector<Op> centring_ops;            // the centring translations as ops (identity included)
   std::vector<ga::Vec3> centring_frac;     // the centring vectors other than 0, as fractions
-  ga::Vec3 invariant_frac;                 // invariant_point as fractions
+  ga::Vec3 invariant_point;                // fractional: the point the characteristic planes pass through
   std::vector<std::string> generator_names;  // the words', then the centring translators'
-  IVec3 invariant_point;                   // wrapped, 1/24
   Cell cell;                               // default_cell()
 };
 
@@ -166,32 +166,30 @@ const SettingConstants& constants_of(int hall_number) {
       c.cob = detail::change_of_basis(s);
       c.rule = detail::generator_rule(t.pg_geometric);
       const ga::Mat3 q = detail::to_mat3(c.cob.rot), q_inv = detail::mat_inverse(q);
+      const ga::Mat3 q_inv_t = detail::mat_transpose(q_inv);
       for (int n = 0; n < 3; ++n) {  // (hkl) transforms with Q^-T, [uvw] with Q
         const detail::VecRow& r = t.vec[n];
         const ga::Vec3 x{double(r.i), double(r.j), double(r.k)};
         c.vectors.kind[n] = r.kind;
-        for (int i = 0; i < 3; ++i)
-          c.vectors.vec[n][i] = r.kind == 'h' ? q_inv[0][i] * x[0] + q_inv[1][i] * x[1] + q_inv[2][i] * x[2]
-                                               : q[i][0] * x[0] + q[i][1] * x[1] + q[i][2] * x[2];
+        c.vectors.vec[n] = detail::mat_vec(r.kind == 'h' ? q_inv_t : q, x);
       }
       c.want_ab = std::cos(M_PI / c.rule.p);
       c.want_bc = std::cos(M_PI / c.rule.q);
       for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
         const IVec3 tr = mul(c.cob.rot, t.trans[k]);
-        c.translations.push_back({double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen});
+        c.translations.push_back(fractional(tr));
         c.generator_names.push_back(c.rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
       }
-      const std::vector<IVec3> centring = centring_of(s.hall);
-      for (const IVec3& cv : centring) {
+      for (const IVec3& cv : centring_of(s.hall)) {
         c.centring_ops.push_back(Op::translation(cv));
-        if (!is_zero(cv)) c.centring_frac.push_back({double(cv[0]) / kDen, double(cv[1]) / kDen, double(cv[2]) / kDen});
+        if (is_zero(cv)) continue;
+        c.centring_frac.push_back(fractional(cv));
+        c.generator_names.push_back("T" + detail::fraction_vector(cv));
       }
       c.point_group_geometric = t.pg_geometric;
-      for (const IVec3& cv : centring)
-        if (!is_zero(cv)) c.generator_names.push_back("T" + detail::fraction_vector(cv));
       const IVec3 o = mul(c.cob.rot, t.point);
-      for (int i = 0; i < 3; ++i) c.invariant_point[i] = modulo24(o[i] + c.cob.tran[i]);
-      for (int i = 0; i < 3; ++i) c.invariant_frac[i] = double(c.invariant_point[i]) / kDen;
+      c.invariant_point = fractional({modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]),
+                                      modulo24(o[2] + c.cob.tran[2])});
       c.cell = default_cell(h);
       v.push_back(std::move(c));
     }
@@ -281,7 +279,7 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   // Cartesian frame directly.
   const ga::Mat3 binv = detail::mat_inverse(g.basis);
   g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
-  g.invariant_point = k.invariant_frac;
+  g.invariant_point = k.invariant_point;
   const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8> versors;  // the words' versors, then the centring translators (<= 3 + 3)
