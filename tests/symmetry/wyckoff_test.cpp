@@ -1,0 +1,233 @@
+// Wyckoff positions derived from sgv's exact groups against two independent sources: ITA's tables as spglib
+// ships them (tests/data/wyckoff/Wyckoff.csv, BSD-3-Clause, all 530 settings) and spglib's own Wyckoff
+// assignment (spg_get_dataset) of structures with one atom type on each position.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sgv/symmetry/wyckoff.hpp"
+#include "spglib_support.hpp"
+
+namespace sgv {
+namespace {
+
+struct TablePosition {
+  int multiplicity = 0;
+  std::string letter, site_symmetry;
+  std::vector<std::string> coordinates;  // as listed: one centring class ("(0,0,0)+" block)
+};
+
+// hall -> positions in the file's order (general position first).
+std::map<int, std::vector<TablePosition>> read_table() {
+  std::ifstream in(SGV_SOURCE_DIR "/tests/data/wyckoff/Wyckoff.csv");
+  std::map<int, std::vector<TablePosition>> table;
+  std::string line;
+  int hall = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string part; std::getline(ss, part, ':');) f.push_back(part);
+    if (f.empty()) continue;
+    if (f[0] == "end of data") break;
+    if (!f[0].empty()) {
+      hall = std::stoi(f[0]);
+      continue;
+    }
+    if (f.size() > 3 && !f[3].empty())
+      table[hall].push_back({std::stoi(f[2]), f[3], f[4], {}});
+    for (std::size_t i = 5; i < f.size(); ++i)
+      if (!f[i].empty()) table[hall].back().coordinates.push_back(f[i].substr(1, f[i].size() - 2));
+  }
+  return table;
+}
+
+// "-x+1/2,3/4,2x+z": an affine map of x, y, z (test-local parser; W may be singular).
+Op parse_map(const std::string& text) {
+  Op m;
+  m.rot = IMat3{};
+  int row = 0;
+  std::size_t i = 0;
+  while (i <= text.size()) {
+    if (i == text.size() || text[i] == ',') {
+      ++row, ++i;
+      continue;
+    }
+    int sign = 1;
+    if (text[i] == '+' || text[i] == '-') sign = text[i++] == '-' ? -1 : 1;
+    int num = 0, den = 1;
+    bool has_num = false;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) num = num * 10 + (text[i++] - '0'), has_num = true;
+    if (i < text.size() && text[i] == '/') {
+      ++i;
+      den = 0;
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) den = den * 10 + (text[i++] - '0');
+    }
+    if (i < text.size() && (text[i] == 'x' || text[i] == 'y' || text[i] == 'z')) {
+      m.rot[row][text[i] - 'x'] += sign * (has_num ? num : 1);
+      ++i;
+    } else {
+      EXPECT_EQ(kDen % den, 0) << text;
+      m.tran[row] += sign * num * (kDen / den);
+    }
+  }
+  EXPECT_EQ(row, 3) << text;
+  return m;
+}
+
+// The table gives the site-symmetry symbols of an orthorhombic setting in the directions of the standard
+// setting; sgv orients them to the setting's own axes a, b, c. The setting symbol ("cab", "ba-c", "1bca")
+// says which standard axis each of them is: component i of the setting's symbol is the standard's component
+// for axis letter i (ITA Table 4.3.2.1: P 2 2 21 in "cab" is P 21 2 2).
+std::string oriented_to_setting(const std::string& symbol, int hall) {
+  const Setting& st = all_settings().at(hall - 1);
+  if (crystal_system_of(st.number) != CrystalSystem::Orthorhombic || symbol == "1" || symbol == "-1") return symbol;
+  std::string axes;
+  for (char c : st.choice)
+    if (c >= 'a' && c <= 'c') axes += c;
+  if (axes.empty()) return symbol;
+  std::vector<std::string> part;
+  for (std::size_t i = 0; i < symbol.size();) {
+    std::size_t n = symbol.compare(i, 3, "2/m") == 0 ? 3 : 1;
+    part.push_back(symbol.substr(i, n));
+    i += n;
+  }
+  EXPECT_EQ(part.size(), 3u) << symbol;
+  if (part.size() != 3 || axes.size() != 3) return symbol;
+  return part[axes[0] - 'a'] + part[axes[1] - 'a'] + part[axes[2] - 'a'];
+}
+
+std::vector<Op> sgv_ops(int hall) {
+  std::vector<Op> ops;
+  for (const Operation& o : make_space_group(hall).operations) ops.push_back(o.op);
+  return ops;
+}
+
+TEST(Wyckoff, CoordinateText) {
+  for (const char* t : {"x,2x,z", "-x+1/2,3/4,z+1/2", "1/8,1/8,1/8", "0,0,0", "-2x,-x,1/2", "x,y,z"})
+    EXPECT_EQ(coordinate_text(parse_map(t)), t);
+}
+
+// Every setting: the same letters in the same order, and per letter the same multiplicity, oriented
+// site-symmetry symbol (orthorhombic settings: the table's, re-oriented to the setting's axes) and set of points in the cell (exact affine maps of x, y, z modulo the lattice; the
+// table's "(0,0,0)+" block times the centring translations of spglib's database).
+TEST(Wyckoff, AllSettingsMatchItaTable) {
+  auto table = read_table();
+  ASSERT_EQ(table.size(), 530u);
+  int positions = 0;
+  for (int hall = 1; hall <= 530; ++hall) {
+    SCOPED_TRACE("Hall " + std::to_string(hall));
+    std::vector<Op> centring;
+    for (const Op& o : test::spglib_ops(hall))
+      if (o.rot == Op{}.rot) centring.push_back(o);
+    const std::size_t order = test::spglib_ops(hall).size();
+    std::vector<WyckoffPosition> wp;
+    try {
+      wp = wyckoff_positions(hall, sgv_ops(hall));
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    const auto& expected = table.at(hall);
+    ASSERT_EQ(wp.size(), expected.size());
+    for (std::size_t k = 0; k < wp.size(); ++k) {
+      const TablePosition& t = expected[expected.size() - 1 - k];  // the file lists the general position first
+      const WyckoffPosition& w = wp[k];
+      SCOPED_TRACE("letter " + t.letter);
+      EXPECT_EQ(w.letter, t.letter);
+      EXPECT_EQ(w.multiplicity, t.multiplicity);
+      EXPECT_EQ(w.site_symmetry, oriented_to_setting(t.site_symmetry, hall));
+      EXPECT_EQ(w.coordinates.front(), parse_map(t.coordinates.front()).wrapped());
+      std::set<Op> mine, theirs;
+      for (const Op& m : w.coordinates) mine.insert(m.wrapped());
+      for (const std::string& s : t.coordinates)
+        for (const Op& c : centring) theirs.insert((c * parse_map(s)).wrapped());
+      EXPECT_EQ(mine.size(), w.coordinates.size()) << "repeated points";
+      EXPECT_EQ(mine, theirs);
+      EXPECT_EQ(w.site_ops.size() * w.multiplicity, order);
+      ++positions;
+    }
+  }
+  EXPECT_EQ(positions, 3467);
+}
+
+// The site-symmetry operations fix the representative's every point, and the general position's are the
+// identity alone.
+TEST(Wyckoff, SiteGroupsFixTheirPoints) {
+  for (int hall : {1, 2, 72, 108, 226, 400, 485, 525, 526, 530}) {
+    SCOPED_TRACE("Hall " + std::to_string(hall));
+    for (const WyckoffPosition& w : wyckoff_positions(hall, sgv_ops(hall))) {
+      const Op& rep = w.coordinates.front();
+      for (const Op& s : w.site_ops) EXPECT_EQ(s * rep, rep) << w.letter << " " << s.triplet();
+      EXPECT_EQ(w.site_ops.front(), Op{});
+    }
+    EXPECT_EQ(wyckoff_positions(hall, sgv_ops(hall)).back().site_ops.size(), 1u);
+  }
+}
+
+// spglib's Wyckoff assignment of a structure with one atom type per Wyckoff position, all points of the
+// position in the cell, free parameters at generic values: the letters and site-symmetry symbols of
+// spg_get_dataset for every atom, in the 230 standard settings.
+TEST(Wyckoff, SpglibAssignsTheSameLetters) {
+  for (int number = 1; number <= 230; ++number) {
+    int hall = standard_hall_number(number);
+    SCOPED_TRACE("No. " + std::to_string(number) + ", Hall " + std::to_string(hall));
+    std::vector<WyckoffPosition> wp = wyckoff_positions(hall, sgv_ops(hall));
+    std::vector<std::array<double, 3>> pos;
+    std::vector<int> types;
+    std::vector<std::size_t> which;
+    for (std::size_t k = 0; k < wp.size(); ++k) {
+      // generic, different for every position: no accidental extra symmetry
+      double u[3] = {0.0617 + 0.0113 * k, 0.1379 + 0.0071 * k, 0.2203 + 0.0057 * k};
+      for (const Op& m : wp[k].coordinates) {
+        std::array<double, 3> x{};
+        for (int i = 0; i < 3; ++i) {
+          x[i] = m.tran[i] / double(kDen);
+          for (int j = 0; j < 3; ++j) x[i] += m.rot[i][j] * u[j];
+          x[i] -= std::floor(x[i]);
+        }
+        pos.push_back(x);
+        types.push_back(static_cast<int>(k) + 1);
+        which.push_back(k);
+      }
+    }
+    ga::Mat3 b = cell_basis(default_cell(hall));
+    double lattice[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) lattice[i][j] = b[i][j];
+    SpglibDataset* ds = spg_get_dataset_with_hall_number(lattice, reinterpret_cast<double(*)[3]>(pos.data()),
+                                                         types.data(), static_cast<int>(pos.size()), hall, 1e-5);
+    ASSERT_NE(ds, nullptr) << spg_get_error_message(spg_get_error_code());
+    EXPECT_EQ(ds->hall_number, hall);
+    bool shifted = false;
+    for (int i = 0; i < 3; ++i) shifted = shifted || std::abs(ds->origin_shift[i] - std::round(ds->origin_shift[i])) > 1e-6;
+    EXPECT_FALSE(shifted) << "origin shift " << ds->origin_shift[0] << " " << ds->origin_shift[1] << " " << ds->origin_shift[2];
+    if (!shifted)
+      for (std::size_t a = 0; a < pos.size(); ++a) {
+        const WyckoffPosition& w = wp[which[a]];
+        EXPECT_EQ(std::string(1, static_cast<char>('a' + ds->wyckoffs[a])), w.letter == "A" ? std::string(1, 'a' + 26) : w.letter)
+            << "atom " << a;
+        EXPECT_EQ(std::string(ds->site_symmetry_symbols[a]), w.site_symmetry) << "atom " << a << " " << w.letter;
+      }
+    spg_free_dataset(ds);
+  }
+}
+
+TEST(Wyckoff, PositionOfDecimalPoint) {
+  int hall = 526;  // Fd-3m origin choice 2
+  std::vector<Op> ops = sgv_ops(hall);
+  auto wp = wyckoff_positions(hall, ops);
+  EXPECT_EQ(wyckoff_position_of(wp, ops, {0.125, 0.125, 0.125}, 1e-3).letter, "a");
+  EXPECT_EQ(wyckoff_position_of(wp, ops, {0.8750, 0.375, 0.375}, 1e-3).letter, "a");
+  EXPECT_EQ(wyckoff_position_of(wp, ops, {0.5, 0.5, 0.5}, 1e-3).letter, "d");
+  EXPECT_EQ(wyckoff_position_of(wp, ops, {0.2624, 0.2624, 0.2624}, 1e-3).letter, "e");
+  EXPECT_EQ(wyckoff_position_of(wp, ops, {0.3, 0.125, 0.125}, 1e-3).letter, "f");
+  EXPECT_EQ(wyckoff_position_of(wp, ops, {0.31, 0.12, 0.05}, 1e-3).letter, "i");
+}
+
+}  // namespace
+}  // namespace sgv
