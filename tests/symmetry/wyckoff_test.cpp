@@ -171,7 +171,8 @@ TEST(Wyckoff, SiteGroupsFixTheirPoints) {
 
 // spglib's Wyckoff assignment of a structure with one atom type per Wyckoff position, all points of the
 // position in the cell, free parameters at generic values: the letters and site-symmetry symbols of
-// spg_get_dataset for every atom, in the 230 standard settings.
+// spg_get_dataset for every atom, in the 230 standard settings. (In other settings spglib's dataset gives the
+// letters of its standardised cell, which differ from its own table's for e.g. P 1 1 2.)
 TEST(Wyckoff, SpglibAssignsTheSameLetters) {
   for (int number = 1; number <= 230; ++number) {
     int hall = standard_hall_number(number);
@@ -180,10 +181,13 @@ TEST(Wyckoff, SpglibAssignsTheSameLetters) {
     std::vector<std::array<double, 3>> pos;
     std::vector<int> types;
     std::vector<std::size_t> which;
-    for (std::size_t k = 0; k < wp.size(); ++k) {
+    // One atom type per position, and a second general orbit so that no structure (P1 with one atom) is
+    // more symmetric than its group.
+    for (std::size_t k = 0; k <= wp.size(); ++k) {
+      std::size_t which_k = std::min(k, wp.size() - 1);
       // generic, different for every position: no accidental extra symmetry
       double u[3] = {0.0617 + 0.0113 * k, 0.1379 + 0.0071 * k, 0.2203 + 0.0057 * k};
-      for (const Op& m : wp[k].coordinates) {
+      for (const Op& m : wp[which_k].coordinates) {
         std::array<double, 3> x{};
         for (int i = 0; i < 3; ++i) {
           x[i] = m.tran[i] / double(kDen);
@@ -192,7 +196,7 @@ TEST(Wyckoff, SpglibAssignsTheSameLetters) {
         }
         pos.push_back(x);
         types.push_back(static_cast<int>(k) + 1);
-        which.push_back(k);
+        which.push_back(which_k);
       }
     }
     ga::Mat3 b = cell_basis(default_cell(hall));
