@@ -31,7 +31,7 @@ void add_info_command(CLI::App& app, bool execute) {
   struct Opts {
     std::string group, point_group, cif, block;
     int hall = 0, plane_group = 0;
-    bool json = false;
+    bool json = false, wyckoff = false;
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("group", o->group, "space group: 227, 227:1, 146:R, Fd-3m, 'F d -3 m', a Hall or geometric symbol");
@@ -41,6 +41,7 @@ void add_info_command(CLI::App& app, bool execute) {
   sub->add_option("--cif", o->cif, "describe the structure in a CIF file instead of a group");
   sub->add_option("--block", o->block, "the CIF data block (default: the first with atoms)");
   sub->add_flag("--json", o->json, "print JSON");
+  sub->add_flag("--wyckoff", o->wyckoff, "with the text output: the Wyckoff positions (ITA's table)");
   sub->callback([o, sub, execute] {
     if (!execute) return;
     int given = !o->group.empty() + (sub->count("--hall") > 0) + !o->point_group.empty() +
@@ -68,7 +69,7 @@ void add_info_command(CLI::App& app, bool execute) {
       hall = find_hall_number(o->group);
     }
     SpaceGroup g = make_space_group(hall);
-    print(o->json ? space_group_json(g).dump(2) + "\n" : space_group_text(g));
+    print(o->json ? space_group_json(g).dump(2) + "\n" : space_group_text(g) + (o->wyckoff ? wyckoff_text(g) : ""));
   });
 }
 

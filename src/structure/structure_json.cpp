@@ -1,6 +1,28 @@
 #include "sgv/structure/structure_json.hpp"
 
+#include "sgv/symmetry/wyckoff.hpp"
+
 namespace sgv {
+
+namespace {
+
+// Each atom's Wyckoff position in the listed setting (x_listed = P x_file + p), to the dedup tolerance.
+std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s, std::vector<WyckoffPosition>& positions) {
+  std::vector<Op> ops;
+  for (const Operation& o : make_space_group(s.hall_number).operations) ops.push_back(o.op);
+  positions = wyckoff_positions(s.hall_number, ops);
+  std::vector<const WyckoffPosition*> out;
+  for (const Atom& a : s.atoms) {
+    std::array<double, 3> x{};
+    for (int i = 0; i < 3; ++i)
+      x[i] = s.transform.P[i][0] * a.fract[0] + s.transform.P[i][1] * a.fract[1] + s.transform.P[i][2] * a.fract[2] +
+             s.transform.p[i];
+    out.push_back(&wyckoff_position_of(positions, ops, x, kPositionTolerance));
+  }
+  return out;
+}
+
+}  // namespace
 
 nlohmann::json structure_json(const Structure& s) {
   using nlohmann::json;
@@ -43,13 +65,20 @@ nlohmann::json structure_json(const Structure& s) {
                      {"occupancy", a.occupancy}});
   j["sites"] = sites;
   json atoms = json::array();
-  for (const auto& a : s.atoms)
+  std::vector<WyckoffPosition> positions;
+  std::vector<const WyckoffPosition*> wyckoff = atom_wyckoff(s, positions);
+  for (std::size_t i = 0; i < s.atoms.size(); ++i) {
+    const Atom& a = s.atoms[i];
     atoms.push_back({{"label", a.label},
                      {"element", a.element},
                      {"fract", {a.fract[0], a.fract[1], a.fract[2]}},
                      {"occupancy", a.occupancy},
                      {"site", a.site},
-                     {"position", a.position}});
+                     {"position", a.position},
+                     {"wyckoff", wyckoff[i]->letter},
+                     {"multiplicity", wyckoff[i]->multiplicity},
+                     {"site_symmetry", wyckoff[i]->site_symmetry}});
+  }
   j["atoms"] = atoms;
   j["warnings"] = s.warnings;
   return j;
@@ -77,9 +106,13 @@ std::string structure_text(const Structure& s) {
   std::snprintf(buf, sizeof buf, "%zu operations, %zu sites, %zu atoms in the cell (%d positions, occupancy sum %g)\n",
                 s.ops.size(), s.sites.size(), s.atoms.size(), position_count(s), occupancy_sum(s));
   out += buf;
-  for (const auto& a : s.atoms) {
-    std::snprintf(buf, sizeof buf, "  %-6s %-2s %8.5f %8.5f %8.5f  occ %g\n", a.label.c_str(), a.element.c_str(),
-                  a.fract[0], a.fract[1], a.fract[2], a.occupancy);
+  std::vector<WyckoffPosition> positions;
+  std::vector<const WyckoffPosition*> wyckoff = atom_wyckoff(s, positions);
+  for (std::size_t i = 0; i < s.atoms.size(); ++i) {
+    const Atom& a = s.atoms[i];
+    std::snprintf(buf, sizeof buf, "  %-6s %-2s %8.5f %8.5f %8.5f  occ %-5g %3d%s %s\n", a.label.c_str(),
+                  a.element.c_str(), a.fract[0], a.fract[1], a.fract[2], a.occupancy, wyckoff[i]->multiplicity,
+                  wyckoff[i]->letter.c_str(), wyckoff[i]->site_symmetry.c_str());
     out += buf;
   }
   return out;

@@ -1,5 +1,9 @@
 #include "sgv/symmetry/symmetry_json.hpp"
 
+#include "sgv/symmetry/wyckoff.hpp"
+
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -102,7 +106,53 @@ json space_group_json(const SpaceGroup& g, const Box& box) {
   json els = json::array();
   for (const auto& e : enumerate_elements(ops, box)) els.push_back(element_json(e));
   j["elements"] = els;
+  j["wyckoff"] = wyckoff_json(wyckoff_positions(g));
   return j;
+}
+
+json wyckoff_json(const std::vector<WyckoffPosition>& positions) {
+  json a = json::array();
+  for (const WyckoffPosition& w : positions) {
+    json c = json::array();
+    for (const Op& m : w.coordinates) c.push_back(coordinate_text(m));
+    a.push_back({{"letter", w.letter},
+                 {"multiplicity", w.multiplicity},
+                 {"site_symmetry", w.site_symmetry},
+                 {"coordinates", c}});
+  }
+  return a;
+}
+
+std::string wyckoff_text(const SpaceGroup& g) {
+  std::vector<WyckoffPosition> positions = wyckoff_positions(g);
+  std::size_t blocks = g.centring.empty() ? 1 : g.centring.size();
+  std::string s = "Wyckoff positions (multiplicity, letter, site symmetry, coordinates):\n";
+  if (blocks > 1) {
+    std::string line = "                    ";
+    std::vector<Op> vectors;  // the translations alone, in the order of the coordinate blocks
+    for (const Op& c : g.centring) vectors.push_back(Op{IMat3{}, c.wrapped().tran});
+    std::sort(vectors.begin(), vectors.end());
+    for (const Op& c : vectors) line += " (" + coordinate_text(c) + ")+";
+    s += line + "\n";
+  }
+  // ITA's layout: the general position first, one centring block of coordinates, four to a line
+  for (auto w = positions.rbegin(); w != positions.rend(); ++w) {
+    char head[64];
+    std::snprintf(head, sizeof head, "  %4d %s  %-8s", w->multiplicity, w->letter.c_str(), w->site_symmetry.c_str());
+    std::vector<std::string> cells;
+    std::size_t width = 0;
+    for (std::size_t i = 0; i < w->coordinates.size() / blocks; ++i) {
+      cells.push_back("(" + coordinate_text(w->coordinates[i]) + ")");
+      width = std::max(width, cells.back().size());
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i % 4 == 0) s += i == 0 ? std::string(head) : "\n" + std::string(std::string(head).size(), ' ');
+      s += " " + cells[i];
+      if (i % 4 != 3 && i + 1 < cells.size()) s += std::string(width - cells[i].size(), ' ');
+    }
+    s += "\n";
+  }
+  return s;
 }
 
 std::string space_group_text(const SpaceGroup& g, const Box& box) {

@@ -402,18 +402,12 @@ struct Derived {
 };
 
 std::vector<Derived> derive(const std::vector<Op>& ops) {
-  std::vector<Flat> flats;
-  flats.push_back(Flat{{}, 3, {}});
+  std::vector<Flat> flats{Flat{{}, 3, {}}};
   for (const Op& g : ops) fixed_flats(g, flats);
-  std::map<FlatKey, Flat> lines;
-  for (const Flat& f : flats)
-    if (f.dim == 1) lines.emplace(key_of(f), f);
-  for (const auto& [k, f] : lines) points_on_line(f, ops, flats);
-
   std::vector<Derived> out;
   std::set<FlatKey> done;
-  for (const Flat& f : flats) {
-    if (done.count(key_of(f))) continue;
+  auto add = [&](const Flat& f) {  // true for the first flat of a new orbit
+    if (done.count(key_of(f))) return false;
     Derived d;
     d.flat = f;
     for (const Op& g : ops) d.orbit.insert(key_of(image(g, f)));
@@ -421,6 +415,15 @@ std::vector<Derived> derive(const std::vector<Op>& ops) {
     d.set.dimension = f.dim;
     d.set.multiplicity = static_cast<int>(ops.size() / stabiliser(f, ops).size());
     out.push_back(std::move(d));
+    return true;
+  };
+  for (const Flat& f : flats) {
+    // Points with two rotation axes or an axis and a mirror: one line per orbit suffices, as G maps any such
+    // point onto the orbit's first line.
+    if (!add(f) || f.dim != 1) continue;
+    std::vector<Flat> points;
+    points_on_line(f, ops, points);
+    for (const Flat& p : points) add(p);
   }
   std::stable_sort(out.begin(), out.end(), [](const Derived& a, const Derived& b) {
     return std::pair(a.set.multiplicity, a.set.dimension) < std::pair(b.set.multiplicity, b.set.dimension);

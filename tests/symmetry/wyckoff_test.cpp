@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sgv/symmetry/symmetry_json.hpp"
 #include "sgv/symmetry/wyckoff.hpp"
 #include "spglib_support.hpp"
 
@@ -231,6 +232,27 @@ TEST(Wyckoff, PositionOfDecimalPoint) {
   EXPECT_EQ(wyckoff_position_of(wp, ops, {0.2624, 0.2624, 0.2624}, 1e-3).letter, "e");
   EXPECT_EQ(wyckoff_position_of(wp, ops, {0.3, 0.125, 0.125}, 1e-3).letter, "f");
   EXPECT_EQ(wyckoff_position_of(wp, ops, {0.31, 0.12, 0.05}, 1e-3).letter, "i");
+}
+
+// `sgv info GROUP --json`: the `wyckoff` field, ITA's values for Fd-3m origin choice 1 (8a -43m at 0,0,0 and
+// 3/4,1/4,3/4 plus the F centring; the general position 192i last).
+TEST(Wyckoff, JsonField) {
+  nlohmann::json j = space_group_json(make_space_group(525));
+  ASSERT_TRUE(j.contains("operations"));
+  const auto& w = j.at("wyckoff");
+  ASSERT_EQ(w.size(), 9u);
+  EXPECT_EQ(w[0].at("letter"), "a");
+  EXPECT_EQ(w[0].at("multiplicity"), 8);
+  EXPECT_EQ(w[0].at("site_symmetry"), "-43m");
+  std::set<std::string> a(w[0].at("coordinates").begin(), w[0].at("coordinates").end());
+  EXPECT_EQ(a, (std::set<std::string>{"0,0,0", "3/4,1/4,3/4", "0,1/2,1/2", "3/4,3/4,1/4", "1/2,0,1/2", "1/4,1/4,1/4",
+                                      "1/2,1/2,0", "1/4,3/4,3/4"}));
+  EXPECT_EQ(w[0].at("coordinates")[0], "0,0,0");
+  EXPECT_EQ(w[8].at("letter"), "i");
+  EXPECT_EQ(w[8].at("multiplicity"), 192);
+  EXPECT_EQ(w[8].at("site_symmetry"), "1");
+  EXPECT_EQ(w[8].at("coordinates")[0], "x,y,z");
+  EXPECT_NE(wyckoff_text(make_space_group(525)).find("   8 a  -43m     (0,0,0)"), std::string::npos);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "sgv/symmetry/plane_group.hpp"
 #include "sgv/symmetry/point_group.hpp"
 #include "sgv/symmetry/space_group.hpp"
+#include "sgv/symmetry/wyckoff.hpp"
 
 namespace sgv {
 
@@ -20,8 +21,13 @@ nlohmann::json operation_json(const OpInfo& info);
 // {kind, symbol, label, order, location, operations [ITA symbols], xyz [...], clip {kind, vertices}}
 nlohmann::json element_json(const SymmetryElement& el);
 // The whole `sgv info --json` object: number, hall_number, hm, hall, setting, geometric_symbol, crystal_system,
-// lattice, point_group {hm, geometric_symbol, order}, generators [{versor, xyz}], operations, elements (box).
+// lattice, point_group {hm, geometric_symbol, order}, generators [{versor, xyz}], operations, elements (box),
+// wyckoff.
 nlohmann::json space_group_json(const SpaceGroup& g, const Box& box = {});
+// [{letter, multiplicity, site_symmetry, coordinates ["x,1/4,z", ...: all points of the cell]}], a first.
+nlohmann::json wyckoff_json(const std::vector<WyckoffPosition>& positions);
+// `sgv info GROUP --wyckoff`: ITA's table (general position first, the centring vectors once, one block).
+std::string wyckoff_text(const SpaceGroup& g);
 // A readable summary for `sgv info GROUP` without --json.
 std::string space_group_text(const SpaceGroup& g, const Box& box = {});
 
