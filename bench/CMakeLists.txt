@@ -6,4 +6,5 @@ add_executable(sgv-bench ${_bench_src})
 target_link_libraries(sgv-bench PRIVATE sgv_cli sgv_scene sgv_exporters benchmark::benchmark PkgConfig::SPGLIB
                       nlohmann_json::nlohmann_json)
 target_include_directories(sgv-bench PRIVATE ${GEMMI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(sgv-bench PRIVATE SGV_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 set_target_properties(sgv-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Measures sgv side by side with its peers, in one run on this machine, and prints the machine and one markdown
-# table (issue 8):
+# table:
 #   bash bench/compare.sh > table.md      (progress goes to stderr; takes a few minutes)
 # Needs build/sgv and build/sgv-bench (cmake --build build) and the npm tools (scripts/install-deps.sh, npm ci).
 # Timings are wall-clock on a shared machine: read them as figures of this run, not as limits; the load average
@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SGV=./build/sgv
 BENCH=./build/sgv-bench
-NACL=${NACL:-../shared/data/cifs/NaCl_halite_COD1000041.cif}
+NACL=${NACL:-tests/data/cifs/NaCl_halite_COD1000041.cif}
 for f in "$SGV" "$BENCH" "$NACL"; do
   [ -e "$f" ] || { echo "compare.sh: missing $f (build first: cmake --build build)" >&2; exit 1; }
 done

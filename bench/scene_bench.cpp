@@ -1,4 +1,4 @@
-// Scene building and export of whole groups (issue 4, "Performance": Fd-3m with all layers and 192 animations
+// Scene building and export of whole groups (Fd-3m with all layers and 192 animations
 // well under 0.2 s process start to file; all 230 groups in a few seconds).
 #include <benchmark/benchmark.h>
 
@@ -64,8 +64,7 @@ BENCHMARK(BM_AllGroupsGlb)->Unit(benchmark::kMillisecond)->Iterations(1);
 // Peak memory per process is measured by bench/compare.sh (one process each).
 void BM_SupercellNaCl(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  std::string here = __FILE__;
-  std::string cif = here.substr(0, here.rfind("/bench/")) + "/../shared/data/cifs/NaCl_halite_COD1000041.cif";
+  std::string cif = std::string(SGV_TEST_DATA) + "/cifs/NaCl_halite_COD1000041.cif";
   std::string out = (std::filesystem::temp_directory_path() / ("sgv-bench-nacl-" + std::to_string(n) + ".glb")).string();
   std::string cells = std::to_string(n) + "," + std::to_string(n) + "," + std::to_string(n);
   const char* argv[] = {"sgv",     "export",  "--cif",    cif.c_str(), "--cells", cells.c_str(),

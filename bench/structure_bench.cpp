@@ -8,11 +8,7 @@
 
 namespace {
 
-// ../shared next to the source tree (bench/ is built without SGV_SHARED_DIR)
-std::string spinel_path() {
-  std::string here = __FILE__;
-  return here.substr(0, here.rfind("/bench/")) + "/../shared/data/cifs/spinel_MgAl2O4_origin2_COD9002741.cif";
-}
+std::string spinel_path() { return std::string(SGV_TEST_DATA) + "/cifs/spinel_MgAl2O4_origin2_COD9002741.cif"; }
 
 void BM_LoadSpinel(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(sgv::load_structure(spinel_path()).atoms.size());

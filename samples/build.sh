@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the sample gallery into samples/gallery/ (ignored by git): five structures of the seed and of
-# ../shared/data/cifs/ and six bare space groups, each as .glb, .usdz and .html, plus the web profile's .glb,
+# tests/data/cifs/ and six bare space groups, each as .glb, .usdz and .html, plus the web profile's .glb,
 # thumbnails, the <model-viewer> example (embed/) and an index.html.
 #   bash samples/build.sh                  # uses build/sgv (build it first: bash scripts/build.sh)
 #   SGV=/path/to/sgv bash samples/build.sh --no-thumbs
@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
 sgv="${SGV:-$root/build/sgv}"
-cifs="${SGV_CIFS:-$root/../shared/data/cifs}"
+cifs="${SGV_CIFS:-$root/tests/data/cifs}"
 out="$root/samples/gallery"
 thumbs=1
 [ "${1:-}" = "--no-thumbs" ] && thumbs=0

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # One GoogleTest binary per stage folder: tests/<stage>/*.cpp -> sgv_test_<stage>.
 # Adding a test file needs no edit here.
-set(SGV_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "the project's read-only reference material")
+# Test data ship with the project (tests/data/, sources and licences beside each set).
+set(SGV_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 foreach(stage ga symmetry structure scene exporters cli)
   file(GLOB _t CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
   if(_t)
@@ -15,11 +16,20 @@ foreach(stage ga symmetry structure scene exporters cli)
       target_link_libraries(sgv_test_${stage} PRIVATE TinyGLTF::TinyGLTF)  # an independent glTF reader
     endif()
     target_compile_definitions(sgv_test_${stage} PRIVATE
-      SGV_SHARED_DIR="${SGV_SHARED_DIR}" SGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      SGV_TEST_DATA="${SGV_TEST_DATA}" SGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       SGV_BINARY="$<TARGET_FILE:sgv>")
     gtest_discover_tests(sgv_test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${stage})
   endif()
 endforeach()
+
+# node and the npm packages (scripts/install-deps.sh) drive the validator, three.js and Chromium tests. sgv itself
+# builds without them; without node those tests are registered all the same and fail, naming the missing program.
+find_program(SGV_NODE node)
+if(NOT SGV_NODE)
+  message(WARNING "sgv: node not found: the tool tests will fail (run: bash scripts/install-deps.sh)")
+  set(SGV_NODE node-not-found)
+endif()
+set(SGV_NODE_MODULES ${PROJECT_SOURCE_DIR}/node_modules)
 
 # Tests that drive real external tools (validator, Blender, Chromium, tinyusdz) register themselves in
 # tests/tools/*.cmake; each is a plain CTest test that fails if its tool is missing.

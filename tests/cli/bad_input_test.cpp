@@ -163,7 +163,7 @@ TEST(BadInput, Cifs) {
   fs::path outdir = s.dir / "out";
   fs::create_directories(cifs);
   fs::create_directories(outdir);
-  std::string real = slurp(std::string(SGV_SHARED_DIR) + "/data/cifs/NaCl_halite_COD1000041.cif");
+  std::string real = slurp(std::string(SGV_TEST_DATA) + "/cifs/NaCl_halite_COD1000041.cif");
   ASSERT_GT(real.size(), 1000u);
   std::mt19937 rng(9);
   std::string random_bytes(4096, '\0');

@@ -37,7 +37,7 @@ class CifCli : public ::testing::Test {
   std::string dir;
 };
 
-std::string cif(const std::string& f) { return std::string(SGV_SHARED_DIR) + "/data/cifs/" + f; }
+std::string cif(const std::string& f) { return std::string(SGV_TEST_DATA) + "/cifs/" + f; }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

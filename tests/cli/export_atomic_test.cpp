@@ -91,7 +91,7 @@ TEST(ExportDeterminism, SameInputSameBytes) {
   const std::vector<std::vector<std::string>> inputs = {
       {"Fd-3m"},
       {"--plane-group", "17"},
-      {"--cif", std::string(SGV_SHARED_DIR) + "/data/cifs/corundum_COD9000779.cif", "--animate", "structure"},
+      {"--cif", std::string(SGV_TEST_DATA) + "/cifs/corundum_COD9000779.cif", "--animate", "structure"},
   };
   for (const auto& f : formats)
     for (const auto& in : inputs) {

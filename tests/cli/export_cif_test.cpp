@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 nlohmann::json export_cif(const std::string& cif, const std::string& extra = "") {
   fs::path out = fs::temp_directory_path() / ("sgv_export_cif_" + std::to_string(::getpid()) + ".glb");
-  std::string cmd = std::string(SGV_BINARY) + " export --cif " + SGV_SHARED_DIR + "/data/cifs/" + cif + " " + extra +
+  std::string cmd = std::string(SGV_BINARY) + " export --cif " + SGV_TEST_DATA + "/cifs/" + cif + " " + extra +
                     " -o " + out.string() + " 2>/dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream f(out, std::ios::binary);

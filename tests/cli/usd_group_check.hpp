@@ -1,4 +1,4 @@
-// Checks an exported group's .usda against the scene contract (issue 4) as USD carries it: customLayerData.sgv
+// Checks an exported group's .usda against the scene contract (docs/scene.md) as USD carries it: customLayerData.sgv
 // has `basis` (a, b, c in scene coordinates) and `origin`; customLayerData.operations lists each operation's
 // "xyz", time range and moving prims. For each operation and each moving prim, read with the tests' own USDA
 // reader: world(end of its range) = G * world(rest), G the operation x -> W x + w mapped through basis/origin,

@@ -1,5 +1,5 @@
 // Opens sgv's HTML pages in a real browser (Debian's Chromium, headless, software WebGL through SwiftShader,
-// driven by npm playwright-core) and checks what issue 7 asks of them:
+// driven by npm playwright-core) and checks what a reader needs of them:
 //   - no request leaves the page: every request is recorded; only the page's own file:// URL, data: and blob:
 //     are allowed (with --http, the page is also served from a local static server: only the page's URL);
 //   - no console error and no uncaught exception;

@@ -1,4 +1,4 @@
-// A small hand-built GLB that follows issue 4's contract (layers as top-level nodes, scenes[0].extras.sgv,
+// A small hand-built GLB that follows the scene contract (docs/scene.md) (layers as top-level nodes, scenes[0].extras.sgv,
 // one animation per operation with extras.sgv), for testing the HTML page before and apart from the real
 // scene exporter. The group is P4 in a 1 x 1 x 1 cell: operations 1, 4+, 2, 4- about the axis 0,0,z, each
 // turning a copy of an L-shaped motif about the c axis (scene Y). Usage: node synthetic_glb.mjs OUT.glb
@@ -72,7 +72,7 @@ const materials = [
   { name: 'highlight', pbrMetallicRoughness: { baseColorFactor: [1, 0.8, 0.1, 0.6], metallicFactor: 0, roughnessFactor: 0.5 }, emissiveFactor: [0.6, 0.45, 0], alphaMode: 'BLEND' },
 ];
 const meshes = [];
-const A = 4; // cell edge in scene units; a = +X, b = -Z, c = +Y (issue 4: c up, glTF Y-up)
+const A = 4; // cell edge in scene units; a = +X, b = -Z, c = +Y (c up, glTF Y-up)
 const motif = merge([box(0.9, 0.5, -0.6, 0.5, 0.3, 0.3), box(0.9, 0.5, -1.0, 0.2, 0.3, 0.5), box(1.2, 0.9, -0.6, 0.2, 0.5, 0.2)]);
 const mMotif = addMesh('motif', motif, 0);
 const corners = []; for (const x of [0, A]) for (const y of [0, A]) for (const z of [0, -A]) corners.push(x, y, z);
@@ -117,7 +117,7 @@ const animations = ops.map((op) => {
   const channels = [{ sampler: 0, target: { node: 4, path: 'rotation' } }, { sampler: 1, target: { node: 9, path: 'scale' } }];
   if (op.turns) channels.push({ sampler: 1, target: { node: 10, path: 'scale' } });
   return {
-    name: op.ita, // issue 4: named by the ITA symbol, unique
+    name: op.ita, // named by the ITA symbol, unique
     samplers: [{ input, output, interpolation: 'LINEAR' }, { input, output: shown, interpolation: 'STEP' }],
     channels,
     extras: { sgv: { xyz: op.xyz, ita: op.ita, seitz: op.seitz, moving_nodes: [4] } },

@@ -1,4 +1,4 @@
-// Issue 6: every one of the 230 space groups exports to .usda and .usdz (`sgv export N -o DIR/N.usd?`), and
+// Every one of the 230 space groups exports to .usda and .usdz (`sgv export N -o DIR/N.usd?`), and
 // tinyusdz parses each file and composes its references without error. One process for all.
 //   node tests/js/usd_all_groups.mjs SGV_BINARY DIR [--groups 1-230|14,62,227] [--render] [-- EXTRA EXPORT ARGS...]
 // --render: also tinyusdz's render scene of each composed stage, which must hold one mesh per Mesh prim of the

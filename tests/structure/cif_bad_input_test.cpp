@@ -26,7 +26,7 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-std::string shared_cif(const std::string& f) { return read(std::string(SGV_SHARED_DIR) + "/data/cifs/" + f); }
+std::string shared_cif(const std::string& f) { return read(std::string(SGV_TEST_DATA) + "/cifs/" + f); }
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   auto p = text.find(from);

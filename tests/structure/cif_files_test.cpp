@@ -1,4 +1,4 @@
-// Every CIF in ../shared/data/cifs/: group and setting identified (checked against spglib), atoms per cell from the
+// Every CIF in tests/data/cifs/: group and setting identified (checked against spglib), atoms per cell from the
 // ITA Wyckoff multiplicities of the listed sites, the file's operations equal to the setting's, bonds plausible.
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ extern "C" {
 
 namespace {
 
-std::string cif(const std::string& f) { return std::string(SGV_SHARED_DIR) + "/data/cifs/" + f; }
+std::string cif(const std::string& f) { return std::string(SGV_TEST_DATA) + "/cifs/" + f; }
 
 struct Expected {
   const char* file;

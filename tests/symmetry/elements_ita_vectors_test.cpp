@@ -1,4 +1,4 @@
-// The 924 ITA symbol test vectors (../shared/data/ita-symop-strings/): analyze_op must print each operation's
+// The 924 ITA symbol test vectors (tests/data/ita-symop-strings/): analyze_op must print each operation's
 // symbol exactly as the International Tables do.
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ struct Vector {
 };
 
 std::vector<Vector> read_vectors() {
-  std::ifstream in(std::string(SGV_SHARED_DIR) + "/data/ita-symop-strings/ita_symop_testvectors.tsv");
+  std::ifstream in(std::string(SGV_TEST_DATA) + "/ita-symop-strings/ita_symop_testvectors.tsv");
   std::vector<Vector> out;
   std::string line;
   while (std::getline(in, line)) {

@@ -1,4 +1,4 @@
-# Blender workflow (issue 10): the add-on and the figure script, run in Debian's Blender headless.
+# Blender workflow: the add-on and the figure script, run in Debian's Blender headless.
 # A missing Blender makes these tests fail (scripts/install-deps.sh installs it); they never skip.
 find_program(SGV_BLENDER blender)
 if(NOT SGV_BLENDER)

@@ -1,4 +1,4 @@
-# Issue 5: every shared CIF exported (`sgv export --cif`) is valid for the Khronos validator (0 errors, 0
+# Every test CIF exported (`sgv export --cif`) is valid for the Khronos validator (0 errors, 0
 # warnings) and imports into Debian's Blender with the animation contract holding; one also with the whole
 # structure moved by each operation (--animate structure).
 find_program(SGV_NODE_CIF node)
@@ -10,7 +10,7 @@ if(NOT SGV_BLENDER_CIF)
   set(SGV_BLENDER_CIF blender)
 endif()
 set(_cif_out ${PROJECT_BINARY_DIR}/test-cif-exports)
-file(GLOB _cifs ${SGV_SHARED_DIR}/data/cifs/*.cif)
+file(GLOB _cifs ${SGV_TEST_DATA}/cifs/*.cif)
 set(_cif_cmd "rm -rf '${_cif_out}' && mkdir -p '${_cif_out}'")
 set(_cif_files)
 foreach(cif ${_cifs})
@@ -18,7 +18,7 @@ foreach(cif ${_cifs})
   string(APPEND _cif_cmd " && '$<TARGET_FILE:sgv>' export --cif '${cif}' -o '${_cif_out}/${stem}.glb'")
   list(APPEND _cif_files ${_cif_out}/${stem}.glb)
 endforeach()
-string(APPEND _cif_cmd " && '$<TARGET_FILE:sgv>' export --cif '${SGV_SHARED_DIR}/data/cifs/alpha-quartz_P3121_COD1526860.cif' --animate structure -o '${_cif_out}/quartz-structure.glb'")
+string(APPEND _cif_cmd " && '$<TARGET_FILE:sgv>' export --cif '${SGV_TEST_DATA}/cifs/alpha-quartz_P3121_COD1526860.cif' --animate structure -o '${_cif_out}/quartz-structure.glb'")
 list(APPEND _cif_files ${_cif_out}/quartz-structure.glb)
 add_test(NAME cif_exports_write COMMAND sh -c "${_cif_cmd}")
 set_tests_properties(cif_exports_write PROPERTIES FIXTURES_SETUP cif_exports LABELS tools)

@@ -53,7 +53,7 @@ add_test(NAME gltf_groups_write_text
 set_tests_properties(gltf_groups_write_default gltf_groups_write_web gltf_groups_write_text PROPERTIES FIXTURES_SETUP gltf_groups
                      LABELS tools)
 
-# Issue 4: all 230 groups in the default profile, 0 errors and 0 warnings (one Node process).
+# All 230 groups in the default profile, 0 errors and 0 warnings (one Node process).
 add_test(NAME gltf_groups_validator_all COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_GLTF_GROUPS}/default
                                                  --dir ${SGV_GLTF_GROUPS}/text)
 # The web-profile sample: validator, Draco decoded and compared with the default export's meshes.

@@ -1,4 +1,4 @@
-# Browser tests of the HTML pages (issue 7): Debian's Chromium driven by npm playwright-core
+# Browser tests of the HTML pages: Debian's Chromium driven by npm playwright-core
 # (tests/js/html_check.mjs), pages opened from file:// (and once from a local static server). They fail, never
 # skip, when chromium, node or the npm packages are missing. Screenshots: build/test-artifacts/html/.
 set(SGV_HTML_ARTIFACTS ${PROJECT_BINARY_DIR}/test-artifacts/html)
@@ -8,7 +8,7 @@ set(_html_check ${PROJECT_SOURCE_DIR}/tests/js/html_check.mjs)
 add_executable(sgv_html_page ${CMAKE_CURRENT_LIST_DIR}/html_page.cpp)
 target_link_libraries(sgv_html_page PRIVATE sgv_exporters)
 
-# A hand-built GLB following issue 4's contract (P4, four operations), plain and Draco-compressed.
+# A hand-built GLB following the scene contract (docs/scene.md) (P4, four operations), plain and Draco-compressed.
 add_test(NAME html_synthetic_glb
   COMMAND ${SGV_NODE} ${PROJECT_SOURCE_DIR}/tests/js/synthetic_glb.mjs ${SGV_HTML_ARTIFACTS}/synthetic.glb)
 add_test(NAME html_synthetic_draco_glb

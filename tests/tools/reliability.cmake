@@ -1,4 +1,4 @@
-# Reliability (issue 9): the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a bounded
+# Reliability: the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a bounded
 # libFuzzer run of every harness (-close_fd_mask=3: the harness's own stdout/stderr are closed, libFuzzer's and
 # the sanitizers' reports still print). scripts/test.sh builds build-asan/ and build-fuzz/ before running CTest; a
 # missing build makes these tests fail, never skip.

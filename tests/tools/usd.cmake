@@ -28,7 +28,7 @@ add_test(NAME usd_tinyusdz_rejects_dangling_reference
 set_tests_properties(usd_tinyusdz_rejects_dangling_reference PROPERTIES PASS_REGULAR_EXPRESSION "dangling.usda: tinyusdz composition error" LABELS tools)
 
 
-# Issue 6: all 230 groups through `sgv export` with every layer to .usda and .usdz, each parsed by tinyusdz and
+# All 230 groups through `sgv export` with every layer to .usda and .usdz, each parsed by tinyusdz and
 # its references composed (one Node process; a few MB per file at most since each shared mesh is written once,
 # see docs/usd.md). A spread of groups from every crystal system, the largest cubic ones included, also goes
 # through tinyusdz's render scene, which must hold a mesh for every Mesh prim of the layer.

@@ -3,7 +3,7 @@
 // into every page by to_html (exporters/html/html.cpp). No request leaves the page: the model, the code and
 // the Draco decoder all come from the page itself (base64 in <script type="application/octet-stream">).
 //
-// What it reads (issue 4's contract, docs/embedding.md):
+// What it reads (the scene contract, docs/scene.md and docs/embedding.md):
 //   scenes[0].extras.sgv      basis (a, b, c in scene coordinates), origin, legend (optional)
 //   animations[i].extras.sgv  xyz, ita, seitz (the operation's symmetry element is highlighted by the animation
 //                             itself: the scene keys a highlight node's scale)
@@ -40,7 +40,7 @@ class InlineDracoLoader extends DRACOLoader {
   }
 }
 
-// Layer order and labels as the scene writes them (issue 4: --layers); unknown layers keep their own name.
+// Layer order and labels as the scene writes them (--layers); unknown layers keep their own name.
 const LAYER_ORDER = ['cell', 'atoms', 'bonds', 'motif', 'cluster', 'vectors', 'mirrors', 'glides', 'rotations',
   'screws', 'inversions', 'rotoinversions'];
 const LAYER_LABEL = {
