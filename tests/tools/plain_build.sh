@@ -23,8 +23,15 @@ done
 export PATH="$work/bin"
 if command -v node >/dev/null 2>&1; then echo "plain_build: node is still on PATH" >&2; exit 1; fi
 cd "$work/src"
-# The plain build as the README's users type it, but only the sgv target (the tests are CTest's own build).
-cmake -S . -B build -DSGV_BUILD_BENCH=OFF >"$work/configure.log" 2>&1 || { tail -20 "$work/configure.log" >&2; exit 1; }
+# The plain build as the README's users type it, but only the sgv target (the tests and benchmarks are CTest's own
+# build, and the tests look for node to drive the tools).
+cmake -S . -B build -DSGV_BUILD_TESTS=OFF -DSGV_BUILD_BENCH=OFF >"$work/configure.log" 2>&1 ||
+  { tail -20 "$work/configure.log" >&2; exit 1; }
+# find_program also searches /usr/bin whatever PATH says: no cache entry may name node or npm.
+if grep -E '=.*/(node|nodejs|npm|npx|esbuild)$' build/CMakeCache.txt >&2; then
+  echo "plain_build: the configuration looks for node" >&2
+  exit 1
+fi
 cmake --build build -j2 --target sgv >"$work/build.log" 2>&1 || { tail -30 "$work/build.log" >&2; exit 1; }
 for ext in glb gltf usda usdz html; do
   ./build/sgv export 62 -o "$work/out/pnma.$ext"
