@@ -389,16 +389,12 @@ std::string site_symbol(const Setting& st, const std::vector<std::vector<IVec3>>
 
 // ---- derivation ----
 
-// A Wyckoff position as derived from the group, before ITA's letter and representative.
-struct WyckoffSet {
-  int multiplicity = 0;
-  int dimension = 0;
-};
-
+// A Wyckoff position as derived from the group, before ITA's letter and representative: its first flat, the
+// keys of all flats of its orbit, and the multiplicity.
 struct Derived {
-  WyckoffSet set;
   Flat flat;
   std::set<FlatKey> orbit;
+  int multiplicity = 0;
 };
 
 std::vector<Derived> derive(const std::vector<Op>& ops) {
@@ -412,8 +408,7 @@ std::vector<Derived> derive(const std::vector<Op>& ops) {
     d.flat = f;
     for (const Op& g : ops) d.orbit.insert(key_of(image(g, f)));
     done.insert(d.orbit.begin(), d.orbit.end());
-    d.set.dimension = f.dim;
-    d.set.multiplicity = static_cast<int>(ops.size() / stabiliser(f, ops).size());
+    d.multiplicity = static_cast<int>(ops.size() / stabiliser(f, ops).size());
     out.push_back(std::move(d));
     return true;
   };
@@ -426,7 +421,7 @@ std::vector<Derived> derive(const std::vector<Op>& ops) {
     for (const Flat& p : points) add(p);
   }
   std::stable_sort(out.begin(), out.end(), [](const Derived& a, const Derived& b) {
-    return std::pair(a.set.multiplicity, a.set.dimension) < std::pair(b.set.multiplicity, b.set.dimension);
+    return std::pair(a.multiplicity, a.flat.dim) < std::pair(b.multiplicity, b.flat.dim);
   });
   return out;
 }
@@ -507,8 +502,8 @@ std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vecto
     used[k] = true;
     WyckoffPosition wp;
     wp.letter = std::string(1, row->letter);
-    wp.multiplicity = derived[k].set.multiplicity;
-    wp.dimension = derived[k].set.dimension;
+    wp.multiplicity = derived[k].multiplicity;
+    wp.dimension = derived[k].flat.dim;
     wp.site_ops = stabiliser(f, ops);
     wp.site_symmetry = site_symbol(st, sets, wp.site_ops);  // oriented: for this representative
     // The points: images of the representative under G, one per class modulo the lattice and the centring,
