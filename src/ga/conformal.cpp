@@ -284,19 +284,19 @@ ImproperMotion improper_of_matrix(const Mat4& m) {
   ImproperMotion im;
   axis_angle(r, im.axis, im.angle);
   if (im.angle == 0) {
-    im.kind = ImproperMotion::Kind::Inversion;
+    im.kind = ElementKind::Inversion;
     im.point = scaled(w, 0.5);
   } else if (im.angle > std::numbers::pi - 1e-9) {
     // Reflection in n.x = d is x -> x - 2 (n.x - d) n, so w = 2 d n + glide.
-    im.kind = ImproperMotion::Kind::Mirror;
     im.angle = std::numbers::pi;
     im.axis = canonical_sign(im.axis);
     const double d = dot(w, im.axis) / 2;
     im.point = scaled(im.axis, d);
     im.glide = add(w, im.axis, -2 * d);
+    im.kind = dot(im.glide, im.glide) > 1e-12 ? ElementKind::Glide : ElementKind::Mirror;
   } else {
     // Fixed point c = -R c + w, i.e. (I + R) c = w (I + R is invertible for angle < pi): Cramer's rule.
-    im.kind = ImproperMotion::Kind::Rotoinversion;
+    im.kind = ElementKind::Rotoinversion;
     Mat3 a = r;
     for (int i = 0; i < 3; ++i) a[i][i] += 1;
     const double d = det(a);
@@ -318,7 +318,7 @@ Mat4 improper_matrix(const ImproperMotion& im, double s) {
   Mat3 lin = identity3();
   Vec3 extra{};
   const double k = 1 - 2 * s;
-  if (im.kind == ImproperMotion::Kind::Mirror) {
+  if (im.kind == ElementKind::Mirror || im.kind == ElementKind::Glide) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) lin[i][j] -= 2 * s * im.axis[i] * im.axis[j];
     extra = scaled(im.glide, s);

@@ -23,6 +23,7 @@ namespace sgv::scene::detail {
 using geom::Affine;
 using geom::M3;
 using geom::V3;
+using ga::ElementKind;
 
 namespace {
 
@@ -47,21 +48,23 @@ Channel step_visible(int node, float end) {
 // Where the operation's element is drawn while it plays, and in which layer.
 Layer layer_of(const Motion& m) {
   switch (m.kind) {
-    case MotionKind::Reflection: return geom::norm(m.glide) > 1e-6 ? Layer::Glides : Layer::Mirrors;
-    case MotionKind::Inversion: return Layer::Inversions;
-    case MotionKind::Rotoinversion: return Layer::Rotoinversions;
-    case MotionKind::Screw: return std::fabs(m.shift) > 1e-6 ? Layer::Screws : Layer::Rotations;
+    case ElementKind::Mirror: return Layer::Mirrors;
+    case ElementKind::Glide: return Layer::Glides;
+    case ElementKind::Inversion: return Layer::Inversions;
+    case ElementKind::Rotoinversion: return Layer::Rotoinversions;
+    case ElementKind::Rotation: return Layer::Rotations;
+    case ElementKind::Screw: return Layer::Screws;
   }
   return Layer::Rotations;
 }
 
 int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
-  if (m.kind == MotionKind::Screw && m.angle < 1e-6) return -1;  // translations: the moving copy shows them
+  if (ga::is_proper(m.kind) && m.angle < 1e-6) return -1;  // translations: the moving copy shows them
   Layer l = layer_of(m);
   if (!ctx.has_layer(l)) return -1;
   int parent = ctx.layer(l);
   std::array<int, 3> n = ctx.options.cells;
-  if (m.kind == MotionKind::Reflection) {
+  if (m.kind == ElementKind::Mirror || m.kind == ElementKind::Glide) {
     auto poly = clip_plane(ctx.M, ctx.origin, n, m.point, m.axis);
     if (poly.empty()) return -1;
     std::string key = "highlight plane";
@@ -75,7 +78,7 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
     return ctx.add_node("highlight " + name, parent, hidden(), mesh);
   }
   V3 p0, p1;
-  bool line = m.kind != MotionKind::Inversion;
+  bool line = m.kind != ElementKind::Inversion;
   if (line && !clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) return -1;  // misses the box
   int node = ctx.add_node("highlight " + name, parent, hidden());
   if (line) {
@@ -90,7 +93,7 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
       ctx.add_node("highlight axis " + name, node, tr, rod);
     }
   }
-  if (m.kind == MotionKind::Inversion || m.kind == MotionKind::Rotoinversion) {
+  if (m.kind == ElementKind::Inversion || m.kind == ElementKind::Rotoinversion) {
     int ball = ctx.mesh("sphere highlight", [&] { return sphere_mesh("", ctx.material("highlight"), 1.0, 12); });
     Transform tr;
     tr.translation = m.point;
@@ -104,7 +107,7 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
 // Keys s in [0, 1]: enough that no rotation segment spans 180 degrees or more (at most 90 degrees each).
 std::vector<double> key_fractions(const Motion& m) {
   int segments = 1;
-  if (m.kind == MotionKind::Screw || m.kind == MotionKind::Rotoinversion)
+  if (ga::is_proper(m.kind) || m.kind == ElementKind::Rotoinversion)
     segments = std::max(1, int(std::ceil(m.angle / (kPi / 2) - 1e-9)));
   std::vector<double> s;
   for (int i = 0; i <= segments; ++i) s.push_back(double(i) / segments);
@@ -172,10 +175,12 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
       V3 T{0, 0, 0}, S{1, 1, 1};
       double angle = 0;
       switch (m.kind) {
-        case MotionKind::Screw: T = {0, 0, m.shift * si}; angle = m.angle * si; break;
-        case MotionKind::Reflection: T = si * glide_local; S = {1, 1, 1 - 2 * si}; break;
-        case MotionKind::Inversion: S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
-        case MotionKind::Rotoinversion: angle = m.angle * si; S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
+        case ElementKind::Rotation:
+        case ElementKind::Screw: T = {0, 0, m.shift * si}; angle = m.angle * si; break;
+        case ElementKind::Mirror:
+        case ElementKind::Glide: T = si * glide_local; S = {1, 1, 1 - 2 * si}; break;
+        case ElementKind::Inversion: S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
+        case ElementKind::Rotoinversion: angle = m.angle * si; S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
       }
       Quat q = geom::quat_axis_angle({0, 0, 1}, angle);
       tr.values.insert(tr.values.end(), T.begin(), T.end());

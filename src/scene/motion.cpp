@@ -35,7 +35,7 @@ Motion motion_of(const Operation& operation, const M3& basis, const M3& P, const
   Motion m;
   if (op.is_proper()) {
     ga::Screw s = have_versor ? ga::motor_log(v) : ga::screw_of_matrix(cart);
-    m.kind = MotionKind::Screw;
+    m.kind = std::fabs(s.shift) > 1e-6 ? ga::ElementKind::Screw : ga::ElementKind::Rotation;
     m.point = point(s.point);
     m.axis = dir(s.axis);
     m.angle = s.angle;
@@ -46,11 +46,7 @@ Motion motion_of(const Operation& operation, const M3& basis, const M3& P, const
     m.axis = dir(im.axis);
     m.angle = im.angle;
     m.glide = dir(im.glide);
-    switch (im.kind) {
-      case ga::ImproperMotion::Kind::Inversion: m.kind = MotionKind::Inversion; break;
-      case ga::ImproperMotion::Kind::Mirror: m.kind = MotionKind::Reflection; break;
-      case ga::ImproperMotion::Kind::Rotoinversion: m.kind = MotionKind::Rotoinversion; break;
-    }
+    m.kind = im.kind;
   }
   if (geom::norm(m.axis) < 1e-9) m.axis = {0, 0, 1};  // identity: any axis
   m.axis = geom::normalized(m.axis);

@@ -7,10 +7,8 @@
 namespace sgv::scene::detail {
 using namespace geom;  // vector operators on std::array
 
-enum class MotionKind { Screw, Reflection, Inversion, Rotoinversion };
-
 struct Motion {
-  MotionKind kind = MotionKind::Screw;
+  ga::ElementKind kind = ga::ElementKind::Rotation;  // Screw for |shift| > 1e-6, Glide for |glide| > 1e-6
   geom::V3 point{0, 0, 0};  // on the axis / plane, or the inversion point
   geom::V3 axis{0, 0, 1};   // rotation axis (sense carries the rotation sense) or plane normal
   double angle = 0;         // radians in [0, pi]

@@ -213,6 +213,20 @@ IVec3 ita_direction_sign(IVec3 u) {
 
 std::string format_rvec(const RVec3& v) { return v[0].str() + "," + v[1].str() + "," + v[2].str(); }
 
+std::string to_string(OpType t) { return t == OpType::Reflection ? "m" : std::to_string(static_cast<int>(t)); }
+
+std::string to_string(Sense s) { return s == Sense::Plus ? "+" : (s == Sense::Minus ? "-" : ""); }
+
+std::string to_string(LocationKind k) {
+  switch (k) {
+    case LocationKind::None: return "none";
+    case LocationKind::Point: return "point";
+    case LocationKind::Line: return "line";
+    case LocationKind::Plane: return "plane";
+  }
+  return "?";
+}
+
 OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
   OpInfo info;
   info.op = op;
@@ -220,8 +234,9 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
   const int det = op.det(), tr = op.trace();
   const RVec3 w = to_rvec(op.tran);
   // 1. type and order from det and trace (ITA 1.2.2.4, table in ita-interpretation.md)
-  static constexpr const char* proper[] = {"2", "3", "4", "6", "1"};   // tr -1, 0, 1, 2, 3
-  static constexpr const char* improper[] = {"-1", "-6", "-4", "-3", "m"};  // tr -3, -2, -1, 0, 1
+  using enum OpType;
+  static constexpr OpType proper[] = {Two, Three, Four, Six, One};                  // tr -1, 0, 1, 2, 3
+  static constexpr OpType improper[] = {BarOne, BarSix, BarFour, BarThree, Reflection};  // tr -3, -2, -1, 0, 1
   static constexpr int proper_order[] = {2, 3, 4, 6, 1}, improper_order[] = {2, 6, 4, 6, 2};
   if (det == 1 && tr >= -1 && tr <= 3) {
     info.type = proper[tr + 1];
@@ -246,11 +261,11 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
       x = mat_vec(W, x);
     }
     for (auto& c : sum) c = c / Rational(info.order);
-    info.intrinsic = info.type == "1" ? w : sum;
+    info.intrinsic = info.type == One ? w : sum;
   }
 
   // 2. axis: (det W . W - I) u = 0, and 3. sense
-  if (info.type != "1" && info.type != "-1") {
+  if (info.type != One && info.type != BarOne) {
     IMat3 M = W;
     for (auto& r : M)
       for (int& v : r) v *= det;
@@ -269,7 +284,7 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) y[i] += det * W[i][j] * x[j];
       int d = u[0] * (x[1] * y[2] - x[2] * y[1]) - u[1] * (x[0] * y[2] - x[2] * y[0]) + u[2] * (x[0] * y[1] - x[1] * y[0]);
-      info.sense = d > 0 ? "+" : "-";
+      info.sense = d > 0 ? Sense::Plus : Sense::Minus;
     }
   }
 
@@ -277,15 +292,16 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
   RVec3 wl;
   for (int i = 0; i < 3; ++i) wl[i] = w[i] - info.intrinsic[i];
   Location& loc = info.location;
-  const std::string& t = info.type;
-  if (t == "1") {
+  const OpType t = info.type;
+  const std::string type = to_string(t), sense = to_string(info.sense);
+  if (t == One) {
     // identity or lattice/centring translation: no location
-  } else if (t == "-1") {
-    loc.kind = "point";
+  } else if (t == BarOne) {
+    loc.kind = LocationKind::Point;
     for (int i = 0; i < 3; ++i) loc.point[i] = w[i] / Rational(2);
     loc.text = format_rvec(loc.point);
-  } else if (t == "m") {
-    loc.kind = "plane";
+  } else if (t == Reflection) {
+    loc.kind = LocationKind::Plane;
     loc.normal = info.axis;
     int row = 0;
     while (WmI[row] == IVec3{0, 0, 0}) ++row;
@@ -316,7 +332,7 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
       info.double_glide = other && !mirror;
     }
   } else if (det == 1) {  // rotations and screw rotations: a line
-    loc.kind = "line";
+    loc.kind = LocationKind::Line;
     loc.direction = info.axis;
     std::vector<std::array<Rational, 4>> rows;
     for (int i = 0; i < 3; ++i) rows.push_back({Rational(WmI[i][0]), Rational(WmI[i][1]), Rational(WmI[i][2]), -wl[i]});
@@ -326,7 +342,7 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
     loc.point = solve(rows);
     loc.text = line_text(info.axis, loc.point);
   } else {  // -3, -4, -6: the axis through the inversion point (W - I) x = -w
-    loc.kind = "line";
+    loc.kind = LocationKind::Line;
     loc.direction = info.axis;
     std::vector<std::array<Rational, 4>> rows;
     for (int i = 0; i < 3; ++i) rows.push_back({Rational(WmI[i][0]), Rational(WmI[i][1]), Rational(WmI[i][2]), -w[i]});
@@ -336,9 +352,9 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
 
   // Seitz symbol {R|w} in ASCII: rotation part type+sense+direction, translation components
   {
-    std::string r = t;
-    if (t != "1" && t != "-1") {
-      r += info.sense;
+    std::string r = type;
+    if (t != One && t != BarOne) {
+      r += sense;
       for (int c : info.axis) r += std::to_string(c);
     }
     info.seitz = "{" + r + "|" + w[0].str() + " " + w[1].str() + " " + w[2].str() + "}";
@@ -347,20 +363,20 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
   // 6. ITA symbol, spacing as printed in ITA's symmetry-operation blocks
   bool has_intrinsic = !(info.intrinsic[0].is_zero() && info.intrinsic[1].is_zero() && info.intrinsic[2].is_zero());
   std::string vec = "(" + format_rvec(info.intrinsic) + ")";
-  if (t == "1") {
+  if (t == One) {
     info.ita = has_intrinsic ? "t " + vec : "1";
-  } else if (t == "-1") {
+  } else if (t == BarOne) {
     info.ita = "-1  " + loc.text;
-  } else if (t == "m") {
+  } else if (t == Reflection) {
     char L = info.glide;
     if (L == 'm' || L == 'a' || L == 'b' || L == 'c') info.ita = std::string(1, L) + "  " + loc.text;
     else info.ita = std::string(1, L) + " " + vec + " " + loc.text;
   } else if (det == 1) {
-    std::string head = t + info.sense;
+    std::string head = type + sense;
     if (head.size() == 1) head += ' ';
     info.ita = has_intrinsic ? head + vec + " " + loc.text : head + " " + loc.text;
   } else {
-    info.ita = t + info.sense + " " + loc.text;
+    info.ita = type + sense + " " + loc.text;
   }
   return info;
 }

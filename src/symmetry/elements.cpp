@@ -16,18 +16,6 @@ namespace sgv {
 
 using namespace detail;
 
-std::string to_string(ElementKind k) {
-  switch (k) {
-    case ElementKind::Mirror: return "mirror";
-    case ElementKind::Glide: return "glide";
-    case ElementKind::Rotation: return "rotation";
-    case ElementKind::Screw: return "screw";
-    case ElementKind::Inversion: return "inversion";
-    case ElementKind::Rotoinversion: return "rotoinversion";
-  }
-  return "?";
-}
-
 namespace {
 
 enum Category { kPlane, kRotationLine, kScrewLine, kInversionPoint, kRotoinversion };
@@ -142,9 +130,9 @@ Rational lattice_period(const IVec3& u, const std::vector<Op>& centring) {
 // Rotation angle in units of 1/12 turn for ordering 6+, 3+, 4+ ... 2 ... 4-, 3-, 6- as ITA lists them.
 int angle_key(const OpInfo& o) {
   int n = o.order;
-  if (o.type == "m" || o.type == "-1" || o.type == "2" || n <= 1) return 6;
+  if (o.type == OpType::Reflection || o.type == OpType::BarOne || o.type == OpType::Two || n <= 1) return 6;
   int a = 12 / n;
-  return o.sense == "-" ? 12 - a : a;
+  return o.sense == Sense::Minus ? 12 - a : a;
 }
 
 struct Accumulator {
@@ -193,9 +181,9 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
       return o;
     };
 
-    if (a0.type == "-1" || (op.det() < 0 && a0.type != "m")) {
+    if (a0.type == OpType::BarOne || (op.det() < 0 && a0.type != OpType::Reflection)) {
       // inversion centre or rotoinversion: the inversion point x(t) = x0 + N t; t = -(W - I) x - w over the box
-      bool inversion = a0.type == "-1";
+      bool inversion = a0.type == OpType::BarOne;
       std::vector<RVec3> ts;
       for (const auto& c : corners) {
         RVec3 y = minus_WmI(c);
@@ -226,7 +214,7 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
             }
             acc.ops.insert(with_t(t, {0, 0, 0}));
           }
-    } else if (a0.type == "m") {
+    } else if (a0.type == OpType::Reflection) {
       // plane row . x = d0 + (row . t) / 2 for t = m e_i with row_i = +-1; glide g(t) = g0 + m P e_i
       const IVec3 row = a0.location.plane_row;
       const Rational d0 = a0.location.plane_d;
@@ -349,7 +337,7 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
         int um = u[0] != 0 ? 0 : (u[1] != 0 ? 1 : 2);
         int j = 0;
         for (const auto& o : el.operations)
-          if (o.order == el.order && o.sense != "-") {
+          if (o.order == el.order && o.sense != Sense::Minus) {
             Rational s = (o.intrinsic[um] / Rational(u[um])).frac();
             Rational f = s / lambda;
             f = f - Rational(f.floor());
@@ -367,7 +355,7 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
         break;
       case kRotoinversion:
         el.kind = ElementKind::Rotoinversion;
-        el.symbol = first.type;
+        el.symbol = to_string(first.type);
         el.label = "rotoinversion " + el.symbol + " " + text;
         break;
     }

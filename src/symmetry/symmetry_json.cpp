@@ -20,10 +20,10 @@ json ivec_json(const IVec3& v) { return json::array({v[0], v[1], v[2]}); }
 }  // namespace
 
 json location_json(const Location& loc) {
-  if (loc.kind.empty()) return json{{"kind", "none"}};
-  json j{{"kind", loc.kind}, {"point", rvec_json(loc.point)}, {"text", loc.text}};
-  if (loc.kind == "line") j["direction"] = ivec_json(loc.direction);
-  if (loc.kind == "plane") {
+  if (loc.kind == LocationKind::None) return json{{"kind", to_string(loc.kind)}};
+  json j{{"kind", to_string(loc.kind)}, {"point", rvec_json(loc.point)}, {"text", loc.text}};
+  if (loc.kind == LocationKind::Line) j["direction"] = ivec_json(loc.direction);
+  if (loc.kind == LocationKind::Plane) {
     j["normal"] = ivec_json(loc.normal);
     j["equation"] = {{"row", ivec_json(loc.plane_row)}, {"d", fraction_json(loc.plane_d)}};
   }
@@ -35,9 +35,9 @@ json operation_json(const OpInfo& info) {
   j["xyz"] = info.op.wrapped().triplet();
   j["seitz"] = info.seitz;
   j["ita"] = info.ita;
-  j["type"] = info.type;
+  j["type"] = to_string(info.type);
   j["order"] = info.order;
-  j["sense"] = info.sense;
+  j["sense"] = to_string(info.sense);
   j["axis"] = info.has_axis ? ivec_json(info.axis) : json(nullptr);
   j["intrinsic"] = rvec_json(info.intrinsic);
   j["glide"] = info.glide && info.glide != 'm' ? json(std::string(1, info.glide)) : json(nullptr);
@@ -62,7 +62,8 @@ json element_json(const SymmetryElement& el) {
   j["xyz"] = xyz;
   json v = json::array();
   for (const auto& p : el.clip) v.push_back(rvec_json(p));
-  const char* kind = el.location.kind == "plane" ? "polygon" : (el.location.kind == "line" ? "segment" : "point");
+  const LocationKind lk = el.location.kind;
+  const char* kind = lk == LocationKind::Plane ? "polygon" : (lk == LocationKind::Line ? "segment" : "point");
   j["clip"] = {{"kind", kind}, {"vertices", v}};
   return j;
 }

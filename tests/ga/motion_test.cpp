@@ -140,7 +140,7 @@ TEST(Motor, ExpIsContinuousInS) {
 
 TEST(Improper, EndpointsForAllCubicAndHexagonalOperations) {
   std::mt19937 rng(23);
-  using K = ImproperMotion::Kind;
+  using K = ElementKind;
   std::map<K, int> cubic, hex;
   for (int which = 0; which < 2; ++which)
     for (const Mat3& w : which ? hexagonal_point_operations() : cubic_point_operations()) {
@@ -153,7 +153,10 @@ TEST(Improper, EndpointsForAllCubicAndHexagonalOperations) {
         expect_mat_near(motion_matrix(v, 1), m);
         expect_mat_near(improper_matrix(im, 0), to_matrix(Versor{}));
         EXPECT_NEAR(dot(im.axis, im.axis), 1, 1e-12);
-        if (im.kind == K::Mirror) {
+        if (im.angle > 3) {  // a reflection: a glide iff its square is a translation, not the identity
+          EXPECT_EQ(im.kind, max_abs_diff(matmul(m, m), to_matrix(Versor{})) > 1e-9 ? K::Glide : K::Mirror);
+        }
+        if (im.kind == K::Mirror || im.kind == K::Glide) {
           EXPECT_NEAR(dot(im.glide, im.axis), 0, 1e-12);  // the glide lies in the plane
           expect_vec_near(mat_apply(m, im.point), {im.point[0] + im.glide[0], im.point[1] + im.glide[1],
                                                    im.point[2] + im.glide[2]});
@@ -174,10 +177,10 @@ TEST(Improper, EndpointsForAllCubicAndHexagonalOperations) {
 }
 
 TEST(Improper, NamedElements) {
-  using K = ImproperMotion::Kind;
+  using K = ElementKind;
   // Glide plane x = 1/4 with glide (0, 1/2, 0): (-x + 1/2, y + 1/2, z).
   ImproperMotion g = improper_of_matrix({{{-1, 0, 0, 0.5}, {0, 1, 0, 0.5}, {0, 0, 1, 0}, {0, 0, 0, 1}}});
-  EXPECT_EQ(g.kind, K::Mirror);
+  EXPECT_EQ(g.kind, K::Glide);
   expect_vec_near(g.axis, {1, 0, 0});
   expect_vec_near(g.point, {0.25, 0, 0});
   expect_vec_near(g.glide, {0, 0.5, 0});

@@ -15,13 +15,13 @@ TEST(ElementsAnalysis, FourFoldScrewOfFd3m) {
   // Fd-3m origin 2, -y+1/4,x+1/4,z+1/4: 4+ about [001]; w_g = (1/4)(I+W+W^2+W^3)w = (0,0,1/4);
   // w_l = (1/4,1/4,0): fixed points -y+1/4 = x, x+1/4 = y -> x = 0, y = 1/4.
   OpInfo a = analyze_op(parse_triplet("-y+1/4,x+1/4,z+1/4"));
-  EXPECT_EQ(a.type, "4");
+  EXPECT_EQ(a.type, OpType::Four);
   EXPECT_EQ(a.order, 4);
-  EXPECT_EQ(a.sense, "+");
+  EXPECT_EQ(a.sense, Sense::Plus);
   EXPECT_TRUE(a.has_axis);
   EXPECT_EQ(a.axis, (IVec3{0, 0, 1}));
   EXPECT_EQ(a.intrinsic, r3(0, 0, Rational(1, 4)));
-  EXPECT_EQ(a.location.kind, "line");
+  EXPECT_EQ(a.location.kind, LocationKind::Line);
   EXPECT_EQ(a.location.point, r3(0, Rational(1, 4), 0));
   EXPECT_EQ(a.location.direction, (IVec3{0, 0, 1}));
   EXPECT_EQ(a.ita, "4+(0,0,1/4) 0,1/4,z");
@@ -30,25 +30,25 @@ TEST(ElementsAnalysis, FourFoldScrewOfFd3m) {
 
 TEST(ElementsAnalysis, InversionMirrorTranslationIdentity) {
   OpInfo inv = analyze_op(parse_triplet("-x+1/2,-y,-z+1/2"));
-  EXPECT_EQ(inv.type, "-1");
+  EXPECT_EQ(inv.type, OpType::BarOne);
   EXPECT_EQ(inv.order, 2);
   EXPECT_FALSE(inv.has_axis);
-  EXPECT_EQ(inv.location.kind, "point");
+  EXPECT_EQ(inv.location.kind, LocationKind::Point);
   EXPECT_EQ(inv.location.point, r3(Rational(1, 4), 0, Rational(1, 4)));
   EXPECT_EQ(inv.seitz, "{-1|1/2 0 1/2}");
 
   OpInfo m = analyze_op(parse_triplet("x,-y+1/2,z"));
-  EXPECT_EQ(m.type, "m");
+  EXPECT_EQ(m.type, OpType::Reflection);
   EXPECT_EQ(m.glide, 'm');
   EXPECT_EQ(m.axis, (IVec3{0, 1, 0}));  // the associated 2-fold
-  EXPECT_EQ(m.location.kind, "plane");
+  EXPECT_EQ(m.location.kind, LocationKind::Plane);
   EXPECT_EQ(m.location.normal, (IVec3{0, 1, 0}));
   EXPECT_EQ(m.location.point, r3(0, Rational(1, 4), 0));
   EXPECT_EQ(m.seitz, "{m010|0 1/2 0}");
 
   OpInfo t = analyze_op(parse_triplet("x+1/2,y+1/2,z"));
-  EXPECT_EQ(t.type, "1");
-  EXPECT_TRUE(t.location.kind.empty());
+  EXPECT_EQ(t.type, OpType::One);
+  EXPECT_EQ(t.location.kind, LocationKind::None);
   EXPECT_EQ(t.intrinsic, r3(Rational(1, 2), Rational(1, 2), 0));
   EXPECT_EQ(t.ita, "t (1/2,1/2,0)");
   EXPECT_EQ(analyze_op(Op::identity()).ita, "1");
@@ -58,15 +58,15 @@ TEST(ElementsAnalysis, InversionMirrorTranslationIdentity) {
 TEST(ElementsAnalysis, RotoinversionKeepsInversionPoint) {
   // I-42d style -4+: y+1/2,-x+1/2,-z+1/2 (W - I)x = -w: x = 1/2, y = 0, z = 1/4
   OpInfo a = analyze_op(parse_triplet("y+1/2,-x+1/2,-z+1/2"));
-  EXPECT_EQ(a.type, "-4");
+  EXPECT_EQ(a.type, OpType::BarFour);
   EXPECT_EQ(a.order, 4);
-  EXPECT_EQ(a.sense, "+");
+  EXPECT_EQ(a.sense, Sense::Plus);
   EXPECT_EQ(a.axis, (IVec3{0, 0, 1}));
   EXPECT_EQ(a.location.point, r3(Rational(1, 2), 0, Rational(1, 4)));
   EXPECT_EQ(a.intrinsic, r3(0, 0, 0));
   // -3 along ITA's [-11-1] direction (cubic 3-fold convention)
   OpInfo b = analyze_op(parse_triplet("-z,x,y"));
-  EXPECT_EQ(b.type, "-3");
+  EXPECT_EQ(b.type, OpType::BarThree);
   EXPECT_EQ(b.order, 6);
   EXPECT_EQ(b.axis, (IVec3{-1, 1, -1}));
 }
@@ -75,7 +75,7 @@ TEST(ElementsAnalysis, ExactScrewPartsFinerThanOneTwentyFourth) {
   // P3_1 with a translation of 1/24 along x: the screw part is (1/3)(I+W+W^2)w, finer than 1/24.
   Op op = parse_triplet("-y+1/24,x-y,z+1/3");
   OpInfo a = analyze_op(op);
-  EXPECT_EQ(a.type, "3");
+  EXPECT_EQ(a.type, OpType::Three);
   EXPECT_EQ(a.intrinsic, r3(0, 0, Rational(1, 3)));
   // the location solves exactly: fixed point of (W, w_l) with w_l = (1/24, 0, 0)
   RVec3 p = a.location.point;

@@ -233,7 +233,7 @@ TEST(ElementsEnumeration, EveryOperationOnAnElementAndElementsInvariant) {
           RVec3 y = to_rvec(o.op.tran);
           for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) y[i] += Rational(o.op.rot[i][j]) * x[j];
-          if (e.location.kind == "plane") {
+          if (e.location.kind == LocationKind::Plane) {
             const IVec3& r = e.location.plane_row;
             EXPECT_EQ(Rational(r[0]) * y[0] + Rational(r[1]) * y[1] + Rational(r[2]) * y[2], e.location.plane_d)
                 << e.label;
@@ -295,10 +295,10 @@ TEST(ElementsEnumeration, AllSettingsAnalyseAndEnumerate) {
       };
       RVec3 wl;
       for (int i = 0; i < 3; ++i) wl[i] = w[i] - a.intrinsic[i];
-      if (a.location.kind == "line" && op.det() > 0) {
+      if (a.location.kind == LocationKind::Line && op.det() > 0) {
         EXPECT_EQ(apply(a.location.point, wl), a.location.point) << hall << " " << op.triplet();
-      } else if (!a.location.kind.empty()) {  // planes, -1 and the inversion points of -3, -4, -6
-        EXPECT_EQ(apply(a.location.point, a.location.kind == "plane" ? wl : w), a.location.point)
+      } else if (a.location.kind != LocationKind::None) {  // planes, -1 and the inversion points of -3, -4, -6
+        EXPECT_EQ(apply(a.location.point, a.location.kind == LocationKind::Plane ? wl : w), a.location.point)
             << hall << " " << op.triplet();
       }
       EXPECT_EQ(apply(a.intrinsic, RVec3{}), a.intrinsic) << hall << " " << op.triplet();

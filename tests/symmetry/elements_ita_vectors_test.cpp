@@ -1,5 +1,6 @@
 // The 924 ITA symbol test vectors (../shared/data/ita-symop-strings/): analyze_op must print each operation's
-// symbol exactly as the International Tables do.
+// symbol exactly as the International Tables do; its type, sense and location kind must be ITA's, spelled as
+// ITA spells them, for these and for every operation of the 530 settings as spglib lists them.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "sgv/symmetry/element.hpp"
+#include "spglib_support.hpp"
 
 namespace sgv {
 namespace {
@@ -66,6 +68,101 @@ TEST(ElementsItaVectors, AllAgreeExceptDocumented) {
     }
   }
   std::printf("ITA vectors: %d of %zu agree, %d documented disagreements\n", agree, vectors.size(), documented);
+}
+
+// ITA 2016 Table 1.2.2.1: the type of a rotation part as ITA spells it, with det W, tr W and the order.
+struct TypeRow {
+  const char* ita;
+  OpType type;
+  int det, trace, order;
+  bool sense;  // a sense of rotation is part of the symbol
+};
+constexpr TypeRow kTypes[] = {
+    {"1", OpType::One, 1, 3, 1, false},       {"2", OpType::Two, 1, -1, 2, false},
+    {"3", OpType::Three, 1, 0, 3, true},      {"4", OpType::Four, 1, 1, 4, true},
+    {"6", OpType::Six, 1, 2, 6, true},        {"-1", OpType::BarOne, -1, -3, 2, false},
+    {"m", OpType::Reflection, -1, 1, 2, false}, {"-3", OpType::BarThree, -1, 0, 6, true},
+    {"-4", OpType::BarFour, -1, -1, 4, true}, {"-6", OpType::BarSix, -1, -2, 6, true},
+};
+const TypeRow* row_of(OpType t) {
+  for (const auto& r : kTypes)
+    if (r.type == t) return &r;
+  return nullptr;
+}
+const TypeRow* row_of(const std::string& ita) {
+  for (const auto& r : kTypes)
+    if (ita == r.ita) return &r;
+  return nullptr;
+}
+
+TEST(ElementsItaVectors, VocabularySpelledAsIta) {
+  for (const auto& r : kTypes) {
+    EXPECT_EQ(to_string(r.type), r.ita);
+    EXPECT_EQ(row_of(to_string(r.type)), &r);  // to_string is one-to-one: the spelling round-trips
+  }
+  EXPECT_EQ(to_string(Sense::None), "");
+  EXPECT_EQ(to_string(Sense::Plus), "+");
+  EXPECT_EQ(to_string(Sense::Minus), "-");
+  // The JSON location kinds (docs/symmetry-elements.md).
+  EXPECT_EQ(to_string(LocationKind::None), "none");
+  EXPECT_EQ(to_string(LocationKind::Point), "point");
+  EXPECT_EQ(to_string(LocationKind::Line), "line");
+  EXPECT_EQ(to_string(LocationKind::Plane), "plane");
+}
+
+// The head of ITA's symbol: "4+(0,0,1/4) 0,0,z" -> type "4", sense "+"; "t (1/2,1/2,0)" and glides a, b, c,
+// n, d, g, e -> types 1 and m.
+TEST(ElementsItaVectors, TypeAndSenseAsInTheSymbols) {
+  int checked = 0;
+  for (const auto& v : read_vectors()) {
+    std::string head = v.ita.substr(0, v.ita.find_first_of(" ("));
+    std::string type = head, sense;
+    if (head == "t") type = "1";
+    else if (head.size() == 1 && std::string("abcndgem").find(head) != std::string::npos) type = "m";
+    else if (head.back() == '+' || head.back() == '-') type = head.substr(0, head.size() - 1), sense = head.back();
+    const TypeRow* row = row_of(type);
+    ASSERT_NE(row, nullptr) << v.ita;
+    OpInfo info = analyze_op(parse_triplet(v.xyz));
+    EXPECT_EQ(info.type, row->type) << v.number << " " << v.xyz;
+    EXPECT_EQ(to_string(info.sense), sense) << v.number << " " << v.xyz;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 924);
+}
+
+// Every operation of the 530 settings (spglib's general positions, not ours): the type's spelling is one of
+// ITA's and agrees with det, trace and order of W; a sense exactly for 3, 4, 6, -3, -4, -6, and the inverse
+// of such an operation has the other sense; the location kind follows the type.
+TEST(ElementsItaVectors, EveryOperationOfThe530Settings) {
+  int ops = 0;
+  std::map<std::string, int> per_type;
+  for (int h = 1; h <= 530; ++h)
+    for (const Op& op : test::spglib_op_list(h)) {
+      const OpInfo info = analyze_op(op);
+      const TypeRow* row = row_of(to_string(info.type));
+      ASSERT_NE(row, nullptr) << h << " " << op.triplet();
+      EXPECT_EQ(row, row_of(info.type));
+      EXPECT_EQ(op.det(), row->det) << h << " " << op.triplet();
+      EXPECT_EQ(op.trace(), row->trace) << h << " " << op.triplet();
+      EXPECT_EQ(info.order, row->order) << h << " " << op.triplet();
+      EXPECT_EQ(info.sense != Sense::None, row->sense) << h << " " << op.triplet();
+      if (row->sense) {
+        const OpInfo inv = analyze_op(op.inverse());
+        EXPECT_EQ(inv.type, info.type);
+        EXPECT_NE(inv.sense, info.sense) << h << " " << op.triplet();
+      }
+      const std::string t = row->ita;
+      const LocationKind want = t == "1"    ? LocationKind::None
+                                : t == "-1" ? LocationKind::Point
+                                : t == "m"  ? LocationKind::Plane
+                                            : LocationKind::Line;
+      EXPECT_EQ(info.location.kind, want) << h << " " << op.triplet();
+      ++per_type[t];
+      ++ops;
+    }
+  EXPECT_EQ(ops, 7388);
+  EXPECT_EQ(per_type.size(), 10u);  // every type occurs
+  std::printf("%d operations of the 530 settings\n", ops);
 }
 
 }  // namespace

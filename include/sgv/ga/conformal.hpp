@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "sgv/ga/element_kind.hpp"
 #include "sgv/ga/multivector.hpp"
 
 namespace sgv::ga {
@@ -78,26 +79,26 @@ Mat4 screw_matrix(const Screw& screw, double s = 1.0);  // to_matrix(motor_exp(s
 // An improper isometry x -> W x + w (det W = -1) as an animation passes "through" its element. W = -R(axis, angle)
 // with R a rotation, angle in [0, pi]:
 //   angle = 0:      Inversion through `point` (W = -1); animate a uniform scale 1 -> -1 about `point`.
-//   angle = pi:     Mirror: reflection in the plane through `point` with unit normal `axis`, followed by `glide`
-//                   (in the plane); animate a scale 1 -> -1 along `axis` about the plane, plus s * glide.
+//   angle = pi:     Mirror or Glide (|glide| > 1e-6): reflection in the plane through `point` with unit normal
+//                   `axis`, followed by `glide` (in the plane); animate a scale 1 -> -1 along `axis` about the
+//                   plane, plus s * glide.
 //   otherwise:      Rotoinversion: rotation by `angle` about the axis through `point`, then inversion through
 //                   `point` (ITA's -n has angle 2pi/n: -3 120 deg, -4 90 deg, -6 60 deg); animate rotation by
 //                   s * angle together with the uniform scale 1 -> -1 about `point`.
 // `point` is the fixed point (inversion, rotoinversion) or the foot of the perpendicular from the origin on the
 // mirror plane. Axis sign as for Screw.
 struct ImproperMotion {
-  enum class Kind { Inversion, Mirror, Rotoinversion };
-  Kind kind = Kind::Inversion;
+  ElementKind kind = ElementKind::Inversion;  // Inversion, Mirror, Glide or Rotoinversion
   Vec3 point{};
   Vec3 axis{0, 0, 1};
   double angle = 0;
-  Vec3 glide{};  // Mirror only
+  Vec3 glide{};  // Mirror and Glide only
 };
 ImproperMotion improper_decompose(const Versor& odd);  // throws std::invalid_argument for even versors
 ImproperMotion improper_of_matrix(const Mat4& improper);
 // The pose at s in [0,1]: the identity at s = 0 and the isometry at s = 1; at s = 1/2 the scale passes 0.
 // Linear part (1 - 2s) R(axis, s angle) about `point` (inversion, rotoinversion), or
-// 1 - 2s axis axis^T about the plane plus s glide (mirror).
+// 1 - 2s axis axis^T about the plane plus s glide (mirror, glide).
 Mat4 improper_matrix(const ImproperMotion& m, double s = 1.0);
 // The animation pose of any versor at s: screw_matrix(motor_log) for even, improper_matrix for odd versors.
 Mat4 motion_matrix(const Versor& v, double s);

@@ -6,12 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "sgv/ga/element_kind.hpp"
 #include "sgv/symmetry/element.hpp"
 
 namespace sgv {
 
-enum class ElementKind { Mirror, Glide, Rotation, Screw, Inversion, Rotoinversion };
-std::string to_string(ElementKind);  // "mirror", "glide", "rotation", "screw", "inversion", "rotoinversion"
+// Mirror, Glide, Rotation, Screw, Inversion, Rotoinversion; to_string gives "mirror", "glide", ...
+using ga::ElementKind;
 
 // Cells lo..hi in fractional coordinates, closed: {0,0,0}..{1,1,1} is one cell, {0,0,0}..{2,2,1} four.
 struct Box {
