@@ -1,4 +1,4 @@
-// The 924 ITA symbol test vectors (../shared/data/ita-symop-strings/): analyze_op must print each operation's
+// The 924 ITA symbol test vectors (tests/data/ita-symop-strings/): analyze_op must print each operation's
 // symbol exactly as the International Tables do; its type, sense and location kind must be ITA's, spelled as
 // ITA spells them, for these and for every operation of the 530 settings as spglib lists them.
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ struct Vector {
 };
 
 std::vector<Vector> read_vectors() {
-  std::ifstream in(std::string(SGV_SHARED_DIR) + "/data/ita-symop-strings/ita_symop_testvectors.tsv");
+  std::ifstream in(std::string(SGV_TEST_DATA) + "/ita-symop-strings/ita_symop_testvectors.tsv");
   std::vector<Vector> out;
   std::string line;
   while (std::getline(in, line)) {
