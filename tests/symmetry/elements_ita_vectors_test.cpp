@@ -151,13 +151,13 @@ TEST(ElementsItaVectors, EveryOperationOfThe530Settings) {
         EXPECT_EQ(inv.type, info.type);
         EXPECT_NE(inv.sense, info.sense) << h << " " << op.triplet();
       }
-      const std::string t = row->ita;
-      const LocationKind want = t == "1"    ? LocationKind::None
-                                : t == "-1" ? LocationKind::Point
-                                : t == "m"  ? LocationKind::Plane
-                                            : LocationKind::Line;
+      const OpType t = row->type;
+      const LocationKind want = t == OpType::One          ? LocationKind::None
+                                : t == OpType::BarOne     ? LocationKind::Point
+                                : t == OpType::Reflection ? LocationKind::Plane
+                                                          : LocationKind::Line;
       EXPECT_EQ(info.location.kind, want) << h << " " << op.triplet();
-      ++per_type[t];
+      ++per_type[row->ita];
       ++ops;
     }
   EXPECT_EQ(ops, 7388);
