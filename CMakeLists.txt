@@ -35,7 +35,6 @@ endif()
 # --- dependencies: Debian 12 packages (scripts/install-deps.sh) ---
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPGLIB REQUIRED IMPORTED_TARGET spglib)
-find_package(TinyGLTF REQUIRED)          # TinyGLTF::TinyGLTF (shared; no TINYGLTF_IMPLEMENTATION)
 find_package(draco REQUIRED)             # draco::draco
 find_package(OpenMesh REQUIRED)          # OpenMeshCore
 find_package(CLI11 REQUIRED)             # CLI11::CLI11
@@ -57,8 +56,9 @@ endfunction()
 
 sgv_library(sgv_ga src/ga)
 sgv_library(sgv_symmetry src/symmetry)
-target_link_libraries(sgv_symmetry PUBLIC sgv_ga PRIVATE PkgConfig::SPGLIB)
-target_include_directories(sgv_symmetry PRIVATE ${GEMMI_INCLUDE_DIR})
+# The symmetry stage reads its committed tables (src/symmetry/*.inc), not spglib or gemmi; symmetry_json.hpp
+# hands out nlohmann::json.
+target_link_libraries(sgv_symmetry PUBLIC sgv_ga nlohmann_json::nlohmann_json)
 sgv_library(sgv_structure src/structure)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # gemmi 0.5.7's cifdoc.hpp uses std::vector<Item> while Item is incomplete, which clang 14 refuses in C++20
@@ -72,7 +72,7 @@ target_link_libraries(sgv_scene PUBLIC sgv_structure OpenMeshCore)
 sgv_library(sgv_exporters exporters)
 # The exporter writes glTF JSON itself (exporters/gltf/json_writer.hpp, docs/performance.md); tinygltf reads the
 # files back in the tests (tests/exporters/gltf_tinygltf_read_test.cpp), so sgv itself does not load it.
-target_link_libraries(sgv_exporters PUBLIC draco::draco nlohmann_json::nlohmann_json)
+target_link_libraries(sgv_exporters PUBLIC sgv_scene PRIVATE draco::draco)  # no public header names draco
 target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
 include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild) into sgv_exporters
 
@@ -80,7 +80,7 @@ include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild)
 file(GLOB _cli_src CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM _cli_src ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
 add_library(sgv_cli STATIC ${_cli_src})
-target_link_libraries(sgv_cli PUBLIC sgv_scene sgv_exporters CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sgv_cli PUBLIC sgv_scene sgv_exporters CLI11::CLI11)
 target_include_directories(sgv_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
 target_compile_definitions(sgv_cli PRIVATE SGV_VERSION="${PROJECT_VERSION}")
 add_executable(sgv src/cli/main.cpp)

@@ -1,16 +1,25 @@
 find_package(GTest REQUIRED)
+find_package(TinyGLTF REQUIRED)  # TinyGLTF::TinyGLTF (shared; no TINYGLTF_IMPLEMENTATION): the exporters' tests only
 include(GoogleTest)
 
-# One GoogleTest binary per stage folder: tests/<stage>/*.cpp -> sgv_test_<stage>.
-# Adding a test file needs no edit here.
+# One GoogleTest binary per stage folder: tests/<stage>/*.cpp -> sgv_test_<stage>, linked to its stage's library
+# (which brings the stages before it). Adding a test file needs no edit here.
 set(SGV_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "the project's read-only reference material")
+set(_lib_ga sgv_ga)
+set(_lib_symmetry sgv_symmetry)
+set(_lib_structure sgv_structure)
+set(_lib_scene sgv_scene)
+set(_lib_exporters sgv_exporters)
+set(_lib_cli sgv_cli)  # sgv::cli::run in process; the process tests run SGV_BINARY
 foreach(stage ga symmetry structure scene exporters cli)
   file(GLOB _t CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
   if(_t)
     add_executable(sgv_test_${stage} ${_t})
-    target_link_libraries(sgv_test_${stage} PRIVATE sgv_scene sgv_exporters GTest::gtest GTest::gtest_main
-                          PkgConfig::SPGLIB nlohmann_json::nlohmann_json)
-    target_include_directories(sgv_test_${stage} PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+    target_link_libraries(sgv_test_${stage} PRIVATE ${_lib_${stage}} GTest::gtest GTest::gtest_main
+                          nlohmann_json::nlohmann_json)
+    if(stage MATCHES "^(symmetry|structure|scene|cli)$")
+      target_link_libraries(sgv_test_${stage} PRIVATE PkgConfig::SPGLIB)  # the independent reference data
+    endif()
     if(stage STREQUAL exporters)
       target_link_libraries(sgv_test_${stage} PRIVATE TinyGLTF::TinyGLTF)  # an independent glTF reader
     endif()

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -14,13 +13,7 @@
 #include "sgv/scene/build.hpp"
 #include "sgv/structure/bonds.hpp"
 #include "sgv/structure/structure.hpp"
-#include "sgv/symmetry/plane_group.hpp"
-#include "sgv/symmetry/point_group.hpp"
-#include "sgv/symmetry/space_group.hpp"
-#if __has_include("gltf/gltf_exporter.hpp")
 #include "gltf/gltf_exporter.hpp"
-#define SGV_HAVE_GLTF 1
-#endif
 #include "html/html.hpp"
 #include "usd/usd.hpp"
 
@@ -35,7 +28,6 @@ struct WriteSettings {
 };
 using Writer = void (*)(const scene::Scene&, const std::string& path, const WriteSettings&);
 
-#ifdef SGV_HAVE_GLTF
 exporters::GltfOptions gltf_options(const WriteSettings& w) {
   exporters::GltfOptions o = exporters::gltf_profile(w.profile);
   o.draco = o.draco || w.draco;
@@ -52,7 +44,6 @@ void write_html_file(const scene::Scene& s, const std::string& path, const Write
 void write_gltf_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
   exporters::write_gltf(s, path, gltf_options(w));
 }
-#endif
 
 void write_usd_file(const scene::Scene& s, const std::string& path, const WriteSettings&) {
   exporters::write_usd(s, path);
@@ -64,26 +55,18 @@ struct Format {
 };
 // The dispatch table: output extension -> writer.
 const Format kFormats[] = {
-#ifdef SGV_HAVE_GLTF
-    {".glb", write_gltf_file},
-    {".gltf", write_gltf_file},
-    {".html", write_html_file},
-#endif
-    {".usda", write_usd_file},
-    {".usdz", write_usd_file},
-    {nullptr, nullptr},
+    {".glb", write_gltf_file}, {".gltf", write_gltf_file}, {".html", write_html_file},
+    {".usda", write_usd_file}, {".usdz", write_usd_file},
 };
 
 Writer writer_for(const std::string& path) {
   std::string ext = exporters::extension_of(path);
   std::string known;
   for (const auto& f : kFormats) {
-    if (!f.extension) break;
     if (ext == f.extension) return f.write;
     known += (known.empty() ? "" : ", ") + std::string(f.extension);
   }
-  throw UserError("unknown output extension '" + ext + "' for '" + path + "' (known: " +
-                  (known.empty() ? "none yet" : known) + ")");
+  throw UserError("unknown output extension '" + ext + "' for '" + path + "' (known: " + known + ")");
 }
 
 void check_directory(const std::string& path) {
@@ -132,17 +115,16 @@ std::array<int, 3> parse_cells(const std::string& text) {
 }
 
 struct Opts {
-  std::string group, point_group, cif, out, cells, layers, profile = "default", animate = "general";
-  int hall = 0, plane_group = 0;
+  GroupArgs group;
+  std::string cif, out, cells, layers, profile = "default", animate = "general";
   std::string block;
   bool draco = false, instancing = false, quantize = false, one_cell = false, no_bonds = false;
   double bond_factor = 1.15;
   double seconds = 2.0;
 };
 
-void run_export(const Opts& o) {
+void run_export(const Opts& o, Streams io) {
   // 1. Everything that can be checked without work.
-  if (o.out.empty()) throw UserError("export needs -o OUT (.glb or .gltf)");
   Writer write = writer_for(o.out);
   check_directory(o.out);
   scene::SceneOptions so;
@@ -155,9 +137,7 @@ void run_export(const Opts& o) {
   else if (o.animate != "general") throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
   if (o.profile != "default" && o.profile != "web")
     throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
-  int sources = !o.group.empty() + (o.hall != 0) + !o.point_group.empty() + (o.plane_group != 0);
-  if (sources > 1) throw UserError("give one of GROUP, --hall, --point-group, --plane-group");
-  if (sources == 0 && o.cif.empty()) throw UserError("export needs a GROUP, --hall N, --point-group, --plane-group or --cif");
+  const std::optional<GroupSpec> spec = group_spec_of(o.group, !o.cif.empty());
   if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
   if (!o.block.empty() && o.cif.empty()) throw UserError("--block needs --cif FILE");
   if (so.animate == scene::AnimateWhat::Structure && o.cif.empty())
@@ -169,25 +149,16 @@ void run_export(const Opts& o) {
   std::unique_ptr<Structure> cif_structure;
   if (!o.cif.empty()) {
     Structure s = load_structure(o.cif, o.block);
-    for (const auto& w : s.warnings) std::fprintf(stderr, "sgv: warning: %s\n", w.c_str());
-    if (sources > 0) throw UserError("--cif gives the group; do not also give GROUP, --hall or another group");
+    for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
     g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
     structure = std::make_unique<scene::StructureInput>();
     structure->name = s.name;
     for (const auto& a : s.atoms) structure->atoms.push_back({a.element, a.label, a.fract, a.occupancy});
     cif_structure = std::make_unique<Structure>(std::move(s));
-  } else if (!o.group.empty()) {
-    g = make_space_group(find_hall_number(o.group));
-  } else if (o.hall != 0) {
-    if (o.hall < 1 || o.hall > 530) throw UserError("--hall must be 1..530 (got " + std::to_string(o.hall) + ")");
-    g = make_space_group(o.hall);
-  } else if (!o.point_group.empty()) {
-    g = scene::point_group_as_space_group(make_point_group(o.point_group));
-    so.kind = scene::GroupKind::Point;
   } else {
-    so.kind = scene::GroupKind::Plane;
-    if (o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
-    g = scene::plane_group_as_space_group(make_plane_group(o.plane_group));
+    g = make_group(*spec);
+    so.kind = spec->kind;
+    if (so.kind == GroupKind::Plane && o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
   }
   scene::check_scene_options(g, so, structure.get());  // refuses a block too large, before any layout
   if (cif_structure) {
@@ -217,14 +188,11 @@ void run_export(const Opts& o) {
 
 }  // namespace
 
-void add_export_command(CLI::App& app, bool execute) {
+void add_export_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand(
       "export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html)");
   auto o = std::make_shared<Opts>();
-  sub->add_option("group", o->group, "space group: number, 227:1, Fd-3m, 'F d -3 m', a Hall or geometric symbol");
-  sub->add_option("--hall", o->hall, "space-group setting by Hall number 1..530");
-  sub->add_option("--point-group", o->point_group, "a crystallographic point group (HM or geometric symbol)");
-  sub->add_option("--plane-group", o->plane_group, "a plane group 1..17");
+  add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
   sub->add_option("-o,--output", o->out, "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
@@ -242,13 +210,8 @@ void add_export_command(CLI::App& app, bool execute) {
   sub->add_flag("--quantize", o->quantize, "KHR_mesh_quantization");
   sub->add_option("--animate", o->animate, "general (a copy of the general element) or structure");
   sub->add_option("--seconds", o->seconds, "seconds per operation (default 2)");
-  sub->callback([o, execute] {
-    if (!execute) return;
-    try {
-      run_export(*o);
-    } catch (const std::invalid_argument& e) {
-      throw UserError(e.what());
-    }
+  sub->callback([o, io, execute] {
+    if (execute) run_export(*o, io);
   });
 }
 

@@ -11,7 +11,7 @@
 namespace sgv::cli {
 
 namespace {
-void print_list(bool json) {
+std::string list_text(bool json) {
   std::string out;
   if (json) {
     nlohmann::ordered_json a = nlohmann::ordered_json::array();  // keys in the documented order
@@ -36,16 +36,16 @@ void print_list(bool json) {
     for (const Setting& s : all_settings())
       row(std::to_string(s.number), std::to_string(s.hall_number), s.hm, s.hall, geometric_symbol(s.hall_number));
   }
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  return out;
 }
 }  // namespace
 
-void add_list_command(CLI::App& app, bool execute) {
+void add_list_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand("list", "list all 530 space-group settings (ITA / spglib Hall numbers)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print a JSON array of {number, hall_number, hm, hall, geometric_symbol}");
-  sub->callback([json, execute] {
-    if (execute) print_list(*json);
+  sub->callback([json, io, execute] {
+    if (execute) *io.out << list_text(*json);
   });
 }
 

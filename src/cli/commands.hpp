@@ -1,19 +1,42 @@
 // The CLI only wires stages together: each subcommand registers itself on the app and runs through the
-// library. Errors are exceptions with a one-line message; main() prints it and exits non-zero.
+// library. Errors are exceptions with a one-line message; run() prints it and returns non-zero.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "sgv/symmetry/group_spec.hpp"
 
 namespace sgv::cli {
 
+// Where a command writes: its result (stdout in main) and its warnings (stderr in main).
+struct Streams {
+  std::ostream* out;
+  std::ostream* err;
+};
+
 // Each adds its subcommand (options and callback) to `app`. With execute = false the callback does nothing
 // (parsing and option conversion only, for the command-line fuzz harness); the options stay owned by it.
-void add_list_command(CLI::App& app, bool execute = true);
-void add_info_command(CLI::App& app, bool execute = true);
-void add_export_command(CLI::App& app, bool execute = true);
+void add_list_command(CLI::App& app, Streams io, bool execute = true);
+void add_info_command(CLI::App& app, Streams io, bool execute = true);
+void add_export_command(CLI::App& app, Streams io, bool execute = true);
 
-// Thrown for bad input: main prints "sgv: <what>" and exits with 1.
+// Thrown for bad input: run() prints "sgv: <what>" and returns 1.
 struct UserError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The group options of every command that takes a group (GROUP, --hall, --point-group, --plane-group), registered
+// and read in one place so that `info` and `export` accept the same arguments and refuse the same ones alike.
+struct GroupArgs {
+  std::string group, point_group, plane_group;
+  int hall = 0;
+  CLI::Option *group_option = nullptr, *hall_option = nullptr, *point_option = nullptr, *plane_option = nullptr;
+};
+void add_group_options(CLI::App& sub, GroupArgs& args);
+// The group the options name, or none when the command reads `--cif` instead (`cif_given`). Throws UserError
+// unless exactly one of them is given, std::invalid_argument for a group that does not parse.
+std::optional<GroupSpec> group_spec_of(const GroupArgs& args, bool cif_given);
 
 }  // namespace sgv::cli

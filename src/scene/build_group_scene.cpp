@@ -615,9 +615,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   }
   sgv["basis"] = basis;
   sgv["origin"] = {ctx.origin[0], ctx.origin[1], ctx.origin[2]};
-  sgv["kind"] = options.kind == GroupKind::Point   ? "point group"
-                : options.kind == GroupKind::Plane ? "plane group"
-                                                   : "space group";
+  sgv["kind"] = to_string(options.kind);
   sgv["number"] = group.setting.number;  // within its kind: 1..230, 1..17 or 1..32
   sgv["hall_number"] = group.setting.hall_number;
   sgv["hm"] = group.setting.hm;

@@ -73,11 +73,6 @@ std::string point_group_hm_of_geometric(std::string_view g) {
   throw std::invalid_argument("unknown geometric point-group symbol '" + std::string(g) +
                               "': expected one of the 32, e.g. 43, 4~3~, (42)~, 1~");
 }
-std::string point_group_geometric_of_hm(std::string_view hm) {
-  for (const ClassRow& c : kClasses)
-    if (hm == c.hm) return c.geometric;
-  throw std::invalid_argument("unknown point group '" + std::string(hm) + "': expected e.g. m-3m, 4/mmm, -42m, 2/m");
-}
 
 PointGroup make_point_group(std::string_view name) {
   const std::string key = squash(name);

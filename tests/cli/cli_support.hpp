@@ -1,5 +1,7 @@
-// The CLI tests run the real binary (SGV_BINARY) as a user would: files in and out, a scratch directory, one run
-// with its exit and its captured stdout and stderr.
+// The CLI tests run the command line as a user would: files in and out, a scratch directory, one run with its exit
+// status and its captured stdout and stderr. run_sgv calls sgv::cli::run in this process (src/cli/run.hpp, the
+// function main() calls) with string streams; run_sgv_process runs the real binary (SGV_BINARY) through the shell,
+// for what only a process shows: exit statuses, signals, what reaches the file descriptors.
 #pragma once
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -8,8 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "run.hpp"
 
 namespace sgv::cli_test {
 
@@ -29,6 +35,41 @@ inline std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
+// The words of shell text as sh would split them (POSIX 2.2 quoting: '...' literal, "..." with \" \\ \$ \`,
+// a backslash outside quotes escapes the next character); no expansions. Throws on an unterminated quote.
+inline std::vector<std::string> shell_words(const std::string& text) {
+  std::vector<std::string> words;
+  std::string w;
+  bool in_word = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\n') {
+      if (in_word) words.push_back(w), w.clear(), in_word = false;
+      continue;
+    }
+    in_word = true;
+    if (c == '\'') {
+      const size_t end = text.find('\'', i + 1);
+      if (end == std::string::npos) throw std::invalid_argument("unterminated ' in " + text);
+      w += text.substr(i + 1, end - i - 1);
+      i = end;
+    } else if (c == '"') {
+      for (++i;; ++i) {
+        if (i >= text.size()) throw std::invalid_argument("unterminated \" in " + text);
+        if (text[i] == '"') break;
+        if (text[i] == '\\' && i + 1 < text.size() && std::string("\"\\$`").find(text[i + 1]) != std::string::npos) ++i;
+        w += text[i];
+      }
+    } else if (c == '\\' && i + 1 < text.size()) {
+      w += text[++i];
+    } else {
+      w += c;
+    }
+  }
+  if (in_word) words.push_back(w);
+  return words;
+}
+
 // A fresh directory /tmp/PREFIX-XXXXXX, removed with its content at the end of the scope.
 struct Scratch {
   fs::path dir;
@@ -46,14 +87,31 @@ struct Scratch {
 };
 
 struct SgvRun {
-  bool exited = false;  // false: killed by a signal (a crash)
-  int status = -1;      // the exit status when exited
+  bool exited = false;  // false: killed by a signal (a crash); always true in process
+  int status = -1;      // the exit status when exited (run's return value in process)
   std::string out, err;
 };
 
-// SGV_BINARY ARGS (ARGS is shell text), stdin from /dev/null; stdout and stderr go through files in a scratch
-// directory of their own, so that nothing appears in the directories a test lists.
-inline SgvRun run_sgv(const std::string& args) {
+// sgv ARGS in this process: sgv::cli::run on argv {"sgv", ARGS...}, stdout and stderr captured.
+inline SgvRun run_sgv_argv(const std::vector<std::string>& args) {
+  std::vector<const char*> argv{"sgv"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  argv.push_back(nullptr);
+  std::ostringstream out, err;
+  SgvRun r;
+  r.status = sgv::cli::run(int(argv.size()) - 1, argv.data(), out, err);
+  r.exited = true;
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+// sgv ARGS in this process, ARGS as shell text (split by shell_words).
+inline SgvRun run_sgv(const std::string& args) { return run_sgv_argv(shell_words(args)); }
+
+// SGV_BINARY ARGS through the shell (ARGS is shell text), stdin from /dev/null; stdout and stderr go through files
+// in a scratch directory of their own, so that nothing appears in the directories a test lists.
+inline SgvRun run_sgv_process(const std::string& args) {
   Scratch capture("sgv-run");
   const fs::path out = capture.dir / "stdout", err = capture.dir / "stderr";
   const std::string cmd = shell_quote(SGV_BINARY) + " " + args + " >" + shell_quote(out.string()) + " 2>" +

@@ -13,15 +13,18 @@
 #include <regex>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 nlohmann::json export_cif(const std::string& cif, const std::string& extra = "") {
   fs::path out = fs::temp_directory_path() / ("sgv_export_cif_" + std::to_string(::getpid()) + ".glb");
-  std::string cmd = std::string(SGV_BINARY) + " export --cif " + SGV_SHARED_DIR + "/data/cifs/" + cif + " " + extra +
-                    " -o " + out.string() + " 2>/dev/null";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string args = "export --cif " + std::string(SGV_SHARED_DIR) + "/data/cifs/" + cif + " " + extra + " -o " +
+                           out.string();
+  const sgv::cli_test::SgvRun r = sgv::cli_test::run_sgv(args);
+  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
   std::ifstream f(out, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(f)), {});
   fs::remove(out);

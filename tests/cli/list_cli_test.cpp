@@ -1,24 +1,20 @@
-// `sgv list [--json]` through the real binary: all 530 settings, the documented field names, values from
+// `sgv list [--json]` (in process, tests/cli/cli_support.hpp): all 530 settings, the documented field names, values from
 // spglib's spg_get_spacegroup_type.
 #include <gtest/gtest.h>
 #include <spglib.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace {
 
 std::string run_stdout(const std::string& args, int* status) {
-  std::string cmd = std::string("'") + SGV_BINARY + "' " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  *status = pclose(p);
-  return out;
+  sgv::cli_test::SgvRun r = sgv::cli_test::run_sgv(args);
+  *status = r.status;
+  return r.out;
 }
 
 TEST(ListCli, Json) {

@@ -142,7 +142,7 @@ TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
     PointGroup pg = make_point_group(name);
     scene::SceneOptions o;
     o.kind = scene::GroupKind::Point;
-    scene::Scene s = scene::build_group_scene(scene::point_group_as_space_group(pg), o);
+    scene::Scene s = scene::build_group_scene(point_group_as_space_group(pg), o);
     EXPECT_EQ(count_instances(s, "motif proper copies") + count_instances(s, "motif improper copies"),
               size_t(pg.order));
     EXPECT_EQ(s.animations.size(), size_t(pg.order));
@@ -168,7 +168,7 @@ TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
   PointGroup pg = make_point_group("m-3m");
   scene::SceneOptions o;
   o.kind = scene::GroupKind::Point;
-  scene::Scene s = scene::build_group_scene(scene::point_group_as_space_group(pg), o);
+  scene::Scene s = scene::build_group_scene(point_group_as_space_group(pg), o);
   auto children = [&](const std::string& layer) { return s.nodes[s.extras["sgv"]["layers"][layer].get<int>()].children.size(); };
   size_t highlights = 0;
   for (int c : s.nodes[s.extras["sgv"]["layers"]["mirrors"].get<int>()].children)
@@ -183,7 +183,7 @@ TEST(PlaneGroupScene, SlabWithLinesAndPoints) {
   PlaneGroup p = make_plane_group(find_plane_group("p4mm"));
   scene::SceneOptions o;
   o.cells = {2, 2, 1};
-  scene::Scene s = scene::build_group_scene(scene::plane_group_as_space_group(p), o);
+  scene::Scene s = scene::build_group_scene(plane_group_as_space_group(p), o);
   EXPECT_EQ(s.animations.size(), p.operations.size());
   EXPECT_EQ(count_instances(s, "motif proper copies") + count_instances(s, "motif improper copies"),
             4 * p.operations.size());

@@ -15,8 +15,7 @@
 
 #include "sgv/scene/scene.hpp"
 #include "sgv/structure/bonds.hpp"
-#include "sgv/symmetry/plane_group.hpp"
-#include "sgv/symmetry/point_group.hpp"
+#include "sgv/symmetry/group_spec.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::scene {
@@ -56,8 +55,9 @@ struct StructureInput {
 
 enum class AnimateWhat { General, Structure };
 
-// What the scene shows; written as `kind` in the metadata ("space group", "plane group", "point group").
-enum class GroupKind { Space, Plane, Point };
+// What the scene shows (the symmetry stage's kind, include/sgv/symmetry/group_spec.hpp); written as `kind` in the
+// metadata ("space group", "plane group", "point group").
+using sgv::GroupKind;
 
 struct SceneOptions {
   std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
@@ -81,12 +81,7 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& op
 void check_scene_options(const SpaceGroup& group, const SceneOptions& options,
                          const StructureInput* structure = nullptr);
 
-// A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point; operations
-// conjugated there, versors too); build it with SceneOptions::kind = GroupKind::Point. A plane group as the space group of its
-// slab (c = 1, all operations keep z).
-SpaceGroup point_group_as_space_group(const PointGroup& pg);
-SpaceGroup plane_group_as_space_group(const PlaneGroup& pg);
-
+// `group` is any kind as one SpaceGroup value (sgv::make_group); options.kind says which kind it is.
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         const StructureInput* structure = nullptr);
 

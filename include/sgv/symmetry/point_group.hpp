@@ -33,7 +33,6 @@ struct PointGroup {
 PointGroup make_point_group(std::string_view name);
 const std::vector<std::string>& point_group_names();  // the 32 classes, spglib's spelling, in ITA order
 std::string point_group_hm_of_geometric(std::string_view geometric);  // "43" -> "m-3m"
-std::string point_group_geometric_of_hm(std::string_view hm);         // "m-3m" -> "43"
 
 // The 10 plane point groups (seed Table 1): geometric 1~ 2~ 1 2 3~ 3 4~ 4 6~ 6 for
 // international 1 2 m mm(2mm) 3 3m 4 4m(4mm) 6 6m(6mm). Operations are 3D ops keeping z.

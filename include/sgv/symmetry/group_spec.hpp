@@ -1,0 +1,47 @@
+// One group specification for every user of the symmetry stage: what the user typed plus which kind of group it
+// names, parsed once, and the group made from it. Space groups are named by their setting (a Hall number 1-530),
+// point groups by their class and orientation, plane groups by their number 1-17; further kinds (layer, rod,
+// frieze, magnetic groups) are further GroupKind values with their own parse and make branches.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "sgv/symmetry/plane_group.hpp"
+#include "sgv/symmetry/point_group.hpp"
+#include "sgv/symmetry/space_group.hpp"
+
+namespace sgv {
+
+enum class GroupKind { Space, Plane, Point };
+std::string_view to_string(GroupKind);  // "space group", "plane group", "point group"
+
+struct GroupSpec {
+  GroupKind kind = GroupKind::Space;
+  int number = 0;      // Space: the Hall number 1-530; Plane: 1-17; Point: the class 1-32 in ITA order
+  std::string symbol;  // Space: the setting's HM symbol; Plane: "p2mg"; Point: the HM symbol in the orientation
+                       // asked for ("-4m2" and "-42m" are one class, drawn differently)
+};
+
+// What the user typed, read as a group of `kind`:
+//   Space: see find_hall_number ("227", "227:1", "Fd-3m", "F d -3 m", a geometric symbol); a text that is a Hall
+//          symbol of one of the 530 settings (blanks collapsed) names that setting first, so that "P 4 2" is the
+//          Hall symbol of P 4 2 2 (Hall number 366), not the HM symbol P 4_2.
+//   Plane: find_plane_group ("17", "p6mm", "p6m").
+//   Point: make_point_group ("m-3m", "-4m2", "43", "geo:4").
+// Throws std::invalid_argument with a one-line message naming the text.
+GroupSpec parse_group_spec(std::string_view text, GroupKind kind = GroupKind::Space);
+// A space-group setting by Hall number; throws std::invalid_argument outside 1-530.
+GroupSpec space_group_spec(int hall_number);
+
+// The group of a spec as one SpaceGroup value, so that one scene builder draws every kind (with the spec's kind
+// in SceneOptions): a point group through point_group_as_space_group, a plane group through
+// plane_group_as_space_group.
+SpaceGroup make_group(const GroupSpec& spec);
+
+// A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point; operations
+// conjugated there, versors too), lattice-free: no Hall number, no centring but the identity.
+SpaceGroup point_group_as_space_group(const PointGroup& pg);
+// A plane group as the space group of its slab (c = 1, all operations keep z).
+SpaceGroup plane_group_as_space_group(const PlaneGroup& pg);
+
+}  // namespace sgv

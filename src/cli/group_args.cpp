@@ -1,0 +1,29 @@
+// The group options shared by `sgv info` and `sgv export` (commands.hpp).
+#include "commands.hpp"
+
+namespace sgv::cli {
+
+void add_group_options(CLI::App& sub, GroupArgs& a) {
+  a.group_option = sub.add_option(
+      "group", a.group, "space group: 227, 227:1, 146:R, Fd-3m, 'F d -3 m', a Hall symbol (-F 4vw 2vw 3) or a geometric symbol");
+  a.hall_option = sub.add_option("--hall", a.hall, "space-group setting by Hall number 1-530");
+  a.point_option = sub.add_option("--point-group", a.point_group,
+                                  "a crystallographic point group: m-3m, 4/mmm, -42m, 43 (geometric), ...");
+  a.plane_option = sub.add_option("--plane-group", a.plane_group, "a plane group: 1-17, p2mg, p6mm, ...");
+}
+
+std::optional<GroupSpec> group_spec_of(const GroupArgs& a, bool cif_given) {
+  const int given = int(a.group_option->count() > 0) + int(a.hall_option->count() > 0) +
+                    int(a.point_option->count() > 0) + int(a.plane_option->count() > 0);
+  if (given + int(cif_given) > 1)
+    throw UserError("give only one of GROUP, --hall N, --point-group HM, --plane-group N, --cif FILE");
+  if (given + int(cif_given) == 0)
+    throw UserError("give a GROUP, --hall N, --point-group HM, --plane-group N or --cif FILE");
+  if (cif_given) return std::nullopt;
+  if (a.hall_option->count()) return space_group_spec(a.hall);
+  if (a.point_option->count()) return parse_group_spec(a.point_group, GroupKind::Point);
+  if (a.plane_option->count()) return parse_group_spec(a.plane_group, GroupKind::Plane);
+  return parse_group_spec(a.group, GroupKind::Space);
+}
+
+}  // namespace sgv::cli

@@ -1,0 +1,116 @@
+// The group specification: parse once, make the group (include/sgv/symmetry/group_spec.hpp).
+#include "sgv/symmetry/group_spec.hpp"
+
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace sgv {
+
+namespace {
+
+std::vector<std::string> words(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+// The setting whose Hall symbol is `text` word for word (any blanks between the words), or 0.
+int hall_number_of_hall_symbol(std::string_view text) {
+  const std::vector<std::string> w = words(text);
+  if (w.empty()) return 0;
+  for (const Setting& s : all_settings())
+    if (words(s.hall) == w) return s.hall_number;
+  return 0;
+}
+
+}  // namespace
+
+std::string_view to_string(GroupKind kind) {
+  switch (kind) {
+    case GroupKind::Plane: return "plane group";
+    case GroupKind::Point: return "point group";
+    case GroupKind::Space: break;
+  }
+  return "space group";
+}
+
+GroupSpec space_group_spec(int hall_number) {
+  if (hall_number < 1 || hall_number > 530)
+    throw std::invalid_argument("Hall number " + std::to_string(hall_number) +
+                                " is not in 1-530 (spglib's numbering of the ITA settings)");
+  return {GroupKind::Space, hall_number, all_settings()[hall_number - 1].hm};
+}
+
+GroupSpec parse_group_spec(std::string_view text, GroupKind kind) {
+  switch (kind) {
+    case GroupKind::Plane: {
+      const int n = find_plane_group(std::string(text));
+      return {kind, n, make_plane_group(n).hm};
+    }
+    case GroupKind::Point: {
+      PointGroup pg = make_point_group(text);
+      return {kind, pg.number, pg.hm};
+    }
+    case GroupKind::Space: break;
+  }
+  const int hall = hall_number_of_hall_symbol(text);
+  return space_group_spec(hall != 0 ? hall : find_hall_number(text));
+}
+
+SpaceGroup make_group(const GroupSpec& spec) {
+  switch (spec.kind) {
+    case GroupKind::Plane: return plane_group_as_space_group(make_plane_group(spec.number));
+    case GroupKind::Point: return point_group_as_space_group(make_point_group(spec.symbol));
+    case GroupKind::Space: break;
+  }
+  return make_space_group(spec.number);
+}
+
+// A point group as a lattice-free "space group" about the centre of its reference cell.
+SpaceGroup point_group_as_space_group(const PointGroup& pg) {
+  SpaceGroup g;
+  g.setting.number = pg.number;  // the class 1..32; no Hall number (hall_number stays 0)
+  g.setting.hm = pg.hm;
+  g.geometric_symbol = pg.geometric_symbol;
+  g.point_group_hm = pg.hm;
+  g.point_group_geometric = pg.geometric_symbol;
+  g.crystal_system = pg.crystal_system;
+  g.cell = pg.cell;
+  g.basis = pg.basis;
+  g.characteristic_vectors = pg.characteristic_vectors;
+  g.invariant_point = {0.5, 0.5, 0.5};
+  g.centring = {Op::identity()};
+  ga::Vec3 h{}, mh{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) h[i] += pg.basis[i][j] * 0.5;
+  for (int i = 0; i < 3; ++i) mh[i] = -h[i];
+  for (const auto& o : pg.operations) {
+    // Conjugate by the translation to the cell centre: x -> W (x - c) + c.
+    Op op = Op::translation({kDen / 2, kDen / 2, kDen / 2}) * o.op * Op::translation({-kDen / 2, -kDen / 2, -kDen / 2});
+    ga::Versor v =
+        ga::compose(ga::compose(ga::versor_of_translation(mh), ga::to_versor(o.versor)), ga::versor_of_translation(h));
+    g.operations.push_back({op, ga::euclidean_versor(v)});
+  }
+  return g;
+}
+
+SpaceGroup plane_group_as_space_group(const PlaneGroup& p) {
+  SpaceGroup g;
+  g.setting.number = p.number;
+  g.setting.hall_number = p.space_group_hall;
+  g.setting.hm = p.hm;
+  g.geometric_symbol = p.geometric_symbol;
+  g.point_group_hm = p.point_group;
+  g.cell = p.cell;
+  g.basis = p.basis;
+  g.characteristic_vectors = {p.characteristic_vectors[0], p.characteristic_vectors[1], ga::Vec3{0, 0, 1}};
+  g.invariant_point = p.invariant_point;
+  g.generators = p.generators;
+  g.centring = p.centring;
+  g.operations = p.operations;
+  return g;
+}
+
+}  // namespace sgv
