@@ -1,6 +1,6 @@
-// `sgv export`: a group (or a structure) -> scene -> file. Only wiring: options are checked before any work
-// (output extension, directory, cells, layers), then the group is made, the scene built and the exporter chosen
-// by the output's extension from one table (add .usda/.usdz/.html writers there).
+// `sgv export`: a group (or a structure) -> scene -> file. Only wiring: options are checked before any work (the
+// group, output extension, directory, cells, layers), then the group is made, the scene built and the exporter
+// chosen by the output's extension from one table (add .usda/.usdz/.html writers there).
 #include <unistd.h>
 
 #include <algorithm>
@@ -124,7 +124,8 @@ struct Opts {
 };
 
 void run_export(const Opts& o, Streams io) {
-  // 1. Everything that can be checked without work.
+  // 1. Everything that can be checked without work: the group first, as `sgv info` reads it.
+  const std::optional<GroupSpec> spec = group_spec_of(o.group, !o.cif.empty());
   Writer write = writer_for(o.out);
   check_directory(o.out);
   scene::SceneOptions so;
@@ -137,7 +138,6 @@ void run_export(const Opts& o, Streams io) {
   else if (o.animate != "general") throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
   if (o.profile != "default" && o.profile != "web")
     throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
-  const std::optional<GroupSpec> spec = group_spec_of(o.group, !o.cif.empty());
   if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
   if (!o.block.empty() && o.cif.empty()) throw UserError("--block needs --cif FILE");
   if (so.animate == scene::AnimateWhat::Structure && o.cif.empty())

@@ -1,4 +1,4 @@
-// `sgv info --cif`: JSON atoms for every shared CIF, and bad input through the real binary (non-zero exit, one line
+// `sgv info --cif`: JSON atoms for every shared CIF, and bad input (in process; non-zero exit, one line
 // on stderr).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `sgv info` run as a user would: the real binary (SGV_BINARY), its JSON parsed with nlohmann-json.
+// `sgv info` run as a user would (in process, tests/cli/cli_support.hpp), its JSON parsed with nlohmann-json.
 #include <gtest/gtest.h>
 
 #include <algorithm>

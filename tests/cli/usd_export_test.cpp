@@ -1,4 +1,4 @@
-// `sgv export GROUP -o OUT.usda|.usdz` through the real binary: for a spread of groups from every crystal
+// `sgv export GROUP -o OUT.usda|.usdz` (in process, tests/cli/cli_support.hpp): for a spread of groups from every crystal
 // system, each operation's pose at the end of its range is the operation (usd_group_check.hpp, read with the
 // tests' own USDA reader), the .usdz holds the same layer; bad input leaves no file.
 #include <gtest/gtest.h>
