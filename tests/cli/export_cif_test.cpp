@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 nlohmann::json export_cif(const std::string& cif, const std::string& extra = "") {
   fs::path out = fs::temp_directory_path() / ("sgv_export_cif_" + std::to_string(::getpid()) + ".glb");
-  const std::string args = "export --cif " + std::string(SGV_SHARED_DIR) + "/data/cifs/" + cif + " " + extra + " -o " +
+  const std::string args = "export --cif " + std::string(SGV_TEST_DATA) + "/cifs/" + cif + " " + extra + " -o " +
                            out.string();
   const sgv::cli_test::SgvRun r = sgv::cli_test::run_sgv(args);
   EXPECT_EQ(r.status, 0) << args << ": " << r.err;
