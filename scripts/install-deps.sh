@@ -8,7 +8,7 @@ APT_PACKAGES=(
   build-essential cmake pkg-config git ca-certificates
   libtinygltf-dev libdraco-dev libopenmesh-dev libsymspg-dev gemmi-dev tao-pegtl-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev time bc
+  clang libclang-rt-14-dev clang-format python3 time bc
   blender python3-numpy chromium  # Blender's glTF importer needs numpy (not pulled in without recommends)
 )
 # Node.js and npm: Debian's, unless the machine already has a node (a newer one conflicts with Debian's npm).

@@ -12,3 +12,13 @@ foreach(_t settings_table generator_table plane_group_table)
                    ${PROJECT_SOURCE_DIR}/src/symmetry/${_t}.inc)
   set_tests_properties(derive_tables_${_t}_committed PROPERTIES FIXTURES_REQUIRED derive_tables LABELS tools)
 endforeach()
+
+# ITA's Wyckoff letters and representatives, src/symmetry/wyckoff_table.inc, are what tools/derive_wyckoff_table.py
+# derives from spglib's Wyckoff.csv (tests/data/wyckoff/).
+find_program(SGV_PYTHON3 python3)
+if(NOT SGV_PYTHON3)
+  set(SGV_PYTHON3 python3-not-found)
+endif()
+add_test(NAME derive_tables_wyckoff_committed
+         COMMAND sh -c "'${SGV_PYTHON3}' '${PROJECT_SOURCE_DIR}/tools/derive_wyckoff_table.py' '${PROJECT_SOURCE_DIR}/tests/data/wyckoff/Wyckoff.csv' > '${_derive_dir}/wyckoff_table.inc' && '${CMAKE_COMMAND}' -E compare_files '${_derive_dir}/wyckoff_table.inc' '${PROJECT_SOURCE_DIR}/src/symmetry/wyckoff_table.inc'")
+set_tests_properties(derive_tables_wyckoff_committed PROPERTIES LABELS tools)
