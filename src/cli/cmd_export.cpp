@@ -193,19 +193,11 @@ void run_export(const Opts& o) {
   if (cif_structure) {
     // The structure stage lays the atoms out in the block (boundary repeats as crystallographers draw cells)
     // and finds the bonds from covalent radii; the scene draws them.
-    const auto& [n1, n2, n3] = so.cells;
-    structure->placed = true;  // atoms: the cell content; copies: the drawn atoms (compact)
     bool draw_bonds = std::find(so.layers.begin(), so.layers.end(), scene::Layer::Bonds) != so.layers.end();
-    if (!o.no_bonds && draw_bonds) {  // bonds are searched for only when drawn
-      std::vector<DisplayAtom> shown = display_atoms(*cif_structure, {n1, n2, n3});
-      structure->copies.reserve(shown.size());
-      for (const auto& d : shown) structure->copies.push_back({d.atom, d.offset});
-      BondOptions bo;
-      bo.factor = o.bond_factor;
-      for (const Bond& b : find_bonds(*cif_structure, shown, bo)) structure->bonds.push_back({b.a, b.b});
-    } else {
-      structure->copies = display_offsets(*cif_structure, {n1, n2, n3});  // 16 bytes per atom, no positions
-    }
+    BondOptions bo;
+    bo.factor = o.bond_factor;
+    // bonds are searched for only when drawn
+    *structure = scene::structure_input(*cif_structure, so.cells, !o.no_bonds && draw_bonds ? &bo : nullptr);
   }
 
   // 3. Scene and file.

@@ -78,13 +78,11 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
               n3 = std::size_t(std::max(o.cells[2], 0));
   std::size_t cells = n1 * n2 * n3;
   std::size_t ops = std::max<std::size_t>(group.operations.size(), 1);
-  // Atoms and bonds are instances (one node each only where the profile expands instances); about 3 bonds
-  // per atom when the structure stage has not counted them yet.
-  std::size_t atoms = !s                    ? 0
-                      : !s->copies.empty() ? s->copies.size()
-                      : s->placed          ? s->atoms.size()
-                                           : s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
-  std::size_t bonds = !s ? 0 : s->placed ? s->bonds.size() : 3 * atoms;
+  // Atoms and bonds are instances (one node each only where the profile expands instances). Before the layout
+  // (no copies yet): every atom at all (n1+1)(n2+1)(n3+1) offsets, about 3 bonds per atom.
+  const bool laid_out = s && !s->copies.empty();
+  std::size_t atoms = !s ? 0 : laid_out ? s->copies.size() : s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
+  std::size_t bonds = !s ? 0 : laid_out ? s->bonds.size() : 3 * atoms;
   std::size_t n = 64;
   if (has(Layer::Atoms)) n += atoms;
   if (has(Layer::Bonds)) n += bonds;
@@ -114,6 +112,10 @@ void check_scene_options(const SpaceGroup& group, const SceneOptions& o, const S
   if (!(o.seconds_per_operation > 0) || o.seconds_per_operation > 3600)
     throw std::invalid_argument("--seconds must be in (0, 3600] (got " + std::to_string(o.seconds_per_operation) +
                                 ")");
+  if (s)
+    for (const auto& a : s->atoms)
+      if (!element_number(a.element))
+        throw std::invalid_argument("structure: atom '" + a.label + "': '" + a.element + "' is not an element symbol");
   std::size_t est = estimate_scene_nodes(group, o, s);
   if (est > kMaxSceneNodes)
     throw std::invalid_argument("--cells " + std::to_string(o.cells[0]) + "," + std::to_string(o.cells[1]) + "," +
@@ -462,78 +464,38 @@ std::string copy_name(const StructureAtom& a, const AtomCopy& c) {
   return name;
 }
 
+// Throws std::invalid_argument unless the structure is laid out: copies of existing atoms, bonds between copies.
+void check_layout(const StructureInput& s) {
+  if (s.copies.empty() && !s.atoms.empty())
+    throw std::invalid_argument("structure: the atoms are not laid out in the block of cells (see structure_input)");
+  for (const auto& c : s.copies)
+    if (c.atom < 0 || std::size_t(c.atom) >= s.atoms.size())
+      throw std::invalid_argument("structure: atom copy of atom " + std::to_string(c.atom) + " out of range");
+  for (auto [i, j] : s.bonds)
+    if (i < 0 || j < 0 || std::size_t(i) >= s.copies.size() || std::size_t(j) >= s.copies.size())
+      throw std::invalid_argument("structure: bond " + std::to_string(i) + "-" + std::to_string(j) +
+                                  " between atoms that are not drawn");
+}
+
+// The drawn copies with their scene positions and names (bonds and --animate structure need them listed).
 std::vector<DrawnAtom> atoms_in_box(const Context& ctx, const StructureInput& s) {
   std::vector<DrawnAtom> out;
-  if (s.placed && !s.copies.empty()) {  // the compact form: copies of the cell atoms
-    out.reserve(s.copies.size());
-    for (const auto& c : s.copies) {
-      const auto& a = s.atoms.at(c.atom);
-      out.push_back({a.element, copy_name(a, c), ctx.to_scene(copy_fract(a, c)), a.occupancy});
-    }
-    return out;
-  }
-  if (s.placed) {  // laid out by the structure stage
-    out.reserve(s.atoms.size());
-    for (const auto& a : s.atoms)
-      out.push_back({a.element, a.label.empty() ? a.element : a.label, ctx.to_scene(V3{a.fract[0], a.fract[1], a.fract[2]}),
-                     a.occupancy});
-    return out;
-  }
-  auto [n1, n2, n3] = ctx.options.cells;
-  const std::array<int, 3> n{n1, n2, n3};
-  for (const auto& a : s.atoms) {
-    V3 f{wrap01(a.fract[0]), wrap01(a.fract[1]), wrap01(a.fract[2])};
-    for (int i = 0; i <= n1; ++i)
-      for (int j = 0; j <= n2; ++j)
-        for (int k = 0; k <= n3; ++k) {
-          V3 g{f[0] + i, f[1] + j, f[2] + k};
-          bool inside = true;
-          for (int d = 0; d < 3; ++d) inside = inside && g[d] < n[d] + kEps;
-          if (!inside) continue;
-          std::string label = a.label.empty() ? a.element : a.label;
-          out.push_back({a.element, label + " [" + std::to_string(i) + "," + std::to_string(j) + "," +
-                                        std::to_string(k) + "]",
-                         ctx.to_scene(g)});
-        }
+  out.reserve(s.copies.size());
+  for (const auto& c : s.copies) {
+    const auto& a = s.atoms[c.atom];
+    out.push_back({a.element, copy_name(a, c), ctx.to_scene(copy_fract(a, c)), a.occupancy});
   }
   return out;
 }
 
+// Bonds from the structure stage (find_bonds: covalent radii, its cut-off factor), one rod each.
 void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms, const StructureInput& s) {
   int root = ctx.layer(Layer::Bonds);
   int cyl = ctx.mesh("rod bond", [&] { return cylinder_mesh("", ctx.material("bond"), 10); });
   int node = ctx.add_node("bonds", root, {}, cyl);
-  if (s.placed) {  // bonds from the structure stage (covalent radii, its cut-off factor)
-    for (auto [i, j] : s.bonds)
-      ctx.scene.nodes[node].instances.push_back(rod_between(atoms[i].pos, atoms[j].pos, ctx.rod_radius * 1.5));
-    return;
-  }
-  // Spatial hash with cells of the longest possible bond.
-  double maxr = 0;
-  for (const auto& a : atoms) maxr = std::max(maxr, palette::element_style(a.element).covalent_radius);
-  double cut = 2 * maxr + 0.45;
-  auto key = [&](const V3& p) {
-    return std::array<long, 3>{long(std::floor(p[0] / cut)), long(std::floor(p[1] / cut)), long(std::floor(p[2] / cut))};
-  };
-  std::map<std::array<long, 3>, std::vector<int>> grid;
-  for (int i = 0; i < int(atoms.size()); ++i) grid[key(atoms[i].pos)].push_back(i);
-  for (int i = 0; i < int(atoms.size()); ++i) {
-    auto k = key(atoms[i].pos);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
-          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == grid.end()) continue;
-          for (int j : it->second) {
-            if (j <= i) continue;
-            double d = geom::norm(atoms[j].pos - atoms[i].pos);
-            double limit = palette::element_style(atoms[i].element).covalent_radius +
-                           palette::element_style(atoms[j].element).covalent_radius + 0.45;
-            if (d < 0.4 || d > limit) continue;
-            ctx.scene.nodes[node].instances.push_back(rod_between(atoms[i].pos, atoms[j].pos, ctx.rod_radius * 1.5));
-          }
-        }
-  }
+  ctx.scene.nodes[node].instances.reserve(s.bonds.size());
+  for (auto [i, j] : s.bonds)
+    ctx.scene.nodes[node].instances.push_back(rod_between(atoms[i].pos, atoms[j].pos, ctx.rod_radius * 1.5));
 }
 
 nlohmann::json versor_json(const ga::Versor& v) {
@@ -544,6 +506,23 @@ nlohmann::json versor_json(const ga::Versor& v) {
 }
 
 }  // namespace
+
+StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells, const BondOptions* bonds) {
+  StructureInput in;
+  in.name = s.name;
+  in.atoms.reserve(s.atoms.size());
+  for (const auto& a : s.atoms) in.atoms.push_back({a.element, a.label, a.fract, a.occupancy});
+  const IVec3 n{cells[0], cells[1], cells[2]};
+  if (!bonds) {
+    in.copies = display_offsets(s, n);  // 16 bytes per atom, no positions
+    return in;
+  }
+  std::vector<DisplayAtom> shown = display_atoms(s, n);
+  in.copies.reserve(shown.size());
+  for (const auto& d : shown) in.copies.push_back({d.atom, d.offset});
+  for (const Bond& b : find_bonds(s, shown, *bonds)) in.bonds.push_back({b.a, b.b});
+  return in;
+}
 
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, const StructureInput* structure) {
   check_scene_options(group, options, structure);
@@ -582,12 +561,9 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   if (ctx.has_layer(Layer::Cluster)) add_cluster(ctx, group, motif_proper, motif_improper, centre);
   if (ctx.has_layer(Layer::Vectors)) add_vectors(ctx, group, centre);
   std::vector<DrawnAtom> drawn;  // the structure copy each animation moves (--animate structure)
-  bool compact = structure && structure->placed && !structure->copies.empty();
-  if (compact && ctx.has_layer(Layer::Atoms)) {  // a million atoms: straight from the copies into instances
+  if (structure) check_layout(*structure);
+  if (structure && ctx.has_layer(Layer::Atoms)) {  // a million atoms: straight from the copies into instances
     const StructureInput& st = *structure;
-    for (const auto& c : st.copies)
-      if (c.atom < 0 || std::size_t(c.atom) >= st.atoms.size())
-        throw std::invalid_argument("structure: atom copy of atom " + std::to_string(c.atom) + " out of range");
     std::vector<detail::AtomKind> kinds;
     for (const auto& a : st.atoms) kinds.push_back({a.element, a.occupancy});
     detail::add_atoms(
@@ -596,10 +572,8 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
         [&](std::size_t i) { return copy_name(st.atoms[st.copies[i].atom], st.copies[i]); },
         ctx.layer(Layer::Atoms), "atoms ");
   }
-  bool need_list = !compact || ctx.has_layer(Layer::Bonds) || options.animate == AnimateWhat::Structure;
-  if (structure && need_list) {
+  if (structure && (ctx.has_layer(Layer::Bonds) || options.animate == AnimateWhat::Structure)) {
     auto atoms = atoms_in_box(ctx, *structure);
-    if (!compact && ctx.has_layer(Layer::Atoms)) detail::add_atom_nodes(ctx, atoms, ctx.layer(Layer::Atoms), "atoms ");
     if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms, *structure);
     if (options.animate == AnimateWhat::Structure) drawn = std::move(atoms);
   }

@@ -10,7 +10,7 @@ namespace {
 
 // Symmetry elements: Jmol `draw spacegroup` colours (ita-graphics.md) where it names one; the rest chosen to stay
 // apart from those. The motif's two colours carry the handedness (proper vs improper copies).
-constexpr std::array<Entry, 33> kEntries{{
+constexpr std::array<Entry, 32> kEntries{{
     {"cell edge", "#505050", 1.0f, "cell edges"},
     {"lattice point", "#FFD700", 1.0f, "lattice points (centring translations in gold, as Jmol)"},
     {"motif proper", "#1F9E89", 1.0f, "general element, copies by proper operations (det +1)"},
@@ -42,28 +42,8 @@ constexpr std::array<Entry, 33> kEntries{{
     {"highlight", "#FFFF40", 1.0f, "the element of the operation whose animation plays"},
     {"highlight plane", "#FFFF40", 0.5f, "the plane of the operation whose animation plays"},
     {"bond", "#A0A0A0", 1.0f, "bonds"},
-    {"atom", "#FF1493", 1.0f, "atoms (Jmol CPK colours per element)"},
     {"point", "#FFFFFF", 1.0f, "invariant point of the point-group cluster"},
 }};
-
-constexpr std::array<ElementStyle, 60> kElements{{
-    {"H", "#FFFFFF", 0.31},  {"He", "#D9FFFF", 0.28}, {"Li", "#CC80FF", 1.28}, {"Be", "#C2FF00", 0.96},
-    {"B", "#FFB5B5", 0.84},  {"C", "#909090", 0.76},  {"N", "#3050F8", 0.71},  {"O", "#FF0D0D", 0.66},
-    {"F", "#90E050", 0.57},  {"Ne", "#B3E3F5", 0.58}, {"Na", "#AB5CF2", 1.66}, {"Mg", "#8AFF00", 1.41},
-    {"Al", "#BFA6A6", 1.21}, {"Si", "#F0C8A0", 1.11}, {"P", "#FF8000", 1.07},  {"S", "#FFFF30", 1.05},
-    {"Cl", "#1FF01F", 1.02}, {"Ar", "#80D1E3", 1.06}, {"K", "#8F40D4", 2.03},  {"Ca", "#3DFF00", 1.76},
-    {"Sc", "#E6E6E6", 1.70}, {"Ti", "#BFC2C7", 1.60}, {"V", "#A6A6AB", 1.53},  {"Cr", "#8A99C7", 1.39},
-    {"Mn", "#9C7AC7", 1.39}, {"Fe", "#E06633", 1.32}, {"Co", "#F090A0", 1.26}, {"Ni", "#50D050", 1.24},
-    {"Cu", "#C88033", 1.32}, {"Zn", "#7D80B0", 1.22}, {"Ga", "#C28F8F", 1.22}, {"Ge", "#668F8F", 1.20},
-    {"As", "#BD80E3", 1.19}, {"Se", "#FFA100", 1.20}, {"Br", "#A62929", 1.20}, {"Kr", "#5CB8D1", 1.16},
-    {"Rb", "#702EB0", 2.20}, {"Sr", "#00FF00", 1.95}, {"Y", "#94FFFF", 1.90},  {"Zr", "#94E0E0", 1.75},
-    {"Nb", "#73C2C9", 1.64}, {"Mo", "#54B5B5", 1.54}, {"Ag", "#C0C0C0", 1.45}, {"Cd", "#FFD98F", 1.44},
-    {"In", "#A67573", 1.42}, {"Sn", "#668080", 1.39}, {"Sb", "#9E63B5", 1.39}, {"Te", "#D47A00", 1.38},
-    {"I", "#940094", 1.39},  {"Cs", "#57178F", 2.44}, {"Ba", "#00C900", 2.15}, {"La", "#70D4FF", 2.07},
-    {"W", "#2194D6", 1.62},  {"Pt", "#D0D0E0", 1.36}, {"Au", "#FFD123", 1.36}, {"Hg", "#B8B8D0", 1.32},
-    {"Pb", "#575961", 1.46}, {"Bi", "#9E4FB5", 1.48}, {"U", "#008FFF", 1.96},  {"Xe", "#429EB0", 1.40},
-}};
-constexpr ElementStyle kUnknownElement{"?", "#FF1493", 1.5};
 
 }  // namespace
 
@@ -83,10 +63,10 @@ Color linear_color(std::string_view srgb, float alpha) {
   return {channel(0), channel(1), channel(2), alpha};
 }
 
-const ElementStyle& element_style(std::string_view symbol) {
-  for (const auto& e : kElements)
-    if (e.symbol == symbol) return e;
-  return kUnknownElement;
+const ElementData& element_style(std::string_view symbol) {
+  int z = element_number(symbol);
+  if (z == 0) throw std::invalid_argument("structure: '" + std::string(symbol) + "' is not an element symbol");
+  return element(z);
 }
 
 }  // namespace sgv::scene::palette

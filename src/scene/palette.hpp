@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "sgv/scene/scene.hpp"
+#include "sgv/structure/periodic_table.hpp"
 
 namespace sgv::scene::palette {
 
@@ -24,12 +25,9 @@ const Entry* end();
 // sRGB "#RRGGBB" -> linear RGBA.
 Color linear_color(std::string_view srgb, float alpha = 1.0f);
 
-// Atoms: Jmol CPK colour and covalent radius (angstrom); unknown symbols get a neutral pink and 1.5 A.
-struct ElementStyle {
-  std::string_view symbol;
-  std::string_view srgb;
-  double covalent_radius;
-};
-const ElementStyle& element_style(std::string_view symbol);
+// Atoms: the element table's Jmol CPK colour (srgb) and covalent radius (angstrom), by symbol ("Fe"; "D" and "T"
+// are hydrogen). Throws std::invalid_argument for a symbol that is no element: the structure stage resolves every
+// site's element, so an unknown symbol is a caller's error (check_scene_options reports it first).
+const ElementData& element_style(std::string_view symbol);
 
 }  // namespace sgv::scene::palette

@@ -1,12 +1,11 @@
 #include "sgv/structure/identify.hpp"
 
-#include "mat3.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
-#include <set>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -17,8 +16,8 @@ extern "C" {
 namespace sgv {
 namespace {
 
-using Mat3 = ga::Mat3;
 using Vec3 = ga::Vec3;
+using I64 = std::int64_t;
 
 // The 530 settings' operations from spglib's database: a const table built on first use.
 const std::vector<std::vector<Op>>& database() {
@@ -50,14 +49,92 @@ std::vector<IMat3> rotation_multiset(const std::vector<Op>& ops) {
   return r;
 }
 
-}  // namespace
-
-bool SettingTransform::is_identity() const {
-  return !is_origin_shift() && P == Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+I64 det3(const IMat3& m) {
+  return I64(m[0][0]) * (I64(m[1][1]) * m[2][2] - I64(m[1][2]) * m[2][1]) -
+         I64(m[0][1]) * (I64(m[1][0]) * m[2][2] - I64(m[1][2]) * m[2][0]) +
+         I64(m[0][2]) * (I64(m[1][0]) * m[2][1] - I64(m[1][1]) * m[2][0]);
 }
 
-bool SettingTransform::is_origin_shift() const {
-  return P == Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}} && (p[0] != 0 || p[1] != 0 || p[2] != 0);
+// adj(m) = det(m) m^-1
+std::array<std::array<I64, 3>, 3> adjugate(const IMat3& m) {
+  std::array<std::array<I64, 3>, 3> r{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+      r[i][j] = I64(m[i1][j1]) * m[i2][j2] - I64(m[i1][j2]) * m[i2][j1];
+    }
+  return r;
+}
+
+// The smallest divisor d of `grid` with x within tol of a multiple of 1/d; 0 when there is none.
+int denominator_of(double x, int grid, double tol) {
+  for (int d = 1; d <= grid; ++d)
+    if (grid % d == 0 && std::abs(x * d - std::round(x * d)) <= tol * d) return d;
+  return 0;
+}
+
+// spglib's (P, p) as exact fractions. P relates two lattices of the same group: entries in 1/24 (1/2 for F, I, C
+// centring, 1/3 for rhombohedral axes). A component of p is a fraction (in 1/144: 1/24 of the file's cell seen
+// in the listed one) where the operations fix it; where they leave it free (a polar direction) spglib's value is
+// arbitrary and any value serves: the nearest multiple of 1/24. The caller verifies the result exactly.
+SettingTransform exact_transform(const double (&P)[3][3], const double (&p)[3]) {
+  constexpr double kTol = 1e-5;
+  int den = 1;
+  for (const auto& row : P)
+    for (double x : row) {
+      int d = denominator_of(x, kDen, kTol);
+      if (d == 0) throw std::invalid_argument("the basis change found is not rational");
+      den = std::lcm(den, d);
+    }
+  for (double x : p) {
+    int d = denominator_of(x, 6 * kDen, kTol);
+    den = std::lcm(den, d ? d : kDen);
+  }
+  IMat3 pn{};
+  IVec3 tn{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) pn[i][j] = static_cast<int>(std::lround(P[i][j] * den));
+    tn[i] = static_cast<int>(std::lround(p[i] * den));
+  }
+  return setting_transform(pn, tn, den);
+}
+
+}  // namespace
+
+bool SettingTransform::linear_is_identity() const {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (P_num[i][j] != (i == j ? den : 0)) return false;
+  return true;
+}
+
+bool SettingTransform::is_identity() const { return linear_is_identity() && p_num == IVec3{0, 0, 0}; }
+
+bool SettingTransform::is_origin_shift() const { return linear_is_identity() && p_num != IVec3{0, 0, 0}; }
+
+ga::Mat3 SettingTransform::P() const {
+  ga::Mat3 m{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i][j] = P_num[i][j] / double(den);
+  return m;
+}
+
+Vec3 SettingTransform::p() const { return {p_num[0] / double(den), p_num[1] / double(den), p_num[2] / double(den)}; }
+
+SettingTransform setting_transform(const IMat3& P_num, const IVec3& p_num, int den) {
+  if (den <= 0) throw std::invalid_argument("setting transformation: denominator " + std::to_string(den));
+  if (det3(P_num) == 0) throw std::invalid_argument("singular setting transformation");
+  int g = den;
+  for (const auto& row : P_num)
+    for (int v : row) g = std::gcd(g, v);
+  for (int v : p_num) g = std::gcd(g, v);
+  SettingTransform t;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) t.P_num[i][j] = P_num[i][j] / g;
+    t.p_num[i] = p_num[i] / g;
+  }
+  t.den = den / g;
+  return t;
 }
 
 std::vector<Op> op_set(const std::vector<Op>& ops) {
@@ -88,33 +165,31 @@ void check_group(const std::vector<Op>& ops, const std::string& where) {
 }
 
 Op transform_op(const Op& o, const SettingTransform& t) {
-  // x' = P x + p; (W, w) in x' becomes (P^-1 W P, P^-1 (W p + w - p)) in x.
-  const Mat3& P = t.P;
-  const Mat3 Pi = mat3::inverse(P);
-  Op r;
-  Vec3 v{};
+  // x' = (P x + p) / d (numerators P, p); (W, w) in x' becomes (P^-1 W P, P^-1 (W p + d w - p)) in x, computed as
+  // adj(P) (...) / det(P) in integers: exact, or not an operation of the file's lattice.
+  const IMat3& P = t.P_num;
+  const I64 det = det3(P);
+  const auto adj = adjugate(P);
+  I64 v[3];  // 24 (W p - p) + d w, in 1/24
   for (int i = 0; i < 3; ++i) {
-    v[i] = o.tran[i] / double(kDen) - t.p[i];
-    for (int j = 0; j < 3; ++j) v[i] += o.rot[i][j] * t.p[j];
+    v[i] = I64(t.den) * o.tran[i] - I64(kDen) * t.p_num[i];
+    for (int j = 0; j < 3; ++j) v[i] += I64(kDen) * o.rot[i][j] * t.p_num[j];
   }
+  Op r;
   for (int i = 0; i < 3; ++i) {
-    double tr = 0;
+    I64 tr = 0;
     for (int j = 0; j < 3; ++j) {
-      tr += Pi[i][j] * v[j];
-      double m = 0;
+      tr += adj[i][j] * v[j];
+      I64 m = 0;
       for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < 3; ++l) m += Pi[i][k] * o.rot[k][l] * P[l][j];
-      long mi = std::lround(m);
-      if (std::abs(m - mi) > 1e-6)
-        throw std::invalid_argument("setting transformation makes " + o.triplet() + " non-integral");
-      r.rot[i][j] = static_cast<int>(mi);
+        for (int l = 0; l < 3; ++l) m += adj[i][k] * o.rot[k][l] * P[l][j];
+      if (m % det != 0) throw std::invalid_argument("setting transformation makes " + o.triplet() + " non-integral");
+      r.rot[i][j] = static_cast<int>(m / det);
     }
-    double t24 = tr * kDen;
-    long ti = std::lround(t24);
-    if (std::abs(t24 - ti) > 1e-4)
+    if (tr % det != 0)
       throw std::invalid_argument("setting transformation gives " + o.triplet() +
                                   " a translation that is not a multiple of 1/24");
-    r.tran[i] = static_cast<int>(ti);
+    r.tran[i] = static_cast<int>(tr / det);
   }
   return r;
 }
@@ -166,7 +241,7 @@ SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell) {
             SettingMatch m;
             m.hall_number = h;
             m.number = spg_get_spacegroup_type(h).number;
-            m.transform.p = {p0 / double(kDen), p1 / double(kDen), p2 / double(kDen)};
+            m.transform = setting_transform({{{kDen, 0, 0}, {0, kDen, 0}, {0, 0, kDen}}}, {p0, p1, p2}, kDen);
             return m;
           }
         }
@@ -207,13 +282,15 @@ SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell) {
   SettingMatch m;
   m.hall_number = ds->hall_number;
   m.number = ds->spacegroup_number;
+  double P[3][3], p[3];
   for (int i = 0; i < 3; ++i) {
-    m.transform.p[i] = ds->origin_shift[i];
-    for (int j = 0; j < 3; ++j) m.transform.P[i][j] = ds->transformation_matrix[i][j];
+    p[i] = ds->origin_shift[i];
+    for (int j = 0; j < 3; ++j) P[i][j] = ds->transformation_matrix[i][j];
   }
   spg_free_dataset(ds);
   bool ok = false;
   try {
+    m.transform = exact_transform(P, p);
     ok = transform_ops(db[m.hall_number - 1], m.transform) == s;
   } catch (const std::invalid_argument&) {
     ok = false;

@@ -1,5 +1,7 @@
 #include "sgv/structure/structure_json.hpp"
 
+#include "sgv/symmetry/rational.hpp"
+
 namespace sgv {
 
 nlohmann::json structure_json(const Structure& s) {
@@ -24,10 +26,9 @@ nlohmann::json structure_json(const Structure& s) {
   j["symmetry_from"] = s.symmetry_from;
   // x_listed = P x_file + p; identity when the file is exactly in the listed setting
   json P = json::array();
-  for (const auto& row : s.transform.P) P.push_back({row[0], row[1], row[2]});
-  j["setting_transform"] = {{"P", P},
-                            {"p", {s.transform.p[0], s.transform.p[1], s.transform.p[2]}},
-                            {"identity", s.transform.is_identity()}};
+  for (const auto& row : s.transform.P()) P.push_back({row[0], row[1], row[2]});
+  const ga::Vec3 p = s.transform.p();
+  j["setting_transform"] = {{"P", P}, {"p", {p[0], p[1], p[2]}}, {"identity", s.transform.is_identity()}};
   json ops = json::array();
   for (const auto& op : s.ops) ops.push_back(op.triplet());
   j["file_operations"] = ops;
@@ -67,12 +68,13 @@ std::string structure_text(const Structure& s) {
                 s.hall_number, t.hall.c_str(), t.choice.empty() ? "" : ", choice ", t.choice.c_str(),
                 s.symmetry_from.c_str());
   out += buf;
-  if (!s.transform.is_identity()) {
-    const auto& P = s.transform.P;
-    std::snprintf(buf, sizeof buf, "setting: x_listed = P x + p, P = [%g %g %g; %g %g %g; %g %g %g], p = (%g, %g, %g)\n",
-                  P[0][0], P[0][1], P[0][2], P[1][0], P[1][1], P[1][2], P[2][0], P[2][1], P[2][2], s.transform.p[0],
-                  s.transform.p[1], s.transform.p[2]);
-    out += buf;
+  if (!s.transform.is_identity()) {  // exact: "P = [0 1/2 1/2; 1/2 0 1/2; 1/2 1/2 0], p = (-1/8, 0, 0)"
+    const SettingTransform& t = s.transform;
+    auto q = [&](int num) { return Rational(num, t.den).str(); };
+    out += "setting: x_listed = P x + p, P = [";
+    for (int i = 0; i < 3; ++i)
+      out += q(t.P_num[i][0]) + " " + q(t.P_num[i][1]) + " " + q(t.P_num[i][2]) + (i < 2 ? "; " : "], p = (");
+    out += q(t.p_num[0]) + ", " + q(t.p_num[1]) + ", " + q(t.p_num[2]) + ")\n";
   }
   std::snprintf(buf, sizeof buf, "%zu operations, %zu sites, %zu atoms in the cell (%d positions, occupancy sum %g)\n",
                 s.ops.size(), s.sites.size(), s.atoms.size(), position_count(s), occupancy_sum(s));

@@ -23,8 +23,8 @@ double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[
 }  // namespace
 
 Cell listed_cell(const Cell& file_cell, const SettingTransform& t) {
-  if (t.P == SettingTransform{}.P) return file_cell;
-  Mat3 L = mul(cell_basis(file_cell), inverse(t.P));  // columns: the listed basis vectors, Cartesian
+  if (t.linear_is_identity()) return file_cell;
+  Mat3 L = mul(cell_basis(file_cell), inverse(t.P()));  // columns: the listed basis vectors, Cartesian
   Vec3 v[3];
   for (int j = 0; j < 3; ++j) v[j] = {L[0][j], L[1][j], L[2][j]};
   auto len = [](const Vec3& x) { return std::sqrt(dot(x, x)); };
@@ -35,7 +35,7 @@ Cell listed_cell(const Cell& file_cell, const SettingTransform& t) {
 Mat4 listed_frame(const Cell& file_cell, const SettingTransform& t) {
   const Mat3 Bf = cell_basis(file_cell);
   const Mat3 Bl = cell_basis(listed_cell(file_cell, t));
-  return ga::affine(mul(mul(Bl, t.P), inverse(Bf)), mul(Bl, t.p));
+  return ga::affine(mul(mul(Bl, t.P()), inverse(Bf)), mul(Bl, t.p()));
 }
 
 Operation conjugate(const Operation& g, const SettingTransform& t, const Cell& file_cell) {
@@ -78,9 +78,9 @@ SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTra
   for (const auto& c : g.centring) centring.insert(transform_op(c, t).wrapped());
   g.centring.assign(centring.begin(), centring.end());
   for (auto& v : g.characteristic_vectors) v = mul(Rt, v);
-  Vec3 x = mul(inverse(t.P), Vec3{g.invariant_point[0] - t.p[0], g.invariant_point[1] - t.p[1],
-                              g.invariant_point[2] - t.p[2]});
-  g.invariant_point = x;
+  const Vec3 p = t.p();
+  g.invariant_point = mul(inverse(t.P()), Vec3{g.invariant_point[0] - p[0], g.invariant_point[1] - p[1],
+                                               g.invariant_point[2] - p[2]});
   g.cell = file_cell;
   g.basis = cell_basis(file_cell);
   return g;

@@ -96,7 +96,11 @@ std::string Op::triplet(char style) const {
   return out;
 }
 
-Op parse_triplet(std::string_view text) {
+namespace {
+
+// The one parser of coordinate triplets: `unimodular` for operations (det +-1), otherwise any invertible linear
+// part (a change of basis, ITA 1.5.1.2, e.g. det 3 for rhombohedral axes).
+Op parse_linear_triplet(std::string_view text, bool unimodular) {
   auto fail = [&](const std::string& why) {
     throw std::invalid_argument("bad symmetry operation '" + std::string(text) + "': " + why +
                                 " (expected a triplet such as -y+1/4,x,z+1/2)");
@@ -197,9 +201,15 @@ Op parse_triplet(std::string_view text) {
     for (int v : r)
       if (v > 6 || v < -6) fail("coefficient out of range");
   int d = op.det();
-  if (d != 1 && d != -1) fail("the linear part is not unimodular (det " + std::to_string(d) + ")");
+  if (unimodular && d != 1 && d != -1) fail("the linear part is not unimodular (det " + std::to_string(d) + ")");
+  if (d == 0) fail("the linear part is singular (det 0)");
   return op;
 }
+
+}  // namespace
+
+Op parse_triplet(std::string_view text) { return parse_linear_triplet(text, true); }
+Op parse_change_of_basis(std::string_view text) { return parse_linear_triplet(text, false); }
 
 std::size_t OpHash::operator()(const Op& op) const noexcept {
   std::size_t h = 1469598103934665603ull;

@@ -24,36 +24,13 @@ static_assert(std::size(kPlane) == 17);
 
 std::span<const SettingRow> setting_rows() { return kSettings; }
 
-// The table's triplets are written by the tool: terms "x", "-y", "+z", "-1/4", "+1/8" (parse_triplet is not
-// used because it rejects the det-3 rhombohedral change of basis).
+// The table's triplets are written by the tool ("x,y,z", "-y+z,x+z,-x+y+z", "x-1/4,y+1/4,z").
 Op change_of_basis(const SettingRow& row) {
-  Op op;
-  op.rot = {};
-  std::string_view s = row.cob;
-  int r = 0;
-  std::size_t i = 0;
-  while (i <= s.size()) {
-    if (i == s.size() || s[i] == ',') {
-      ++r, ++i;
-      if (i > s.size()) break;
-      continue;
-    }
-    int sign = 1;
-    if (s[i] == '+' || s[i] == '-') sign = s[i++] == '-' ? -1 : 1;
-    if (r > 2 || i >= s.size()) throw std::logic_error(std::string("bad change of basis in table: ") + row.cob);
-    if (s[i] >= 'x' && s[i] <= 'z') {
-      op.rot[r][s[i++] - 'x'] += sign;
-    } else {
-      int num = 0, den = 1;
-      while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) num = num * 10 + (s[i++] - '0');
-      if (i < s.size() && s[i] == '/') {
-        den = 0, ++i;
-        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) den = den * 10 + (s[i++] - '0');
-      }
-      op.tran[r] += sign * num * (kDen / den);
-    }
+  try {
+    return parse_change_of_basis(row.cob);
+  } catch (const std::invalid_argument& e) {
+    throw std::logic_error(std::string("bad change of basis in table: ") + e.what());
   }
-  return op;
 }
 const TypeRow& type_row(int number) {
   if (number < 1 || number > 230)

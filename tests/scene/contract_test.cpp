@@ -8,6 +8,7 @@
 
 #include "scene_test_support.hpp"
 #include "sgv/scene/build.hpp"
+#include "structure_cifs.hpp"
 
 namespace {
 
@@ -100,13 +101,16 @@ TEST(SceneContract, VersorGroupsFromEveryCrystalSystem) {
 
 // --animate structure: the whole structure moves as one parent node per operation, under the same contract.
 TEST(SceneContract, AnimatedStructure) {
-  scene::StructureInput diamond;
-  for (auto f : {std::array<double, 3>{0.125, 0.125, 0.125}, {0.875, 0.375, 0.375}})
-    diamond.atoms.push_back({"C", "C1", f});
+  // diamond, Fd-3m origin choice 2 (Hall 525): C at 8a 1/8,1/8,1/8, laid out by the structure stage
+  Structure c = read_structure(test::diamond_cif(2), "diamond.cif");
+  ASSERT_EQ(c.hall_number, 525);
   scene::SceneOptions o;
   o.animate = scene::AnimateWhat::Structure;
-  check_contract(make_space_group(525), o, &diamond);
-  scene::Scene s = scene::build_group_scene(make_space_group(525), o, &diamond);
+  BondOptions bonds;
+  scene::StructureInput diamond = scene::structure_input(c, o.cells, &bonds);
+  ASSERT_EQ(diamond.copies.size(), 8u);  // no atom on a cell boundary: the 8 of the cell, once each
+  check_contract(c.group, o, &diamond);
+  scene::Scene s = scene::build_group_scene(c.group, o, &diamond);
   // One animated transform node per operation, however many atoms: channels target only the motion node and
   // the visibility switches.
   for (const auto& a : s.animations) EXPECT_LE(a.channels.size(), 6u);

@@ -48,8 +48,8 @@ TEST(CifSettings, ShiftedOriginIsFound) {
   const int hall = hall_of(62, "");
   ASSERT_EQ(hall, 292);
   const sgv::ga::Vec3 t{1.0 / 8, 1.0 / 3, 5.0 / 24};
-  sgv::SettingTransform shift;  // x_listed = x_file + p, p = -t
-  shift.p = {-t[0], -t[1], -t[2]};
+  // x_listed = x_file + p, p = -t
+  const sgv::SettingTransform shift = sgv::setting_transform({{{24, 0, 0}, {0, 24, 0}, {0, 0, 24}}}, {-3, -8, -5}, 24);
   std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(hall), shift);
   ASSERT_NE(ops, sgv::setting_ops(hall));
   std::vector<Site> sites = {{"Ba1", "Ba2+", {0.1846, 0.25, 0.1581}},
@@ -72,8 +72,8 @@ TEST(CifSettings, ShiftedOriginIsFound) {
 // Rock salt in its primitive rhombohedral cell (a' = a/sqrt2, 60 degrees): 48 operations, 2 atoms; spglib's
 // standardisation gives the basis change, which is checked by conjugating the listed operations.
 TEST(CifSettings, PrimitiveCellOfRockSalt) {
-  sgv::SettingTransform prim;  // x_conventional = P x_primitive: columns a' = (0,1/2,1/2), b' = (1/2,0,1/2), ...
-  prim.P = {{{0, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 0.5, 0}}};
+  // x_conventional = P x_primitive: columns a' = (0,1/2,1/2), b' = (1/2,0,1/2), ...
+  const sgv::SettingTransform prim = sgv::setting_transform({{{0, 1, 1}, {1, 0, 1}, {1, 1, 0}}}, {0, 0, 0}, 2);
   std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(523), prim);
   EXPECT_EQ(ops.size(), 48u);
   const double a = 5.62 / std::sqrt(2.0);
@@ -108,12 +108,15 @@ namespace {
 TEST(CifSettings, VersorGroupInTheFileSetting) {
   for (const auto& [hall, t, cell] :
        std::vector<std::tuple<int, sgv::SettingTransform, sgv::Cell>>{
-           {292, sgv::SettingTransform{{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {-1.0 / 8, -1.0 / 3, -5.0 / 24}},
+           {292, sgv::setting_transform({{{24, 0, 0}, {0, 24, 0}, {0, 0, 24}}}, {-3, -8, -5}, 24),
             sgv::Cell{8.884, 5.458, 7.153, 90, 90, 90}},
-           {523, sgv::SettingTransform{{{{0, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 0.5, 0}}}, {0, 0, 0}},
+           {523, sgv::setting_transform({{{0, 1, 1}, {1, 0, 1}, {1, 1, 0}}}, {0, 0, 0}, 2),
             sgv::Cell{5.62 / std::sqrt(2.0), 5.62 / std::sqrt(2.0), 5.62 / std::sqrt(2.0), 60, 60, 60}},
-           {526, sgv::SettingTransform{{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0.125, 0.125, 0.125}},
-            sgv::Cell{8.0838, 8.0838, 8.0838, 90, 90, 90}}}) {
+           {526, sgv::setting_transform({{{8, 0, 0}, {0, 8, 0}, {0, 0, 8}}}, {1, 1, 1}, 8),
+            sgv::Cell{8.0838, 8.0838, 8.0838, 90, 90, 90}},
+           // the primitive cell with its origin moved too: x_listed = P x + p with P in 1/2, p in 1/24
+           {523, sgv::setting_transform({{{0, 12, 12}, {12, 0, 12}, {12, 12, 0}}}, {1, 2, 3}, 24),
+            sgv::Cell{5.62 / std::sqrt(2.0), 5.62 / std::sqrt(2.0), 5.62 / std::sqrt(2.0), 60, 60, 60}}}) {
     std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(hall), t);
     sgv::Structure s = sgv::read_structure(make_cif(cell, ops, {{"O1", "O", {0.26, 0.27, 0.29}}}), "t.cif");
     std::vector<sgv::Op> group_ops;
@@ -122,6 +125,57 @@ TEST(CifSettings, VersorGroupInTheFileSetting) {
     for (const auto& o : s.group.operations) sgv_test::expect_versor_is_op(o, s.cell, std::to_string(hall));
     EXPECT_EQ(s.atoms.size(), ops.size()) << hall;  // a general position: one atom per operation
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The transformation is exact: an integer matrix and vector over one denominator, reduced.
+TEST(CifSettings, SettingTransformIsExact) {
+  sgv::SettingTransform t = sgv::setting_transform({{{0, 12, 12}, {12, 0, 12}, {12, 12, 0}}}, {0, 0, 0}, 24);
+  EXPECT_EQ(t.den, 2);
+  EXPECT_EQ(t.P_num, (sgv::IMat3{{{0, 1, 1}, {1, 0, 1}, {1, 1, 0}}}));
+  EXPECT_FALSE(t.is_identity());
+  EXPECT_FALSE(t.is_origin_shift());
+  EXPECT_EQ(t.P()[0][1], 0.5);
+  sgv::SettingTransform s = sgv::setting_transform({{{24, 0, 0}, {0, 24, 0}, {0, 0, 24}}}, {0, 8, 0}, 24);
+  EXPECT_EQ(s.den, 3);  // p = (0, 1/3, 0)
+  EXPECT_TRUE(s.is_origin_shift());
+  EXPECT_TRUE(sgv::setting_transform({{{5, 0, 0}, {0, 5, 0}, {0, 0, 5}}}, {0, 0, 0}, 5).is_identity());
+  EXPECT_THROW(sgv::setting_transform({{{1, 0, 0}, {1, 0, 0}, {0, 0, 1}}}, {0, 0, 0}, 1), std::invalid_argument);
+  // A 3-fold rotation (hexagonal axes) about an origin moved by 1/72 along a: its translation -1/72, 1/72, 0 is
+  // finer than 1/24 and is refused, not rounded.
+  const sgv::Op three = sgv::parse_triplet("-y,x-y,z");
+  EXPECT_THROW(sgv::transform_op(three, sgv::setting_transform({{{72, 0, 0}, {0, 72, 0}, {0, 0, 72}}}, {1, 0, 0}, 72)),
+               std::invalid_argument);
+  EXPECT_EQ(sgv::transform_op(three, sgv::setting_transform({{{3, 0, 0}, {0, 3, 0}, {0, 0, 3}}}, {1, 0, 0}, 3)),
+            sgv::parse_triplet("-y-1/3,x-y+1/3,z"));
+  // A basis change that does not relate the lattices: a 4-fold axis in a cell doubled along a only.
+  EXPECT_THROW(sgv::transform_op(sgv::parse_triplet("-y,x,z"),
+                                 sgv::setting_transform({{{2, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0, 0, 0}, 1)),
+               std::invalid_argument);
+}
+
+// Rock salt in its primitive cell with a moved origin: spglib's (P, p) become exact fractions; the listed
+// operations conjugated by them are the file's exactly, and det P = 1/4 (the primitive cell of F).
+TEST(CifSettings, PrimitiveCellWithMovedOriginIsExact) {
+  const sgv::SettingTransform t = sgv::setting_transform({{{0, 12, 12}, {12, 0, 12}, {12, 12, 0}}}, {1, 2, 3}, 24);
+  std::vector<sgv::Op> ops = sgv::transform_ops(sgv::setting_ops(523), t);
+  const double a = 5.62 / std::sqrt(2.0);
+  sgv::Structure s = sgv::read_structure(
+      // Na at listed 0,0,0 and Cl at 1/2,1/2,1/2, in file coordinates x = P^-1 (x_listed - p)
+      make_cif({a, a, a, 60, 60, 60}, ops,
+               {{"Na1", "Na1+", {5.0 / 6, 11.0 / 12, 0}}, {"Cl1", "Cl1-", {1.0 / 3, 5.0 / 12, 0.5}}}),
+      "moved.cif");
+  EXPECT_EQ(s.number, 225);
+  EXPECT_EQ(sgv::transform_ops(sgv::setting_ops(s.hall_number), s.transform), sgv::op_set(ops));
+  const auto& P = s.transform.P_num;
+  long long det = 1LL * P[0][0] * (P[1][1] * P[2][2] - P[1][2] * P[2][1]) -
+                  1LL * P[0][1] * (P[1][0] * P[2][2] - P[1][2] * P[2][0]) +
+                  1LL * P[0][2] * (P[1][0] * P[2][1] - P[1][1] * P[2][0]);
+  EXPECT_EQ(4 * det, 1LL * s.transform.den * s.transform.den * s.transform.den);
+  EXPECT_EQ(s.atoms.size(), 2u);
 }
 
 }  // namespace

@@ -30,29 +30,29 @@ std::vector<Layer> all_layers();
 // "cell,motif,mirrors" -> layers; throws std::invalid_argument naming an unknown layer.
 std::vector<Layer> parse_layers(std::string_view comma_list);
 
-// A structure to draw (and optionally animate): atoms of the conventional cell in fractional coordinates of the
-// group's cell; bonds between atoms of the drawn box are found by distance (sum of covalent radii + tolerance).
+// A structure to draw (and optionally animate), as the structure stage lays it out: the atoms of one cell, the
+// drawn copies of them in the block of cells (display_offsets / display_atoms: boundary repeats as
+// crystallographers draw cells) and the bonds between the copies (find_bonds). structure_input makes it.
 struct StructureAtom {
-  std::string element;  // "C", "Na", ...
+  std::string element;  // "C", "Na", ... (an element symbol: the structure stage resolves it)
   std::string label;    // "C1"
   std::array<double, 3> fract{};
   double occupancy = 1;  // partial occupancy is drawn translucent
 };
 // One drawn copy of a cell atom (index into StructureInput::atoms): the atom's fract plus a lattice offset,
-// named "label [i,j,k]"; the structure stage's display_offsets lists them.
+// named "label [i,j,k]" (16 bytes each: the compact form for millions of atoms).
 using AtomCopy = AtomOffset;
 struct StructureInput {
   std::string name;
-  // Either the full cell content (the asymmetric unit expanded; the builder repeats it over the block), or,
-  // with `placed`, the atoms already laid out in the block of cells (fract in [0, n], boundary repeats
-  // included) together with their bonds, as the structure stage computes them (display_atoms, find_bonds).
-  // With `placed` and non-empty `copies`, `atoms` stays the cell content and `copies` lists the drawn atoms
-  // (16 bytes each: the compact form for millions of atoms).
-  std::vector<StructureAtom> atoms;
-  bool placed = false;
-  std::vector<AtomCopy> copies;
-  std::vector<std::array<int, 2>> bonds;  // indices into the drawn atoms (`copies`, else `atoms`; with `placed`)
+  std::vector<StructureAtom> atoms;       // the full contents of one cell (Structure::atoms)
+  std::vector<AtomCopy> copies;           // the drawn atoms; empty: not laid out yet (estimate_scene_nodes
+                                          // assumes every atom repeated at all (n1+1)(n2+1)(n3+1) offsets)
+  std::vector<std::array<int, 2>> bonds;  // indices into `copies`
 };
+
+// The one structure -> scene path: the cell content of `s`, its copies in the block of `cells` and, unless
+// `bonds` is null, the bonds found between them with those options.
+StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells, const BondOptions* bonds);
 
 enum class AnimateWhat { General, Structure };
 

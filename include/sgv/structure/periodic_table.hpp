@@ -1,6 +1,6 @@
-// Element data for drawing structures: symbols, CPK/Jmol colours and covalent radii (a const table, Z = 1..118).
+// Element data for drawing structures: symbols, Jmol CPK colours and covalent radii (a const table, Z = 1..118),
+// the one table of the structure stage (element resolution, bonds) and the scene (atom materials and sizes).
 #pragma once
-#include <array>
 #include <string_view>
 
 namespace sgv {
@@ -8,9 +8,10 @@ namespace sgv {
 struct ElementData {
   int z = 0;
   const char* symbol = "";
-  std::array<float, 3> color{};  // sRGB in [0, 1], the Jmol CPK palette (jmol.sourceforge.net/jscolors)
-  double covalent_radius = 0;    // angstrom: Cordero et al., Dalton Trans. 2008, 2832 (Z <= 96; C sp3, Mn/Fe/Co
-                                 // low spin); Pyykkoe & Atsumi, Chem. Eur. J. 15 (2009) 186 for Z > 96
+  const char* srgb = "";        // "#RRGGBB", the Jmol CPK colour (jmol.sourceforge.net/jscolors; Jmol ends at Mt,
+                                // Ds..Og take Mt's colour)
+  double covalent_radius = 0;   // angstrom: Cordero et al., Dalton Trans. 2008, 2832 (Z <= 96; C sp3, Mn/Fe/Co
+                                // low spin); Pyykkoe & Atsumi, Chem. Eur. J. 15 (2009) 186 for Z > 96
 };
 
 // Z = 1..118; throws std::out_of_range otherwise.

@@ -32,14 +32,22 @@ struct Atom {
   int position = 0;    // distinct positions: sites sharing a position (mixed occupancy) share this index
 };
 
-// The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p.
+// The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p, exact as an
+// integer matrix and vector over one denominator: P = P_num / den, p = p_num / den (e.g. P = (0 1 1; 1 0 1;
+// 1 1 0) / 2 for rock salt's primitive cell, p = (-3, -8, -5) / 24 with P_num = 24 I for a shifted origin).
 // Identity when the file is exactly in the listed setting; P = I, p != 0 for a shifted origin.
 struct SettingTransform {
-  ga::Mat3 P{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  ga::Vec3 p{0, 0, 0};
+  IMat3 P_num{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  IVec3 p_num{0, 0, 0};
+  int den = 1;  // > 0
   bool is_identity() const;
   bool is_origin_shift() const;  // P = I, p != 0
+  bool linear_is_identity() const;  // P = I
+  ga::Mat3 P() const;  // P_num / den, for the Cartesian frames
+  ga::Vec3 p() const;  // p_num / den
 };
+// (P_num, p_num, den) with the common factors removed; throws std::invalid_argument for den <= 0 or det P = 0.
+SettingTransform setting_transform(const IMat3& P_num, const IVec3& p_num, int den);
 
 struct Structure {
   std::string path;     // the file read

@@ -61,6 +61,9 @@ struct Op {
 // Parses "x,y,z", "-y+1/4,x+1/4,z+1/4", "x-y,x,z+1/2", "1/2+x,y,-z", "X, Y, Z" and the like.
 // Throws std::invalid_argument naming the offending text.
 Op parse_triplet(std::string_view text);
+// The same grammar for a change of basis x' = Q x + q (ITA 1.5.1.2), whose linear part may have any non-zero
+// determinant ("-y+z,x+z,-x+y+z", det 3: rhombohedral from hexagonal axes).
+Op parse_change_of_basis(std::string_view text);
 
 // Translations: fraction formatting helpers in units of 1/kDen.
 std::string fraction24(int n);  // 6 -> "1/4", -12 -> "-1/2", 0 -> "0", 30 -> "5/4"
