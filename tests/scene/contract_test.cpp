@@ -101,9 +101,9 @@ TEST(SceneContract, VersorGroupsFromEveryCrystalSystem) {
 
 // --animate structure: the whole structure moves as one parent node per operation, under the same contract.
 TEST(SceneContract, AnimatedStructure) {
-  // diamond, Fd-3m origin choice 2 (Hall 525): C at 8a 1/8,1/8,1/8, laid out by the structure stage
+  // diamond, Fd-3m origin choice 2 (Hall 526): C at 8a 1/8,1/8,1/8, laid out by the structure stage
   Structure c = read_structure(test::diamond_cif(2), "diamond.cif");
-  ASSERT_EQ(c.hall_number, 525);
+  ASSERT_EQ(c.hall_number, 526);
   scene::SceneOptions o;
   o.animate = scene::AnimateWhat::Structure;
   BondOptions bonds;

@@ -5,8 +5,8 @@
 
 namespace sgv::test {
 
-// Origin choice 1 (Hall 526): 8a at 0,0,0 and 1/4,1/4,1/4 (+ F centring), on the cell's corners and faces.
-// Origin choice 2 (Hall 525): 8a at 1/8,1/8,1/8 and 7/8,3/8,3/8 (+ F centring), on no cell face.
+// Origin choice 1 (Hall 525): 8a at 0,0,0 and 1/4,1/4,1/4 (+ F centring), on the cell's corners and faces.
+// Origin choice 2 (Hall 526): 8a at 1/8,1/8,1/8 and 7/8,3/8,3/8 (+ F centring), on no cell face.
 inline std::string diamond_cif(int origin_choice) {
   return std::string("data_diamond\n_symmetry_space_group_name_H-M 'F d -3 m:") + (origin_choice == 1 ? "1" : "2") +
          "'\n_cell_length_a 3.567\n_cell_length_b 3.567\n_cell_length_c 3.567\n"

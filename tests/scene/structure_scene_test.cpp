@@ -13,9 +13,12 @@ namespace {
 
 using namespace sgv;
 
-const scene::Node* node_named(const scene::Scene& s, const std::string& name) {
+// The node drawing `mesh_prefix` meshes under the layer `layer` (the layer root is named like the layer).
+const scene::Node* drawing_node(const scene::Scene& s, const std::string& layer, const std::string& mesh_prefix) {
   for (const auto& n : s.nodes)
-    if (n.name == name) return &n;
+    if (n.name == layer)
+      for (int c : n.children)
+        if (s.nodes[c].mesh >= 0 && s.meshes[s.nodes[c].mesh].name.rfind(mesh_prefix, 0) == 0) return &s.nodes[c];
   return nullptr;
 }
 
@@ -35,7 +38,7 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 
 TEST(SceneStructure, AtomsAndBondsAreTheStructureStagesLayout) {
   Structure c = read_structure(test::diamond_cif(1), "diamond.cif");
-  ASSERT_EQ(c.hall_number, 526);
+  ASSERT_EQ(c.hall_number, 525);
   ASSERT_EQ(c.atoms.size(), 8u);
   scene::SceneOptions o;
   o.layers = {scene::Layer::Atoms, scene::Layer::Bonds};
@@ -49,7 +52,7 @@ TEST(SceneStructure, AtomsAndBondsAreTheStructureStagesLayout) {
   EXPECT_EQ(shown.size(), 18u);  // 8 corners, 6 face centres (4a with boundary repeats), 4 inside (the 4 others)
   EXPECT_EQ(bonds.size(), 16u);  // the 4 inner atoms, 4 bonds each; no two boundary atoms are bonded
 
-  const scene::Node* atoms = node_named(s, "atoms C");
+  const scene::Node* atoms = drawing_node(s, "atoms", "sphere atom C");
   ASSERT_NE(atoms, nullptr);
   ASSERT_EQ(atoms->instances.size(), shown.size());
   ASSERT_EQ(atoms->instance_names.size(), shown.size());
@@ -61,7 +64,7 @@ TEST(SceneStructure, AtomsAndBondsAreTheStructureStagesLayout) {
     EXPECT_EQ(atoms->instance_names[k], name);
   }
 
-  const scene::Node* rods = node_named(s, "bonds");
+  const scene::Node* rods = drawing_node(s, "bonds", "rod bond");
   ASSERT_NE(rods, nullptr);
   ASSERT_EQ(rods->instances.size(), bonds.size());
   const double length = 3.567 * std::sqrt(3.0) / 4;  // C-C in diamond, 1.5446 A
