@@ -33,4 +33,27 @@ TEST(Op, ComposesInvertsAndWraps) {
   EXPECT_EQ(modulo24(-6), 18);
 }
 
+
+// One parser for operations and changes of basis: the same grammar, only the determinant differs.
+TEST(Op, ChangeOfBasisSharesTheTripletParser) {
+  Op r = parse_change_of_basis("-y+z,x+z,-x+y+z");  // hexagonal -> rhombohedral axes, det 3
+  EXPECT_EQ(r.det(), 3);
+  EXPECT_EQ(r.triplet(), "-y+z,x+z,-x+y+z");
+  EXPECT_EQ(parse_change_of_basis("x-1/4, y+1/4, z"), parse_triplet("x-1/4,y+1/4,z"));
+  try {
+    parse_triplet("-y+z,x+z,-x+y+z");
+    ADD_FAILURE() << "det 3 accepted as an operation";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'-y+z,x+z,-x+y+z'"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+  try {
+    parse_change_of_basis("x,x,z");
+    ADD_FAILURE() << "a singular change of basis accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'x,x,z'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace sgv
