@@ -17,7 +17,7 @@ namespace {
 
 using namespace sgv;
 
-std::string data(const std::string& f) { return std::string(SGV_SOURCE_DIR) + "/tests/data/elements/" + f; }
+std::string data(const std::string& f) { return std::string(SGV_TEST_DATA) + "/elements/" + f; }
 
 // "  Fe: [224, 102, 51]" (the Jmol section, which comes first) -> "#E06633"
 std::map<std::string, std::string> jmol_colors() {
