@@ -1,4 +1,4 @@
-// One animation per operation of the general position (issue 4, "Animations"). The motion follows the versor's
+// One animation per operation of the general position (docs/scene.md). The motion follows the versor's
 // continuous form exactly at every key: a pivot node on the element (axis, plane or point, its local +Z the axis
 // or plane normal), an animated child, and an "unpivot" grandchild undoing the pivot, so the child's channels are
 // in the element's own frame:

@@ -580,7 +580,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   detail::add_elements(ctx, group, centre);
   detail::add_animations(ctx, group, motif_start, drawn);
 
-  // Metadata contract (issue 4): scenes[0].extras.sgv.
+  // Metadata contract (docs/scene.md): scenes[0].extras.sgv.
   nlohmann::json sgv;
   nlohmann::json basis = nlohmann::json::array();
   for (int j = 0; j < 3; ++j) {

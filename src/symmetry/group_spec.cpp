@@ -1,31 +1,9 @@
 // The group specification: parse once, make the group (include/sgv/symmetry/group_spec.hpp).
 #include "sgv/symmetry/group_spec.hpp"
 
-#include <sstream>
 #include <stdexcept>
-#include <vector>
 
 namespace sgv {
-
-namespace {
-
-std::vector<std::string> words(std::string_view text) {
-  std::istringstream in{std::string(text)};
-  std::vector<std::string> w;
-  for (std::string s; in >> s;) w.push_back(s);
-  return w;
-}
-
-// The setting whose Hall symbol is `text` word for word (any blanks between the words), or 0.
-int hall_number_of_hall_symbol(std::string_view text) {
-  const std::vector<std::string> w = words(text);
-  if (w.empty()) return 0;
-  for (const Setting& s : all_settings())
-    if (words(s.hall) == w) return s.hall_number;
-  return 0;
-}
-
-}  // namespace
 
 std::string_view to_string(GroupKind kind) {
   switch (kind) {
@@ -55,8 +33,7 @@ GroupSpec parse_group_spec(std::string_view text, GroupKind kind) {
     }
     case GroupKind::Space: break;
   }
-  const int hall = hall_number_of_hall_symbol(text);
-  return space_group_spec(hall != 0 ? hall : find_hall_number(text));
+  return space_group_spec(find_hall_number(text));
 }
 
 SpaceGroup make_group(const GroupSpec& spec) {

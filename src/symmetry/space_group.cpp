@@ -221,6 +221,8 @@ int find_hall_number(std::string_view spec) {
     return standard_hall_number(n);
   }
   const NameMaps& m = name_maps();
+  // A Hall symbol first: squashing blanks would read the Hall symbol "P 4 2" (P 4 2 2) as the H-M symbol P4_2.
+  if (auto it = m.hall.find(text); it != m.hall.end()) return it->second;
   const std::string sq = squash(text);
   if (auto it = m.hm.find(sq); it != m.hm.end()) return it->second;
   if (!sq.empty() && std::islower(static_cast<unsigned char>(sq[0]))) {  // "pnma", "fd-3m": the lattice letter
@@ -228,7 +230,6 @@ int find_hall_number(std::string_view spec) {
     up[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(up[0])));
     if (auto it = m.hm.find(up); it != m.hm.end()) return it->second;
   }
-  if (auto it = m.hall.find(text); it != m.hall.end()) return it->second;
   std::string geo = sq.rfind("geo:", 0) == 0 ? sq.substr(4) : sq;  // "geo:" forces the geometric reading
   if (auto it = m.geometric.find(geo); it != m.geometric.end()) return it->second;
   if (auto colon = text.rfind(':'); colon != std::string::npos) {  // "227:1", "Fd-3m:1", "R 3:R", "14:b2"

@@ -1,4 +1,4 @@
-// Issue 9: bad input never crashes or corrupts. Every row runs the command line (sgv::cli::run in process,
+// Bad input never crashes or corrupts. Every row runs the command line (sgv::cli::run in process,
 // tests/cli/cli_support.hpp; process_test.cpp checks that the binary behaves the same) twice: once with no file at
 // the destination (none may appear, nor any other file in the directory) and once with a file of known content
 // there (it must stay byte for byte the same). Each run must fail with a short one-line reason on stderr: no stack

@@ -1,4 +1,4 @@
-// Issue 9: output is deterministic (same input, same bytes, for every format the CLI writes) and atomic (an export
+// Output is deterministic (same input, same bytes, for every format the CLI writes) and atomic (an export
 // killed part-way leaves either no file or a complete valid one at the destination, never a partial one).
 #include <gtest/gtest.h>
 #include <signal.h>

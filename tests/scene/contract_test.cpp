@@ -1,4 +1,4 @@
-// The metadata contract of issue 4, checked on the scene model for every one of spglib's 530 settings:
+// The metadata contract (docs/scene.md), checked on the scene model for every one of spglib's 530 settings:
 // scenes[0].extras.sgv basis/origin/group; one animation per operation, whose xyz lists exactly spglib's
 // operations; for every moving node, world(end) = G world(start) with G mapped through basis/origin.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Crystallography -> format-neutral scene: the Space Group Visualizer's picture of a group (seed, section 2) as
-// layers of shared meshes, and one animation per operation of the general position (issue 4).
+// layers of shared meshes, and one animation per operation of the general position (docs/scene.md).
 //
 // Scene frame: Y up with the crystal's c axis up: crystal Cartesian (x, y, z) -> scene (x, z, -y), a proper
 // rotation; 1 unit = 1 angstrom. scenes[0].extras.sgv carries `basis` (a, b, c in scene coordinates), `origin`

@@ -23,9 +23,7 @@ struct GroupSpec {
 };
 
 // What the user typed, read as a group of `kind`:
-//   Space: see find_hall_number ("227", "227:1", "Fd-3m", "F d -3 m", a geometric symbol); a text that is a Hall
-//          symbol of one of the 530 settings (blanks collapsed) names that setting first, so that "P 4 2" is the
-//          Hall symbol of P 4 2 2 (Hall number 366), not the HM symbol P 4_2.
+//   Space: find_hall_number ("227", "227:1", "Fd-3m", "F d -3 m", a Hall symbol, a geometric symbol).
 //   Plane: find_plane_group ("17", "p6mm", "p6m").
 //   Point: make_point_group ("m-3m", "-4m2", "43", "geo:4").
 // Throws std::invalid_argument with a one-line message naming the text.

@@ -40,7 +40,8 @@ struct Setting {
 const std::vector<Setting>& all_settings();  // 530 entries, index = hall_number - 1
 // A group given as the user types it: "227", "227:1", "146:R", "Fd-3m", "F d -3 m", "F 41/d -3 2/m",
 // "F d 3 m", a Hall symbol, or a geometric symbol. A bare number is the standard setting (unique axis b,
-// cell choice 1, origin choice 2, hexagonal axes). Throws std::invalid_argument naming the text.
+// cell choice 1, origin choice 2, hexagonal axes). A Hall symbol is read first (blanks collapsed), so that
+// "P 4 2" is P 4 2 2 (Hall number 366), not P4_2. Throws std::invalid_argument naming the text.
 int find_hall_number(std::string_view spec);
 int standard_hall_number(int number);  // the standard (reference) setting of a type 1..230
 // The geometric symbol of a setting (docs/geometric-symbols.md), e.g. "F43 {aT(0,1/4,1/4),b,c} @(0,1/4,0) :2".

@@ -1,5 +1,5 @@
 // JSON for `sgv info`: operations with their analysis, symmetry elements, and a whole space group
-// (field names as issue 3 fixes them: other tools read them).
+// (stable field names: other tools read them).
 #pragma once
 #include <nlohmann/json.hpp>
 
