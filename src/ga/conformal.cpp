@@ -8,27 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "isometry_parts.hpp"
+
 namespace sgv::ga {
+using detail::canonical_sign;
 namespace {
 
 constexpr Blade kE1 = 0b001, kE2 = 0b010, kE3 = 0b100, kE12 = 0b011, kE13 = 0b101, kE23 = 0b110;
 constexpr Blade kEplus = 0b01000, kEminus = 0b10000;
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 add(const Vec3& a, const Vec3& b, double s = 1.0) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
-Vec3 scaled(const Vec3& a, double s) { return {s * a[0], s * a[1], s * a[2]}; }
-double length(const Vec3& a) { return std::sqrt(dot(a, a)); }
-
-Mat3 identity3() { return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
-Vec3 mul(const Mat3& m, const Vec3& x) {
-  return {dot(m[0], x), dot(m[1], x), dot(m[2], x)};
-}
-double det(const Mat3& m) {
-  return dot(m[0], cross(m[1], m[2]));
-}
 
 // Rotation matrix about a unit axis (Rodrigues): c I + s [u]x + (1 - c) u u^T.
 Mat3 rotation_matrix(const Vec3& u, double angle) {
@@ -38,18 +25,11 @@ Mat3 rotation_matrix(const Vec3& u, double angle) {
            {k * u[2] * u[0] - s * u[1], k * u[2] * u[1] + s * u[0], c + k * u[2] * u[2]}}};
 }
 
-// Make the first component with |u_i| > 1e-9 positive (the deterministic sign of an axis or normal).
-Vec3 canonical_sign(const Vec3& u) {
-  for (double x : u)
-    if (std::fabs(x) > 1e-9) return x < 0 ? scaled(u, -1) : u;
-  return u;
-}
-
 // Axis (unit) and angle in [0, pi] of a rotation matrix. Angle 0 gives axis (0,0,1).
 void axis_angle(const Mat3& r, Vec3& axis, double& angle) {
   const Vec3 skew{r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]};  // 2 sin(angle) axis
   const double c = std::fmax(-1.0, std::fmin(1.0, (r[0][0] + r[1][1] + r[2][2] - 1) / 2));
-  const double s2 = length(skew);
+  const double s2 = norm(skew);
   angle = std::atan2(s2 / 2, c);
   if (angle < 1e-12) {
     axis = {0, 0, 1};
@@ -57,7 +37,7 @@ void axis_angle(const Mat3& r, Vec3& axis, double& angle) {
     return;
   }
   if (c > -0.5) {  // well away from pi: the skew part is accurate
-    axis = scaled(skew, 1 / s2);
+    axis = (1 / s2) * skew;
     return;
   }
   // Near pi use the symmetric part (R + R^T)/2 - c I = (1 - c) u u^T: take its largest column.
@@ -66,9 +46,9 @@ void axis_angle(const Mat3& r, Vec3& axis, double& angle) {
     if (r[i][i] > r[k][k]) k = i;
   Vec3 col;
   for (int i = 0; i < 3; ++i) col[i] = (r[i][k] + r[k][i]) / 2 - (i == k ? c : 0.0);
-  axis = scaled(col, 1 / length(col));
+  axis = (1 / norm(col)) * col;
   if (s2 > 1e-12) {  // the skew part still tells the sense
-    axis = dot(axis, skew) < 0 ? scaled(axis, -1) : axis;
+    axis = dot(axis, skew) < 0 ? -axis : axis;
   } else {  // a half turn (to rounding): the sense is free, pick the canonical sign
     axis = canonical_sign(axis);
     angle = std::numbers::pi;
@@ -106,9 +86,9 @@ std::vector<Vec3> householder_normals(const Mat3& w) {
   for (int j = 0; j < 3; ++j) {
     Vec3 n{cur[0][j], cur[1][j], cur[2][j]};
     n[j] -= 1;
-    const double len = length(n);
+    const double len = norm(n);
     if (len < 1e-9) continue;
-    n = canonical_sign(scaled(n, 1 / len));
+    n = canonical_sign((1 / len) * n);
     Mat3 next{};  // (I - 2 n n^T) cur
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
@@ -217,10 +197,10 @@ Versor from_matrix(const Mat4& a) {
 std::vector<Plane> reflection_planes(const Mat4& a) {
   Mat3 w = checked_linear_part(a, "reflection_planes");
   const Vec3 t = translation_part(a);
-  const double len = length(t);
+  const double len = norm(t);
   Vec3 n0{};
   if (len > 1e-12) {
-    n0 = scaled(t, 1 / len);
+    n0 = (1 / len) * t;
     Mat3 hw{};  // (I - 2 n0 n0^T) W
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
@@ -236,22 +216,10 @@ std::vector<Plane> reflection_planes(const Mat4& a) {
 Screw screw_of_matrix(const Mat4& m) {
   const Mat3 r = linear_part(m);
   if (det(r) < 0) throw std::invalid_argument("screw_of_matrix: improper isometry: " + matrix_text(m));
-  const Vec3 t = translation_part(m);
-  Screw s;
-  axis_angle(r, s.axis, s.angle);
-  if (s.angle == 0) {  // pure translation or identity
-    const double len = length(t);
-    if (len > 1e-12) {
-      s.axis = scaled(t, 1 / len);
-      s.shift = len;
-    }
-    return s;
-  }
-  // t = shift u + (I - R) p with p perpendicular to u: p = (t_perp + cot(angle/2) u x t_perp) / 2.
-  s.shift = dot(t, s.axis);
-  const Vec3 tp = add(t, s.axis, -s.shift);
-  s.point = scaled(add(tp, cross(s.axis, tp), 1 / std::tan(s.angle / 2)), 0.5);
-  return s;
+  Vec3 axis;
+  double angle;
+  axis_angle(r, axis, angle);
+  return detail::screw_of(axis, angle, translation_part(m));
 }
 
 Screw motor_log(const Versor& motor) {
@@ -264,49 +232,24 @@ Screw motor_log(const Versor& motor) {
 Versor motor_exp(const Screw& sc, double s) {
   const Multivector r = rotor(sc.axis, s * sc.angle), b = grade(r, 2), p = vector(sc.point);
   const Multivector line = r + 0.5 * ((b * p - p * b) * einf());  // R p - p R = B p - p B
-  return {line * translator(scaled(sc.axis, s * sc.shift)), 0};
+  return {line * translator((s * sc.shift) * sc.axis), 0};
 }
 
 Mat4 screw_matrix(const Screw& sc, double s) {
   const double a = s * sc.angle, h = std::sin(a / 2);
   // x -> R (x - p) + p + s shift u, with (1 - R) p = 2 sin^2(a/2) p - sin(a) u x p for p perpendicular to u.
-  const Vec3 p = add(sc.point, sc.axis, -dot(sc.point, sc.axis));
-  const Vec3 t = add(scaled(p, 2 * h * h), cross(sc.axis, p), -std::sin(a));
-  return affine(rotation_matrix(sc.axis, a), add(t, sc.axis, s * sc.shift));
+  const Vec3 p = sc.point - dot(sc.point, sc.axis) * sc.axis;
+  const Vec3 t = (2 * h * h) * p - std::sin(a) * cross(sc.axis, p);
+  return affine(rotation_matrix(sc.axis, a), t + (s * sc.shift) * sc.axis);
 }
 
 ImproperMotion improper_of_matrix(const Mat4& m) {
-  Mat3 r = linear_part(m);  // R = -W
-  for (auto& row : r)
-    for (double& x : row) x = -x;
+  const Mat3 r = scaled(linear_part(m), -1);  // R = -W
   if (det(r) < 0) throw std::invalid_argument("improper_of_matrix: proper isometry: " + matrix_text(m));
-  const Vec3 w = translation_part(m);
-  ImproperMotion im;
-  axis_angle(r, im.axis, im.angle);
-  if (im.angle == 0) {
-    im.kind = ImproperMotion::Kind::Inversion;
-    im.point = scaled(w, 0.5);
-  } else if (im.angle > std::numbers::pi - 1e-9) {
-    // Reflection in n.x = d is x -> x - 2 (n.x - d) n, so w = 2 d n + glide.
-    im.kind = ImproperMotion::Kind::Mirror;
-    im.angle = std::numbers::pi;
-    im.axis = canonical_sign(im.axis);
-    const double d = dot(w, im.axis) / 2;
-    im.point = scaled(im.axis, d);
-    im.glide = add(w, im.axis, -2 * d);
-  } else {
-    // Fixed point c = -R c + w, i.e. (I + R) c = w (I + R is invertible for angle < pi): Cramer's rule.
-    im.kind = ImproperMotion::Kind::Rotoinversion;
-    Mat3 a = r;
-    for (int i = 0; i < 3; ++i) a[i][i] += 1;
-    const double d = det(a);
-    for (int k = 0; k < 3; ++k) {
-      Mat3 ak = a;
-      for (int i = 0; i < 3; ++i) ak[i][k] = w[i];
-      im.point[k] = det(ak) / d;
-    }
-  }
-  return im;
+  Vec3 axis;
+  double angle;
+  axis_angle(r, axis, angle);
+  return detail::improper_of(axis, angle, r, translation_part(m));
 }
 
 ImproperMotion improper_decompose(const Versor& odd) {
@@ -321,14 +264,14 @@ Mat4 improper_matrix(const ImproperMotion& im, double s) {
   if (im.kind == ImproperMotion::Kind::Mirror) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) lin[i][j] -= 2 * s * im.axis[i] * im.axis[j];
-    extra = scaled(im.glide, s);
+    extra = s * im.glide;
   } else {
     lin = rotation_matrix(im.axis, s * im.angle);
     for (auto& row : lin)
       for (double& x : row) x *= k;
   }
   // x -> L (x - p) + p + extra
-  return affine(lin, add(add(im.point, mul(lin, im.point), -1), extra));
+  return affine(lin, im.point - mul(lin, im.point) + extra);
 }
 
 Mat4 motion_matrix(const Versor& v, double s) {
@@ -357,45 +300,71 @@ Quat quaternion_of_matrix(const Mat3& r) {
 
 Quat quaternion_from_to(const Vec3& from, const Vec3& to) {
   const Vec3 c = cross(from, to);
-  const double d = dot(from, to), s = length(c);
+  const double d = dot(from, to), s = norm(c);
   if (s < 1e-12) {
     if (d > 0) return {0, 0, 0, 1};
     // Antiparallel: half turn about any axis perpendicular to `from`.
     Vec3 p = std::fabs(from[0]) < 0.9 ? cross(from, Vec3{1, 0, 0}) : cross(from, Vec3{0, 1, 0});
-    return quaternion(scaled(p, 1 / length(p)), std::numbers::pi);
+    return quaternion((1 / norm(p)) * p, std::numbers::pi);
   }
-  return quaternion(scaled(c, 1 / s), std::atan2(s, d));
+  return quaternion((1 / s) * c, std::atan2(s, d));
 }
 
-Mat4 matmul(const Mat4& a, const Mat4& b) {
-  Mat4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
+Vec3 detail::canonical_sign(const Vec3& u) {
+  for (double x : u)
+    if (std::fabs(x) > 1e-9) return x < 0 ? -u : u;
+  return u;
 }
-Mat3 linear_part(const Mat4& m) {
-  Mat3 w;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) w[i][j] = m[i][j];
-  return w;
-}
-Vec3 translation_part(const Mat4& m) { return {m[0][3], m[1][3], m[2][3]}; }
-Mat4 affine(const Mat3& w, const Vec3& t) {
-  Mat4 m{};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i][j] = w[i][j];
-    m[i][3] = t[i];
+
+Screw detail::screw_of(const Vec3& axis, double angle, const Vec3& t) {
+  Screw s;
+  s.axis = axis;
+  s.angle = angle;
+  if (angle == 0) {  // pure translation or identity
+    const double len = norm(t);
+    if (len > 1e-12) {
+      s.axis = (1 / len) * t;
+      s.shift = len;
+    }
+    return s;
   }
-  m[3][3] = 1;
-  return m;
+  // t = shift u + (I - R) p with p perpendicular to u: p = (t_perp + cot(angle/2) u x t_perp) / 2.
+  s.shift = dot(t, axis);
+  const Vec3 tp = t - s.shift * axis;
+  s.point = 0.5 * (tp + (1 / std::tan(angle / 2)) * cross(axis, tp));
+  return s;
 }
-double max_abs_diff(const Mat4& a, const Mat4& b) {
-  double d = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) d = std::fmax(d, std::fabs(a[i][j] - b[i][j]));
-  return d;
+
+ImproperMotion detail::improper_of(const Vec3& axis, double angle, const Mat3& r, const Vec3& w) {
+  ImproperMotion im;
+  im.axis = axis;
+  im.angle = angle;
+  if (angle == 0) {
+    im.kind = ImproperMotion::Kind::Inversion;
+    im.point = 0.5 * w;
+  } else if (angle > std::numbers::pi - 1e-9) {
+    // Reflection in n.x = d is x -> x - 2 (n.x - d) n, so w = 2 d n + glide.
+    im.kind = ImproperMotion::Kind::Mirror;
+    im.angle = std::numbers::pi;
+    im.axis = canonical_sign(axis);
+    const double d = dot(w, im.axis) / 2;
+    im.point = d * im.axis;
+    im.glide = w - (2 * d) * im.axis;
+  } else {
+    // Fixed point c = -R c + w, i.e. (I + R) c = w (I + R is invertible for angle < pi): Cramer's rule.
+    im.kind = ImproperMotion::Kind::Rotoinversion;
+    Mat3 a = r;
+    for (int i = 0; i < 3; ++i) a[i][i] += 1;
+    const double d = det(a);
+    for (int k = 0; k < 3; ++k) {
+      Mat3 ak = a;
+      for (int i = 0; i < 3; ++i) ak[i][k] = w[i];
+      im.point[k] = det(ak) / d;
+    }
+  }
+  return im;
 }
+
 bool same_isometry(const Versor& a, const Versor& b, double tol) {
   return a.parity == b.parity && max_abs_diff(to_matrix(a), to_matrix(b)) <= tol;
 }

@@ -1,8 +1,11 @@
-// Compact Euclidean versors <-> full Cl(4,1) multivectors, and their affine matrices (see euclidean.hpp).
+// Motors and flectors <-> full Cl(4,1) multivectors, their affine matrices and their motions (see euclidean.hpp).
 #include "sgv/ga/euclidean.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
+
+#include "isometry_parts.hpp"
 
 namespace sgv::ga {
 namespace {
@@ -13,7 +16,55 @@ constexpr Blade kEplus = 0b01000, kEminus = 0b10000;
 // X einf = X e+ + X e- (einf the last factor, so no reordering sign).
 Blade euclidean_part(int blade) { return static_cast<Blade>(blade & 7); }
 
+// Axis (unit) and angle in [0, pi] of the rotation of the quaternion q (any norm): q and -q are the same
+// rotation, so the one with w >= 0 is read. The thresholds of the matrix reading (axis_angle in conformal.cpp):
+// angle 0 below 1e-12 (axis (0,0,1)), a half turn when 2 sin(angle) <= 1e-12 (axis of canonical sign).
+void axis_angle(const std::array<double, 4>& quaternion, Vec3& axis, double& angle) {
+  auto [x, y, z, w] = quaternion;
+  if (w < 0) x = -x, y = -y, z = -z, w = -w;
+  const double v = std::sqrt(x * x + y * y + z * z), n2 = v * v + w * w;
+  angle = 2 * std::atan2(v, w);
+  if (angle < 1e-12) {
+    axis = {0, 0, 1};
+    angle = 0;
+    return;
+  }
+  axis = (1 / v) * Vec3{x, y, z};
+  if (4 * v * w <= 1e-12 * n2) {  // 2 sin(angle) = 4 v w / |q|^2
+    axis = detail::canonical_sign(axis);
+    angle = std::numbers::pi;
+  }
+}
+
 }  // namespace
+
+namespace {
+// The rotation R of A (axis, angle) and the affine parts x -> W x + t, W = +-R, of coefficients c of kind P.
+template <int P>
+struct Parts {
+  Vec3 axis, t;
+  double angle;
+  Mat3 w;
+  explicit Parts(const double* c) {
+    axis_angle(euclidean_detail::quaternion_of<P>(c), axis, angle);
+    euclidean_detail::affine_parts<P>(c, w, t);
+  }
+};
+}  // namespace
+
+Screw motor_log(const Motor& m) {
+  const Parts<0> p(m.c.data());
+  return detail::screw_of(p.axis, p.angle, p.t);
+}
+
+ImproperMotion improper_decompose(const Flector& f) {
+  const Parts<1> p(f.c.data());
+  return detail::improper_of(p.axis, p.angle, scaled(p.w, -1), p.t);
+}
+
+Mat4 motion_matrix(const EuclideanVersor& v, double s) {
+  return v.is_motor() ? screw_matrix(motor_log(v.motor()), s) : improper_matrix(improper_decompose(v.flector()), s);
+}
 
 EuclideanVersor euclidean_versor(const Versor& v) {
   using euclidean_detail::kBladeOf;
@@ -55,13 +106,6 @@ Versor to_versor(const EuclideanVersor& e) {
     else v.mv.c[b] = e.c[i];
   }
   return v;
-}
-
-Mat4 to_matrix(const EuclideanVersor& v) {
-  Mat3 w;
-  Vec3 t;
-  affine_parts(v, w, t);
-  return affine(w, t);
 }
 
 void euclidean_detail::throw_not_a_versor() {

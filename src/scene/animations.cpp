@@ -121,7 +121,7 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
   std::set<std::string> used;
   for (std::size_t k = 0; k < group.operations.size(); ++k) {
     const Op& op = group.operations[k].op;
-    Motion m = motion_of(group.operations[k], group.basis, ctx.crystal_to_scene, ctx.origin);
+    Motion m = motion_of(group.operations[k], ctx.crystal_to_scene, ctx.origin);
     std::string xyz = op.triplet();
     OpInfo info = analyze_op(op, group.centring);
     std::string ita = info.ita;

@@ -1,70 +1,31 @@
-// Small double-precision linear algebra for the scene builder (row-major 3x3, affine maps as (L, t)).
-// Internal to src/scene.
+// The scene builder's geometry: the shared linear algebra (sgv/ga/linalg.hpp), affine maps as (L, t),
+// quaternions and TRS. Internal to src/scene.
 #pragma once
 #include <array>
 #include <cmath>
 
+#include "sgv/ga/linalg.hpp"
 #include "sgv/scene/scene.hpp"
 
 namespace sgv::scene::geom {
 
-using V3 = std::array<double, 3>;
-using M3 = std::array<std::array<double, 3>, 3>;  // m[row][col]
+using V3 = ga::Vec3;
+using M3 = ga::Mat3;  // m[row][col]
 
-inline V3 operator+(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline V3 operator-(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline V3 operator-(const V3& a) { return {-a[0], -a[1], -a[2]}; }
-inline V3 operator*(double s, const V3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm(const V3& a) { return std::sqrt(dot(a, a)); }
-inline V3 normalized(const V3& a) { double n = norm(a); return n > 0 ? (1.0 / n) * a : a; }
-
-inline M3 identity3() { return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
-inline V3 mul(const M3& m, const V3& v) {
-  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2], m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-          m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
-}
-inline M3 mul(const M3& a, const M3& b) {
-  M3 r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
-inline M3 transpose(const M3& m) {
-  M3 r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = m[j][i];
-  return r;
-}
-inline M3 scaled(const M3& m, double s) {
-  M3 r = m;
-  for (auto& row : r)
-    for (auto& x : row) x *= s;
-  return r;
-}
-inline double det(const M3& m) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
-inline M3 inverse(const M3& m) {
-  double d = det(m);
-  M3 r{};
-  r[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) / d;
-  r[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / d;
-  r[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / d;
-  r[1][0] = (m[1][2] * m[2][0] - m[1][0] * m[2][2]) / d;
-  r[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / d;
-  r[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / d;
-  r[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / d;
-  r[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / d;
-  r[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / d;
-  return r;
-}
-inline V3 column(const M3& m, int j) { return {m[0][j], m[1][j], m[2][j]}; }
+using ga::operator+;
+using ga::operator-;
+using ga::operator*;
+using ga::column;
+using ga::cross;
+using ga::det;
+using ga::dot;
+using ga::identity3;
+using ga::inverse;
+using ga::mul;
+using ga::norm;
+using ga::normalized;
+using ga::scaled;
+using ga::transpose;
 
 // An affine isometry x -> L x + t.
 struct Affine {

@@ -25,9 +25,7 @@ SpaceGroup point_group_as_space_group(const PointGroup& pg) {
   for (const auto& o : pg.operations) {
     // Conjugate by the translation to the cell centre: x -> W (x - c) + c.
     Op op = Op::translation({kDen / 2, kDen / 2, kDen / 2}) * o.op * Op::translation({-kDen / 2, -kDen / 2, -kDen / 2});
-    ga::Versor v =
-        ga::compose(ga::compose(ga::versor_of_translation(mh), ga::to_versor(o.versor)), ga::versor_of_translation(h));
-    g.operations.push_back({op, ga::euclidean_versor(v)});
+    g.operations.push_back({op, ga::euclidean_translator(h) * o.versor * ga::euclidean_translator(mh)});
   }
   return g;
 }

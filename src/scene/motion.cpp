@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace sgv::scene::detail {
@@ -9,39 +10,23 @@ namespace sgv::scene::detail {
 using geom::M3;
 using geom::V3;
 
-Motion motion_of(const Operation& operation, const M3& basis, const M3& P, const V3& origin) {
-  const Op& op = operation.op;
-  const ga::Versor v = ga::to_versor(operation.versor);
-  bool have_versor = !(v.parity == 0 && ga::is_zero(v.mv - ga::Multivector(1.0), 1e-12)) || op == Op::identity();
-  // Cartesian matrix of the operation in the group's frame: B W B^-1, B w.
-  ga::Mat4 cart{};
-  if (!have_versor) {
-    M3 W{};
-    V3 w{};
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) W[i][j] = op.rot[i][j];
-      w[i] = double(op.tran[i]) / kDen;
-    }
-    M3 L = geom::mul(geom::mul(basis, W), geom::inverse(basis));
-    V3 t = geom::mul(basis, w);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) cart[i][j] = L[i][j];
-      cart[i][3] = t[i];
-    }
-    cart[3][3] = 1;
-  }
-  auto point = [&](const ga::Vec3& x) { return geom::mul(P, V3{x[0], x[1], x[2]}) + origin; };
-  auto dir = [&](const ga::Vec3& x) { return geom::mul(P, V3{x[0], x[1], x[2]}); };
+Motion motion_of(const Operation& operation, const M3& P, const V3& origin) {
+  const ga::EuclideanVersor& v = operation.versor;
+  if (v.is_motor() != operation.op.is_proper())
+    throw std::invalid_argument("motion_of: the versor of " + operation.op.triplet() + " is a " +
+                                (v.is_motor() ? "motor" : "flector") + ", the operation is not");
+  auto point = [&](const ga::Vec3& x) { return geom::mul(P, x) + origin; };
+  auto dir = [&](const ga::Vec3& x) { return geom::mul(P, x); };
   Motion m;
-  if (op.is_proper()) {
-    ga::Screw s = have_versor ? ga::motor_log(v) : ga::screw_of_matrix(cart);
+  if (v.is_motor()) {
+    const ga::Screw s = ga::motor_log(v.motor());
     m.kind = MotionKind::Screw;
     m.point = point(s.point);
     m.axis = dir(s.axis);
     m.angle = s.angle;
     m.shift = s.shift;
   } else {
-    ga::ImproperMotion im = have_versor ? ga::improper_decompose(v) : ga::improper_of_matrix(cart);
+    const ga::ImproperMotion im = ga::improper_decompose(v.flector());
     m.point = point(im.point);
     m.axis = dir(im.axis);
     m.angle = im.angle;

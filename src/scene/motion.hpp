@@ -18,12 +18,11 @@ struct Motion {
   geom::V3 glide{0, 0, 0};  // glide vector (reflections), perpendicular to `axis`
 };
 
-// The motion of an operation in scene coordinates, from its versor (motor log for even versors, the improper
-// decomposition for odd ones; sgv/ga/conformal.hpp). `M`: fractional -> scene, `crystal_to_scene`: the proper
-// rotation from the group's Cartesian frame to the scene's; a group whose versors are not filled in (the
-// identity versor for a non-identity op) is read from its Cartesian matrix instead.
-Motion motion_of(const Operation& operation, const geom::M3& basis, const geom::M3& crystal_to_scene,
-                 const geom::V3& origin);
+// The motion of an operation in scene coordinates, from its versor: the log of its motor, or the decomposition
+// of its flector (sgv/ga/euclidean.hpp). `crystal_to_scene`: the proper rotation from the group's Cartesian
+// frame to the scene's, `origin` the scene position of the Cartesian origin. Throws std::invalid_argument if
+// the versor's kind is not the op's (a motor for a proper op, a flector for an improper one).
+Motion motion_of(const Operation& operation, const geom::M3& crystal_to_scene, const geom::V3& origin);
 
 // Clipping against the box [0, n1] x [0, n2] x [0, n3] in fractional coordinates (M: fractional -> scene).
 // A line through `point` along `dir` (scene): returns false if it misses the box.

@@ -88,9 +88,9 @@ Cell reference_cell(CrystalSystem s) {
 Cell cell_of_basis(const ga::Mat3& b) {
   auto col = [&](int j) { return ga::Vec3{b[0][j], b[1][j], b[2][j]}; };
   const ga::Vec3 a = col(0), bb = col(1), c = col(2);
-  auto len = [](const ga::Vec3& v) { return std::sqrt(detail::dot(v, v)); };
+  auto len = [](const ga::Vec3& v) { return ga::norm(v); };
   auto ang = [&](const ga::Vec3& u, const ga::Vec3& v) {
-    return std::acos(detail::dot(u, v) / (len(u) * len(v))) * 180 / M_PI;
+    return std::acos(ga::dot(u, v) / (len(u) * len(v))) * 180 / M_PI;
   };
   auto tidy = [](double x) { return std::round(x * 1e9) / 1e9; };
   return {tidy(len(a)), tidy(len(bb)), tidy(len(c)), tidy(ang(bb, c)), tidy(ang(a, c)), tidy(ang(a, bb))};
@@ -102,7 +102,7 @@ Cell default_cell(int hall_number) {
   const detail::SettingRow& s = detail::setting_rows()[hall_number - 1];
   const Op q = detail::change_of_basis(s);  // x_set = Q x_ref + q, so B_set = B_ref Q^-1
   const ga::Mat3 b_ref = cell_basis(reference_cell(crystal_system_of(s.number)));
-  return cell_of_basis(detail::mat_mul(b_ref, detail::mat_inverse(detail::to_mat3(q.rot))));
+  return cell_of_basis(ga::mul(b_ref, ga::inverse(detail::to_mat3(q.rot))));
 }
 
 }  // namespace sgv

@@ -13,55 +13,11 @@
 
 namespace sgv::detail {
 
-ga::Mat3 mat_mul(const ga::Mat3& a, const ga::Mat3& b) {
-  ga::Mat3 c{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
-  return c;
-}
-ga::Mat3 mat_transpose(const ga::Mat3& a) {
-  ga::Mat3 t{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) t[i][j] = a[j][i];
-  return t;
-}
-ga::Mat3 mat_inverse(const ga::Mat3& a) {
-  if (a[1][0] == 0 && a[2][0] == 0 && a[2][1] == 0 && std::abs(a[0][0] * a[1][1] * a[2][2]) >= 1e-12) {
-    // upper triangular, as cell_basis() makes every cell: three reciprocals and back substitution
-    const double d0 = 1 / a[0][0], d1 = 1 / a[1][1], d2 = 1 / a[2][2];
-    const double v12 = -a[1][2] * d1 * d2;
-    return {{{d0, -a[0][1] * d0 * d1, -(a[0][1] * v12 + a[0][2] * d2) * d0}, {0, d1, v12}, {0, 0, d2}}};
-  }
-  double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-  if (std::abs(det) < 1e-12) throw std::invalid_argument("singular matrix (a degenerate cell)");
-  ga::Mat3 inv{};
-  const double k = 1 / det;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
-      inv[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) * k;
-    }
-  return inv;
-}
-ga::Vec3 mat_vec(const ga::Mat3& a, const ga::Vec3& v) {
-  return {a[0][0] * v[0] + a[0][1] * v[1] + a[0][2] * v[2], a[1][0] * v[0] + a[1][1] * v[1] + a[1][2] * v[2],
-          a[2][0] * v[0] + a[2][1] * v[1] + a[2][2] * v[2]};
-}
 ga::Mat3 to_mat3(const IMat3& m) {
   ga::Mat3 r{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r[i][j] = m[i][j];
   return r;
-}
-double dot(const ga::Vec3& a, const ga::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-ga::Vec3 unit(const ga::Vec3& v) {
-  const double k = 1 / std::sqrt(dot(v, v));
-  return {v[0] * k, v[1] * k, v[2] * k};
-}
-ga::Vec3 cross(const ga::Vec3& a, const ga::Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, const ga::Mat3& basis,
@@ -72,11 +28,11 @@ std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, c
     const ga::Vec3& x = rows.vec[n];
     if (rows.kind[n] == 'h') {
       for (int i = 0; i < 3; ++i) v[n][i] = basis_inv[0][i] * x[0] + basis_inv[1][i] * x[1] + basis_inv[2][i] * x[2];
-      v[n] = unit(v[n]);
+      v[n] = ga::unit(v[n]);
     } else if (rows.kind[n] == 'u') {
-      v[n] = unit(mat_vec(basis, x));
+      v[n] = ga::unit(ga::mul(basis, x));
     } else {
-      v[n] = unit(cross(v[0], v[1]));
+      v[n] = ga::unit(ga::cross(v[0], v[1]));
     }
   }
   return v;
@@ -88,26 +44,22 @@ std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat
     rows.kind[n] = r.kind;
     rows.vec[n] = {double(r.i), double(r.j), double(r.k)};
   }
-  return characteristic_vectors(rows, b_ref, mat_inverse(b_ref));
+  return characteristic_vectors(rows, b_ref, ga::inverse(b_ref));
 }
 
-ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
-                                        const ga::Vec3& through, const ga::Vec3& t) {
-  ga::EuclideanVersor v;  // identity, then the reflections in the planes n.x = n.o (n + d einf, seed eq. A.9)
+ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
+                                const ga::Vec3& through, const ga::Vec3& t) {
+  // the reflections in the planes n.x = n.o (n + d einf, seed eq. A.9) in the word's order
+  ga::EuclideanVersor v;  // the identity: an empty word
   for (std::size_t k = 0; k < word.size(); ++k) {
     const ga::Vec3& n = vectors[word[k] - 'a'];
-    if (k == 0) v = {{n[0], n[1], n[2], 0, dot(n, through), 0, 0, 0}, 1};  // 1 * plane = plane
-    else v = ga::reflected(v, n, dot(n, through));
+    if (k == 0) v = ga::plane_flector(n, ga::dot(n, through));  // 1, then the plane: the plane
+    else v = ga::reflected(v, n, ga::dot(n, through));
   }
   ga::translate(v, t, v);  // (exact for t = 0: no branch)
   // unit without renormalising: the planes' normals are unit and a translator has A = 1, so A ~A = 1 to
   // rounding (tests check |A ~A - 1| < 1e-12); a NaN from a degenerate cell fails in the rounding to an Op
   return v;
-}
-
-ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
-                       const ga::Vec3& t) {
-  return ga::to_versor(word_versor_compact(word, vectors, through, t));
 }
 
 namespace {
@@ -395,14 +347,15 @@ struct Closure {
     slots[s] = static_cast<std::uint8_t>(++n_lifts);
     return true;
   }
-  // then after first: first is a lift (its codes), then any op with its versor.
+  // `then` after `first`: first is a lift (its codes), then any op with its versor; the codes, as the versor
+  // product then_versor * first's, read "then times first".
   bool add_product(std::size_t first, const Op& then, const ga::EuclideanVersor& then_versor) {
     const Code* f = codes[first];
     Code* r = codes[n_lifts];
     for (int i = 0; i < 3; ++i)
       r[i] = Code(std::int64_t(then.rot[i][0])) * f[0] + Code(std::int64_t(then.rot[i][1])) * f[1] +
              Code(std::int64_t(then.rot[i][2])) * f[2] + Code(std::int64_t(then.tran[i]));
-    return commit([&](ga::EuclideanVersor& v) { ga::multiply(lifts[first].versor, then_versor, v); });
+    return commit([&](ga::EuclideanVersor& v) { ga::multiply(then_versor, lifts[first].versor, v); });
   }
 };
 
@@ -412,9 +365,6 @@ Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::M
   Op op;
   Frame(basis, basis_inv).op_of(v, op);
   return op;
-}
-Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv) {
-  return op_of_versor(ga::euclidean_versor(v), basis, basis_inv);
 }
 
 // Dimino's algorithm (Butler, Fundamental Algorithms for Permutation Groups, 1991, ch. 7) on the linear parts,
@@ -505,16 +455,6 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
       frame.translate(l.versor, shift, o.versor);
     }
   return ops;
-}
-
-std::vector<Operation> close_group(std::span<const ga::Versor> generators, const ga::Mat3& basis,
-                                   std::size_t max_order) {
-  if (generators.size() > kMaxGenerators)
-    throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
-  ga::EuclideanVersor gens[kMaxGenerators];
-  for (std::size_t k = 0; k < generators.size(); ++k) gens[k] = ga::normalized(ga::euclidean_versor(generators[k]));
-  return close_group(std::span<const ga::EuclideanVersor>(gens, generators.size()), basis, mat_inverse(basis),
-                     max_order);
 }
 
 namespace {

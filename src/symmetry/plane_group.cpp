@@ -55,7 +55,7 @@ PlaneGroup make_plane_group(int number) {
   const auto v = detail::characteristic_vectors(t, g.basis);
   g.characteristic_vectors = {v[0], v[1]};
   for (int i = 0; i < 3; ++i) g.invariant_point[i] = double(t.point[i]) / kDen;
-  const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
+  const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
   const detail::GeneratorRule rule = detail::generator_rule(t.pg_geometric);
   const bool centred = g.hm[0] == 'c';
   g.geometric_symbol = std::string(1, g.hm[0]) + t.pg_geometric;
@@ -63,18 +63,19 @@ PlaneGroup make_plane_group(int number) {
     g.geometric_symbol += " a" + detail::vector_text(t.vec[0], Op::identity().rot);
   std::string gens;
   bool translated = false;
-  std::vector<ga::Versor> versors;
-  const ga::Mat3 binv = detail::mat_inverse(g.basis);
+  ga::EuclideanVersor versors[3];  // the words' (at most two), then the centring translator
+  std::size_t n = 0;
+  const ga::Mat3 binv = ga::inverse(g.basis);
   for (std::size_t k = 0; k < rule.words.size(); ++k) {
     const IVec3 tr{t.trans[k][0], t.trans[k][1], t.trans[k][2]};
     const bool zero = tr == IVec3{0, 0, 0};
     ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-    ga::Versor ver = detail::word_versor(rule.words[k], v, through, detail::mat_vec(g.basis, tf));
+    const ga::EuclideanVersor ver = ga::normalized(detail::word_versor(rule.words[k], v, through, ga::mul(g.basis, tf)));
     std::string name = rule.words[k] + (zero ? "" : " T" + detail::fraction_vector(tr));
     gens += (k ? "," : "") + rule.words[k] + (zero ? "" : "T" + detail::fraction_vector(tr));
     translated = translated || !zero;
-    g.generators.push_back({name, detail::op_of_versor(ver, g.basis, binv), ga::euclidean_versor(ver)});
-    versors.push_back(ver);
+    g.generators.push_back({name, detail::op_of_versor(ver, g.basis, binv), ver});
+    versors[n++] = ver;
   }
   if (translated) g.geometric_symbol += " {" + gens + "}";
   if (t.point[0] || t.point[1]) g.geometric_symbol += " @" + detail::fraction_vector({t.point[0], t.point[1], 0});
@@ -82,11 +83,11 @@ PlaneGroup make_plane_group(int number) {
   if (centred) {
     const IVec3 c{12, 12, 0};
     g.centring.push_back(Op::translation(c));
-    ga::Versor ver = ga::versor_of_translation(detail::mat_vec(g.basis, {0.5, 0.5, 0}));
-    g.generators.push_back({"T" + detail::fraction_vector(c), Op::translation(c), ga::euclidean_versor(ver)});
-    versors.push_back(ver);
+    const ga::Motor ver = ga::euclidean_translator(ga::mul(g.basis, ga::Vec3{0.5, 0.5, 0}));
+    g.generators.push_back({"T" + detail::fraction_vector(c), Op::translation(c), ver});
+    versors[n++] = ver;
   }
-  g.operations = detail::close_group(versors, g.basis, 24);
+  g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors, n), g.basis, binv, 24);
   return g;
 }
 

@@ -49,11 +49,14 @@ std::string squash(std::string_view s) {
   return r;
 }
 
-std::vector<ga::Versor> rule_versors(const std::string& geometric, const std::array<ga::Vec3, 3>& v) {
-  std::vector<ga::Versor> out;
+// The generator rule's versors through the origin, closed in `basis` (at most 3 words).
+std::vector<Operation> close_rule(const std::string& geometric, const std::array<ga::Vec3, 3>& v,
+                                  const ga::Mat3& basis, std::size_t max_order) {
+  ga::EuclideanVersor gens[3];
+  std::size_t n = 0;
   for (const std::string& w : detail::generator_rule(geometric).words)
-    out.push_back(detail::word_versor(w, v, {0, 0, 0}, {0, 0, 0}));
-  return out;
+    gens[n++] = ga::normalized(detail::word_versor(w, v, {0, 0, 0}, {0, 0, 0}));
+  return detail::close_group(std::span<const ga::EuclideanVersor>(gens, n), basis, ga::inverse(basis), max_order);
 }
 
 }  // namespace
@@ -106,7 +109,7 @@ PointGroup make_point_group(std::string_view name) {
   pg.basis = cell_basis(pg.cell);
   pg.characteristic_vectors = detail::characteristic_vectors(t, pg.basis);
   pg.generators = detail::generator_rule(t.pg_geometric).words;
-  pg.operations = detail::close_group(rule_versors(t.pg_geometric, pg.characteristic_vectors), pg.basis, 48);
+  pg.operations = close_rule(t.pg_geometric, pg.characteristic_vectors, pg.basis, 48);
   pg.order = static_cast<int>(pg.operations.size());
   return pg;
 }
@@ -157,7 +160,7 @@ PlanePointGroup make_plane_point_group(std::string_view name) {
   pg.basis = cell_basis(pg.cell);
   auto v = detail::characteristic_vectors(t, pg.basis);
   pg.characteristic_vectors = {v[0], v[1]};
-  pg.operations = detail::close_group(rule_versors(t.pg_geometric, v), pg.basis, 12);
+  pg.operations = close_rule(t.pg_geometric, v, pg.basis, 12);
   pg.order = static_cast<int>(pg.operations.size());
   return pg;
 }

@@ -165,13 +165,12 @@ const SettingConstants& constants_of(int hall_number) {
       c.crystal_system = crystal_system_of(s.number);
       c.cob = detail::change_of_basis(s);
       c.rule = detail::generator_rule(t.pg_geometric);
-      const ga::Mat3 q = detail::to_mat3(c.cob.rot), q_inv = detail::mat_inverse(q);
-      const ga::Mat3 q_inv_t = detail::mat_transpose(q_inv);
+      const ga::Mat3 q = detail::to_mat3(c.cob.rot), q_inv_t = ga::transpose(ga::inverse(q));
       for (int n = 0; n < 3; ++n) {  // (hkl) transforms with Q^-T, [uvw] with Q
         const detail::VecRow& r = t.vec[n];
         const ga::Vec3 x{double(r.i), double(r.j), double(r.k)};
         c.vectors.kind[n] = r.kind;
-        c.vectors.vec[n] = detail::mat_vec(r.kind == 'h' ? q_inv_t : q, x);
+        c.vectors.vec[n] = ga::mul(r.kind == 'h' ? q_inv_t : q, x);
       }
       c.want_ab = std::cos(M_PI / c.rule.p);
       c.want_bc = std::cos(M_PI / c.rule.q);
@@ -256,7 +255,11 @@ std::string geometric_symbol(int hall_number) { return constants_of(hall_number)
 
 std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                      std::size_t max_order) {
-  return detail::close_group(generators, basis, max_order);
+  if (generators.size() > 8) throw std::invalid_argument("closure: more than 8 generators");
+  ga::EuclideanVersor gens[8];
+  for (std::size_t k = 0; k < generators.size(); ++k) gens[k] = ga::normalized(ga::euclidean_versor(generators[k]));
+  return detail::close_group(std::span<const ga::EuclideanVersor>(gens, generators.size()), basis, ga::inverse(basis),
+                             max_order);
 }
 
 SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_number, constants_of(hall_number).cell); }
@@ -277,10 +280,10 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written in
   // the setting once (SettingConstants::vectors), and its invariant point give the versors in the setting's
   // Cartesian frame directly.
-  const ga::Mat3 binv = detail::mat_inverse(g.basis);
+  const ga::Mat3 binv = ga::inverse(g.basis);
   g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
   g.invariant_point = k.invariant_point;
-  const ga::Vec3 through = detail::mat_vec(g.basis, g.invariant_point);
+  const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8> versors;  // the words' versors, then the centring translators (<= 3 + 3)
   std::size_t n = 0;
@@ -288,15 +291,14 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
     // angle(a,c) = pi/2 (for one-digit symbols c is only kept perpendicular to a and b)
     const auto& v = g.characteristic_vectors;
-    const double want[3] = {k.want_ab, k.rule.p == 1 ? -detail::dot(v[0], v[2]) : k.want_bc, 0};
-    const double have[3] = {detail::dot(v[0], v[1]), detail::dot(v[1], v[2]), detail::dot(v[0], v[2])};
+    const double want[3] = {k.want_ab, k.rule.p == 1 ? -ga::dot(v[0], v[2]) : k.want_bc, 0};
+    const double have[3] = {ga::dot(v[0], v[1]), ga::dot(v[1], v[2]), ga::dot(v[0], v[2])};
     for (int i = 0; i < 3; ++i)
       if (std::abs(want[i] - have[i]) > 1e-7) throw std::runtime_error("the characteristic vectors' angles differ");
     for (std::size_t w = 0; w < k.rule.words.size(); ++w)
-      versors[n++] = detail::word_versor_compact(k.rule.words[w], v, through,
-                                                  detail::mat_vec(g.basis, k.translations[w]));
+      versors[n++] = detail::word_versor(k.rule.words[w], v, through, ga::mul(g.basis, k.translations[w]));
     g.centring = k.centring_ops;
-    for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(detail::mat_vec(g.basis, c));
+    for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(g.basis, c));
     detail::Uninitialized<Op, 8> ops;
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());
     g.generators.reserve(n);

@@ -56,22 +56,15 @@ struct GeneratorRule {
 };
 GeneratorRule generator_rule(const std::string& geometric);  // throws std::invalid_argument
 
-// --- small linear algebra on ga::Mat3 (row-major) ---
-ga::Mat3 mat_mul(const ga::Mat3& a, const ga::Mat3& b);
-ga::Mat3 mat_inverse(const ga::Mat3& a);
-ga::Mat3 mat_transpose(const ga::Mat3& a);
-ga::Vec3 mat_vec(const ga::Mat3& a, const ga::Vec3& v);
-ga::Mat3 to_mat3(const IMat3& m);
-ga::Vec3 unit(const ga::Vec3& v);
-ga::Vec3 cross(const ga::Vec3& a, const ga::Vec3& b);
-double dot(const ga::Vec3& a, const ga::Vec3& b);
+ga::Mat3 to_mat3(const IMat3& m);  // an integer matrix as doubles (linear algebra: sgv/ga/linalg.hpp)
 
 // Room for up to N values of T, left unwritten: T's member initialisers would otherwise write all N (the hot
-// path uses a few of 8, or of 48). T is an implicit-lifetime type (an aggregate), so its objects come into being
-// in the bytes as they are written (C++20 implicit object creation, P0593); each is written before it is read.
+// path uses a few of 8, or of 48). T is an implicit-lifetime type (trivially copyable and destructible), so its
+// objects come into being in the bytes as they are written (C++20 implicit object creation, P0593); each is
+// written before it is read.
 template <class T, std::size_t N>
 struct Uninitialized {
-  static_assert(std::is_aggregate_v<T> && std::is_trivially_copyable_v<T>);
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
   alignas(T) unsigned char bytes[N * sizeof(T)];
   Uninitialized() {}
   T* data() { return std::launder(reinterpret_cast<T*>(bytes)); }
@@ -91,25 +84,20 @@ struct CharacteristicRows {
 std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, const ga::Mat3& basis,
                                                const ga::Mat3& basis_inv);
 
-// Versor of a generator word through the Cartesian point `through`, followed by the translator `t` (Cartesian).
-ga::Versor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
-                       const ga::Vec3& t);
-ga::EuclideanVersor word_versor_compact(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
-                                        const ga::Vec3& through, const ga::Vec3& t);  // the same, compact (unit vectors)
+// Versor of a generator word through the Cartesian point `through`, followed by the translator `t` (Cartesian):
+// a motor for a word of even length, a flector for an odd one (unit vectors, so unit A ~A).
+ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
+                                const ga::Vec3& through, const ga::Vec3& t);
 
 // The exact op of a versor in the fractional basis `basis` (columns = cell vectors); throws
 // std::runtime_error if the isometry is not an integer matrix with a translation in 1/24.
-Op op_of_versor(const ga::Versor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv);
 Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::Mat3& basis_inv);
 
-// Closure of `generators` modulo the lattice Z^3 of `basis` (exact keys, translations wrapped to [0,1)); each
-// Operation keeps its versor, re-multiplied by a translator to match the wrapped op. Throws if the group
-// exceeds max_order.
-std::vector<Operation> close_group(std::span<const ga::Versor> generators, const ga::Mat3& basis,
-                                   std::size_t max_order = 192);
-// The same on compact versors (normalised), with basis_inv = B^-1: the hot path of make_space_group. The
-// generators' exact ops (translations not wrapped) are written to generator_ops[0 .. generators.size()) if
-// given. At most 8 generators, max_order at most 192.
+// Closure of `generators` (normalised) modulo the lattice Z^3 of `basis` (exact keys, translations wrapped to
+// [0,1)), with basis_inv = B^-1: each Operation keeps its versor, re-multiplied by a translator to match the
+// wrapped op. The generators' exact ops (translations not wrapped) are written to
+// generator_ops[0 .. generators.size()) if given. At most 8 generators, max_order at most 192; throws if the
+// group exceeds max_order.
 std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
                                    const ga::Mat3& basis_inv, std::size_t max_order = 192,
                                    Op* generator_ops = nullptr);

@@ -31,14 +31,68 @@ TEST(EuclideanVersor, RoundTripThroughTheFullAlgebra) {
   }
 }
 
+// a * b is "b, then a": the Cl(4,1) geometric product b a (compose(b, a)); then(a, b) is a b.
 TEST(EuclideanVersor, ProductEqualsTheCl41GeometricProduct) {
   std::mt19937 rng(12);
   for (int k = 0; k < 400; ++k) {
     const Versor a = random_versor(rng, k % 4), b = random_versor(rng, (k / 4) % 4);
     const EuclideanVersor p = euclidean_versor(a) * euclidean_versor(b);
     EXPECT_EQ(p.parity, (a.parity + b.parity) & 1);
-    expect_mv_near(to_versor(p).mv, compose(a, b).mv, 1e-11);
+    expect_mv_near(to_versor(p).mv, compose(b, a).mv, 1e-11);
+    expect_mv_near(to_versor(then(euclidean_versor(a), euclidean_versor(b))).mv, compose(a, b).mv, 1e-11);
+    EuclideanVersor r = euclidean_versor(b);  // the hot loops' form, into one of its factors
+    multiply(euclidean_versor(a), r, r);
+    expect_mv_near(to_versor(r).mv, compose(b, a).mv, 1e-11);
   }
+}
+
+// The typed products, kind by kind, against the full algebra and against the matrices: to_matrix(a * b) is
+// to_matrix(a) to_matrix(b), as Op's and Mat4's products read.
+TEST(MotorAndFlector, TypedProductsComposeAsMatrices) {
+  std::mt19937 rng(15);
+  for (int k = 0; k < 100; ++k) {
+    const Versor m1 = random_versor(rng, 2 * (k % 2)), m2 = random_versor(rng, 2);
+    const Versor f1 = random_versor(rng, 1 + 2 * (k % 2)), f2 = random_versor(rng, 1);
+    const Motor a = euclidean_versor(m1).motor(), b = euclidean_versor(m2).motor();
+    const Flector f = euclidean_versor(f1).flector(), g = euclidean_versor(f2).flector();
+    const Motor mm = a * b, ff = f * g;
+    const Flector mf = a * f, fm = f * a;
+    expect_mv_near(to_versor(mm).mv, compose(m2, m1).mv, 1e-11);
+    expect_mv_near(to_versor(mf).mv, compose(f1, m1).mv, 1e-11);
+    expect_mv_near(to_versor(fm).mv, compose(m1, f1).mv, 1e-11);
+    expect_mv_near(to_versor(ff).mv, compose(f2, f1).mv, 1e-11);
+    expect_mat_near(to_matrix(mm), matmul(to_matrix(a), to_matrix(b)), 1e-10);
+    expect_mat_near(to_matrix(mf), matmul(to_matrix(a), to_matrix(f)), 1e-10);
+    expect_mat_near(to_matrix(fm), matmul(to_matrix(f), to_matrix(a)), 1e-10);
+    expect_mat_near(to_matrix(ff), matmul(to_matrix(f), to_matrix(g)), 1e-10);
+    expect_mv_near(to_versor(then(a, f)).mv, to_versor(f * a).mv, 0);
+    expect_mv_near(to_versor(then(f, g)).mv, to_versor(g * f).mv, 0);
+  }
+}
+
+// Translations, reflections and inverses against the full algebra.
+TEST(MotorAndFlector, TranslatedReflectedInverse) {
+  std::mt19937 rng(16);
+  for (int k = 0; k < 100; ++k) {
+    const Versor v = random_versor(rng, k % 4);
+    const EuclideanVersor e = euclidean_versor(v);
+    const Vec3 t = random_vec(rng, 2), n = random_unit(rng);
+    const double d = random_vec(rng, 1)[0];
+    expect_mv_near(to_versor(translated(e, t)).mv, compose(v, versor_of_translation(t)).mv, 1e-12);
+    expect_mv_near(to_versor(reflected(e, n, d)).mv, compose(v, versor_of_plane(n, d)).mv, 1e-12);
+    if (e.is_motor()) {
+      expect_mv_near(to_versor(translated(e.motor(), t)).mv, to_versor(translated(e, t)).mv, 0);
+      expect_mv_near(to_versor(reflected(e.motor(), n, d)).mv, to_versor(reflected(e, n, d)).mv, 0);
+    } else {
+      expect_mv_near(to_versor(translated(e.flector(), t)).mv, to_versor(translated(e, t)).mv, 0);
+      expect_mv_near(to_versor(reflected(e.flector(), n, d)).mv, to_versor(reflected(e, n, d)).mv, 0);
+    }
+    EuclideanVersor scaled = e;  // the inverse does not assume a unit versor
+    for (double& c : scaled.c) c *= 2.5;
+    expect_mv_near(to_versor(inverse(scaled)).mv, versor_inverse(2.5 * v.mv), 1e-12);
+    expect_mat_near(to_matrix(inverse(e) * e), affine(identity3(), {0, 0, 0}), 1e-12);
+  }
+  expect_mv_near(to_versor(plane_flector({0, 0.6, 0.8}, 1.25)).mv, versor_of_plane({0, 0.6, 0.8}, 1.25).mv);
 }
 
 TEST(EuclideanVersor, MatrixEqualsTheSandwich) {
@@ -76,7 +130,8 @@ TEST(EuclideanVersor, TranslatorAndNormalisation) {
   EuclideanVersor e = euclidean_versor(versor_of_plane({0, 0.6, 0.8}, 1.25));
   for (double& c : e.c) c *= 4;
   EXPECT_NEAR(norm2(normalized(e)), 1, 1e-15);
-  EXPECT_THROW(normalized(EuclideanVersor{{0, 0, 0, 0, 1, 0, 0, 0}, 0}), std::invalid_argument);
+  EXPECT_THROW(normalized(EuclideanVersor(Motor{{0, 0, 0, 0, 1, 0, 0, 0}})), std::invalid_argument);
+  EXPECT_THROW(normalized(Flector{}), std::invalid_argument);
 }
 
 TEST(EuclideanVersor, RejectsNonEuclideanMultivectors) {

@@ -14,8 +14,6 @@ using namespace sgv::ga::testing;
 
 namespace {
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // Invariants of a screw of M, and exp(log(M)) = M at s = 1, half-way squared = M, s = 0 the identity.
 void check_screw(const Versor& m) {
   const Screw sc = motor_log(m);

@@ -1,6 +1,7 @@
 // The metadata contract of issue 4, checked on the scene model for every one of spglib's 530 settings:
 // scenes[0].extras.sgv basis/origin/group; one animation per operation, whose xyz lists exactly spglib's
 // operations; for every moving node, world(end) = G world(start) with G mapped through basis/origin.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -76,9 +77,63 @@ void check_contract(const SpaceGroup& g, const scene::SceneOptions& options,
   EXPECT_EQ(got, want);
 }
 
+// Every setting as the product makes it (make_space_group: the closure's versors, the motion read from each
+// motor's log or flector's decomposition), checked against spglib's operations.
 TEST(SceneContract, AllSettingsOneCell) {
   scene::SceneOptions o;
+  for (int hall = 1; hall <= 530; ++hall) check_contract(make_space_group(hall), o);
+}
+
+// The same in a generic cell of each setting's metric (the lattice's own symmetry only, no special angles):
+// spglib's operations with versors from their matrices through the full Cl(4,1) algebra.
+TEST(SceneContract, AllSettingsGenericCell) {
+  scene::SceneOptions o;
   for (int hall = 1; hall <= 530; ++hall) check_contract(test::spglib_group(hall), o);
+}
+
+// The contract check sees a wrong versor: the group of the product with one versor moved off its operation
+// fails it, and one whose versor is of the wrong kind is refused. (An identity versor on a non-identity
+// operation, what a group without versors would carry, fails as well: there is no other source of motion.)
+TEST(SceneContract, FailsForACorruptedVersor) {
+  scene::SceneOptions o;
+  auto failures_of = [&](const SpaceGroup& g) {
+    ::testing::TestPartResultArray results;
+    {
+      ::testing::ScopedFakeTestPartResultReporter reporter(
+          ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
+      check_contract(g, o);
+    }
+    return results.size();
+  };
+  for (int hall : {2, 90, 458, 525}) {
+    SCOPED_TRACE("hall " + std::to_string(hall));
+    const SpaceGroup good = make_space_group(hall);
+    EXPECT_EQ(failures_of(good), 0);
+    const std::size_t k = good.operations.size() / 2;  // not the identity, which comes first
+    SpaceGroup moved = good;  // a quarter of a off: no lattice translation
+    moved.operations[k].versor = ga::translated(moved.operations[k].versor, ga::mul(good.basis, ga::Vec3{0.25, 0, 0}));
+    EXPECT_GT(failures_of(moved), 0);
+    for (std::size_t j = 1; j < good.operations.size(); ++j)  // another operation's versor of the same kind
+      if (good.operations[j].op.rot != good.operations[k].op.rot &&
+          good.operations[j].versor.parity == good.operations[k].versor.parity) {
+        SpaceGroup swapped = good;
+        swapped.operations[k].versor = good.operations[j].versor;
+        EXPECT_GT(failures_of(swapped), 0);
+        break;
+      }
+    SpaceGroup identity = good;
+    bool changed = false;
+    for (Operation& x : identity.operations)
+      if (x.op.is_proper() && !(x.op == Op::identity())) x.versor = ga::EuclideanVersor{}, changed = true;
+    if (changed) {
+      EXPECT_GT(failures_of(identity), 0);
+    }
+    SpaceGroup wrong_kind = good;
+    wrong_kind.operations[k].versor = wrong_kind.operations[k].versor.is_motor()
+                                          ? ga::EuclideanVersor(ga::plane_flector({0, 0, 1}, 0))
+                                          : ga::EuclideanVersor(ga::Motor{});
+    EXPECT_THROW(scene::build_group_scene(wrong_kind, o), std::invalid_argument);
+  }
 }
 
 TEST(SceneContract, BlockOfCellsAndOtherDuration) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sgv/ga/euclidean.hpp"
 #include "sgv/scene/scene.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
@@ -40,7 +41,8 @@ inline double m4_maxdiff(const M4& a, const M4& b) {
 }
 
 // A SpaceGroup from spglib only: operations, centring, setting, and a generic cell whose metric is the average
-// of a generic metric over the point group (so every operation is an isometry). Versors are left empty.
+// of a generic metric over the point group (so every operation is an isometry), and each operation's versor
+// from its Cartesian matrix.
 inline SpaceGroup spglib_group(int hall) {
   SpaceGroup g;
   SpglibSpacegroupType t = spg_get_spacegroup_type(hall);
@@ -81,7 +83,8 @@ inline SpaceGroup spglib_group(int hall) {
   g.cell.beta = std::acos(G[0][2] / (g.cell.a * g.cell.c)) * 180 / M_PI;
   g.cell.gamma = std::acos(G[0][1] / (g.cell.a * g.cell.b)) * 180 / M_PI;
   for (const auto& op : ops) {
-    g.operations.push_back({op, {}});
+    // the versor through the full Cl(4,1) algebra (Cartan-Dieudonne from the matrix), not the closure
+    g.operations.push_back({op, ga::normalized(ga::euclidean_versor(ga::from_matrix(cartesian(op, g.basis))))});
     if (op.rot == Op::identity().rot) g.centring.push_back(op);
   }
   g.characteristic_vectors = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};

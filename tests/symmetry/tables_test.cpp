@@ -7,7 +7,6 @@
 
 #include "sgv/symmetry/space_group.hpp"
 #include "spglib_support.hpp"
-#include "../../src/symmetry/tables.hpp"  // detail::mat_inverse
 
 namespace sgv {
 namespace {
@@ -77,28 +76,3 @@ TEST(SeedDiamond, GeneratorsGiveFd3m) {
 }  // namespace
 }  // namespace sgv
 
-
-namespace sgv {
-namespace {
-// mat_inverse takes a short path for the upper-triangular bases cell_basis() makes; the transpose (lower
-// triangular) goes through the general cofactor formula, so the two must agree, and B B^-1 = 1.
-TEST(MatInverse, TriangularPathAgreesWithTheGeneralFormula) {
-  const Cell cells[] = {{5, 6, 7, 80, 95, 103}, {3.2, 3.2, 5.1, 90, 90, 120}, {5, 5.8, 6.6, 90, 104, 90},
-                        {1, 1, 1, 90, 90, 90}, {12.1, 0.4, 7.7, 61, 72, 118}};
-  for (const Cell& c : cells) {
-    const ga::Mat3 b = cell_basis(c);
-    ASSERT_EQ(b[1][0], 0.0);
-    const ga::Mat3 fast = detail::mat_inverse(b);
-    const ga::Mat3 general = detail::mat_transpose(detail::mat_inverse(detail::mat_transpose(b)));
-    const ga::Mat3 one = detail::mat_mul(b, fast);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        EXPECT_NEAR(fast[i][j], general[i][j], 1e-13 * (1 + std::abs(general[i][j]))) << c.a << " " << i << j;
-        EXPECT_NEAR(one[i][j], i == j ? 1.0 : 0.0, 1e-13) << c.a << " " << i << j;
-      }
-  }
-  EXPECT_THROW(detail::mat_inverse({{{1, 2, 3}, {0, 0, 4}, {0, 0, 5}}}), std::invalid_argument);
-}
-
-}  // namespace
-}  // namespace sgv

@@ -4,13 +4,10 @@
 #include <array>
 #include <vector>
 
+#include "sgv/ga/linalg.hpp"
 #include "sgv/ga/multivector.hpp"
 
 namespace sgv::ga {
-
-using Vec3 = std::array<double, 3>;
-using Mat3 = std::array<std::array<double, 3>, 3>;  // row-major: m[row][col]
-using Mat4 = std::array<std::array<double, 4>, 4>;  // affine, row-major, last row (0,0,0,1)
 
 Multivector vector(const Vec3& v);                 // v1 e1 + v2 e2 + v3 e3
 Multivector point(const Vec3& x);                  // X = x + 1/2 x^2 einf + e0
@@ -111,12 +108,6 @@ Quat quaternion_of_rotor(const Multivector& rotor);
 Quat quaternion_of_matrix(const Mat3& rotation);       // w >= 0
 Quat quaternion_from_to(const Vec3& from, const Vec3& to);  // shortest rotation taking unit `from` to unit `to`
 
-// Helpers on affine matrices and versors.
-Mat4 matmul(const Mat4& a, const Mat4& b);  // a * b (apply b first)
-Mat3 linear_part(const Mat4& m);
-Vec3 translation_part(const Mat4& m);
-Mat4 affine(const Mat3& w, const Vec3& t);
-double max_abs_diff(const Mat4& a, const Mat4& b);
 // Same Euclidean isometry (V and -V are the same): compares the matrices to `tol`.
 bool same_isometry(const Versor& a, const Versor& b, double tol = 1e-9);
 

@@ -48,14 +48,19 @@ std::string geometric_symbol(int hall_number);
 
 struct Operation {
   Op op;                       // exact, translation wrapped to [0,1)
-  ga::EuclideanVersor versor;  // the same isometry in Cartesian coordinates of the group's cell, in the compact
-                               // form (ga/euclidean.hpp); ga::to_versor gives the full Cl(4,1) multivector
+  ga::EuclideanVersor versor;  // the same isometry in Cartesian coordinates of the group's cell: a motor if op is
+                               // proper, a flector if not (ga/euclidean.hpp); ga::to_versor gives the full
+                               // Cl(4,1) multivector
 };
+
+// a after b: the exact product and the versor product, both read right factor first (Op::operator*,
+// ga/euclidean.hpp), so they are the same isometry; the translation is not wrapped.
+inline Operation operator*(const Operation& a, const Operation& b) { return {a.op * b.op, a.versor * b.versor}; }
 
 struct Generator {
   std::string name;            // e.g. "a T(1/4,1/4,1/4)" - the characteristic-vector product and its translator
   Op op;                       // the versor's exact isometry (translation not wrapped)
-  ga::EuclideanVersor versor;  // compact, as in Operation (ga::to_versor for the full multivector)
+  ga::EuclideanVersor versor;  // a motor or a flector, as in Operation (ga::to_versor for the full multivector)
 };
 
 struct SpaceGroup {
