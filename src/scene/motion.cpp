@@ -20,7 +20,7 @@ Motion motion_of(const Operation& operation, const M3& P, const V3& origin) {
   Motion m;
   if (v.is_motor()) {
     const ga::Screw s = ga::motor_log(v.motor());
-    m.kind = MotionKind::Screw;
+    m.kind = std::fabs(s.shift) > 1e-6 ? ga::ElementKind::Screw : ga::ElementKind::Rotation;
     m.point = point(s.point);
     m.axis = dir(s.axis);
     m.angle = s.angle;
@@ -31,11 +31,7 @@ Motion motion_of(const Operation& operation, const M3& P, const V3& origin) {
     m.axis = dir(im.axis);
     m.angle = im.angle;
     m.glide = dir(im.glide);
-    switch (im.kind) {
-      case ga::ImproperMotion::Kind::Inversion: m.kind = MotionKind::Inversion; break;
-      case ga::ImproperMotion::Kind::Mirror: m.kind = MotionKind::Reflection; break;
-      case ga::ImproperMotion::Kind::Rotoinversion: m.kind = MotionKind::Rotoinversion; break;
-    }
+    m.kind = im.kind;
   }
   if (geom::norm(m.axis) < 1e-9) m.axis = {0, 0, 1};  // identity: any axis
   m.axis = geom::normalized(m.axis);
