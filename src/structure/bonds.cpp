@@ -5,7 +5,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "mat3.hpp"
+#include "sgv/ga/linalg.hpp"
 #include "sgv/structure/periodic_table.hpp"
 
 namespace sgv {
@@ -49,7 +49,7 @@ std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, b
                           d.atom = k;
                           d.offset = o;
                           d.fract = {a.fract[0] + o[0], a.fract[1] + o[1], a.fract[2] + o[2]};
-                          d.cart = mat3::mul(B, d.fract);  // = cartesian(s.cell, d.fract)
+                          d.cart = ga::mul(B, d.fract);  // = cartesian(s.cell, d.fract)
                           out.push_back(d);
                         });
   return out;

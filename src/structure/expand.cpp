@@ -4,7 +4,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "mat3.hpp"
+#include "sgv/ga/linalg.hpp"
 #include "sgv/structure/structure.hpp"
 
 namespace sgv {
@@ -27,12 +27,12 @@ struct FractMap {
 
 // The versors as fractional maps in the cell they are expressed in: W = B^-1 R B, w = B^-1 t (R, t Cartesian).
 std::vector<FractMap> maps_of(const SpaceGroup& g) {
-  const ga::Mat3 Bi = mat3::inverse(g.basis);
+  const ga::Mat3 Bi = ga::inverse(g.basis);
   std::vector<FractMap> maps(g.operations.size());
   for (size_t k = 0; k < g.operations.size(); ++k) {
     const ga::Mat4 M = ga::to_matrix(g.operations[k].versor);
-    const ga::Mat3 W = mat3::mul(mat3::mul(Bi, ga::linear_part(M)), g.basis);
-    const Vec3 w = mat3::mul(Bi, ga::translation_part(M));
+    const ga::Mat3 W = ga::mul(ga::mul(Bi, ga::linear_part(M)), g.basis);
+    const Vec3 w = ga::mul(Bi, ga::translation_part(M));
     for (int i = 0; i < 3; ++i) {
       maps[k].w[i] = w[i];
       for (int j = 0; j < 3; ++j) maps[k].W[i][j] = W[i][j];
@@ -59,7 +59,7 @@ double fract_distance(const Vec3& a, const Vec3& b) {
   return m;
 }
 
-Vec3 cartesian(const Cell& c, const Vec3& f) { return mat3::mul(cell_basis(c), f); }
+Vec3 cartesian(const Cell& c, const Vec3& f) { return ga::mul(cell_basis(c), f); }
 
 double occupancy_sum(const Structure& s) {
   double n = 0;

@@ -13,9 +13,10 @@ Cell listed_cell(const Cell& file_cell, const SettingTransform& t);
 ga::Mat4 listed_frame(const Cell& file_cell, const SettingTransform& t);
 
 // One operation of the listed setting as the same isometry in the file's setting: the Op (P, p)^-1 (W, w) (P, p)
-// (wrapped), the versor M V M^-1 (M: listed_frame; first M, then V, then M^-1), the translator of the wrapping
-// included.
-Operation conjugate(const Operation& g, const SettingTransform& t, const Cell& file_cell);
+// (wrapped), the versor M^-1 V M (first M, then V, then M^-1; `vm` is listed_frame's M as a versor), the
+// translator of the wrapping included.
+Operation conjugate(const Operation& g, const SettingTransform& t, const ga::EuclideanVersor& vm,
+                    const Cell& file_cell);
 
 // make_space_group(hall_number, listed_cell) with every operation, generator and centring translation conjugated
 // into the file's setting (duplicates modulo the file's lattice removed); `cell` and `basis` are the file's.
