@@ -48,7 +48,8 @@ void BM_Elements230OneCell(benchmark::State& state) {
   std::size_t total = 0;
   for (auto _ : state) {
     total = 0;
-    for (const auto& ops : groups) total += sgv::enumerate_elements(ops, sgv::Box{{0, 0, 0}, {1, 1, 1}}).size();
+    for (const auto& ops : groups)
+      total += sgv::enumerate_elements(ops, sgv::Box{{0, 0, 0}, {1, 1, 1}}).size();
   }
   state.counters["elements"] = static_cast<double>(total);
 }

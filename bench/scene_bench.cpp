@@ -65,9 +65,10 @@ BENCHMARK(BM_AllGroupsGlb)->Unit(benchmark::kMillisecond)->Iterations(1);
 void BM_SupercellNaCl(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string cif = std::string(SGV_TEST_DATA) + "/cifs/NaCl_halite_COD1000041.cif";
-  std::string out = (std::filesystem::temp_directory_path() / ("sgv-bench-nacl-" + std::to_string(n) + ".glb")).string();
+  std::string out =
+      (std::filesystem::temp_directory_path() / ("sgv-bench-nacl-" + std::to_string(n) + ".glb")).string();
   std::string cells = std::to_string(n) + "," + std::to_string(n) + "," + std::to_string(n);
-  const char* argv[] = {"sgv",     "export",  "--cif",    cif.c_str(), "--cells", cells.c_str(),
+  const char* argv[] = {"sgv",      "export", "--cif",     cif.c_str(), "--cells", cells.c_str(),
                         "--layers", "atoms",  "--profile", "web",       "-o",      out.c_str()};
   for (auto _ : state)
     if (sgv::cli::run(12, argv) != 0) state.SkipWithError("sgv export failed");

@@ -3,8 +3,9 @@
 //   build/sgv-bench            Google Benchmark's table (all its --benchmark_* flags work)
 //   build/sgv-bench --json     one JSON object of named figures in milliseconds (bench/compare.sh reads it)
 //
-// Figures: sgv_generate_530_ms (versor generation of all 530 settings), gemmi_generate_530_ms (gemmi generating
-// the same 530 settings from their Hall symbols), spglib_decode_530_ms (spglib's database decode of them).
+// Figures: sgv_generate_530_ms (versor generation of all 530 settings), gemmi_generate_530_ms (gemmi
+// generating the same 530 settings from their Hall symbols), spglib_decode_530_ms (spglib's database decode
+// of them).
 #include <benchmark/benchmark.h>
 #include <spglib.h>
 
@@ -107,8 +108,10 @@ int main(int argc, char** argv) {
   bool json = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--json") == 0) json = true;
-    else args.push_back(argv[i]);
+    if (std::strcmp(argv[i], "--json") == 0)
+      json = true;
+    else
+      args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());

@@ -8,7 +8,9 @@
 
 namespace {
 
-std::string spinel_path() { return std::string(SGV_TEST_DATA) + "/cifs/spinel_MgAl2O4_origin2_COD9002741.cif"; }
+std::string spinel_path() {
+  return std::string(SGV_TEST_DATA) + "/cifs/spinel_MgAl2O4_origin2_COD9002741.cif";
+}
 
 void BM_LoadSpinel(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(sgv::load_structure(spinel_path()).atoms.size());

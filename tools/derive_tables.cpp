@@ -6,9 +6,9 @@
 // 1. settings_table.inc: the 530 settings (spg_get_spacegroup_type(hall)) and, per setting, the change of
 //    basis from the type's reference setting (gemmi's basisop, verified against spglib's operations).
 // 2. generator_table.inc: per space-group type (in its reference setting: unique axis b, cell choice 1,
-//    origin choice 2, hexagonal axes) the characteristic vectors a, b, c (seed appendix A.3) chosen so that the
-//    generator rule of the point group's geometric symbol generates exactly the point group, the invariant
-//    point the characteristic planes pass through and, per generator, its translator T_t.
+//    origin choice 2, hexagonal axes) the characteristic vectors a, b, c (seed appendix A.3) chosen so that
+//    the generator rule of the point group's geometric symbol generates exactly the point group, the
+//    invariant point the characteristic planes pass through and, per generator, its translator T_t.
 // 3. plane_group_table.inc: the same for the 17 plane groups, from the space group (in a setting whose
 //    operations all keep z) whose operations are the plane group's.
 // Canonical choices (documented in docs/geometric-symbols.md): candidates are ordered by index size; the
@@ -16,13 +16,12 @@
 // smallest), ties broken by the simplest point.
 #include <spglib.h>
 
-#include <gemmi/symmetry.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <gemmi/symmetry.hpp>
 #include <map>
 #include <numeric>
 #include <set>
@@ -45,7 +44,9 @@ struct XOp {
   bool operator==(const XOp& o) const { return r == o.r && t == o.t; }
 };
 
-int mod24(int n) { return ((n % D) + D) % D; }
+int mod24(int n) {
+  return ((n % D) + D) % D;
+}
 
 XOp mul(const XOp& a, const XOp& b) {  // a(b(x))
   XOp c{};
@@ -129,7 +130,8 @@ M4 m4inv(const M4& m) {  // affine inverse
   M3 a{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) a[i][j] = m[i][j];
-  double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+  double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+               a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   M3 inv{};
   for (int i = 0; i < 3; ++i)
@@ -179,12 +181,12 @@ struct PgInfo {
   const char* geo;
 };
 const PgInfo kPg[] = {
-    {"1", "1~"},      {"-1", "(22)~"},  {"2", "2~"},       {"m", "1"},       {"2/m", "2~2"},  {"222", "2~2~"},
-    {"mm2", "2"},     {"mmm", "22"},    {"4", "4~"},       {"-4", "(42)~"},  {"4/m", "4~2"},  {"422", "4~2~"},
-    {"4mm", "4"},     {"-42m", "42~"},  {"4/mmm", "42"},   {"3", "3~"},      {"-3", "(62)~"}, {"32", "3~2~"},
-    {"3m", "3"},      {"-3m", "62~"},   {"6", "6~"},       {"-6", "3~2"},    {"6/m", "6~2"},  {"622", "6~2~"},
-    {"6mm", "6"},     {"-6m2", "32"},   {"6/mmm", "62"},   {"23", "3~3~"},   {"m-3", "43~"},  {"432", "4~3~"},
-    {"-43m", "33"},   {"m-3m", "43"},
+    {"1", "1~"},    {"-1", "(22)~"}, {"2", "2~"},     {"m", "1"},      {"2/m", "2~2"},  {"222", "2~2~"},
+    {"mm2", "2"},   {"mmm", "22"},   {"4", "4~"},     {"-4", "(42)~"}, {"4/m", "4~2"},  {"422", "4~2~"},
+    {"4mm", "4"},   {"-42m", "42~"}, {"4/mmm", "42"}, {"3", "3~"},     {"-3", "(62)~"}, {"32", "3~2~"},
+    {"3m", "3"},    {"-3m", "62~"},  {"6", "6~"},     {"-6", "3~2"},   {"6/m", "6~2"},  {"622", "6~2~"},
+    {"6mm", "6"},   {"-6m2", "32"},  {"6/mmm", "62"}, {"23", "3~3~"},  {"m-3", "43~"},  {"432", "4~3~"},
+    {"-43m", "33"}, {"m-3m", "43"},
 };
 
 std::string geo_of(const std::string& hm) {
@@ -210,16 +212,22 @@ Rule rule_of(const std::string& geo) {
   bool pbar = geo.size() > 1 && geo[1] == '~';
   std::size_t i = pbar ? 2 : 1;
   if (i >= geo.size()) {  // one digit
-    if (r.p == 1) r.gens = pbar ? std::vector<std::string>{} : std::vector<std::string>{"a"};
-    else r.gens = pbar ? std::vector<std::string>{"ab"} : std::vector<std::string>{"a", "b"};
+    if (r.p == 1)
+      r.gens = pbar ? std::vector<std::string>{} : std::vector<std::string>{"a"};
+    else
+      r.gens = pbar ? std::vector<std::string>{"ab"} : std::vector<std::string>{"a", "b"};
     return r;
   }
   r.q = geo[i] - '0';
   bool qbar = i + 1 < geo.size() && geo[i + 1] == '~';
-  if (!pbar && !qbar) r.gens = {"a", "b", "c"};
-  else if (pbar && !qbar) r.gens = {"ab", "c"};
-  else if (!pbar && qbar) r.gens = {"a", "bc"};
-  else r.gens = {"ab", "bc"};
+  if (!pbar && !qbar)
+    r.gens = {"a", "b", "c"};
+  else if (pbar && !qbar)
+    r.gens = {"ab", "c"};
+  else if (!pbar && qbar)
+    r.gens = {"a", "bc"};
+  else
+    r.gens = {"ab", "bc"};
   return r;
 }
 
@@ -250,7 +258,9 @@ V3 unit(V3 v) {
   double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   return {v[0] / n, v[1] / n, v[2] / n};
 }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const V3& a, const V3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 V3 cross(const V3& a, const V3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -283,10 +293,12 @@ std::vector<Cand> candidates(const M3& B, bool planar) {
           if (std::gcd(std::gcd(std::abs(i), std::abs(j)), std::abs(k)) != 1) continue;
           if (planar && k != 0) continue;
           V3 c{};
-          if (kind == 'h') c = {Binv[0][0] * i + Binv[1][0] * j + Binv[2][0] * k,
-                                Binv[0][1] * i + Binv[1][1] * j + Binv[2][1] * k,
-                                Binv[0][2] * i + Binv[1][2] * j + Binv[2][2] * k};  // B^-T h
-          else c = mv(B, {double(i), double(j), double(k)});
+          if (kind == 'h')
+            c = {Binv[0][0] * i + Binv[1][0] * j + Binv[2][0] * k,
+                 Binv[0][1] * i + Binv[1][1] * j + Binv[2][1] * k,
+                 Binv[0][2] * i + Binv[1][2] * j + Binv[2][2] * k};  // B^-T h
+          else
+            c = mv(B, {double(i), double(j), double(k)});
           out.push_back({kind, {i, j, k}, unit(c)});
         }
   auto weight = [](const Cand& c) {
@@ -294,7 +306,8 @@ std::vector<Cand> candidates(const M3& B, bool planar) {
     for (int x : c.v) s += std::abs(x), neg += x < 0;
     return std::tuple(s, c.kind, neg, -c.v[0], -c.v[1], -c.v[2]);
   };
-  std::stable_sort(out.begin(), out.end(), [&](const Cand& a, const Cand& b) { return weight(a) < weight(b); });
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const Cand& a, const Cand& b) { return weight(a) < weight(b); });
   std::vector<Cand> uniq;  // drop directions already present (e.g. (100) = [100] in cubic)
   for (const Cand& c : out) {
     bool dup = false;
@@ -362,8 +375,10 @@ Derived derive_vectors(const std::string& geo, const std::set<IM>& pg, const M3&
   M3 Binv = inv3(B);
   std::vector<Cand> cs = candidates(B, planar);
   std::vector<Cand> cc = cs;  // candidates for c
-  if (planar) cc = {{'h', {0, 0, 1}, unit({Binv[2][0], Binv[2][1], Binv[2][2]})}};  // 2D: c is the normal (001)
-  else cc.push_back({'x', {0, 0, 0}, {}});  // c = a x b (needed only for triclinic -1)
+  if (planar)
+    cc = {{'h', {0, 0, 1}, unit({Binv[2][0], Binv[2][1], Binv[2][2]})}};  // 2D: c is the normal (001)
+  else
+    cc.push_back({'x', {0, 0, 0}, {}});  // c = a x b (needed only for triclinic -1)
   const double ab = std::cos(M_PI / d.rule.p), bc = std::cos(M_PI / d.rule.q);
   auto near = [](double x, double y) { return std::abs(x - y) < 1e-9; };
   for (const Cand& a : cs) {
@@ -434,8 +449,8 @@ struct TypeRow {
   std::vector<IV> trans;
 };
 
-TypeRow derive_type(int number, int ref_hall, const std::string& geo, const std::vector<XOp>& ops, const M3& B,
-                    bool planar) {
+TypeRow derive_type(int number, int ref_hall, const std::string& geo, const std::vector<XOp>& ops,
+                    const M3& B, bool planar) {
   TypeRow row;
   row.number = number;
   row.ref_hall = ref_hall;
@@ -506,7 +521,9 @@ std::string quote(const char* s) {  // a C string literal (Hall symbols contain 
   return r + "\"";
 }
 
-void write_vec(FILE* f, const Cand& c) { std::fprintf(f, "{'%c', %d, %d, %d}", c.kind, c.v[0], c.v[1], c.v[2]); }
+void write_vec(FILE* f, const Cand& c) {
+  std::fprintf(f, "{'%c', %d, %d, %d}", c.kind, c.v[0], c.v[1], c.v[2]);
+}
 
 void write_row(FILE* f, const TypeRow& r, const char* label) {
   std::fprintf(f, "    {%d, %d, \"%s\", {", r.number, r.ref_hall, r.d.geo.c_str());
@@ -580,12 +597,14 @@ int main(int argc, char** argv) {
     }
 
     FILE* f = std::fopen(argv[1], "w");
-    std::fprintf(f,
-                 "// Generated by tools/derive_tables.cpp from spglib %d.%d.%d (spg_get_spacegroup_type) and gemmi's\n"
-                 "// basisop table; do not edit. Re-checked against spglib by tests/symmetry/tables_test.cpp.\n"
-                 "// number, hall_number, HM (the setting's own symbol), HM full, Hall symbol, choice, spglib's short\n"
-                 "// symbol, change of basis from the type's reference setting: x_set = Q x_ref + q as a triplet.\n",
-                 spg_get_major_version(), spg_get_minor_version(), spg_get_micro_version());
+    std::fprintf(
+        f,
+        "// Generated by tools/derive_tables.cpp from spglib %d.%d.%d (spg_get_spacegroup_type) and gemmi's\n"
+        "// basisop table; do not edit. Re-checked against spglib by tests/symmetry/tables_test.cpp.\n"
+        "// number, hall_number, HM (the setting's own symbol), HM full, Hall symbol, choice, spglib's "
+        "short\n"
+        "// symbol, change of basis from the type's reference setting: x_set = Q x_ref + q as a triplet.\n",
+        spg_get_major_version(), spg_get_minor_version(), spg_get_micro_version());
     for (int h = 1; h <= 530; ++h) {
       const SpglibSpacegroupType& t = settings[h].type;
       std::string hm = t.international;  // "P 2_1/c = P 1 2_1/c 1": keep the setting's own symbol
@@ -597,12 +616,13 @@ int main(int argc, char** argv) {
     std::fclose(f);
 
     f = std::fopen(argv[2], "w");
-    std::fprintf(f,
-                 "// Generated by tools/derive_tables.cpp from spglib's operations; do not edit.\n"
-                 "// Per space-group type in its reference setting: number, reference Hall number, point-group\n"
-                 "// geometric symbol, characteristic vectors a, b, c ('h' = normal of lattice plane (hkl), 'u' =\n"
-                 "// lattice direction [uvw], 'x' = a x b), invariant point (1/24), translator of each generator\n"
-                 "// in the order of the generator rule (1/24).\n");
+    std::fprintf(
+        f,
+        "// Generated by tools/derive_tables.cpp from spglib's operations; do not edit.\n"
+        "// Per space-group type in its reference setting: number, reference Hall number, point-group\n"
+        "// geometric symbol, characteristic vectors a, b, c ('h' = normal of lattice plane (hkl), 'u' =\n"
+        "// lattice direction [uvw], 'x' = a x b), invariant point (1/24), translator of each generator\n"
+        "// in the order of the generator rule (1/24).\n");
     for (int n = 1; n <= 230; ++n) {
       int h = ref_hall.at(n);
       TypeRow row = derive_type(n, h, geo_of(settings[h].type.pointgroup_international), settings[h].ops,
@@ -618,17 +638,18 @@ int main(int argc, char** argv) {
       int sg;
       const char* geo;
     };
-    const Pg2 kPlane[17] = {{"p1", 1, "1~"},    {"p2", 3, "2~"},   {"pm", 6, "1"},    {"pg", 7, "1"},
-                            {"cm", 8, "1"},     {"p2mm", 25, "2"}, {"p2mg", 28, "2"}, {"p2gg", 32, "2"},
-                            {"c2mm", 35, "2"},  {"p4", 75, "4~"},  {"p4mm", 99, "4"}, {"p4gm", 100, "4"},
-                            {"p3", 143, "3~"},  {"p3m1", 156, "3"}, {"p31m", 157, "3"}, {"p6", 168, "6~"},
+    const Pg2 kPlane[17] = {{"p1", 1, "1~"},   {"p2", 3, "2~"},    {"pm", 6, "1"},     {"pg", 7, "1"},
+                            {"cm", 8, "1"},    {"p2mm", 25, "2"},  {"p2mg", 28, "2"},  {"p2gg", 32, "2"},
+                            {"c2mm", 35, "2"}, {"p4", 75, "4~"},   {"p4mm", 99, "4"},  {"p4gm", 100, "4"},
+                            {"p3", 143, "3~"}, {"p3m1", 156, "3"}, {"p31m", 157, "3"}, {"p6", 168, "6~"},
                             {"p6mm", 183, "6"}};
     f = std::fopen(argv[3], "w");
-    std::fprintf(f,
-                 "// Generated by tools/derive_tables.cpp; do not edit. Per plane group 1..17: the space-group\n"
-                 "// type and Hall number whose operations all keep z (the plane group embedded as x,y,z), the\n"
-                 "// plane point group's geometric symbol (seed Table 1), characteristic vectors, invariant point\n"
-                 "// and translators, as in generator_table.inc.\n");
+    std::fprintf(
+        f,
+        "// Generated by tools/derive_tables.cpp; do not edit. Per plane group 1..17: the space-group\n"
+        "// type and Hall number whose operations all keep z (the plane group embedded as x,y,z), the\n"
+        "// plane point group's geometric symbol (seed Table 1), characteristic vectors, invariant point\n"
+        "// and translators, as in generator_table.inc.\n");
     for (const Pg2& p : kPlane) {
       int found = 0;
       for (int h = 1; h <= 530 && !found; ++h) {
@@ -640,8 +661,8 @@ int main(int argc, char** argv) {
       }
       if (!found) throw std::runtime_error(std::string("no z-keeping setting for ") + p.name);
       int n = p.sg;
-      M3 B = n <= 2 ? basis_of(1, 1.17, 1, 90, 90, 76)
-             : n <= 74 ? basis_of(1, 1.19, 1, 90, 90, 90)
+      M3 B = n <= 2     ? basis_of(1, 1.17, 1, 90, 90, 76)
+             : n <= 74  ? basis_of(1, 1.19, 1, 90, 90, 90)
              : n <= 142 ? basis_of(1, 1, 1, 90, 90, 90)
                         : basis_of(1, 1, 1, 90, 90, 120);
       if (n == 3) B = basis_of(1, 1.17, 1, 90, 90, 76);

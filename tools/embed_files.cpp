@@ -15,7 +15,7 @@
 namespace {
 
 constexpr std::string_view kDelimiter = "sgvA7q";  // raw-string delimiter; checked to be absent
-constexpr std::size_t kChunk = 30000;               // bytes per literal: small lines and diagnostics
+constexpr std::size_t kChunk = 30000;              // bytes per literal: small lines and diagnostics
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -29,7 +29,8 @@ std::string base64(std::string_view bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 |
+                       static_cast<unsigned char>(bytes[i + 1]) << 8 |
                        static_cast<unsigned char>(bytes[i + 2]);
     for (int s = 18; s >= 0; s -= 6) out += kAlphabet[(v >> s) & 63];
   }
@@ -67,13 +68,14 @@ bool valid_utf8(std::string_view text) {
 // literal is valid UTF-8 on its own.
 std::string literal(std::string_view text) {
   const std::string close = ")" + std::string(kDelimiter) + "\"";
-  if (text.find(close) != std::string_view::npos) throw std::runtime_error("contains the raw-string delimiter");
+  if (text.find(close) != std::string_view::npos)
+    throw std::runtime_error("contains the raw-string delimiter");
   if (text.empty()) return "\"\"";
   std::string out;
   for (std::size_t at = 0; at < text.size();) {
     std::size_t end = std::min(at + kChunk, text.size());
-    while (end < text.size() && (static_cast<unsigned char>(text[end]) > 0x7f ||
-                                 static_cast<unsigned char>(text[end - 1]) > 0x7f))
+    while (end < text.size() &&
+           (static_cast<unsigned char>(text[end]) > 0x7f || static_cast<unsigned char>(text[end - 1]) > 0x7f))
       ++end;
     if (!out.empty()) out += '\n';
     out += "R\"" + std::string(kDelimiter) + "(" + std::string(text.substr(at, end - at)) + close;
@@ -94,7 +96,8 @@ std::string constant(const std::string& spec) {
   std::string file = spec.substr(eq + 1), kind = "text";
   for (const char* k : {"text", "inline", "base64"}) {
     const std::string suffix = std::string(":") + k;
-    if (file.size() > suffix.size() && file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    if (file.size() > suffix.size() &&
+        file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0) {
       kind = k;
       file.resize(file.size() - suffix.size());
     }
@@ -114,8 +117,8 @@ std::string constant(const std::string& spec) {
   }
   try {
     return "\n// " + std::filesystem::path(file).filename().string() + " (" + kind + ", " +
-           std::to_string(text.size()) + " bytes)\nconst std::string_view " + name + "{\n" + literal(text) + ",\n" +
-           std::to_string(text.size()) + "};\n";
+           std::to_string(text.size()) + " bytes)\nconst std::string_view " + name + "{\n" + literal(text) +
+           ",\n" + std::to_string(text.size()) + "};\n";
   } catch (const std::exception& e) {
     throw std::runtime_error(file + ": " + e.what());
   }

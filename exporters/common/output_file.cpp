@@ -92,8 +92,8 @@ void write_file_atomically(const std::string& path, std::span<const std::uint8_t
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  write_file_atomically(path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()),
-                                                            text.size()));
+  write_file_atomically(
+      path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
 std::string extension_of(const std::string& path) {

@@ -14,8 +14,8 @@ void write_file_atomically(const std::string& path, const std::string& text);
 
 // Writes several files so that either all appear or none does (e.g. a .gltf and its .bin): every file is
 // written to a temporary first; only when all succeeded are they renamed into place.
-// A file's bytes are the concatenation of `pieces` (borrowed: they must outlive the call), so that big buffers
-// are written where they lie, without being copied into one.
+// A file's bytes are the concatenation of `pieces` (borrowed: they must outlive the call), so that big
+// buffers are written where they lie, without being copied into one.
 struct OutputFile {
   std::string path;
   std::vector<std::span<const std::uint8_t>> pieces;

@@ -16,7 +16,8 @@ int add_float3(draco::Mesh& m, draco::GeometryAttribute::Type type, const std::v
   a.Init(type, nullptr, 3, draco::DT_FLOAT32, false, sizeof(float) * 3, 0);
   int id = m.AddAttribute(a, true, static_cast<std::uint32_t>(values.size()));
   for (std::size_t i = 0; i < values.size(); ++i)
-    m.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(static_cast<std::uint32_t>(i)), values[i].data());
+    m.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(static_cast<std::uint32_t>(i)),
+                                       values[i].data());
   return id;
 }
 
@@ -38,7 +39,8 @@ DracoMesh draco_encode(const scene::Mesh& mesh, int position_bits, int normal_bi
   enc.SetEncodingMethod(draco::MESH_EDGEBREAKER_ENCODING);
   draco::EncoderBuffer buf;
   draco::Status st = enc.EncodeMeshToBuffer(m, &buf);
-  if (!st.ok()) throw std::runtime_error("Draco could not compress mesh '" + mesh.name + "': " + st.error_msg_string());
+  if (!st.ok())
+    throw std::runtime_error("Draco could not compress mesh '" + mesh.name + "': " + st.error_msg_string());
 
   DracoMesh out;
   out.bytes.assign(buf.data(), buf.data() + buf.size());
@@ -50,7 +52,8 @@ DracoMesh draco_encode(const scene::Mesh& mesh, int position_bits, int normal_bi
   draco::Decoder dec;
   auto decoded = dec.DecodeMeshFromBuffer(&in);
   if (!decoded.ok())
-    throw std::runtime_error("Draco could not decode mesh '" + mesh.name + "': " + decoded.status().error_msg_string());
+    throw std::runtime_error("Draco could not decode mesh '" + mesh.name +
+                             "': " + decoded.status().error_msg_string());
   const draco::Mesh& d = *decoded.value();
   out.vertex_count = d.num_points();
   out.index_count = static_cast<std::size_t>(d.num_faces()) * 3;

@@ -39,7 +39,9 @@ constexpr int kByte = 5120, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat =
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 constexpr int kModeLines = 1, kModeTriangles = 4;
 
-[[noreturn]] void bad_scene(const std::string& what) { throw std::invalid_argument("bad scene: " + what); }
+[[noreturn]] void bad_scene(const std::string& what) {
+  throw std::invalid_argument("bad scene: " + what);
+}
 
 // Cuts a UTF-8 name to at most `limit` bytes without splitting a character.
 std::string cut_name(const std::string& name, std::size_t limit) {
@@ -53,10 +55,13 @@ std::string suffixed_name(const std::string& base, const std::string& suffix) {
   return cut_name(base, kMaxNameBytes > suffix.size() ? kMaxNameBytes - suffix.size() : 0) + suffix;
 }
 
-bool is_mirror(const Transform& t) { return t.scale[0] * t.scale[1] * t.scale[2] < 0; }
+bool is_mirror(const Transform& t) {
+  return t.scale[0] * t.scale[1] * t.scale[2] < 0;
+}
 
-// M^-1 * t for the mirror M = diag(-1, 1, 1): T(Mt) (M R M) S(-sx, sy, sz), a transform of positive determinant
-// when t is mirrored. M R M is the rotation about the reflected axis by the opposite angle: (x, -y, -z, w).
+// M^-1 * t for the mirror M = diag(-1, 1, 1): T(Mt) (M R M) S(-sx, sy, sz), a transform of positive
+// determinant when t is mirrored. M R M is the rotation about the reflected axis by the opposite angle: (x,
+// -y, -z, w).
 Transform unmirrored(const Transform& t) {
   Transform u = t;
   u.translation[0] = -t.translation[0];
@@ -86,8 +91,8 @@ std::span<const std::uint8_t> bytes_of(const std::vector<T>& v) {
   return {reinterpret_cast<const std::uint8_t*>(v.data()), v.size() * sizeof(T)};
 }
 
-// The one binary buffer, as pieces written where they lie: the scene's own arrays (borrowed) and the arrays made
-// here (owned), each at a 4-byte aligned offset.
+// The one binary buffer, as pieces written where they lie: the scene's own arrays (borrowed) and the arrays
+// made here (owned), each at a 4-byte aligned offset.
 struct Bin {
   std::vector<std::span<const std::uint8_t>> pieces;
   std::vector<std::shared_ptr<const void>> owned;
@@ -122,7 +127,7 @@ struct View {
 };
 
 struct Accessor {
-  int view = -1;  // -1: none (Draco)
+  int view = -1;           // -1: none (Draco)
   std::size_t offset = 0;  // byteOffset within the view
   int component = kFloat;
   const char* type = "SCALAR";
@@ -238,8 +243,8 @@ struct Builder {
       bad_scene(what + " has " + std::to_string(m.normals.size()) + " normals for " +
                 std::to_string(m.positions.size()) + " positions");
     std::size_t per = m.mode == scene::PrimitiveMode::Triangles ? 3 : 2;
-    if (m.indices.empty() || m.indices.size() % per) bad_scene(what + " has an index count not a multiple of " +
-                                                               std::to_string(per));
+    if (m.indices.empty() || m.indices.size() % per)
+      bad_scene(what + " has an index count not a multiple of " + std::to_string(per));
     for (auto k : m.indices)
       if (k >= m.positions.size()) bad_scene(what + " has index " + std::to_string(k) + " out of range");
     if (m.material < -1 || m.material >= static_cast<int>(scene.materials.size()))
@@ -298,7 +303,8 @@ struct Builder {
   }
 
   // EXT_mesh_gpu_instancing: per-instance TRANSLATION, ROTATION, SCALE (float); ROTATION and SCALE are left
-  // out when every instance has the identity there. `mirrored` instances are written made proper (unmirrored).
+  // out when every instance has the identity there. `mirrored` instances are written made proper
+  // (unmirrored).
   Instancing instance_attributes(const std::vector<Transform>& ts, bool mirrored, std::size_t count) {
     bool any_rotation = false, any_scale = false;
     for (const auto& x : ts) {
@@ -348,8 +354,8 @@ struct Builder {
         bad_scene("node '" + s.name + "' has mesh " + std::to_string(s.mesh) + " out of range");
       if (!s.instances.empty() && s.mesh < 0) bad_scene("node '" + s.name + "' has instances but no mesh");
       if (!s.instance_names.empty() && s.instance_names.size() != s.instances.size())
-        bad_scene("node '" + s.name + "' has " + std::to_string(s.instance_names.size()) + " instance names for " +
-                  std::to_string(s.instances.size()) + " instances");
+        bad_scene("node '" + s.name + "' has " + std::to_string(s.instance_names.size()) +
+                  " instance names for " + std::to_string(s.instances.size()) + " instances");
       for (int c : s.children) {
         if (c < 0 || c >= count || c == i)
           bad_scene("node '" + s.name + "' has child " + std::to_string(c) + " out of range");
@@ -375,7 +381,8 @@ struct Builder {
         continue;
       }
       // Proper and mirrored copies never share an InstancedMesh (three.js): the mirrored ones go to a child
-      // with scale (-1, 1, 1) and their instance transforms made proper, so every instance matrix has det > 0.
+      // with scale (-1, 1, 1) and their instance transforms made proper, so every instance matrix has det >
+      // 0.
       std::size_t mirrored = 0;
       for (const auto& t : s.instances) mirrored += is_mirror(t);
       std::size_t proper = s.instances.size() - mirrored;
@@ -594,7 +601,8 @@ struct Builder {
       w.key("samplers").begin_array();
       for (std::size_t k = 0; k < s.channels.size(); ++k) {
         w.begin_object().key("input").value(samplers[i][k][0]).key("output").value(samplers[i][k][1]);
-        w.key("interpolation").value(s.channels[k].interpolation == scene::Interpolation::Step ? "STEP" : "LINEAR");
+        w.key("interpolation")
+            .value(s.channels[k].interpolation == scene::Interpolation::Step ? "STEP" : "LINEAR");
         w.end_object();
       }
       w.end_array();
@@ -618,7 +626,8 @@ struct Builder {
   std::string json(bool pretty, const std::string* bin_uri) const {
     JsonWriter w;
     w.pretty = pretty;
-    w.out.reserve(65536 + 256 * (scene.nodes.size() + added.size()) + 160 * accessors.size() + 80 * views.size());
+    w.out.reserve(65536 + 256 * (scene.nodes.size() + added.size()) + 160 * accessors.size() +
+                  80 * views.size());
     w.begin_object();
     w.key("asset").begin_object().key("generator").value("sgv").key("version").value("2.0").end_object();
     auto names = [&](const char* key, const std::set<std::string>& set) {
@@ -658,7 +667,7 @@ void put_u32(std::uint8_t* out, std::uint32_t v) {
 // The GLB as pieces (header, JSON chunk, BIN chunk header, the buffer's pieces); `json` and `header` are
 // filled here and must outlive the pieces.
 std::vector<std::span<const std::uint8_t>> glb_pieces(const Builder& b, std::string& json,
-                                                       std::array<std::uint8_t, 28>& header) {
+                                                      std::array<std::uint8_t, 28>& header) {
   json = b.json(false, nullptr);
   while (json.size() % 4) json += ' ';  // GLB 2.0: JSON chunk padded with spaces, BIN chunk with zeros
   std::size_t total = 12 + 8 + json.size() + (b.bin.size == 0 ? 0 : 8 + b.bin.size);

@@ -1,10 +1,10 @@
 // glTF 2.0 exporter of the format-neutral scene (include/sgv/scene/scene.hpp). Knows no crystallography.
 //
-// Node i of the scene is node i of the file (the contract's `moving_nodes` stay valid); nodes the exporter adds
-// (expanded instances, mirrored instance groups) come after them. Rules followed (shared/reference/viewers.md):
-// TRS on every node (never `matrix`), min/max on positions and animation inputs, no byteStride on animation
-// accessors, 4-byte aligned buffer views, one buffer (the GLB BIN chunk, or the .bin beside a .gltf).
-// The same scene and options give the same bytes.
+// Node i of the scene is node i of the file (the contract's `moving_nodes` stay valid); nodes the exporter
+// adds (expanded instances, mirrored instance groups) come after them. Rules followed
+// (shared/reference/viewers.md): TRS on every node (never `matrix`), min/max on positions and animation
+// inputs, no byteStride on animation accessors, 4-byte aligned buffer views, one buffer (the GLB BIN chunk,
+// or the .bin beside a .gltf). The same scene and options give the same bytes.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -17,9 +17,9 @@ namespace sgv::exporters {
 // Everything that changes what the file looks like; handed down unchanged. The default is the profile that
 // opens everywhere (Debian's Blender 3.4 included): no extension at all.
 struct GltfOptions {
-  bool draco = false;       // KHR_draco_mesh_compression for triangle meshes (required: no fallback)
-  bool instancing = false;  // EXT_mesh_gpu_instancing for Node::instances (required: no fallback)
-  bool quantize = false;    // KHR_mesh_quantization: int8 normals on uncompressed meshes (required)
+  bool draco = false;            // KHR_draco_mesh_compression for triangle meshes (required: no fallback)
+  bool instancing = false;       // EXT_mesh_gpu_instancing for Node::instances (required: no fallback)
+  bool quantize = false;         // KHR_mesh_quantization: int8 normals on uncompressed meshes (required)
   int draco_position_bits = 14;  // Draco quantisation of positions over the mesh's bounding box
   int draco_normal_bits = 10;
   int draco_speed = 5;  // libdraco's speed option, 0 (smallest) .. 10 (fastest)
@@ -40,7 +40,8 @@ struct GltfFiles {
 GltfFiles to_gltf(const scene::Scene& scene, const std::string& bin_uri, const GltfOptions& options = {});
 
 // Writes `path` atomically: .glb, or .gltf with a .bin of the same stem beside it (both appear or neither).
-// Throws std::invalid_argument for another extension or a malformed scene, std::runtime_error if writing fails.
+// Throws std::invalid_argument for another extension or a malformed scene, std::runtime_error if writing
+// fails.
 void write_gltf(const scene::Scene& scene, const std::string& path, const GltfOptions& options = {});
 
 }  // namespace sgv::exporters

@@ -1,5 +1,5 @@
-// Streaming JSON text for the glTF document: written straight into one string, no DOM. Numbers in the shortest
-// form that reads back to the same double (std::to_chars), so the same scene gives the same bytes.
+// Streaming JSON text for the glTF document: written straight into one string, no DOM. Numbers in the
+// shortest form that reads back to the same double (std::to_chars), so the same scene gives the same bytes.
 // Internal to exporters/gltf.
 #pragma once
 #include <charconv>
@@ -122,8 +122,10 @@ struct JsonWriter {
       } else {
         std::size_t len = c >= 0xF5 ? 0 : c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
         bool ok = len > 0 && i + len <= s.size();
-        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xC0) == 0x80;
-        if (!ok) throw std::invalid_argument("bad scene: the name '" + std::string(s) + "' is not valid UTF-8");
+        for (std::size_t k = 1; ok && k < len; ++k)
+          ok = (static_cast<unsigned char>(s[i + k]) & 0xC0) == 0x80;
+        if (!ok)
+          throw std::invalid_argument("bad scene: the name '" + std::string(s) + "' is not valid UTF-8");
         out.append(s.data() + i, len);
         i += len - 1;
         plain = i + 1;

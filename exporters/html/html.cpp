@@ -1,10 +1,9 @@
 #include "html/html.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "html/assets.hpp"
 
@@ -59,12 +58,23 @@ std::string escape(std::string_view text) {  // for element content and attribut
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -86,7 +96,8 @@ struct Header {
 
 Header header(const nlohmann::json& json, const HtmlOptions& options) {
   nlohmann::json scene0 = nlohmann::json::object();
-  if (json.contains("scenes") && json["scenes"].is_array() && !json["scenes"].empty()) scene0 = json["scenes"][0];
+  if (json.contains("scenes") && json["scenes"].is_array() && !json["scenes"].empty())
+    scene0 = json["scenes"][0];
   nlohmann::json meta = nlohmann::json::object();
   if (scene0.contains("extras") && scene0["extras"].is_object() && scene0["extras"].contains("sgv"))
     meta = scene0["extras"]["sgv"];
@@ -108,7 +119,8 @@ Header header(const nlohmann::json& json, const HtmlOptions& options) {
   if (!title_is_hm && !hm.empty()) h.html += "<span class=\"sgv-hm sgv-sym\">" + escape(hm) + "</span>";
   if (!geometric.empty())
     h.html += "<span class=\"sgv-geo\">geometric symbol <b>" + escape(geometric) + "</b></span>";
-  if (!options.subtitle.empty()) h.html += "<span class=\"sgv-subtitle\">" + escape(options.subtitle) + "</span>";
+  if (!options.subtitle.empty())
+    h.html += "<span class=\"sgv-subtitle\">" + escape(options.subtitle) + "</span>";
   return h;
 }
 
@@ -144,13 +156,20 @@ std::string to_html(std::span<const std::uint8_t> glb, const HtmlOptions& option
     if (close == std::string_view::npos) break;
     out.append(page.substr(at, open - at));
     const std::string_view key = page.substr(open + 1, close - open - 1);
-    if (key == "SGV_TITLE") out += escape(head.title);
-    else if (key == "SGV_HEADER") out += head.html;
-    else if (key == "SGV_CSS") out += html_assets::viewer_css;
-    else if (key == "SGV_JS") out += html_assets::viewer_js;
-    else if (key == "SGV_MODEL") out += model;
-    else if (key == "SGV_DRACO") out += draco;
-    else throw std::logic_error("page template: unknown placeholder " + std::string(key));
+    if (key == "SGV_TITLE")
+      out += escape(head.title);
+    else if (key == "SGV_HEADER")
+      out += head.html;
+    else if (key == "SGV_CSS")
+      out += html_assets::viewer_css;
+    else if (key == "SGV_JS")
+      out += html_assets::viewer_js;
+    else if (key == "SGV_MODEL")
+      out += model;
+    else if (key == "SGV_DRACO")
+      out += draco;
+    else
+      throw std::logic_error("page template: unknown placeholder " + std::string(key));
     at = close + 1;
   }
   out.append(page.substr(at));

@@ -1,8 +1,8 @@
 // One self-contained HTML page for a GLB: the model (base64), the three.js viewer and, when the model uses
-// KHR_draco_mesh_compression, the Draco decoder, all inside the page. It works offline from file:// and from any
-// static server; no request leaves the page (its Content-Security-Policy forbids it). Knows no crystallography:
-// the header and the lists come from the GLB's JSON (scenes[0].extras.sgv, animations, top-level nodes) or
-// from the options. What the page reads is described in docs/embedding.md.
+// KHR_draco_mesh_compression, the Draco decoder, all inside the page. It works offline from file:// and from
+// any static server; no request leaves the page (its Content-Security-Policy forbids it). Knows no
+// crystallography: the header and the lists come from the GLB's JSON (scenes[0].extras.sgv, animations,
+// top-level nodes) or from the options. What the page reads is described in docs/embedding.md.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -11,7 +11,7 @@
 namespace sgv::exporters {
 
 struct HtmlOptions {
-  std::string title;     // the page's heading and <title>; empty: scenes[0].extras.sgv.hm, else the scene's name
+  std::string title;  // the page's heading and <title>; empty: scenes[0].extras.sgv.hm, else the scene's name
   std::string subtitle;  // a line under the heading (e.g. the structure's name or formula); may be empty
 };
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include "usd/usd.hpp"
 
@@ -60,12 +60,23 @@ std::string usd_string(const std::string& text) {
   std::string s = "\"";
   for (char c : text) {
     switch (c) {
-      case '"': s += "\\\""; break;
-      case '\\': s += "\\\\"; break;
-      case '\n': s += "\\n"; break;
-      case '\t': s += "\\t"; break;
-      case '\r': s += "\\r"; break;
-      default: s += c;
+      case '"':
+        s += "\\\"";
+        break;
+      case '\\':
+        s += "\\\\";
+        break;
+      case '\n':
+        s += "\\n";
+        break;
+      case '\t':
+        s += "\\t";
+        break;
+      case '\r':
+        s += "\\r";
+        break;
+      default:
+        s += c;
     }
   }
   return s + "\"";
@@ -84,7 +95,8 @@ void put_tuple(std::string& s, const V& v, size_t n) {
 // One line "head[(x, y, z), ...]tail" of the first n components of each item mapped by f, appended in place
 // (the big arrays of a scene are written once, never copied).
 template <class C, class F>
-void mapped_tuple_array(Out& o, std::string_view head, const C& items, size_t n, F f, std::string_view tail = "") {
+void mapped_tuple_array(Out& o, std::string_view head, const C& items, size_t n, F f,
+                        std::string_view tail = "") {
   o.indent();
   o.s += head;
   o.s += '[';
@@ -98,7 +110,8 @@ void mapped_tuple_array(Out& o, std::string_view head, const C& items, size_t n,
 }
 template <class C>
 void tuple_array(Out& o, std::string_view head, const C& items, size_t n, std::string_view tail = "") {
-  mapped_tuple_array(o, head, items, n, [](const auto& x) -> const auto& { return x; }, tail);
+  mapped_tuple_array(
+      o, head, items, n, [](const auto& x) -> const auto& { return x; }, tail);
 }
 // One line "head[v(0), v(1), ...]" of count integers.
 template <class F>
@@ -117,16 +130,20 @@ void int_array(Out& o, std::string_view head, size_t count, F v) {
 
 bool is_identifier(const std::string& k) {
   if (k.empty() || std::isdigit(static_cast<unsigned char>(k[0]))) return false;
-  return std::all_of(k.begin(), k.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(k.begin(), k.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
-std::string dict_key(const std::string& k) { return is_identifier(k) ? k : usd_string(k); }
+std::string dict_key(const std::string& k) {
+  return is_identifier(k) ? k : usd_string(k);
+}
 
 // ---------------------------------------------------------------- JSON -> USD dictionary (generic)
 
 void write_dict_entries(Out& o, const nlohmann::json& obj);
 
 // `type key = value` for one JSON value; null is left out. Arrays of numbers, strings or bools become typed
-// arrays, arrays of equal-length (2..4) number arrays become doubleN[], anything else a dictionary "0", "1", ...
+// arrays, arrays of equal-length (2..4) number arrays become doubleN[], anything else a dictionary "0", "1",
+// ...
 void write_dict_entry(Out& o, const std::string& key, const nlohmann::json& v) {
   const std::string k = dict_key(key);
   auto all = [&](auto pred) { return std::all_of(v.begin(), v.end(), pred); };
@@ -142,8 +159,9 @@ void write_dict_entry(Out& o, const std::string& key, const nlohmann::json& v) {
   } else if (v.is_boolean()) {
     o.line("bool " + k + " = " + (v.get<bool>() ? "1" : "0"));
   } else if (v.is_number_integer()) {
-    bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= 2147483647u
-                                       : (v.get<std::int64_t>() >= -2147483648LL && v.get<std::int64_t>() <= 2147483647LL);
+    bool fits = v.is_number_unsigned()
+                    ? v.get<std::uint64_t>() <= 2147483647u
+                    : (v.get<std::int64_t>() >= -2147483648LL && v.get<std::int64_t>() <= 2147483647LL);
     o.line((fits ? "int " : "int64 ") + k + " = " + v.dump());
   } else if (v.is_number()) {
     o.line("double " + k + " = " + num(v.get<double>()));
@@ -151,9 +169,10 @@ void write_dict_entry(Out& o, const std::string& key, const nlohmann::json& v) {
     std::string s;
     if (v.empty()) {
       o.line("int[] " + k + " = []");
-    } else if (all([](const auto& e) { return e.is_number_integer(); }) &&
-               all([](const auto& e) { return e.is_number_unsigned() ? e.template get<std::uint64_t>() <= 2147483647u
-                                                                     : std::llabs(e.template get<std::int64_t>()) <= 2147483647LL; })) {
+    } else if (all([](const auto& e) { return e.is_number_integer(); }) && all([](const auto& e) {
+                 return e.is_number_unsigned() ? e.template get<std::uint64_t>() <= 2147483647u
+                                               : std::llabs(e.template get<std::int64_t>()) <= 2147483647LL;
+               })) {
       for (const auto& e : v) s += (s.empty() ? "" : ", ") + e.dump();
       o.line("int[] " + k + " = [" + s + "]");
     } else if (all([](const auto& e) { return e.is_number(); })) {
@@ -203,32 +222,49 @@ void check_scene(const Scene& sc) {
     const auto& mesh = sc.meshes[m];
     const std::string id = "mesh " + std::to_string(m) + " '" + mesh.name + "'";
     const size_t per = mesh.mode == scene::PrimitiveMode::Triangles ? 3 : 2;
-    if (mesh.indices.size() % per != 0) bad(id + " has " + std::to_string(mesh.indices.size()) + " indices, not a multiple of " + std::to_string(per));
+    if (mesh.indices.size() % per != 0)
+      bad(id + " has " + std::to_string(mesh.indices.size()) + " indices, not a multiple of " +
+          std::to_string(per));
     for (auto i : mesh.indices)
-      if (i >= mesh.positions.size()) bad(id + " has index " + std::to_string(i) + " past its " + std::to_string(mesh.positions.size()) + " positions");
-    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) bad(id + " has " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(mesh.positions.size()) + " positions");
-    if (mesh.material >= static_cast<int>(sc.materials.size())) bad(id + " names material " + std::to_string(mesh.material) + " of " + std::to_string(sc.materials.size()));
+      if (i >= mesh.positions.size())
+        bad(id + " has index " + std::to_string(i) + " past its " + std::to_string(mesh.positions.size()) +
+            " positions");
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
+      bad(id + " has " + std::to_string(mesh.normals.size()) + " normals for " +
+          std::to_string(mesh.positions.size()) + " positions");
+    if (mesh.material >= static_cast<int>(sc.materials.size()))
+      bad(id + " names material " + std::to_string(mesh.material) + " of " +
+          std::to_string(sc.materials.size()));
     for (const auto& p : mesh.positions)
       for (float x : p)
         if (!std::isfinite(x)) bad(id + " has a non-finite position");
   }
   for (int n = 0; n < nn; ++n) {
     const auto& node = sc.nodes[static_cast<size_t>(n)];
-    if (node.mesh >= static_cast<int>(sc.meshes.size())) bad("node " + std::to_string(n) + " '" + node.name + "' names mesh " + std::to_string(node.mesh) + " of " + std::to_string(sc.meshes.size()));
+    if (node.mesh >= static_cast<int>(sc.meshes.size()))
+      bad("node " + std::to_string(n) + " '" + node.name + "' names mesh " + std::to_string(node.mesh) +
+          " of " + std::to_string(sc.meshes.size()));
     for (int c : node.children)
-      if (c < 0 || c >= nn) bad("node " + std::to_string(n) + " '" + node.name + "' has child " + std::to_string(c) + " of " + std::to_string(nn) + " nodes");
+      if (c < 0 || c >= nn)
+        bad("node " + std::to_string(n) + " '" + node.name + "' has child " + std::to_string(c) + " of " +
+            std::to_string(nn) + " nodes");
   }
   for (int r : sc.roots)
-    if (r < 0 || r >= nn) bad("root " + std::to_string(r) + " is not one of the " + std::to_string(nn) + " nodes");
+    if (r < 0 || r >= nn)
+      bad("root " + std::to_string(r) + " is not one of the " + std::to_string(nn) + " nodes");
   for (const auto& a : sc.animations) {
     for (const auto& ch : a.channels) {
       const std::string id = "animation '" + a.name + "'";
-      if (ch.node < 0 || ch.node >= nn) bad(id + " targets node " + std::to_string(ch.node) + " of " + std::to_string(nn));
+      if (ch.node < 0 || ch.node >= nn)
+        bad(id + " targets node " + std::to_string(ch.node) + " of " + std::to_string(nn));
       const size_t w = ch.path == Path::Rotation ? 4 : 3;
       if (ch.times.empty()) bad(id + " has a channel without keys");
-      if (ch.values.size() != ch.times.size() * w) bad(id + " has " + std::to_string(ch.values.size()) + " values for " + std::to_string(ch.times.size()) + " keys");
+      if (ch.values.size() != ch.times.size() * w)
+        bad(id + " has " + std::to_string(ch.values.size()) + " values for " +
+            std::to_string(ch.times.size()) + " keys");
       for (size_t i = 0; i < ch.times.size(); ++i) {
-        if (!std::isfinite(ch.times[i]) || ch.times[i] < 0) bad(id + " has key time " + std::to_string(ch.times[i]));
+        if (!std::isfinite(ch.times[i]) || ch.times[i] < 0)
+          bad(id + " has key time " + std::to_string(ch.times[i]));
         if (i && ch.times[i] <= ch.times[i - 1]) bad(id + " has key times that do not increase");
       }
       for (double v : ch.values)
@@ -259,9 +295,12 @@ struct Sample {
 
 std::array<double, 4> rest_value(const scene::Transform& t, Path p) {
   switch (p) {
-    case Path::Translation: return {t.translation[0], t.translation[1], t.translation[2], 0};
-    case Path::Scale: return {t.scale[0], t.scale[1], t.scale[2], 0};
-    case Path::Rotation: return t.rotation;
+    case Path::Translation:
+      return {t.translation[0], t.translation[1], t.translation[2], 0};
+    case Path::Scale:
+      return {t.scale[0], t.scale[1], t.scale[2], 0};
+    case Path::Rotation:
+      return t.rotation;
   }
   return {};
 }
@@ -319,7 +358,9 @@ std::vector<Sample> samples_for(const Scene& sc, const std::vector<UsdRange>& ra
   for (size_t k = 0; k < sc.animations.size(); ++k)
     for (const auto& ch : sc.animations[k].channels)
       if (ch.node == node && ch.path == path) {
-        if (by_anim[k]) throw std::invalid_argument("USD export: animation '" + sc.animations[k].name + "' targets node " + std::to_string(node) + " twice on the same path");
+        if (by_anim[k])
+          throw std::invalid_argument("USD export: animation '" + sc.animations[k].name + "' targets node " +
+                                      std::to_string(node) + " twice on the same path");
         by_anim[k] = &ch;
       }
   std::vector<Sample> out;
@@ -333,14 +374,15 @@ std::vector<Sample> samples_for(const Scene& sc, const std::vector<UsdRange>& ra
     if (!ch) continue;
     const UsdRange r = ranges[k];
     const double first = k == 0 ? r.start : r.start + kUsdHoldGap;  // the previous range ends at r.start
-    if (k > 0 && !by_anim[k - 1]) add(r.start, rest);  // at rest through the previous operation
+    if (k > 0 && !by_anim[k - 1]) add(r.start, rest);               // at rest through the previous operation
     auto key = [&](size_t i) {
       std::array<double, 4> v{0, 0, 0, 0};
       for (size_t j = 0; j < w; ++j) v[j] = ch->values[i * w + j];
       return v;
     };
     const size_t n = ch->times.size();
-    add(first, channel_value(*ch, (first - r.start) / opt.time_codes_per_second));  // glTF clamps before key 0
+    add(first,
+        channel_value(*ch, (first - r.start) / opt.time_codes_per_second));  // glTF clamps before key 0
     for (size_t i = 0; i < n; ++i) {
       const double t = std::max(first, r.start + ch->times[i] * opt.time_codes_per_second);
       if (ch->interpolation == scene::Interpolation::Step && i > 0) add(t - kUsdHoldGap, key(i - 1));
@@ -362,7 +404,8 @@ struct Writer {
   std::vector<std::string> material_paths;
   std::vector<std::string> node_paths;  // filled while writing
   std::vector<bool> visited;
-  std::vector<std::string> prototype_paths;  // per scene mesh: its prototype prim, "" if shown by one node only
+  std::vector<std::string>
+      prototype_paths;  // per scene mesh: its prototype prim, "" if shown by one node only
 
   void write_value_tuple(std::string& s, const std::array<double, 4>& v, Path p) {
     if (p == Path::Rotation) {
@@ -414,8 +457,10 @@ struct Writer {
   }
 
   void write_material_binding(const scene::Mesh& mesh) {
-    if (mesh.material >= 0) o.line("rel material:binding = <" + material_paths[static_cast<size_t>(mesh.material)] + ">");
-    const scene::Color c = mesh.material >= 0 ? sc.materials[static_cast<size_t>(mesh.material)].base_color : scene::Color{0.8f, 0.8f, 0.8f, 1};
+    if (mesh.material >= 0)
+      o.line("rel material:binding = <" + material_paths[static_cast<size_t>(mesh.material)] + ">");
+    const scene::Color c = mesh.material >= 0 ? sc.materials[static_cast<size_t>(mesh.material)].base_color
+                                              : scene::Color{0.8f, 0.8f, 0.8f, 1};
     std::string s = "color3f[] primvars:displayColor = [";
     put_tuple(s, std::array<float, 3>{c.r, c.g, c.b}, 3);
     o.line(s + "] (");
@@ -497,7 +542,8 @@ struct Writer {
       put_extent(s, mesh.positions, 0);
       o.line(s);
       int_array(o, "int[] faceVertexCounts = ", mesh.indices.size() / 3, [](size_t) { return 3; });
-      int_array(o, "int[] faceVertexIndices = ", mesh.indices.size(), [&](size_t i) { return mesh.indices[i]; });
+      int_array(o, "int[] faceVertexIndices = ", mesh.indices.size(),
+                [&](size_t i) { return mesh.indices[i]; });
       if (!mesh.normals.empty()) {
         tuple_array(o, "normal3f[] normals = ", mesh.normals, 3, " (");
         o.line("    interpolation = \"vertex\"");
@@ -515,12 +561,14 @@ struct Writer {
     const std::string proto = usd_identifier(mesh.name.empty() ? "mesh" : mesh.name);
     o.open("def PointInstancer " + usd_string(name));
     const auto& inst = node.instances;
-    mapped_tuple_array(o, "point3f[] positions = ", inst, 3, [](const scene::Transform& t) -> const scene::Vec3d& { return t.translation; });
+    mapped_tuple_array(o, "point3f[] positions = ", inst, 3,
+                       [](const scene::Transform& t) -> const scene::Vec3d& { return t.translation; });
     mapped_tuple_array(o, "quath[] orientations = ", inst, 4, [](const scene::Transform& t) {
       const auto& q = t.rotation;
       return std::array<double, 4>{q[3], q[0], q[1], q[2]};  // (w, x, y, z)
     });
-    mapped_tuple_array(o, "float3[] scales = ", inst, 3, [](const scene::Transform& t) -> const scene::Vec3d& { return t.scale; });
+    mapped_tuple_array(o, "float3[] scales = ", inst, 3,
+                       [](const scene::Transform& t) -> const scene::Vec3d& { return t.scale; });
     std::string s;
     int_array(o, "int[] protoIndices = ", inst.size(), [](size_t) { return 0; });
     o.line("rel prototypes = [<" + path + "/Prototypes/" + proto + ">]");
@@ -531,7 +579,9 @@ struct Writer {
   }
 
   void write_node(int n, const std::string& name, const std::string& path) {
-    if (visited[static_cast<size_t>(n)]) throw std::invalid_argument("USD export: node " + std::to_string(n) + " '" + sc.nodes[static_cast<size_t>(n)].name + "' has two parents");
+    if (visited[static_cast<size_t>(n)])
+      throw std::invalid_argument("USD export: node " + std::to_string(n) + " '" +
+                                  sc.nodes[static_cast<size_t>(n)].name + "' has two parents");
     visited[static_cast<size_t>(n)] = true;
     node_paths[static_cast<size_t>(n)] = path;
     const auto& node = sc.nodes[static_cast<size_t>(n)];
@@ -554,7 +604,9 @@ struct Writer {
     std::string geom;
     if (node.mesh >= 0) {
       const auto& mesh = sc.meshes[static_cast<size_t>(node.mesh)];
-      geom = names.take(node.instances.empty() ? (mesh.name.empty() ? "mesh" : mesh.name) : (mesh.name.empty() ? "instances" : mesh.name + "_instances"));
+      geom =
+          names.take(node.instances.empty() ? (mesh.name.empty() ? "mesh" : mesh.name)
+                                            : (mesh.name.empty() ? "instances" : mesh.name + "_instances"));
     }
     std::vector<std::string> child_names;
     for (int c : node.children) child_names.push_back(names.take(sc.nodes[static_cast<size_t>(c)].name));
@@ -597,9 +649,9 @@ struct Writer {
     o.close();
   }
 
-  // Every mesh that more than one node shows (directly or as a PointInstancer's prototype) is written once, under
-  // a `class` scope: abstract, so USD neither draws nor traverses it (UsdPrimDefaultPredicate), while the prims
-  // that show the mesh reference it (write_mesh_reference).
+  // Every mesh that more than one node shows (directly or as a PointInstancer's prototype) is written once,
+  // under a `class` scope: abstract, so USD neither draws nor traverses it (UsdPrimDefaultPredicate), while
+  // the prims that show the mesh reference it (write_mesh_reference).
   void write_prototypes(const std::string& path) {
     std::vector<int> uses(sc.meshes.size(), 0);
     for (const auto& n : sc.nodes)
@@ -624,9 +676,11 @@ struct Writer {
     static const std::set<std::string> kOwn = {"units", "group", "operations", "timeline"};
     for (auto it = sc.extras.begin(); it != sc.extras.end(); ++it)
       if (!kOwn.count(it.key())) write_dict_entry(o, it.key(), it.value());
-    o.line("string units = " + usd_string("1 unit = 1 angstrom (metersPerUnit " + num(opt.meters_per_unit) + ")"));
+    o.line("string units = " +
+           usd_string("1 unit = 1 angstrom (metersPerUnit " + num(opt.meters_per_unit) + ")"));
     const nlohmann::json* g = nullptr;
-    if (sc.extras.is_object() && sc.extras.contains("sgv") && sc.extras["sgv"].is_object()) g = &sc.extras["sgv"];
+    if (sc.extras.is_object() && sc.extras.contains("sgv") && sc.extras["sgv"].is_object())
+      g = &sc.extras["sgv"];
     if (g) {
       nlohmann::json group = nlohmann::json::object();
       auto pick = [&](const char* to, std::initializer_list<const char*> from) {
@@ -645,7 +699,8 @@ struct Writer {
     }
     o.line("dictionary timeline = {");
     ++o.depth;
-    o.line("string order = " + usd_string("operation k plays on time codes [start, end] of its entry in 'operations', one after another; outside its range a node rests"));
+    o.line("string order = " + usd_string("operation k plays on time codes [start, end] of its entry in "
+                                          "'operations', one after another; outside its range a node rests"));
     o.line("double holdGap = " + num(kUsdHoldGap));
     --o.depth;
     o.line("}");
@@ -657,7 +712,9 @@ struct Writer {
         const auto& a = sc.animations[k];
         std::string key = std::to_string(k + 1);
         key = "op" + std::string(static_cast<size_t>(width) - key.size(), '0') + key;
-        const nlohmann::json* ex = a.extras.is_object() && a.extras.contains("sgv") && a.extras["sgv"].is_object() ? &a.extras["sgv"] : nullptr;
+        const nlohmann::json* ex =
+            a.extras.is_object() && a.extras.contains("sgv") && a.extras["sgv"].is_object() ? &a.extras["sgv"]
+                                                                                            : nullptr;
         auto text = [&](const char* f) {
           return ex && ex->contains(f) && (*ex)[f].is_string() ? (*ex)[f].get<std::string>() : a.name;
         };
@@ -676,7 +733,9 @@ struct Writer {
           for (const auto& m : (*ex)["moving_nodes"]) {
             if (!m.is_number_integer()) continue;
             const auto i = m.get<std::int64_t>();
-            if (i < 0 || i >= static_cast<std::int64_t>(node_paths.size()) || node_paths[static_cast<size_t>(i)].empty()) continue;
+            if (i < 0 || i >= static_cast<std::int64_t>(node_paths.size()) ||
+                node_paths[static_cast<size_t>(i)].empty())
+              continue;
             s += (s.empty() ? "" : ", ") + usd_string(node_paths[static_cast<size_t>(i)]);
           }
           o.line("string[] moving_prims = [" + s + "]");
@@ -706,7 +765,9 @@ struct Writer {
     size_t estimate = 4096;
     for (const auto& n : sc.nodes) {
       estimate += 400 + n.instances.size() * 100;
-      if (n.mesh >= 0) estimate += sc.meshes[static_cast<size_t>(n.mesh)].positions.size() * 70 + sc.meshes[static_cast<size_t>(n.mesh)].indices.size() * 8;
+      if (n.mesh >= 0)
+        estimate += sc.meshes[static_cast<size_t>(n.mesh)].positions.size() * 70 +
+                    sc.meshes[static_cast<size_t>(n.mesh)].indices.size() * 8;
     }
     for (const auto& a : sc.animations)
       for (const auto& ch : a.channels) estimate += ch.times.size() * 160;
@@ -723,7 +784,8 @@ struct Writer {
     std::vector<std::string> root_names;
     for (int r : sc.roots) root_names.push_back(names.take(sc.nodes[static_cast<size_t>(r)].name));
     write_prototypes(root + "/" + names.take("Prototypes"));
-    for (size_t i = 0; i < sc.roots.size(); ++i) write_node(sc.roots[i], root_names[i], root + "/" + root_names[i]);
+    for (size_t i = 0; i < sc.roots.size(); ++i)
+      write_node(sc.roots[i], root_names[i], root + "/" + root_names[i]);
     o.close();
     std::string body = std::move(o.s);
 
@@ -767,7 +829,8 @@ std::string usd_identifier(const std::string& name) {
 
 std::vector<UsdRange> usd_timeline(const Scene& sc, const UsdOptions& opt) {
   if (!(opt.time_codes_per_second > 0) || !std::isfinite(opt.time_codes_per_second))
-    throw std::invalid_argument("USD export: time codes per second must be positive, not " + std::to_string(opt.time_codes_per_second));
+    throw std::invalid_argument("USD export: time codes per second must be positive, not " +
+                                std::to_string(opt.time_codes_per_second));
   std::vector<UsdRange> out;
   double t = 0;
   for (const auto& a : sc.animations) {
@@ -784,7 +847,8 @@ std::vector<UsdRange> usd_timeline(const Scene& sc, const UsdOptions& opt) {
 
 std::string to_usda(const Scene& scene, const UsdOptions& options) {
   if (!(options.meters_per_unit > 0) || !std::isfinite(options.meters_per_unit))
-    throw std::invalid_argument("USD export: metersPerUnit must be positive, not " + std::to_string(options.meters_per_unit));
+    throw std::invalid_argument("USD export: metersPerUnit must be positive, not " +
+                                std::to_string(options.meters_per_unit));
   Writer w{scene, options, {}, {}, {}, {}, {}, {}};
   return w.run();
 }

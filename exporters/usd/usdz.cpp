@@ -48,15 +48,17 @@ std::vector<std::uint8_t> usdz_package(const std::vector<std::pair<std::string, 
   zip.reserve(total);
   if (files.empty()) throw std::invalid_argument("USDZ: a package needs at least its default layer");
   for (const auto& [name, data] : files) {
-    if (name.empty() || name.size() > 0xFFFF) throw std::invalid_argument("USDZ: bad file name '" + name + "'");
+    if (name.empty() || name.size() > 0xFFFF)
+      throw std::invalid_argument("USDZ: bad file name '" + name + "'");
     if (data.size() >= 0xFFFFFFFFull || zip.size() + data.size() + 1024 >= 0xFFFFFFFFull)
       throw std::invalid_argument("USDZ: '" + name + "' is too large for a zip without ZIP64 (4 GiB)");
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(data.data());
     const std::uint32_t crc = crc32(bytes, data.size());
     const std::uint32_t size = static_cast<std::uint32_t>(data.size());
     const std::uint32_t offset = static_cast<std::uint32_t>(zip.size());
-    // Data starts after the 30-byte local header, the name and the extra field; pad the extra field so that it
-    // starts on a 64-byte boundary. An extra field is a 4-byte header (id, size) plus data, so pad is 0 or >= 4.
+    // Data starts after the 30-byte local header, the name and the extra field; pad the extra field so that
+    // it starts on a 64-byte boundary. An extra field is a 4-byte header (id, size) plus data, so pad is 0 or
+    // >= 4.
     std::size_t pad = (64 - (offset + 30 + name.size()) % 64) % 64;
     if (pad > 0 && pad < 4) pad += 64;
     put32(zip, 0x04034b50);  // local file header
@@ -113,7 +115,8 @@ std::vector<std::uint8_t> usdz_package(const std::vector<std::pair<std::string, 
 
 std::vector<std::uint8_t> to_usdz(const scene::Scene& scene, const UsdOptions& options) {
   if (extension_of(options.layer_name) != ".usda")
-    throw std::invalid_argument("USDZ: the default layer's name must end in .usda, not '" + options.layer_name + "'");
+    throw std::invalid_argument("USDZ: the default layer's name must end in .usda, not '" +
+                                options.layer_name + "'");
   return usdz_package({{options.layer_name, to_usda(scene, options)}});
 }
 

@@ -1,6 +1,6 @@
-// `sgv export`: a group (or a structure) -> scene -> file. Only wiring: options are checked before any work (the
-// group, output extension, directory, cells, layers), then the group is made, the scene built and the exporter
-// chosen by the output's extension from one table (add .usda/.usdz/.html writers there).
+// `sgv export`: a group (or a structure) -> scene -> file. Only wiring: options are checked before any work
+// (the group, output extension, directory, cells, layers), then the group is made, the scene built and the
+// exporter chosen by the output's extension from one table (add .usda/.usdz/.html writers there).
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,11 +10,11 @@
 
 #include "commands.hpp"
 #include "common/output_file.hpp"
+#include "gltf/gltf_exporter.hpp"
+#include "html/html.hpp"
 #include "sgv/scene/build.hpp"
 #include "sgv/structure/bonds.hpp"
 #include "sgv/structure/structure.hpp"
-#include "gltf/gltf_exporter.hpp"
-#include "html/html.hpp"
 #include "usd/usd.hpp"
 
 namespace sgv::cli {
@@ -36,7 +36,8 @@ exporters::GltfOptions gltf_options(const WriteSettings& w) {
   return o;
 }
 
-// One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html, docs/embedding.md).
+// One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html,
+// docs/embedding.md).
 void write_html_file(const scene::Scene& s, const std::string& path, const WriteSettings& w) {
   exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w))));
 }
@@ -92,8 +93,8 @@ int parse_count(const std::string& text, const std::string& whole) {
     throw UserError("--cells '" + whole + "': expected N or n1,n2,n3 (whole numbers)");
   if (v < 1) throw UserError("--cells '" + whole + "': every count must be at least 1");
   if (v > scene::kMaxCellsPerAxis)
-    throw UserError("--cells '" + whole + "' is too large: at most " + std::to_string(scene::kMaxCellsPerAxis) +
-                    " cells per direction");
+    throw UserError("--cells '" + whole + "' is too large: at most " +
+                    std::to_string(scene::kMaxCellsPerAxis) + " cells per direction");
   return int(v);
 }
 
@@ -134,8 +135,10 @@ void run_export(const Opts& o, Streams io) {
   if (!(o.seconds > 0) || o.seconds > 3600) throw UserError("--seconds must be in (0, 3600]");
   so.seconds_per_operation = o.seconds;
   so.elements_in_one_cell = o.one_cell;
-  if (o.animate == "structure") so.animate = scene::AnimateWhat::Structure;
-  else if (o.animate != "general") throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
+  if (o.animate == "structure")
+    so.animate = scene::AnimateWhat::Structure;
+  else if (o.animate != "general")
+    throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
   if (o.profile != "default" && o.profile != "web")
     throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
   if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
@@ -186,7 +189,9 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
-  sub->add_option("-o,--output", o->out, "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")->required();
+  sub->add_option("-o,--output", o->out,
+                  "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")
+      ->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
   sub->add_option("--layers", o->layers,
                   "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
@@ -195,8 +200,10 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   sub->add_flag("--no-bonds", o->no_bonds, "with --cif: draw no bonds");
   sub->add_option("--bond-factor", o->bond_factor,
                   "with --cif: bonded when d <= factor * (r_a + r_b), covalent radii (default 1.15)");
-  sub->add_flag("--elements-one-cell", o->one_cell, "symmetry elements of one cell only, atoms fill the block");
-  sub->add_option("--profile", o->profile, "default (opens everywhere) or web (draco + instancing + quantize)");
+  sub->add_flag("--elements-one-cell", o->one_cell,
+                "symmetry elements of one cell only, atoms fill the block");
+  sub->add_option("--profile", o->profile,
+                  "default (opens everywhere) or web (draco + instancing + quantize)");
   sub->add_flag("--draco", o->draco, "KHR_draco_mesh_compression");
   sub->add_flag("--instancing", o->instancing, "EXT_mesh_gpu_instancing");
   sub->add_flag("--quantize", o->quantize, "KHR_mesh_quantization");

@@ -1,5 +1,6 @@
-// `sgv info GROUP | --hall N | --point-group HM | --plane-group N | --cif FILE [--json] [--wyckoff]`: wiring only; the
-// JSON and the text are built in sgv/symmetry/symmetry_json.hpp and sgv/structure/structure_json.hpp.
+// `sgv info GROUP | --hall N | --point-group HM | --plane-group N | --cif FILE [--json] [--wyckoff]`: wiring
+// only; the JSON and the text are built in sgv/symmetry/symmetry_json.hpp and
+// sgv/structure/structure_json.hpp.
 #include <memory>
 #include <string>
 
@@ -29,7 +30,8 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
       PlaneGroup pg = make_plane_group(spec.number);
       return json ? plane_group_json(pg).dump(2) + "\n" : plane_group_text(pg);
     }
-    case GroupKind::Space: break;
+    case GroupKind::Space:
+      break;
   }
   SpaceGroup g = make_space_group(spec.number);
   return json ? space_group_json(g).dump(2) + "\n" : space_group_text(g) + (wyckoff ? wyckoff_text(g) : "");
@@ -46,7 +48,8 @@ std::string describe_cif(const Opts& o, Streams io) {
 }  // namespace
 
 void add_info_command(CLI::App& app, Streams io, bool execute) {
-  auto* sub = app.add_subcommand("info", "describe a group: symbols, generators, operations, symmetry elements");
+  auto* sub =
+      app.add_subcommand("info", "describe a group: symbols, generators, operations, symmetry elements");
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "describe the structure in a CIF file instead of a group");

@@ -1,4 +1,5 @@
-// `sgv list [--json]`: the 530 settings with number, Hall number, Hermann-Mauguin, Hall and geometric symbols.
+// `sgv list [--json]`: the 530 settings with number, Hall number, Hermann-Mauguin, Hall and geometric
+// symbols.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -24,7 +25,8 @@ std::string list_text(bool json) {
     out = a.dump(2) + "\n";
   } else {
     std::size_t whm = 2, whall = 4;
-    for (const Setting& s : all_settings()) whm = std::max(whm, s.hm.size()), whall = std::max(whall, s.hall.size());
+    for (const Setting& s : all_settings())
+      whm = std::max(whm, s.hm.size()), whall = std::max(whall, s.hall.size());
     auto row = [&](const std::string& n, const std::string& h, const std::string& hm, const std::string& hall,
                    const std::string& geo) {
       char buf[256];
@@ -34,7 +36,8 @@ std::string list_text(bool json) {
     };
     row("number", "hall", "hm", "hall", "geometric_symbol");
     for (const Setting& s : all_settings())
-      row(std::to_string(s.number), std::to_string(s.hall_number), s.hm, s.hall, geometric_symbol(s.hall_number));
+      row(std::to_string(s.number), std::to_string(s.hall_number), s.hm, s.hall,
+          geometric_symbol(s.hall_number));
   }
   return out;
 }

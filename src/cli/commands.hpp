@@ -27,12 +27,14 @@ struct UserError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The group options of every command that takes a group (GROUP, --hall, --point-group, --plane-group), registered
-// and read in one place so that `info` and `export` accept the same arguments and refuse the same ones alike.
+// The group options of every command that takes a group (GROUP, --hall, --point-group, --plane-group),
+// registered and read in one place so that `info` and `export` accept the same arguments and refuse the same
+// ones alike.
 struct GroupArgs {
   std::string group, point_group, plane_group;
   int hall = 0;
-  CLI::Option *group_option = nullptr, *hall_option = nullptr, *point_option = nullptr, *plane_option = nullptr;
+  CLI::Option *group_option = nullptr, *hall_option = nullptr, *point_option = nullptr,
+              *plane_option = nullptr;
 };
 void add_group_options(CLI::App& sub, GroupArgs& args);
 // The group the options name, or none when the command reads `--cif` instead (`cif_given`). Throws UserError

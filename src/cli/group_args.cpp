@@ -4,8 +4,9 @@
 namespace sgv::cli {
 
 void add_group_options(CLI::App& sub, GroupArgs& a) {
-  a.group_option = sub.add_option(
-      "group", a.group, "space group: 227, 227:1, 146:R, Fd-3m, 'F d -3 m', a Hall symbol (-F 4vw 2vw 3) or a geometric symbol");
+  a.group_option = sub.add_option("group", a.group,
+                                  "space group: 227, 227:1, 146:R, Fd-3m, 'F d -3 m', a Hall symbol (-F 4vw "
+                                  "2vw 3) or a geometric symbol");
   a.hall_option = sub.add_option("--hall", a.hall, "space-group setting by Hall number 1-530");
   a.point_option = sub.add_option("--point-group", a.point_group,
                                   "a crystallographic point group: m-3m, 4/mmm, -42m, 43 (geometric), ...");

@@ -1,4 +1,6 @@
 // sgv: crystallographic groups from versors, exported as animated 3D scenes.
 #include "run.hpp"
 
-int main(int argc, char** argv) { return sgv::cli::run(argc, argv); }
+int main(int argc, char** argv) {
+  return sgv::cli::run(argc, argv);
+}

@@ -27,9 +27,10 @@ std::string first_line(const char* what) {
   return msg;
 }
 
-// A Hall symbol of a centrosymmetric group starts with '-' ("-F 4vw 2vw 3"), which CLI11 reads as the short option
-// -F. An argument "-X..." where -X is no option of sgv or its subcommands and X is a lattice letter of the Hall
-// symbols (P A B C I R F; ITA 1.4.2.5) or the argument has a blank in it, is therefore a group: it goes behind
+// A Hall symbol of a centrosymmetric group starts with '-' ("-F 4vw 2vw 3"), which CLI11 reads as the short
+// option -F. An argument "-X..." where -X is no option of sgv or its subcommands and X is a lattice letter of
+// the Hall symbols (P A B C I R F; ITA 1.4.2.5) or the argument has a blank in it, is therefore a group: it
+// goes behind
 // "--", where CLI11 reads positionals. ("-o/tmp/my file.glb" is -o with its value.)
 // Returns the arguments in CLI11's order for parse(std::vector) (reversed).
 std::vector<std::string> arguments_for_cli11(CLI::App& app, int argc, const char* const* argv) {
@@ -37,8 +38,9 @@ std::vector<std::string> arguments_for_cli11(CLI::App& app, int argc, const char
   bool positional_only = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i] ? argv[i] : "";
-    bool group = !positional_only && a.size() > 1 && a[0] == '-' && a[1] != '-' &&
-                 (a.find(' ') != std::string::npos || std::string_view("PABCIRF").find(a[1]) != std::string::npos);
+    bool group =
+        !positional_only && a.size() > 1 && a[0] == '-' && a[1] != '-' &&
+        (a.find(' ') != std::string::npos || std::string_view("PABCIRF").find(a[1]) != std::string::npos);
     if (group) {
       const std::string flag = a.substr(0, 2);
       group = app.get_option_no_throw(flag) == nullptr;
@@ -92,6 +94,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
   return 0;
 }
 
-int run(int argc, const char* const* argv, bool execute) { return run(argc, argv, std::cout, std::cerr, execute); }
+int run(int argc, const char* const* argv, bool execute) {
+  return run(argc, argv, std::cout, std::cerr, execute);
+}
 
 }  // namespace sgv::cli

@@ -1,5 +1,5 @@
-// The conformal model of Euclidean 3-space (seed, appendix A.4): points, planes, translators, rotors, versors,
-// and their conversion to and from 4x4 affine matrices.
+// The conformal model of Euclidean 3-space (seed, appendix A.4): points, planes, translators, rotors,
+// versors, and their conversion to and from 4x4 affine matrices.
 #include "sgv/ga/conformal.hpp"
 
 #include <cmath>
@@ -62,7 +62,6 @@ std::string matrix_text(const Mat4& m) {
   return s;
 }
 
-
 // The linear part W of an affine isometry; throws unless W^T W = 1 (to 1e-6) and the last row is (0,0,0,1).
 Mat3 checked_linear_part(const Mat4& a, const char* who) {
   const Mat3 w = linear_part(a);
@@ -124,12 +123,17 @@ Vec3 euclidean(const Multivector& X) {
 }
 
 // m = n + d einf: X.m = n.x - d vanishes on the plane n.x = d (seed eq. A.9 up to the sign of d).
-Multivector plane(const Vec3& unit_normal, double d) { return vector(unit_normal) + d * einf(); }
+Multivector plane(const Vec3& unit_normal, double d) {
+  return vector(unit_normal) + d * einf();
+}
 
 // T_t = 1 + 1/2 t einf (seed eq. A.10); T^-1 X T = X translated by +t.
-Multivector translator(const Vec3& t) { return Multivector(1.0) + 0.5 * (vector(t) * einf()); }
+Multivector translator(const Vec3& t) {
+  return Multivector(1.0) + 0.5 * (vector(t) * einf());
+}
 
-// R = cos(a/2) + sin(a/2) (u1 e23 + u2 e31 + u3 e12): R^-1 x R rotates x by a, right-handed about u (seed A.6).
+// R = cos(a/2) + sin(a/2) (u1 e23 + u2 e31 + u3 e12): R^-1 x R rotates x by a, right-handed about u (seed
+// A.6).
 Multivector rotor(const Vec3& u, double angle) {
   const double c = std::cos(angle / 2), s = std::sin(angle / 2);
   Multivector m(c);
@@ -139,15 +143,22 @@ Multivector rotor(const Vec3& u, double angle) {
   return m;
 }
 
-Versor versor_of_plane(const Vec3& unit_normal, double d) { return {plane(unit_normal, d), 1}; }
-Versor versor_of_translation(const Vec3& t) { return {translator(t), 0}; }
+Versor versor_of_plane(const Vec3& unit_normal, double d) {
+  return {plane(unit_normal, d), 1};
+}
+Versor versor_of_translation(const Vec3& t) {
+  return {translator(t), 0};
+}
 Versor compose(const Versor& first, const Versor& then) {
   return {first.mv * then.mv, (first.parity + then.parity) & 1};
 }
-Versor inverse(const Versor& v) { return {versor_inverse(v.mv), v.parity}; }
+Versor inverse(const Versor& v) {
+  return {versor_inverse(v.mv), v.parity};
+}
 Versor normalized(const Versor& v) {
   const double n = norm2(v.mv);
-  if (n == 0.0 || !std::isfinite(n)) throw std::invalid_argument("normalized: not a versor: " + to_string(v.mv));
+  if (n == 0.0 || !std::isfinite(n))
+    throw std::invalid_argument("normalized: not a versor: " + to_string(v.mv));
   return {(1.0 / std::sqrt(std::fabs(n))) * v.mv, v.parity};
 }
 
@@ -155,7 +166,9 @@ Versor normalized(const Versor& v) {
 Multivector apply(const Versor& v, const Multivector& X) {
   return versor_inverse(v.mv) * ((v.parity ? grade_involution(X) : X) * v.mv);
 }
-Vec3 apply_to_point(const Versor& v, const Vec3& x) { return euclidean(apply(v, point(x))); }
+Vec3 apply_to_point(const Versor& v, const Vec3& x) {
+  return euclidean(apply(v, point(x)));
+}
 
 // Column j of W is the normal of the image of the plane e_j (through 0); w is the image of the origin e0.
 // Only the needed blades of the sandwich V^-1 (X V^) are computed, over the non-zero blades of V^-1.
@@ -253,7 +266,8 @@ ImproperMotion improper_of_matrix(const Mat4& m) {
 }
 
 ImproperMotion improper_decompose(const Versor& odd) {
-  if (!odd.parity) throw std::invalid_argument("improper_decompose: even versor (proper): " + to_string(odd.mv));
+  if (!odd.parity)
+    throw std::invalid_argument("improper_decompose: even versor (proper): " + to_string(odd.mv));
   return improper_of_matrix(to_matrix(odd));
 }
 

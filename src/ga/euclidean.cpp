@@ -1,4 +1,5 @@
-// Motors and flectors <-> full Cl(4,1) multivectors, their affine matrices and their motions (see euclidean.hpp).
+// Motors and flectors <-> full Cl(4,1) multivectors, their affine matrices and their motions (see
+// euclidean.hpp).
 #include "sgv/ga/euclidean.hpp"
 
 #include <cmath>
@@ -14,11 +15,14 @@ constexpr Blade kEplus = 0b01000, kEminus = 0b10000;
 
 // The Cl(4,1) blade of a compact blade without einf, and the pair (e+, e-) that its einf blade splits into:
 // X einf = X e+ + X e- (einf the last factor, so no reordering sign).
-Blade euclidean_part(int blade) { return static_cast<Blade>(blade & 7); }
+Blade euclidean_part(int blade) {
+  return static_cast<Blade>(blade & 7);
+}
 
 // Axis (unit) and angle in [0, pi] of the rotation of the quaternion q (any norm): q and -q are the same
-// rotation, so the one with w >= 0 is read. The thresholds of the matrix reading (axis_angle in conformal.cpp):
-// angle 0 below 1e-12 (axis (0,0,1)), a half turn when 2 sin(angle) <= 1e-12 (axis of canonical sign).
+// rotation, so the one with w >= 0 is read. The thresholds of the matrix reading (axis_angle in
+// conformal.cpp): angle 0 below 1e-12 (axis (0,0,1)), a half turn when 2 sin(angle) <= 1e-12 (axis of
+// canonical sign).
 void axis_angle(const std::array<double, 4>& quaternion, Vec3& axis, double& angle) {
   auto [x, y, z, w] = quaternion;
   if (w < 0) x = -x, y = -y, z = -z, w = -w;
@@ -63,7 +67,8 @@ ImproperMotion improper_decompose(const Flector& f) {
 }
 
 Mat4 motion_matrix(const EuclideanVersor& v, double s) {
-  return v.is_motor() ? screw_matrix(motor_log(v.motor()), s) : improper_matrix(improper_decompose(v.flector()), s);
+  return v.is_motor() ? screw_matrix(motor_log(v.motor()), s)
+                      : improper_matrix(improper_decompose(v.flector()), s);
 }
 
 EuclideanVersor euclidean_versor(const Versor& v) {
@@ -79,7 +84,8 @@ EuclideanVersor euclidean_versor(const Versor& v) {
     if (blade & kInf) {
       const double p = rest.c[b | kEplus], m = rest.c[b | kEminus];
       if (std::fabs(p - m) > tol)  // an e0 component: (e- - e+)/2
-        throw std::invalid_argument("euclidean_versor: not a Euclidean versor (e0 component): " + to_string(v.mv));
+        throw std::invalid_argument("euclidean_versor: not a Euclidean versor (e0 component): " +
+                                    to_string(v.mv));
       e.c[i] = 0.5 * (p + m);
       rest.c[b | kEplus] = rest.c[b | kEminus] = 0;
     } else {
@@ -102,8 +108,10 @@ Versor to_versor(const EuclideanVersor& e) {
   for (int i = 0; i < 8; ++i) {
     const int blade = kBladeOf[e.parity][i];
     const Blade b = euclidean_part(blade);
-    if (blade & kInf) v.mv.c[b | kEplus] = v.mv.c[b | kEminus] = e.c[i];
-    else v.mv.c[b] = e.c[i];
+    if (blade & kInf)
+      v.mv.c[b | kEplus] = v.mv.c[b | kEminus] = e.c[i];
+    else
+      v.mv.c[b] = e.c[i];
   }
   return v;
 }

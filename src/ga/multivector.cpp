@@ -56,13 +56,27 @@ Multivector times_signs(const Multivector& a, const double (&sign)[kBlades]) {
 
 }  // namespace
 
-Multivector e1() { return Multivector::blade(0b00001); }
-Multivector e2() { return Multivector::blade(0b00010); }
-Multivector e3() { return Multivector::blade(0b00100); }
-Multivector e_plus() { return Multivector::blade(0b01000); }
-Multivector e_minus() { return Multivector::blade(0b10000); }
-Multivector e0() { return 0.5 * (e_minus() - e_plus()); }
-Multivector einf() { return e_minus() + e_plus(); }
+Multivector e1() {
+  return Multivector::blade(0b00001);
+}
+Multivector e2() {
+  return Multivector::blade(0b00010);
+}
+Multivector e3() {
+  return Multivector::blade(0b00100);
+}
+Multivector e_plus() {
+  return Multivector::blade(0b01000);
+}
+Multivector e_minus() {
+  return Multivector::blade(0b10000);
+}
+Multivector e0() {
+  return 0.5 * (e_minus() - e_plus());
+}
+Multivector einf() {
+  return e_minus() + e_plus();
+}
 
 Multivector operator+(const Multivector& a, const Multivector& b) {
   Multivector r;
@@ -74,13 +88,17 @@ Multivector operator-(const Multivector& a, const Multivector& b) {
   for (int i = 0; i < kBlades; ++i) r.c[i] = a.c[i] - b.c[i];
   return r;
 }
-Multivector operator-(const Multivector& a) { return -1.0 * a; }
+Multivector operator-(const Multivector& a) {
+  return -1.0 * a;
+}
 Multivector operator*(double s, const Multivector& a) {
   Multivector r;
   for (int i = 0; i < kBlades; ++i) r.c[i] = s * a.c[i];
   return r;
 }
-Multivector operator*(const Multivector& a, double s) { return s * a; }
+Multivector operator*(const Multivector& a, double s) {
+  return s * a;
+}
 
 Multivector operator*(const Multivector& a, const Multivector& b) {
   return product(a, b, [](Blade, Blade) { return true; });
@@ -105,8 +123,12 @@ double scalar_product(const Multivector& a, const Multivector& b) {
   return s;
 }
 
-Multivector reverse(const Multivector& a) { return times_signs(a, kGradeSigns.reverse); }
-Multivector grade_involution(const Multivector& a) { return times_signs(a, kGradeSigns.involution); }
+Multivector reverse(const Multivector& a) {
+  return times_signs(a, kGradeSigns.reverse);
+}
+Multivector grade_involution(const Multivector& a) {
+  return times_signs(a, kGradeSigns.involution);
+}
 Multivector grade(const Multivector& a, int k) {
   Multivector r;
   for (int i = 0; i < kBlades; ++i)
@@ -123,7 +145,9 @@ double max_abs(const Multivector& a) {
   for (double x : a.c) m = std::fmax(m, std::fabs(x));
   return m;
 }
-bool is_zero(const Multivector& a, double tol) { return max_abs(a) <= tol; }
+bool is_zero(const Multivector& a, double tol) {
+  return max_abs(a) <= tol;
+}
 
 Multivector versor_inverse(const Multivector& v) {
   const double n = norm2(v);  // V ~V is a scalar for a versor

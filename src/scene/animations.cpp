@@ -1,13 +1,13 @@
 // One animation per operation of the general position (docs/scene.md). The motion follows the versor's
-// continuous form exactly at every key: a pivot node on the element (axis, plane or point, its local +Z the axis
-// or plane normal), an animated child, and an "unpivot" grandchild undoing the pivot, so the child's channels are
-// in the element's own frame:
+// continuous form exactly at every key: a pivot node on the element (axis, plane or point, its local +Z the
+// axis or plane normal), an animated child, and an "unpivot" grandchild undoing the pivot, so the child's
+// channels are in the element's own frame:
 //   proper (screw, motor log): rotation angle*s about +Z and translation shift*s along +Z - slerp and linear
 //     interpolation are exact between keys, and no rotation segment reaches 180 degrees;
 //   reflection (glide): scale (1, 1, 1-2s) along the normal, translation glide*s in the plane;
 //   inversion: uniform scale 1-2s; rotoinversion: rotation angle*s about +Z with uniform scale 1-2s.
-// The listed moving node has no mesh itself; its visible shape is a child shown (scale 0 -> 1, STEP) only while
-// the animation plays, so the rest pose keeps world(start) and no copy clutters the scene.
+// The listed moving node has no mesh itself; its visible shape is a child shown (scale 0 -> 1, STEP) only
+// while the animation plays, so the rest pose keeps world(start) and no copy clutters the scene.
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -20,10 +20,10 @@
 
 namespace sgv::scene::detail {
 
+using ga::ElementKind;
 using geom::Affine;
 using geom::M3;
 using geom::V3;
-using ga::ElementKind;
 
 namespace {
 
@@ -48,12 +48,18 @@ Channel step_visible(int node, float end) {
 // Where the operation's element is drawn while it plays, and in which layer.
 Layer layer_of(const Motion& m) {
   switch (m.kind) {
-    case ElementKind::Mirror: return Layer::Mirrors;
-    case ElementKind::Glide: return Layer::Glides;
-    case ElementKind::Inversion: return Layer::Inversions;
-    case ElementKind::Rotoinversion: return Layer::Rotoinversions;
-    case ElementKind::Rotation: return Layer::Rotations;
-    case ElementKind::Screw: return Layer::Screws;
+    case ElementKind::Mirror:
+      return Layer::Mirrors;
+    case ElementKind::Glide:
+      return Layer::Glides;
+    case ElementKind::Inversion:
+      return Layer::Inversions;
+    case ElementKind::Rotoinversion:
+      return Layer::Rotoinversions;
+    case ElementKind::Rotation:
+      return Layer::Rotations;
+    case ElementKind::Screw:
+      return Layer::Screws;
   }
   return Layer::Rotations;
 }
@@ -70,7 +76,8 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
     std::string key = "highlight plane";
     // Polygons are unique per plane; share them between operations on the same plane.
     char buf[96];
-    std::snprintf(buf, sizeof buf, "plane %.4f %.4f %.4f %.4f", m.axis[0], m.axis[1], m.axis[2], geom::dot(m.axis, m.point));
+    std::snprintf(buf, sizeof buf, "plane %.4f %.4f %.4f %.4f", m.axis[0], m.axis[1], m.axis[2],
+                  geom::dot(m.axis, m.point));
     int mesh = ctx.mesh(std::string("highlight ") + buf, [&] {
       std::vector<Vec3d> pts(poly.begin(), poly.end());
       return polygon_mesh("", ctx.material(key), pts);
@@ -94,7 +101,8 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
     }
   }
   if (m.kind == ElementKind::Inversion || m.kind == ElementKind::Rotoinversion) {
-    int ball = ctx.mesh("sphere highlight", [&] { return sphere_mesh("", ctx.material("highlight"), 1.0, 12); });
+    int ball =
+        ctx.mesh("sphere highlight", [&] { return sphere_mesh("", ctx.material("highlight"), 1.0, 12); });
     Transform tr;
     tr.translation = m.point;
     double r = ctx.rod_radius * 4.0;
@@ -176,11 +184,22 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
       double angle = 0;
       switch (m.kind) {
         case ElementKind::Rotation:
-        case ElementKind::Screw: T = {0, 0, m.shift * si}; angle = m.angle * si; break;
+        case ElementKind::Screw:
+          T = {0, 0, m.shift * si};
+          angle = m.angle * si;
+          break;
         case ElementKind::Mirror:
-        case ElementKind::Glide: T = si * glide_local; S = {1, 1, 1 - 2 * si}; break;
-        case ElementKind::Inversion: S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
-        case ElementKind::Rotoinversion: angle = m.angle * si; S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si}; break;
+        case ElementKind::Glide:
+          T = si * glide_local;
+          S = {1, 1, 1 - 2 * si};
+          break;
+        case ElementKind::Inversion:
+          S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si};
+          break;
+        case ElementKind::Rotoinversion:
+          angle = m.angle * si;
+          S = {1 - 2 * si, 1 - 2 * si, 1 - 2 * si};
+          break;
       }
       Quat q = geom::quat_axis_angle({0, 0, 1}, angle);
       tr.values.insert(tr.values.end(), T.begin(), T.end());
@@ -191,8 +210,8 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     for (int node : shown) anim.channels.push_back(step_visible(node, duration));
     int hl = add_highlight(ctx, m, name);
     if (hl >= 0) anim.channels.push_back(step_visible(hl, duration));
-    anim.extras["sgv"] = {{"xyz", xyz}, {"ita", ita}, {"seitz", seitz}, {"moving_nodes", moving},
-                          {"proper", op.is_proper()}};
+    anim.extras["sgv"] = {
+        {"xyz", xyz}, {"ita", ita}, {"seitz", seitz}, {"moving_nodes", moving}, {"proper", op.is_proper()}};
     ctx.scene.animations.push_back(std::move(anim));
   }
 }

@@ -1,6 +1,6 @@
 // The group scene (seed, section 2): cell and lattice, the general element's orbit, the point-group cluster
-// (seed Fig. 1), the characteristic vectors (seed Fig. 8 right), atoms and bonds, then symmetry elements and one
-// animation per operation.
+// (seed Fig. 1), the characteristic vectors (seed Fig. 8 right), atoms and bonds, then symmetry elements and
+// one animation per operation.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -25,10 +25,11 @@ using namespace geom;  // vector operators on std::array
 namespace {
 
 constexpr std::array<std::string_view, kLayerCount> kLayerNames{
-    "cell", "atoms", "bonds", "motif", "cluster", "vectors", "mirrors", "glides", "rotations", "screws",
-    "inversions", "rotoinversions"};
+    "cell",    "atoms",  "bonds",     "motif",  "cluster",    "vectors",
+    "mirrors", "glides", "rotations", "screws", "inversions", "rotoinversions"};
 
-// The general position of the motif's foot: no special coordinates in any setting (x != y != z, x != 2y, ...).
+// The general position of the motif's foot: no special coordinates in any setting (x != y != z, x != 2y,
+// ...).
 constexpr V3 kMotifFract{0.137, 0.213, 0.319};
 constexpr double kEps = 1e-6;
 
@@ -42,7 +43,9 @@ double wrap01(double x) {
 
 }  // namespace
 
-std::string_view layer_name(Layer l) { return kLayerNames[static_cast<int>(l)]; }
+std::string_view layer_name(Layer l) {
+  return kLayerNames[static_cast<int>(l)];
+}
 
 std::vector<Layer> all_layers() {
   std::vector<Layer> v;
@@ -87,15 +90,16 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
   if (has(Layer::Atoms)) n += atoms;
   if (has(Layer::Bonds)) n += bonds;
   if (has(Layer::Cell))
-    n += group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1) +                   // lattice points
-         (n1 + 1) * (n2 + 1) + (n2 + 1) * (n3 + 1) + (n1 + 1) * (n3 + 1);           // cell edges
+    n += group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1) +          // lattice points
+         (n1 + 1) * (n2 + 1) + (n2 + 1) * (n3 + 1) + (n1 + 1) * (n3 + 1);  // cell edges
   if (has(Layer::Motif)) n += ops * cells;
   if (has(Layer::Cluster)) n += 2 * ops;
   bool elements = false;
   for (Layer l : {Layer::Mirrors, Layer::Glides, Layer::Rotations, Layer::Screws, Layer::Inversions,
                   Layer::Rotoinversions})
     elements = elements || has(l);
-  if (elements) n += 6 * ops * (o.elements_in_one_cell ? 1 : cells);  // parts per element (rod, symbols, arcs)
+  if (elements)
+    n += 6 * ops * (o.elements_in_one_cell ? 1 : cells);  // parts per element (rod, symbols, arcs)
   // Animations: pivot nodes and the moving copy per operation (with the structure, its atoms too).
   n += 6 * ops + (o.animate == AnimateWhat::Structure ? ops * (atoms * 3 + 1) : ops);
   return n;
@@ -104,24 +108,26 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
 void check_scene_options(const SpaceGroup& group, const SceneOptions& o, const StructureInput* s) {
   for (int n : o.cells) {
     if (n < 1)
-      throw std::invalid_argument("--cells must be at least 1 in each direction (got " + std::to_string(n) + ")");
+      throw std::invalid_argument("--cells must be at least 1 in each direction (got " + std::to_string(n) +
+                                  ")");
     if (n > kMaxCellsPerAxis)
       throw std::invalid_argument("--cells " + std::to_string(n) + " is too large: at most " +
                                   std::to_string(kMaxCellsPerAxis) + " cells per direction");
   }
   if (!(o.seconds_per_operation > 0) || o.seconds_per_operation > 3600)
-    throw std::invalid_argument("--seconds must be in (0, 3600] (got " + std::to_string(o.seconds_per_operation) +
-                                ")");
+    throw std::invalid_argument("--seconds must be in (0, 3600] (got " +
+                                std::to_string(o.seconds_per_operation) + ")");
   if (s)
     for (const auto& a : s->atoms)
       if (!element_number(a.element))
-        throw std::invalid_argument("structure: atom '" + a.label + "': '" + a.element + "' is not an element symbol");
+        throw std::invalid_argument("structure: atom '" + a.label + "': '" + a.element +
+                                    "' is not an element symbol");
   std::size_t est = estimate_scene_nodes(group, o, s);
   if (est > kMaxSceneNodes)
-    throw std::invalid_argument("--cells " + std::to_string(o.cells[0]) + "," + std::to_string(o.cells[1]) + "," +
-                                std::to_string(o.cells[2]) + " is too large: about " + std::to_string(est) +
-                                " nodes, the limit is " + std::to_string(kMaxSceneNodes) +
-                                " (try fewer cells, or --layers without the per-cell elements)");
+    throw std::invalid_argument(
+        "--cells " + std::to_string(o.cells[0]) + "," + std::to_string(o.cells[1]) + "," +
+        std::to_string(o.cells[2]) + " is too large: about " + std::to_string(est) + " nodes, the limit is " +
+        std::to_string(kMaxSceneNodes) + " (try fewer cells, or --layers without the per-cell elements)");
 }
 
 namespace detail {
@@ -173,8 +179,10 @@ int Context::add_node(const std::string& name, int parent, const Transform& tr, 
   n.mesh = mesh_index;
   scene.nodes.push_back(std::move(n));
   int idx = int(scene.nodes.size()) - 1;
-  if (parent >= 0) scene.nodes[parent].children.push_back(idx);
-  else scene.roots.push_back(idx);
+  if (parent >= 0)
+    scene.nodes[parent].children.push_back(idx);
+  else
+    scene.roots.push_back(idx);
   return idx;
 }
 
@@ -195,7 +203,9 @@ Affine Context::to_scene(const Op& op) const {
 
 namespace detail {
 
-double atom_radius(const std::string& element) { return 0.35 * palette::element_style(element).covalent_radius + 0.1; }
+double atom_radius(const std::string& element) {
+  return 0.35 * palette::element_style(element).covalent_radius + 0.1;
+}
 
 // Partial occupancy (a mixed or split site) is drawn translucent, with the occupancy as opacity.
 std::string occupancy_text(double occupancy) {
@@ -229,15 +239,15 @@ int atom_mesh(Context& ctx, const std::string& element, double occupancy) {
 }
 
 // Atoms as one node per element and occupancy (in order of first appearance), each atom an instance of its
-// node. `n` atoms; kind_of(i) indexes `kinds`; pos(i) and name(i) give the atom's scene position and name. Every
-// node's instances are counted first and allocated once (a million atoms: no regrowth, no copies).
+// node. `n` atoms; kind_of(i) indexes `kinds`; pos(i) and name(i) give the atom's scene position and name.
+// Every node's instances are counted first and allocated once (a million atoms: no regrowth, no copies).
 struct AtomKind {
   std::string element;
   double occupancy = 1;
 };
 template <typename KindOf, typename Pos, typename Name>
-void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, KindOf kind_of, Pos pos, Name name,
-               int parent, const std::string& prefix) {
+void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, KindOf kind_of, Pos pos,
+               Name name, int parent, const std::string& prefix) {
   struct Group {
     int node = -1;
     double radius = 0;
@@ -278,7 +288,8 @@ void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, 
   }
 }
 
-void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix) {
+void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent,
+                    const std::string& prefix) {
   std::vector<AtomKind> kinds;
   std::map<std::pair<std::string, double>, int> kind_index;
   std::vector<int> kind_of(atoms.size());
@@ -288,7 +299,8 @@ void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int paren
     kind_of[i] = it->second;
   }
   add_atoms(
-      ctx, atoms.size(), kinds, [&](std::size_t i) { return kind_of[i]; }, [&](std::size_t i) { return atoms[i].pos; },
+      ctx, atoms.size(), kinds, [&](std::size_t i) { return kind_of[i]; },
+      [&](std::size_t i) { return atoms[i].pos; },
       [&](std::size_t i) -> const std::string& { return atoms[i].name; }, parent, prefix);
 }
 
@@ -332,11 +344,13 @@ void add_cell(Context& ctx, const SpaceGroup& group) {
         f[v] = j;
         V3 g = f;
         g[axis] = n[axis];
-        ctx.scene.nodes[node].instances.push_back(rod_between(ctx.to_scene(f), ctx.to_scene(g), ctx.rod_radius * 0.6));
+        ctx.scene.nodes[node].instances.push_back(
+            rod_between(ctx.to_scene(f), ctx.to_scene(g), ctx.rod_radius * 0.6));
       }
   }
   if (ctx.options.lattice_free()) return;  // point groups: no lattice
-  int ball = ctx.mesh("sphere lattice point", [&] { return sphere_mesh("", ctx.material("lattice point"), 1.0, 12); });
+  int ball = ctx.mesh("sphere lattice point",
+                      [&] { return sphere_mesh("", ctx.material("lattice point"), 1.0, 12); });
   int node = ctx.add_node("lattice points", root, {}, ball);
   double r = ctx.rod_radius * 2.2;
   std::vector<std::string> inames;
@@ -395,7 +409,8 @@ void add_motif_orbit(Context& ctx, const SpaceGroup& group, int motif_proper, in
   }
 }
 
-void add_cluster(Context& ctx, const SpaceGroup& group, int motif_proper, int motif_improper, const V3& centre) {
+void add_cluster(Context& ctx, const SpaceGroup& group, int motif_proper, int motif_improper,
+                 const V3& centre) {
   int root = ctx.layer(Layer::Cluster);
   int proper = ctx.add_node("cluster proper copies", root, {}, motif_proper);
   int improper = ctx.add_node("cluster improper copies", root, {}, motif_improper);
@@ -431,15 +446,17 @@ void add_vectors(Context& ctx, const SpaceGroup& group, const V3& centre) {
     V3 v = geom::mul(kCrystalToScene, group.characteristic_vectors[i]);
     if (geom::norm(v) < 1e-9) continue;
     std::string key = std::string("vector ") + labels[i];
-    int mesh = ctx.mesh("arrow " + key, [&] { return arrow_mesh("", ctx.material(key), len, ctx.rod_radius); });
+    int mesh =
+        ctx.mesh("arrow " + key, [&] { return arrow_mesh("", ctx.material(key), len, ctx.rod_radius); });
     Transform tr = at(centre);
     tr.rotation = geom::quat_from_matrix(geom::frame_y_to(geom::normalized(v)));
     int node = ctx.add_node("characteristic vector " + std::string(labels[i]), root, tr, mesh);
-    ctx.scene.nodes[node].extras["sgv"] = {{"label", labels[i]},
-                                           {"vector", {v[0], v[1], v[2]}},
-                                           {"crystal_cartesian",
-                                            {group.characteristic_vectors[i][0], group.characteristic_vectors[i][1],
-                                             group.characteristic_vectors[i][2]}}};
+    ctx.scene.nodes[node].extras["sgv"] = {
+        {"label", labels[i]},
+        {"vector", {v[0], v[1], v[2]}},
+        {"crystal_cartesian",
+         {group.characteristic_vectors[i][0], group.characteristic_vectors[i][1],
+          group.characteristic_vectors[i][2]}}};
   }
 }
 
@@ -464,10 +481,12 @@ std::string copy_name(const StructureAtom& a, const AtomCopy& c) {
   return name;
 }
 
-// Throws std::invalid_argument unless the structure is laid out: copies of existing atoms, bonds between copies.
+// Throws std::invalid_argument unless the structure is laid out: copies of existing atoms, bonds between
+// copies.
 void check_layout(const StructureInput& s) {
   if (s.copies.empty() && !s.atoms.empty())
-    throw std::invalid_argument("structure: the atoms are not laid out in the block of cells (see structure_input)");
+    throw std::invalid_argument(
+        "structure: the atoms are not laid out in the block of cells (see structure_input)");
   for (const auto& c : s.copies)
     if (c.atom < 0 || std::size_t(c.atom) >= s.atoms.size())
       throw std::invalid_argument("structure: atom copy of atom " + std::to_string(c.atom) + " out of range");
@@ -501,13 +520,15 @@ void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms, const Structur
 nlohmann::json versor_json(const ga::Versor& v) {
   nlohmann::json c = nlohmann::json::array();
   for (double x : v.mv.c) c.push_back(std::fabs(x) < 1e-15 ? 0.0 : x);
-  return {{"parity", v.parity}, {"coefficients", c},
+  return {{"parity", v.parity},
+          {"coefficients", c},
           {"blade_order", "index = bitmask over (e1, e2, e3, e+, e-), factors in increasing order"}};
 }
 
 }  // namespace
 
-StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells, const BondOptions* bonds) {
+StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells,
+                               const BondOptions* bonds) {
   StructureInput in;
   in.name = s.name;
   in.atoms.reserve(s.atoms.size());
@@ -524,7 +545,8 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   return in;
 }
 
-Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, const StructureInput* structure) {
+Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
+                        const StructureInput* structure) {
   check_scene_options(group, options, structure);
   Scene scene;
   Context ctx(scene, options);
@@ -547,9 +569,10 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
     if (std::find(options.layers.begin(), options.layers.end(), l) != options.layers.end())
       ctx.layer_nodes[l] = ctx.add_node(std::string(layer_name(l)), -1);
 
-  int motif_proper = ctx.mesh("motif proper", [&] { return motif_mesh("", ctx.material("motif proper"), ctx.motif_size); });
-  int motif_improper =
-      ctx.mesh("motif improper", [&] { return motif_mesh("", ctx.material("motif improper"), ctx.motif_size); });
+  int motif_proper =
+      ctx.mesh("motif proper", [&] { return motif_mesh("", ctx.material("motif proper"), ctx.motif_size); });
+  int motif_improper = ctx.mesh(
+      "motif improper", [&] { return motif_mesh("", ctx.material("motif improper"), ctx.motif_size); });
   Affine motif_start;
   motif_start.t = ctx.to_scene(kMotifFract);
   V3 centre = ctx.to_scene(V3{group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]});
@@ -597,15 +620,17 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   sgv["hall"] = group.setting.hall;
   sgv["geometric_symbol"] = group.geometric_symbol;
   sgv["point_group"] = {{"hm", group.point_group_hm}, {"geometric", group.point_group_geometric}};
-  sgv["cell"] = {{"a", group.cell.a}, {"b", group.cell.b}, {"c", group.cell.c},
+  sgv["cell"] = {{"a", group.cell.a},         {"b", group.cell.b},       {"c", group.cell.c},
                  {"alpha", group.cell.alpha}, {"beta", group.cell.beta}, {"gamma", group.cell.gamma}};
   sgv["cells"] = {n1, n2, n3};
   sgv["units"] = "angstrom";
-  sgv["up"] = "+Y is the crystal's c direction (Cartesian z); scene = (x, z, -y) of the crystal's Cartesian frame";
+  sgv["up"] =
+      "+Y is the crystal's c direction (Cartesian z); scene = (x, z, -y) of the crystal's Cartesian frame";
   sgv["invariant_point"] = {group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]};
   nlohmann::json gens = nlohmann::json::array();
   for (const auto& g : group.generators)
-    gens.push_back({{"name", g.name}, {"xyz", g.op.triplet()}, {"versor", versor_json(ga::to_versor(g.versor))}});
+    gens.push_back(
+        {{"name", g.name}, {"xyz", g.op.triplet()}, {"versor", versor_json(ga::to_versor(g.versor))}});
   sgv["generators"] = gens;
   nlohmann::json layers = nlohmann::json::object();
   for (auto [l, node] : ctx.layer_nodes) layers[std::string(layer_name(l))] = node;
@@ -613,12 +638,15 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   nlohmann::json legend = nlohmann::json::array();
   for (const auto* e = palette::begin(); e != palette::end(); ++e)
     if (ctx.materials.count(std::string(e->key)))
-      legend.push_back({{"material", e->key}, {"color", e->srgb}, {"alpha", e->alpha}, {"meaning", e->meaning}});
+      legend.push_back(
+          {{"material", e->key}, {"color", e->srgb}, {"alpha", e->alpha}, {"meaning", e->meaning}});
   for (const auto& [key, idx] : ctx.materials)
     if (key.rfind("atom ", 0) == 0) {
       std::string element = key.substr(5, key.find(' ', 5) - 5);
       const Material& m = scene.materials[idx];
-      legend.push_back({{"material", key}, {"color", palette::element_style(element).srgb}, {"alpha", m.base_color.a},
+      legend.push_back({{"material", key},
+                        {"color", palette::element_style(element).srgb},
+                        {"alpha", m.base_color.a},
                         {"meaning", "atoms of " + key.substr(5)}});
     }
   sgv["legend"] = legend;
@@ -628,7 +656,8 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options, co
   nlohmann::json operations = nlohmann::json::array();
   for (const auto& a : scene.animations) {
     const nlohmann::json& e = a.extras["sgv"];
-    operations.push_back({{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
+    operations.push_back(
+        {{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
   }
   sgv["operations"] = operations;
   scene.extras["sgv"] = sgv;

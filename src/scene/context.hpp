@@ -18,9 +18,9 @@ constexpr std::size_t kMaxName = 63;  // Blender cuts names at 63 characters
 struct Context {
   Scene& scene;
   const SceneOptions& options;
-  geom::M3 M{};     // fractional -> scene (columns a, b, c in scene coordinates)
+  geom::M3 M{};  // fractional -> scene (columns a, b, c in scene coordinates)
   geom::M3 Minv{};
-  geom::V3 origin{};  // scene position of fractional 0,0,0
+  geom::V3 origin{};            // scene position of fractional 0,0,0
   geom::M3 crystal_to_scene{};  // the group's Cartesian frame -> scene (proper rotation)
   double motif_size = 0.5;
   double rod_radius = 0.05;

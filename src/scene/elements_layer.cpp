@@ -1,9 +1,10 @@
-// Symmetry elements meeting the displayed cells (sgv/symmetry/elements.hpp), drawn after ITA's graphical symbols
-// (ITA 2016 tables 2.1.2.2-2.1.2.7; shared/reference/ita-graphics.md) in the Jmol palette: planes as translucent
-// double-sided polygons clipped to the box with their glide vectors as double-headed arrows of the glide vector;
-// rotation axes as rods with end symbols (lens, triangle, square, hexagon) and an arc of their rotation angle
-// (seed Fig. 4 right: "angles indicated by colours and arc segments"); screw axes with winged symbols and a helix
-// of the screw's pitch and hand; inversion centres as small spheres; rotoinversion axes with their symbol
+// Symmetry elements meeting the displayed cells (sgv/symmetry/elements.hpp), drawn after ITA's graphical
+// symbols (ITA 2016 tables 2.1.2.2-2.1.2.7; shared/reference/ita-graphics.md) in the Jmol palette: planes as
+// translucent double-sided polygons clipped to the box with their glide vectors as double-headed arrows of
+// the glide vector; rotation axes as rods with end symbols (lens, triangle, square, hexagon) and an arc of
+// their rotation angle (seed Fig. 4 right: "angles indicated by colours and arc segments"); screw axes with
+// winged symbols and a helix of the screw's pitch and hand; inversion centres as small spheres; rotoinversion
+// axes with their symbol
 // (-3 triangle + circle, -4 square + lens, -6 hexagon + triangle) and a sphere at the inversion point.
 #include <cmath>
 #include <cstdio>
@@ -19,7 +20,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-V3 to_v3(const RVec3& r) { return {r[0].to_double(), r[1].to_double(), r[2].to_double()}; }
+V3 to_v3(const RVec3& r) {
+  return {r[0].to_double(), r[1].to_double(), r[2].to_double()};
+}
 
 std::string fmt(double x) {
   char buf[32];
@@ -75,14 +78,16 @@ void add_plane(Context& ctx, const SymmetryElement& e) {
     double len = geom::norm(g);
     if (len < 1e-9) continue;
     std::string key = "double arrow glide " + fmt(len);
-    int arrow = ctx.mesh(key, [&] { return double_arrow_mesh("", ctx.material("glide vector"), len, ctx.rod_radius); });
+    int arrow = ctx.mesh(
+        key, [&] { return double_arrow_mesh("", ctx.material("glide vector"), len, ctx.rod_radius); });
     ctx.add_node(e.label + " vector " + std::to_string(++k), node, placed(c, g), arrow);
   }
 }
 
 void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& centring) {
   bool roto = e.kind == ElementKind::Rotoinversion;
-  Layer layer = roto ? Layer::Rotoinversions : (e.kind == ElementKind::Screw ? Layer::Screws : Layer::Rotations);
+  Layer layer =
+      roto ? Layer::Rotoinversions : (e.kind == ElementKind::Screw ? Layer::Screws : Layer::Rotations);
   if (!ctx.has_layer(layer) || e.clip.size() < 2) return;
   V3 p0 = ctx.to_scene(to_v3(e.clip[0])), p1 = ctx.to_scene(to_v3(e.clip[1]));
   V3 d = p1 - p0;
@@ -98,7 +103,9 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
     hand = 2 * j < n ? 1 : (2 * j > n ? -1 : 0);
   }
   std::string mat = roto ? "rotoinversion -" + std::to_string(n)
-                         : (e.kind == ElementKind::Screw ? (hand > 0 ? "screw right" : hand < 0 ? "screw left" : "screw neutral")
+                         : (e.kind == ElementKind::Screw ? (hand > 0   ? "screw right"
+                                                            : hand < 0 ? "screw left"
+                                                                       : "screw neutral")
                                                          : "axis " + std::to_string(n));
   if (roto && n != 3 && n != 4 && n != 6) return;
   if (!roto && n != 2 && n != 3 && n != 4 && n != 6) return;
@@ -114,8 +121,10 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
   double sr = ctx.rod_radius * 5, thick = ctx.rod_radius * 0.8;
   int wings = e.kind == ElementKind::Screw ? (hand < 0 ? -1 : 1) : 0;
   SymbolShape shape = symbol_shape_for_order(n);
-  std::string skey = "symbol " + mat + " " + std::to_string(n) + (wings ? (wings > 0 ? " wings+" : " wings-") : "");
-  int plate = ctx.mesh(skey, [&] { return symbol_plate_mesh("", ctx.material(mat), shape, sr, thick, wings); });
+  std::string skey =
+      "symbol " + mat + " " + std::to_string(n) + (wings ? (wings > 0 ? " wings+" : " wings-") : "");
+  int plate =
+      ctx.mesh(skey, [&] { return symbol_plate_mesh("", ctx.material(mat), shape, sr, thick, wings); });
   // Inner marks: 4_2, 6_2, 6_4 a lens; 6_3 a triangle; -3 a circle; -4 a lens; -6 a triangle.
   int inner = -1;
   SymbolShape inner_shape = SymbolShape::Circle;
@@ -155,7 +164,8 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
     double pitch = std::max(1, std::min(j, n - j)) * period;
     std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + (hand < 0 ? " left" : " right");
     int helix = ctx.mesh(hkey, [&] {
-      return helix_mesh("", ctx.material(mat), ctx.rod_radius * 4, pitch, len, hand < 0 ? -1 : 1, ctx.rod_radius * 0.5);
+      return helix_mesh("", ctx.material(mat), ctx.rod_radius * 4, pitch, len, hand < 0 ? -1 : 1,
+                        ctx.rod_radius * 0.5);
     });
     ctx.add_node(e.label + " helix", node, placed(p0, d), helix);
   }
@@ -172,7 +182,8 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
 
 void add_inversion(Context& ctx, const SymmetryElement& e) {
   if (!ctx.has_layer(Layer::Inversions) || e.clip.empty()) return;
-  int ball = ctx.mesh("sphere inversion", [&] { return sphere_mesh("", ctx.material("inversion"), 1.0, 12); });
+  int ball =
+      ctx.mesh("sphere inversion", [&] { return sphere_mesh("", ctx.material("inversion"), 1.0, 12); });
   Transform tr;
   tr.translation = ctx.to_scene(to_v3(e.clip[0]));
   double r = ctx.rod_radius * 3;
@@ -181,8 +192,8 @@ void add_inversion(Context& ctx, const SymmetryElement& e) {
   ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
 }
 
-
-// Does the element pass through the scene point c (point groups: only the elements through the invariant point)?
+// Does the element pass through the scene point c (point groups: only the elements through the invariant
+// point)?
 bool passes_through(const Context& ctx, const SymmetryElement& e, const V3& c) {
   double tol = 1e-6 * (1 + geom::norm(c));
   std::vector<V3> pts;
@@ -209,16 +220,23 @@ void add_elements(Context& ctx, const SpaceGroup& group, const V3& centre) {
   std::vector<Op> ops;
   for (const auto& o : group.operations) ops.push_back(o.op);
   Box box;
-  if (!ctx.options.elements_in_one_cell) box.hi = {ctx.options.cells[0], ctx.options.cells[1], ctx.options.cells[2]};
+  if (!ctx.options.elements_in_one_cell)
+    box.hi = {ctx.options.cells[0], ctx.options.cells[1], ctx.options.cells[2]};
   for (const auto& e : enumerate_elements(ops, box)) {
     if (ctx.options.lattice_free() && !passes_through(ctx, e, centre)) continue;
     switch (e.kind) {
       case ElementKind::Mirror:
-      case ElementKind::Glide: add_plane(ctx, e); break;
+      case ElementKind::Glide:
+        add_plane(ctx, e);
+        break;
       case ElementKind::Rotation:
       case ElementKind::Screw:
-      case ElementKind::Rotoinversion: add_axis(ctx, e, group.centring); break;
-      case ElementKind::Inversion: add_inversion(ctx, e); break;
+      case ElementKind::Rotoinversion:
+        add_axis(ctx, e, group.centring);
+        break;
+      case ElementKind::Inversion:
+        add_inversion(ctx, e);
+        break;
     }
   }
 }

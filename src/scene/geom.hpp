@@ -32,8 +32,12 @@ struct Affine {
   M3 L = identity3();
   V3 t{0, 0, 0};
 };
-inline Affine operator*(const Affine& a, const Affine& b) { return {mul(a.L, b.L), mul(a.L, b.t) + a.t}; }
-inline V3 apply(const Affine& a, const V3& x) { return mul(a.L, x) + a.t; }
+inline Affine operator*(const Affine& a, const Affine& b) {
+  return {mul(a.L, b.L), mul(a.L, b.t) + a.t};
+}
+inline V3 apply(const Affine& a, const V3& x) {
+  return mul(a.L, x) + a.t;
+}
 
 // Unit quaternion (x, y, z, w) of a proper rotation matrix (Shepperd's method).
 inline Quat quat_from_matrix(const M3& m) {
@@ -41,16 +45,28 @@ inline Quat quat_from_matrix(const M3& m) {
   double x, y, z, w;
   if (tr > 0) {
     double s = std::sqrt(tr + 1.0) * 2;
-    w = 0.25 * s; x = (m[2][1] - m[1][2]) / s; y = (m[0][2] - m[2][0]) / s; z = (m[1][0] - m[0][1]) / s;
+    w = 0.25 * s;
+    x = (m[2][1] - m[1][2]) / s;
+    y = (m[0][2] - m[2][0]) / s;
+    z = (m[1][0] - m[0][1]) / s;
   } else if (m[0][0] > m[1][1] && m[0][0] > m[2][2]) {
     double s = std::sqrt(1.0 + m[0][0] - m[1][1] - m[2][2]) * 2;
-    w = (m[2][1] - m[1][2]) / s; x = 0.25 * s; y = (m[0][1] + m[1][0]) / s; z = (m[0][2] + m[2][0]) / s;
+    w = (m[2][1] - m[1][2]) / s;
+    x = 0.25 * s;
+    y = (m[0][1] + m[1][0]) / s;
+    z = (m[0][2] + m[2][0]) / s;
   } else if (m[1][1] > m[2][2]) {
     double s = std::sqrt(1.0 + m[1][1] - m[0][0] - m[2][2]) * 2;
-    w = (m[0][2] - m[2][0]) / s; x = (m[0][1] + m[1][0]) / s; y = 0.25 * s; z = (m[1][2] + m[2][1]) / s;
+    w = (m[0][2] - m[2][0]) / s;
+    x = (m[0][1] + m[1][0]) / s;
+    y = 0.25 * s;
+    z = (m[1][2] + m[2][1]) / s;
   } else {
     double s = std::sqrt(1.0 + m[2][2] - m[0][0] - m[1][1]) * 2;
-    w = (m[1][0] - m[0][1]) / s; x = (m[0][2] + m[2][0]) / s; y = (m[1][2] + m[2][1]) / s; z = 0.25 * s;
+    w = (m[1][0] - m[0][1]) / s;
+    x = (m[0][2] + m[2][0]) / s;
+    y = (m[1][2] + m[2][1]) / s;
+    z = 0.25 * s;
   }
   double n = std::sqrt(x * x + y * y + z * z + w * w);
   if (w < 0) n = -n;  // canonical sign: w >= 0

@@ -1,9 +1,9 @@
-// Mesh builders: OpenMesh holds the connectivity and computes the normals (area-weighted face normals averaged
-// per vertex); each smooth patch has its own vertices so that edges between patches (cylinder caps) stay sharp.
+// Mesh builders: OpenMesh holds the connectivity and computes the normals (area-weighted face normals
+// averaged per vertex); each smooth patch has its own vertices so that edges between patches (cylinder caps)
+// stay sharp.
 #include "sgv/scene/meshes.hpp"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -27,7 +27,10 @@ struct Builder {
     return int(vh.size()) - 1;
   }
   void tri(int a, int b, int c) { m.add_face(vh[a], vh[b], vh[c]); }
-  void quad(int a, int b, int c, int d) { tri(a, b, c); tri(a, c, d); }
+  void quad(int a, int b, int c, int d) {
+    tri(a, b, c);
+    tri(a, c, d);
+  }
   Mesh finish(const std::string& name, int material) {
     m.request_face_normals();
     m.request_vertex_normals();
@@ -42,8 +45,10 @@ struct Builder {
       auto n = m.normal(v);
       out.positions.push_back({p[0], p[1], p[2]});
       float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      if (len > 0) out.normals.push_back({n[0] / len, n[1] / len, n[2] / len});
-      else out.normals.push_back({0, 1, 0});
+      if (len > 0)
+        out.normals.push_back({n[0] / len, n[1] / len, n[2] / len});
+      else
+        out.normals.push_back({0, 1, 0});
     }
     out.indices.reserve(m.n_faces() * 3);
     for (auto f : m.faces())
@@ -63,8 +68,10 @@ void cap(Builder& b, const V3& c, const std::vector<V3>& ring, bool flip) {
   int n = int(ring.size());
   for (int k = 0; k < n; ++k) {
     int a = first + k, d = first + (k + 1) % n;
-    if (flip) b.tri(ci, d, a);
-    else b.tri(ci, a, d);
+    if (flip)
+      b.tri(ci, d, a);
+    else
+      b.tri(ci, a, d);
   }
 }
 
@@ -107,10 +114,14 @@ void add_tube(Builder& b, const std::vector<V3>& path, double r, bool closed, in
   // Parallel-transport frames along the path.
   auto tangent = [&](int i) {
     V3 t;
-    if (closed) t = path[(i + 1) % n] - path[(i - 1 + n) % n];
-    else if (i == 0) t = path[1] - path[0];
-    else if (i == n - 1) t = path[n - 1] - path[n - 2];
-    else t = path[i + 1] - path[i - 1];
+    if (closed)
+      t = path[(i + 1) % n] - path[(i - 1 + n) % n];
+    else if (i == 0)
+      t = path[1] - path[0];
+    else if (i == n - 1)
+      t = path[n - 1] - path[n - 2];
+    else
+      t = path[i + 1] - path[i - 1];
     return geom::normalized(t);
   };
   V3 t0 = tangent(0);
@@ -155,7 +166,8 @@ Mesh sphere_mesh(const std::string& name, int material, double radius, int segme
     double th = kPi * i / rings;
     for (int k = 0; k < segments; ++k) {
       double phi = 2 * kPi * k / segments;
-      b.add({radius * std::sin(th) * std::cos(phi), radius * std::cos(th), -radius * std::sin(th) * std::sin(phi)});
+      b.add({radius * std::sin(th) * std::cos(phi), radius * std::cos(th),
+             -radius * std::sin(th) * std::sin(phi)});
     }
   }
   int bottom = b.add({0, -radius, 0});
@@ -214,7 +226,8 @@ Mesh helix_mesh(const std::string& name, int material, double radius, double pit
   std::vector<Vec3d> path;
   for (int i = 0; i <= n; ++i) {
     double s = double(i) / n;
-    double phi = hand * 2 * kPi * turns * s;  // right-handed: positive rotation about +Y while advancing along +Y
+    double phi =
+        hand * 2 * kPi * turns * s;  // right-handed: positive rotation about +Y while advancing along +Y
     path.push_back({radius * std::cos(phi), length * s, -radius * std::sin(phi)});
   }
   return tube_mesh(name, material, path, r, false, 4);
@@ -230,25 +243,37 @@ Mesh polygon_mesh(const std::string& name, int material, const std::vector<Vec3d
 
 SymbolShape symbol_shape_for_order(int order) {
   switch (order) {
-    case 2: return SymbolShape::Lens;
-    case 3: return SymbolShape::Triangle;
-    case 4: return SymbolShape::Square;
-    case 6: return SymbolShape::Hexagon;
-    default: return SymbolShape::Circle;
+    case 2:
+      return SymbolShape::Lens;
+    case 3:
+      return SymbolShape::Triangle;
+    case 4:
+      return SymbolShape::Square;
+    case 6:
+      return SymbolShape::Hexagon;
+    default:
+      return SymbolShape::Circle;
   }
 }
 
-Mesh symbol_plate_mesh(const std::string& name, int material, SymbolShape shape, double radius, double thickness,
-                       int wings) {
-  // Outline in the XZ plane as (angle, radius) pairs with increasing angle: star-shaped about the centre, so a
-  // fan from the centre triangulates it.
+Mesh symbol_plate_mesh(const std::string& name, int material, SymbolShape shape, double radius,
+                       double thickness, int wings) {
+  // Outline in the XZ plane as (angle, radius) pairs with increasing angle: star-shaped about the centre, so
+  // a fan from the centre triangulates it.
   std::vector<std::pair<double, double>> outline;
   int corners = 0;
   switch (shape) {
-    case SymbolShape::Triangle: corners = 3; break;
-    case SymbolShape::Square: corners = 4; break;
-    case SymbolShape::Hexagon: corners = 6; break;
-    default: break;
+    case SymbolShape::Triangle:
+      corners = 3;
+      break;
+    case SymbolShape::Square:
+      corners = 4;
+      break;
+    case SymbolShape::Hexagon:
+      corners = 6;
+      break;
+    default:
+      break;
   }
   if (corners > 0) {
     double off = shape == SymbolShape::Square ? kPi / 4 : kPi / 2;

@@ -38,8 +38,8 @@ Motion motion_of(const Operation& operation, const M3& P, const V3& origin) {
   return m;
 }
 
-bool clip_line(const M3& Minv, const V3& origin, const std::array<int, 3>& n, const V3& point, const V3& dir, V3& p0,
-               V3& p1) {
+bool clip_line(const M3& Minv, const V3& origin, const std::array<int, 3>& n, const V3& point, const V3& dir,
+               V3& p0, V3& p1) {
   V3 f = geom::mul(Minv, point - origin), d = geom::mul(Minv, dir);
   double lo = -1e300, hi = 1e300;
   for (int i = 0; i < 3; ++i) {
@@ -62,7 +62,9 @@ std::vector<V3> clip_plane(const M3& M, const V3& origin, const std::array<int, 
                            const V3& normal) {
   // Intersect the plane with the 12 edges of the box, then order the points around their centroid.
   std::vector<V3> pts;
-  auto corner = [&](int i, int j, int k) { return geom::mul(M, V3{double(i * n[0]), double(j * n[1]), double(k * n[2])}) + origin; };
+  auto corner = [&](int i, int j, int k) {
+    return geom::mul(M, V3{double(i * n[0]), double(j * n[1]), double(k * n[2])}) + origin;
+  };
   auto side = [&](const V3& p) { return geom::dot(normal, p - point); };
   const int edges[12][6] = {{0, 0, 0, 1, 0, 0}, {0, 1, 0, 1, 1, 0}, {0, 0, 1, 1, 0, 1}, {0, 1, 1, 1, 1, 1},
                             {0, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0}, {0, 0, 1, 0, 1, 1}, {1, 0, 1, 1, 1, 1},
@@ -88,7 +90,8 @@ std::vector<V3> clip_plane(const M3& M, const V3& origin, const std::array<int, 
   c = (1.0 / uniq.size()) * c;
   V3 u = geom::normalized(uniq[0] - c), v = geom::cross(geom::normalized(normal), u);
   std::sort(uniq.begin(), uniq.end(), [&](const V3& p, const V3& q) {
-    return std::atan2(geom::dot(p - c, v), geom::dot(p - c, u)) < std::atan2(geom::dot(q - c, v), geom::dot(q - c, u));
+    return std::atan2(geom::dot(p - c, v), geom::dot(p - c, u)) <
+           std::atan2(geom::dot(q - c, v), geom::dot(q - c, u));
   });
   return uniq;
 }

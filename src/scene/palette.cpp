@@ -8,13 +8,14 @@ namespace sgv::scene::palette {
 
 namespace {
 
-// Symmetry elements: Jmol `draw spacegroup` colours (ita-graphics.md) where it names one; the rest chosen to stay
-// apart from those. The motif's two colours carry the handedness (proper vs improper copies).
+// Symmetry elements: Jmol `draw spacegroup` colours (ita-graphics.md) where it names one; the rest chosen to
+// stay apart from those. The motif's two colours carry the handedness (proper vs improper copies).
 constexpr std::array<Entry, 32> kEntries{{
     {"cell edge", "#505050", 1.0f, "cell edges"},
     {"lattice point", "#FFD700", 1.0f, "lattice points (centring translations in gold, as Jmol)"},
     {"motif proper", "#1F9E89", 1.0f, "general element, copies by proper operations (det +1)"},
-    {"motif improper", "#F0A030", 1.0f, "general element, copies by improper operations (det -1, mirror image)"},
+    {"motif improper", "#F0A030", 1.0f,
+     "general element, copies by improper operations (det -1, mirror image)"},
     {"vector a", "#E02020", 1.0f, "characteristic vector a"},
     {"vector b", "#20A020", 1.0f, "characteristic vector b"},
     {"vector c", "#2040E0", 1.0f, "characteristic vector c"},
@@ -52,8 +53,12 @@ const Entry& entry(std::string_view key) {
     if (e.key == key) return e;
   throw std::out_of_range("no palette entry '" + std::string(key) + "'");
 }
-const Entry* begin() { return kEntries.data(); }
-const Entry* end() { return kEntries.data() + kEntries.size(); }
+const Entry* begin() {
+  return kEntries.data();
+}
+const Entry* end() {
+  return kEntries.data() + kEntries.size();
+}
 
 Color linear_color(std::string_view srgb, float alpha) {
   auto channel = [&](int i) {
@@ -65,7 +70,8 @@ Color linear_color(std::string_view srgb, float alpha) {
 
 const ElementData& element_style(std::string_view symbol) {
   int z = element_number(symbol);
-  if (z == 0) throw std::invalid_argument("structure: '" + std::string(symbol) + "' is not an element symbol");
+  if (z == 0)
+    throw std::invalid_argument("structure: '" + std::string(symbol) + "' is not an element symbol");
   return element(z);
 }
 

@@ -25,9 +25,10 @@ const Entry* end();
 // sRGB "#RRGGBB" -> linear RGBA.
 Color linear_color(std::string_view srgb, float alpha = 1.0f);
 
-// Atoms: the element table's Jmol CPK colour (srgb) and covalent radius (angstrom), by symbol ("Fe"; "D" and "T"
-// are hydrogen). Throws std::invalid_argument for a symbol that is no element: the structure stage resolves every
-// site's element, so an unknown symbol is a caller's error (check_scene_options reports it first).
+// Atoms: the element table's Jmol CPK colour (srgb) and covalent radius (angstrom), by symbol ("Fe"; "D" and
+// "T" are hydrogen). Throws std::invalid_argument for a symbol that is no element: the structure stage
+// resolves every site's element, so an unknown symbol is a caller's error (check_scene_options reports it
+// first).
 const ElementData& element_style(std::string_view symbol);
 
 }  // namespace sgv::scene::palette

@@ -18,7 +18,8 @@ template <typename F>
 void for_each_display_atom(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol,
                            const std::function<void(size_t)>& reserve, F f) {
   for (int n : cells)
-    if (n < 1 || n > 1000) throw std::invalid_argument("number of cells " + std::to_string(n) + " is not in 1..1000");
+    if (n < 1 || n > 1000)
+      throw std::invalid_argument("number of cells " + std::to_string(n) + " is not in 1..1000");
   reserve(s.atoms.size() * static_cast<size_t>(cells[0] + 1) * static_cast<size_t>(cells[1] + 1) *
           static_cast<size_t>(cells[2] + 1));
   for (size_t k = 0; k < s.atoms.size(); ++k) {
@@ -39,30 +40,37 @@ void for_each_display_atom(const Structure& s, const IVec3& cells, bool boundary
 
 }  // namespace
 
-std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol) {
+std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, bool boundary_repeats,
+                                       double tol) {
   const ga::Mat3 B = cell_basis(s.cell);  // once, not per atom (cos/sin of the cell angles)
   std::vector<DisplayAtom> out;
-  for_each_display_atom(s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
-                        [&](int k, const IVec3& o) {
-                          const Atom& a = s.atoms[k];
-                          DisplayAtom d;
-                          d.atom = k;
-                          d.offset = o;
-                          d.fract = {a.fract[0] + o[0], a.fract[1] + o[1], a.fract[2] + o[2]};
-                          d.cart = ga::mul(B, d.fract);  // = cartesian(s.cell, d.fract)
-                          out.push_back(d);
-                        });
+  for_each_display_atom(
+      s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
+      [&](int k, const IVec3& o) {
+        const Atom& a = s.atoms[k];
+        DisplayAtom d;
+        d.atom = k;
+        d.offset = o;
+        d.fract = {a.fract[0] + o[0], a.fract[1] + o[1], a.fract[2] + o[2]};
+        d.cart = ga::mul(B, d.fract);  // = cartesian(s.cell, d.fract)
+        out.push_back(d);
+      });
   return out;
 }
 
-std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol) {
+std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells, bool boundary_repeats,
+                                        double tol) {
   std::vector<AtomOffset> out;
-  for_each_display_atom(s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
-                        [&](int k, const IVec3& o) { out.push_back({k, o}); });
+  for_each_display_atom(
+      s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
+      [&](int k, const IVec3& o) {
+        out.push_back({k, o});
+      });
   return out;
 }
 
-std::vector<Bond> find_bonds(const Structure& s, const std::vector<DisplayAtom>& atoms, const BondOptions& opt) {
+std::vector<Bond> find_bonds(const Structure& s, const std::vector<DisplayAtom>& atoms,
+                             const BondOptions& opt) {
   std::vector<Bond> bonds;
   if (atoms.empty()) return bonds;
   if (!(opt.factor > 0) || !(opt.min_factor >= 0) || opt.min_factor >= opt.factor)
@@ -91,7 +99,8 @@ std::vector<Bond> find_bonds(const Structure& s, const std::vector<DisplayAtom>&
   std::vector<long> key(atoms.size());
   std::vector<int> start(ncell + 1, 0), order(atoms.size());
   for (size_t k = 0; k < atoms.size(); ++k) {
-    key[k] = (cell_of(atoms[k].cart, 0) * dim[1] + cell_of(atoms[k].cart, 1)) * dim[2] + cell_of(atoms[k].cart, 2);
+    key[k] =
+        (cell_of(atoms[k].cart, 0) * dim[1] + cell_of(atoms[k].cart, 1)) * dim[2] + cell_of(atoms[k].cart, 2);
     ++start[key[k] + 1];
   }
   for (long c = 0; c < ncell; ++c) start[c + 1] += start[c];
@@ -120,7 +129,8 @@ std::vector<Bond> find_bonds(const Structure& s, const std::vector<DisplayAtom>&
           }
         }
   }
-  std::sort(bonds.begin(), bonds.end(), [](const Bond& a, const Bond& b) { return a.a != b.a ? a.a < b.a : a.b < b.b; });
+  std::sort(bonds.begin(), bonds.end(),
+            [](const Bond& a, const Bond& b) { return a.a != b.a ? a.a < b.a : a.b < b.b; });
   return bonds;
 }
 

@@ -2,13 +2,12 @@
 // operation loop is read here (gemmi 0.5.7's small-structure reader ignores it and knows only the name).
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
 #include <filesystem>
-
+#include <fstream>
 #include <gemmi/cif.hpp>
 #include <gemmi/numb.hpp>
+#include <sstream>
+#include <stdexcept>
 
 #include "sgv/structure/identify.hpp"
 #include "sgv/structure/periodic_table.hpp"
@@ -30,16 +29,21 @@ struct Source {
   std::string at(int line) const { return line > 0 ? name + ":" + std::to_string(line) + ": " : name + ": "; }
 };
 
-int number_of(int hall_number) { return all_settings().at(hall_number - 1).number; }
+int number_of(int hall_number) {
+  return all_settings().at(hall_number - 1).number;
+}
 
 std::string first_line(const std::string& s) {
   auto nl = s.find('\n');
   return nl == std::string::npos ? s : s.substr(0, nl);
 }
 
-std::string shorten(const std::string& s) { return s.size() > 40 ? s.substr(0, 37) + "..." : s; }
+std::string shorten(const std::string& s) {
+  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+}
 
-const cif::Item* find_pair_item(const cif::Block& b, std::initializer_list<const char*> tags, std::string* tag_used) {
+const cif::Item* find_pair_item(const cif::Block& b, std::initializer_list<const char*> tags,
+                                std::string* tag_used) {
   for (const char* t : tags)
     if (const cif::Item* it = b.find_pair_item(t)) {
       if (tag_used) *tag_used = t;
@@ -52,7 +56,8 @@ const cif::Item* find_pair_item(const cif::Block& b, std::initializer_list<const
 double number(const Source& src, int line, const std::string& tag, const std::string& raw) {
   std::string v = cif::as_string(raw);
   double d = v.empty() ? NAN : cif::as_number(v);
-  if (!std::isfinite(d)) throw std::invalid_argument(src.at(line) + tag + " '" + shorten(v) + "' is not a number");
+  if (!std::isfinite(d))
+    throw std::invalid_argument(src.at(line) + tag + " '" + shorten(v) + "' is not a number");
   return d;
 }
 
@@ -72,21 +77,24 @@ constexpr double kMinCellLength = 0.1, kMaxCellLength = 1e5;  // angstrom
 Cell read_cell(const cif::Block& b, const Source& src, std::vector<std::string>& warnings) {
   Cell c;
   double* fields[6] = {&c.a, &c.b, &c.c, &c.alpha, &c.beta, &c.gamma};
-  const char* names[6][2] = {{"_cell_length_a", "_cell.length_a"},   {"_cell_length_b", "_cell.length_b"},
-                             {"_cell_length_c", "_cell.length_c"},   {"_cell_angle_alpha", "_cell.angle_alpha"},
-                             {"_cell_angle_beta", "_cell.angle_beta"}, {"_cell_angle_gamma", "_cell.angle_gamma"}};
+  const char* names[6][2] = {
+      {"_cell_length_a", "_cell.length_a"},     {"_cell_length_b", "_cell.length_b"},
+      {"_cell_length_c", "_cell.length_c"},     {"_cell_angle_alpha", "_cell.angle_alpha"},
+      {"_cell_angle_beta", "_cell.angle_beta"}, {"_cell_angle_gamma", "_cell.angle_gamma"}};
   for (int k = 0; k < 6; ++k) {
     std::string tag;
     const cif::Item* it = find_pair_item(b, {names[k][0], names[k][1]}, &tag);
     if (!it || cif::is_null(it->pair[1])) {
-      if (k < 3) throw std::invalid_argument(src.at(0) + "no cell: " + names[k][0] + " is missing in data_" + b.name);
+      if (k < 3)
+        throw std::invalid_argument(src.at(0) + "no cell: " + names[k][0] + " is missing in data_" + b.name);
       warnings.push_back(std::string(names[k][0]) + " is missing; taken as 90 degrees");
       *fields[k] = 90;
       continue;
     }
     double v = number(src, it->line_number, tag, it->pair[1]);
     if (k < 3 && !(v > 0))
-      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) + " is not positive");
+      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
+                                  " is not positive");
     // Beyond any crystal (and where the metric's products overflow): refuse rather than draw nonsense.
     if (k < 3 && !(v >= kMinCellLength && v <= kMaxCellLength))
       throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
@@ -113,7 +121,8 @@ double snap24(double x) {
 }
 
 std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
-  cif::Table t = b.find("_atom_site_", {"fract_x", "fract_y", "fract_z", "?label", "?type_symbol", "?occupancy"});
+  cif::Table t =
+      b.find("_atom_site_", {"fract_x", "fract_y", "fract_z", "?label", "?type_symbol", "?occupancy"});
   if (!t.ok() || t.length() == 0)
     throw std::invalid_argument(src.at(0) + "no atoms: data_" + b.name + " has no _atom_site_fract_x/y/z");
   int loop_line = t.loop_item ? t.loop_item->line_number : 0;
@@ -136,8 +145,9 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
     const char* axes[3] = {"_atom_site_fract_x", "_atom_site_fract_y", "_atom_site_fract_z"};
     for (int i = 0; i < 3; ++i) {
       if (!row.has2(i))
-        throw std::invalid_argument(src.at(a.line) + "atom " + (a.label.empty() ? "#" + std::to_string(r + 1) : a.label) +
-                                    ": " + axes[i] + " is missing ('?' or '.')");
+        throw std::invalid_argument(src.at(a.line) + "atom " +
+                                    (a.label.empty() ? "#" + std::to_string(r + 1) : a.label) + ": " +
+                                    axes[i] + " is missing ('?' or '.')");
       a.fract[i] = snap24(number(src, a.line, std::string(axes[i]) + " of " + a.label, row[i]));
     }
     a.occupancy = 1;
@@ -160,8 +170,8 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
   return sites;
 }
 
-// The listed setting of a name as CIFs write it (find_hall_number: H-M with ":1"/":2"/":H"/":R", old spellings
-// such as "F d 3 m", Hall symbols); 0 when unknown.
+// The listed setting of a name as CIFs write it (find_hall_number: H-M with ":1"/":2"/":H"/":R", old
+// spellings such as "F d 3 m", Hall symbols); 0 when unknown.
 int hall_of_name(const std::string& name) {
   try {
     return find_hall_number(name);
@@ -170,9 +180,9 @@ int hall_of_name(const std::string& name) {
   }
 }
 
-// An H-M symbol without ":choice" for a type with two settings of the same axes: rhombohedral types follow the
-// cell (hexagonal axes: gamma = 120; rhombohedral: a = b = c, alpha = beta = gamma); for two origin choices
-// origin choice 2 is assumed, with a warning (the symbol does not say, and the atoms depend on it).
+// An H-M symbol without ":choice" for a type with two settings of the same axes: rhombohedral types follow
+// the cell (hexagonal axes: gamma = 120; rhombohedral: a = b = c, alpha = beta = gamma); for two origin
+// choices origin choice 2 is assumed, with a warning (the symbol does not say, and the atoms depend on it).
 int unspecified_choice(int h, const Cell& c, const std::string& what, std::vector<std::string>& warnings) {
   const auto& all = all_settings();
   const Setting& st = all.at(h - 1);
@@ -185,18 +195,20 @@ int unspecified_choice(int h, const Cell& c, const std::string& what, std::vecto
   if (int hex = find("H"), rho = find("R"); hex && rho) {
     if (near(c.gamma, 120) && near(c.alpha, 90) && near(c.beta, 90)) return hex;
     if (near(c.a, c.b) && near(c.b, c.c) && near(c.alpha, c.beta) && near(c.beta, c.gamma)) return rho;
-    warnings.push_back(what + ": the cell fits neither hexagonal nor rhombohedral axes; hexagonal axes assumed");
+    warnings.push_back(what +
+                       ": the cell fits neither hexagonal nor rhombohedral axes; hexagonal axes assumed");
     return hex;
   }
   if (int o1 = find("1"), o2 = find("2"); o1 && o2) {
-    warnings.push_back(what + " gives no origin choice and there is no operation loop; origin choice 2 assumed");
+    warnings.push_back(what +
+                       " gives no origin choice and there is no operation loop; origin choice 2 assumed");
     return o2;
   }
   return h;
 }
 
-// The group in the file's cell; a cell that misses the symmetry within CIF precision is replaced for the versors
-// by the average metric over the point group (G = sum W^T G W / n), with a warning.
+// The group in the file's cell; a cell that misses the symmetry within CIF precision is replaced for the
+// versors by the average metric over the point group (G = sum W^T G W / n), with a warning.
 SpaceGroup group_in_cell(Structure& s) {
   try {
     return versor_group(s.hall_number, s.cell, s.transform);
@@ -209,7 +221,8 @@ SpaceGroup group_in_cell(Structure& s) {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
           for (int k = 0; k < 3; ++k)
-            for (int l = 0; l < 3; ++l) avg[i][j] += op.rot[k][i] * G[k][l] * op.rot[l][j] / double(s.ops.size());
+            for (int l = 0; l < 3; ++l)
+              avg[i][j] += op.rot[k][i] * G[k][l] * op.rot[l][j] / double(s.ops.size());
     Cell c;
     c.a = std::sqrt(avg[0][0]);
     c.b = std::sqrt(avg[1][1]);
@@ -218,8 +231,9 @@ SpaceGroup group_in_cell(Structure& s) {
     c.beta = std::acos(avg[0][2] / (c.a * c.c)) * 180 / M_PI;
     c.gamma = std::acos(avg[0][1] / (c.a * c.b)) * 180 / M_PI;
     char buf[200];
-    std::snprintf(buf, sizeof buf, "the versor group is built in the symmetrised cell %.6g %.6g %.6g %.6g %.6g %.6g",
-                  c.a, c.b, c.c, c.alpha, c.beta, c.gamma);
+    std::snprintf(buf, sizeof buf,
+                  "the versor group is built in the symmetrised cell %.6g %.6g %.6g %.6g %.6g %.6g", c.a, c.b,
+                  c.c, c.alpha, c.beta, c.gamma);
     // one line per problem: extend the metric warning when there is one
     if (!s.warnings.empty() && s.warnings.back().find("does not have the symmetry") != std::string::npos)
       s.warnings.back() += std::string("; ") + buf;
@@ -238,8 +252,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     std::istringstream in(text);
     for (std::string l; std::getline(in, l);) src.lines.push_back(l);
   }
-  if (text.find('\0') != std::string::npos)
-    throw std::runtime_error(name + ": not a CIF (binary data)");
+  if (text.find('\0') != std::string::npos) throw std::runtime_error(name + ": not a CIF (binary data)");
   cif::Document doc;
   try {
     doc = cif::read_memory(text.data(), text.size(), name.c_str());
@@ -264,8 +277,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
         b = &blk;
         break;
       }
-    if (!b)
-      throw std::invalid_argument(name + ": no atoms: no data block has _atom_site_fract_x/y/z");
+    if (!b) throw std::invalid_argument(name + ": no atoms: no data block has _atom_site_fract_x/y/z");
   }
 
   Structure s;
@@ -276,7 +288,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
   for (const char* tag : {"_chemical_formula_sum", "_chemical_formula.sum"})
     if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v)) s.formula = cif::as_string(*v);
   for (const char* tag : {"_chemical_name_mineral", "_chemical_name_systematic", "_chemical_name_common"})
-    if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v) && s.name.empty()) s.name = cif::as_string(*v);
+    if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v) && s.name.empty())
+      s.name = cif::as_string(*v);
   if (s.name.empty()) s.name = s.formula.empty() ? s.block : s.formula;
 
   // Symmetry: the operation loop wins; names are checked against it.
@@ -308,18 +321,23 @@ Structure read_structure(const std::string& text, const std::string& name, const
   std::string hm, hall_symbol;
   int hm_line = 0, hall_line = 0, number = 0, number_line = 0;
   std::string tag_used;
-  if (auto* it = find_pair_item(*b, {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M",
-                                     "_space_group.name_H-M_alt"}, &tag_used); it && !cif::is_null(it->pair[1])) {
+  if (auto* it = find_pair_item(
+          *b, {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M", "_space_group.name_H-M_alt"},
+          &tag_used);
+      it && !cif::is_null(it->pair[1])) {
     hm = cif::as_string(it->pair[1]);
     hm_line = it->line_number;
   }
-  if (auto* it = find_pair_item(*b, {"_space_group_name_Hall", "_symmetry_space_group_name_Hall",
-                                     "_space_group.name_Hall"}, &tag_used); it && !cif::is_null(it->pair[1])) {
+  if (auto* it = find_pair_item(
+          *b, {"_space_group_name_Hall", "_symmetry_space_group_name_Hall", "_space_group.name_Hall"},
+          &tag_used);
+      it && !cif::is_null(it->pair[1])) {
     hall_symbol = cif::as_string(it->pair[1]);
     hall_line = it->line_number;
   }
-  if (auto* it = find_pair_item(*b, {"_space_group_IT_number", "_symmetry_Int_Tables_number",
-                                     "_space_group.IT_number"}, &tag_used); it && !cif::is_null(it->pair[1])) {
+  if (auto* it = find_pair_item(
+          *b, {"_space_group_IT_number", "_symmetry_Int_Tables_number", "_space_group.IT_number"}, &tag_used);
+      it && !cif::is_null(it->pair[1])) {
     double d = cif::as_number(cif::as_string(it->pair[1]));
     if (d >= 1 && d <= 230 && d == std::floor(d)) number = static_cast<int>(d);
     number_line = it->line_number;
@@ -334,7 +352,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
     for (int h : {hall_hall, hm_hall}) {
       if (!h) continue;
       const std::vector<Op> named = setting_ops(h), listed = op_set(s.ops);
-      if (named.size() <= listed.size() || !std::includes(named.begin(), named.end(), listed.begin(), listed.end()))
+      if (named.size() <= listed.size() ||
+          !std::includes(named.begin(), named.end(), listed.begin(), listed.end()))
         continue;
       std::vector<Op> with_centring;
       for (const Op& c : named)
@@ -374,7 +393,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
     }
     if (number && number != m.number)
       s.warnings.push_back(src.at(number_line) + "space-group number " + std::to_string(number) +
-                           " contradicts the operation loop (" + std::to_string(m.number) + "); the loop wins");
+                           " contradicts the operation loop (" + std::to_string(m.number) +
+                           "); the loop wins");
   } else {
     int h = 0;
     int line = 0;
@@ -389,18 +409,21 @@ Structure read_structure(const std::string& text, const std::string& name, const
       h = hm_hall;
       s.symmetry_from = "H-M symbol";
       line = hm_line;
-      if (hm.find(':') == std::string::npos) h = unspecified_choice(h, s.cell, src.at(hm_line) + "H-M symbol '" + hm + "'", s.warnings);
+      if (hm.find(':') == std::string::npos)
+        h = unspecified_choice(h, s.cell, src.at(hm_line) + "H-M symbol '" + hm + "'", s.warnings);
     } else if (number) {
       h = hall_of_name(std::to_string(number));
       s.symmetry_from = "number";
       line = number_line;
-      s.warnings.push_back(src.at(number_line) + "no operation loop and no usable symbol: standard setting of " +
+      s.warnings.push_back(src.at(number_line) +
+                           "no operation loop and no usable symbol: standard setting of " +
                            std::to_string(number) + " assumed");
     }
     if (!h) {
       if (!hm.empty() || !hall_symbol.empty())
-        throw std::invalid_argument(src.at(hall_symbol.empty() ? hm_line : hall_line) + "unknown space group '" +
-                                    (hall_symbol.empty() ? hm : hall_symbol) + "' and no operation loop");
+        throw std::invalid_argument(src.at(hall_symbol.empty() ? hm_line : hall_line) +
+                                    "unknown space group '" + (hall_symbol.empty() ? hm : hall_symbol) +
+                                    "' and no operation loop");
       throw std::invalid_argument(src.at(0) + "no symmetry: no operation loop (" +
                                   "_space_group_symop_operation_xyz), no space-group name or number");
     }
@@ -429,8 +452,9 @@ Structure read_structure(const std::string& text, const std::string& name, const
         }
       return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     };
-    // Within CIF precision (relative 2e-3 of the metric) it fits; up to 2e-2 (about 1% in the lengths) the cell is
-    // symmetrised with a warning (group_in_cell); beyond that the cell and the operations contradict each other.
+    // Within CIF precision (relative 2e-3 of the metric) it fits; up to 2e-2 (about 1% in the lengths) the
+    // cell is symmetrised with a warning (group_in_cell); beyond that the cell and the operations contradict
+    // each other.
     const double scale = std::max({s.cell.a, s.cell.b, s.cell.c});
     for (const auto& op : s.ops) {
       double deviation = 0;
@@ -445,10 +469,12 @@ Structure read_structure(const std::string& text, const std::string& name, const
         }
       if (deviation >= 2e-3) {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "the cell %g %g %g %g %g %g does not have the symmetry of %s", s.cell.a,
-                      s.cell.b, s.cell.c, s.cell.alpha, s.cell.beta, s.cell.gamma, op.triplet().c_str());
+        std::snprintf(buf, sizeof buf, "the cell %g %g %g %g %g %g does not have the symmetry of %s",
+                      s.cell.a, s.cell.b, s.cell.c, s.cell.alpha, s.cell.beta, s.cell.gamma,
+                      op.triplet().c_str());
         if (deviation >= 2e-2)
-          throw std::invalid_argument(src.at(0) + buf + ": the cell and the symmetry operations contradict each other");
+          throw std::invalid_argument(src.at(0) + buf +
+                                      ": the cell and the symmetry operations contradict each other");
         s.warnings.push_back(src.at(0) + buf);
         break;
       }
@@ -461,7 +487,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
 
 Structure load_structure(const std::string& path, const std::string& block) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a directory, not a CIF file");
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not a CIF file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open (" + std::string(std::strerror(errno)) + ")");
   std::ostringstream buf;

@@ -25,7 +25,8 @@ struct FractMap {
   double w[3];
 };
 
-// The versors as fractional maps in the cell they are expressed in: W = B^-1 R B, w = B^-1 t (R, t Cartesian).
+// The versors as fractional maps in the cell they are expressed in: W = B^-1 R B, w = B^-1 t (R, t
+// Cartesian).
 std::vector<FractMap> maps_of(const SpaceGroup& g) {
   const ga::Mat3 Bi = ga::inverse(g.basis);
   std::vector<FractMap> maps(g.operations.size());
@@ -59,7 +60,9 @@ double fract_distance(const Vec3& a, const Vec3& b) {
   return m;
 }
 
-Vec3 cartesian(const Cell& c, const Vec3& f) { return ga::mul(cell_basis(c), f); }
+Vec3 cartesian(const Cell& c, const Vec3& f) {
+  return ga::mul(cell_basis(c), f);
+}
 
 double occupancy_sum(const Structure& s) {
   double n = 0;
@@ -79,7 +82,8 @@ void expand_structure(Structure& s) {
   s.atoms.clear();
   for (size_t si = 0; si < s.sites.size(); ++si) {
     const AtomSite& site = s.sites[si];
-    std::vector<Vec3> images{{wrap01(site.fract[0]), wrap01(site.fract[1]), wrap01(site.fract[2])}};  // listed first
+    std::vector<Vec3> images{
+        {wrap01(site.fract[0]), wrap01(site.fract[1]), wrap01(site.fract[2])}};  // listed first
     for (const auto& m : maps) {
       Vec3 x{};
       for (int i = 0; i < 3; ++i) {
@@ -98,8 +102,8 @@ void expand_structure(Structure& s) {
     // orbit-stabiliser: the multiplicity divides the group order (modulo lattice translations)
     if (order % static_cast<int>(images.size()) != 0)
       s.warnings.push_back("site " + site.label + " at " + fmt(site.fract) + " gives " +
-                           std::to_string(images.size()) + " atoms, not a divisor of " + std::to_string(order) +
-                           ": coordinates near, but not on, a special position?");
+                           std::to_string(images.size()) + " atoms, not a divisor of " +
+                           std::to_string(order) + ": coordinates near, but not on, a special position?");
     for (const auto& x : images) {
       Atom a;
       a.label = site.label;

@@ -73,10 +73,11 @@ int denominator_of(double x, int grid, double tol) {
   return 0;
 }
 
-// spglib's (P, p) as exact fractions. P relates two lattices of the same group: entries in 1/24 (1/2 for F, I, C
-// centring, 1/3 for rhombohedral axes). A component of p is a fraction (in 1/144: 1/24 of the file's cell seen
-// in the listed one) where the operations fix it; where they leave it free (a polar direction) spglib's value is
-// arbitrary and any value serves: the nearest multiple of 1/24. The caller verifies the result exactly.
+// spglib's (P, p) as exact fractions. P relates two lattices of the same group: entries in 1/24 (1/2 for F,
+// I, C centring, 1/3 for rhombohedral axes). A component of p is a fraction (in 1/144: 1/24 of the file's
+// cell seen in the listed one) where the operations fix it; where they leave it free (a polar direction)
+// spglib's value is arbitrary and any value serves: the nearest multiple of 1/24. The caller verifies the
+// result exactly.
 SettingTransform exact_transform(const double (&P)[3][3], const double (&p)[3]) {
   constexpr double kTol = 1e-5;
   int den = 1;
@@ -108,9 +109,13 @@ bool SettingTransform::linear_is_identity() const {
   return true;
 }
 
-bool SettingTransform::is_identity() const { return linear_is_identity() && p_num == IVec3{0, 0, 0}; }
+bool SettingTransform::is_identity() const {
+  return linear_is_identity() && p_num == IVec3{0, 0, 0};
+}
 
-bool SettingTransform::is_origin_shift() const { return linear_is_identity() && p_num != IVec3{0, 0, 0}; }
+bool SettingTransform::is_origin_shift() const {
+  return linear_is_identity() && p_num != IVec3{0, 0, 0};
+}
 
 ga::Mat3 SettingTransform::P() const {
   ga::Mat3 m{};
@@ -119,7 +124,9 @@ ga::Mat3 SettingTransform::P() const {
   return m;
 }
 
-Vec3 SettingTransform::p() const { return {p_num[0] / double(den), p_num[1] / double(den), p_num[2] / double(den)}; }
+Vec3 SettingTransform::p() const {
+  return {p_num[0] / double(den), p_num[1] / double(den), p_num[2] / double(den)};
+}
 
 SettingTransform setting_transform(const IMat3& P_num, const IVec3& p_num, int den) {
   if (den <= 0) throw std::invalid_argument("setting transformation: denominator " + std::to_string(den));
@@ -160,13 +167,14 @@ void check_group(const std::vector<Op>& ops, const std::string& where) {
   for (const auto& a : s)
     for (const auto& b : s)
       if (!set.count((a * b).wrapped()))
-        throw std::invalid_argument(where + "the symmetry operations do not form a group: " + a.triplet() + " times " +
-                                    b.triplet() + " gives " + (a * b).wrapped().triplet() + ", which is not listed");
+        throw std::invalid_argument(where + "the symmetry operations do not form a group: " + a.triplet() +
+                                    " times " + b.triplet() + " gives " + (a * b).wrapped().triplet() +
+                                    ", which is not listed");
 }
 
 Op transform_op(const Op& o, const SettingTransform& t) {
-  // x' = (P x + p) / d (numerators P, p); (W, w) in x' becomes (P^-1 W P, P^-1 (W p + d w - p)) in x, computed as
-  // adj(P) (...) / det(P) in integers: exact, or not an operation of the file's lattice.
+  // x' = (P x + p) / d (numerators P, p); (W, w) in x' becomes (P^-1 W P, P^-1 (W p + d w - p)) in x,
+  // computed as adj(P) (...) / det(P) in integers: exact, or not an operation of the file's lattice.
   const IMat3& P = t.P_num;
   const I64 det = det3(P);
   const auto adj = adjugate(P);
@@ -183,7 +191,8 @@ Op transform_op(const Op& o, const SettingTransform& t) {
       I64 m = 0;
       for (int k = 0; k < 3; ++k)
         for (int l = 0; l < 3; ++l) m += adj[i][k] * o.rot[k][l] * P[l][j];
-      if (m % det != 0) throw std::invalid_argument("setting transformation makes " + o.triplet() + " non-integral");
+      if (m % det != 0)
+        throw std::invalid_argument("setting transformation makes " + o.triplet() + " non-integral");
       r.rot[i][j] = static_cast<int>(m / det);
     }
     if (tr % det != 0)
@@ -296,8 +305,9 @@ SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell) {
     ok = false;
   }
   if (!ok)
-    throw std::invalid_argument("the symmetry operations match none of the 530 space-group settings (spglib finds " +
-                                std::to_string(m.number) + " but the operations differ)");
+    throw std::invalid_argument(
+        "the symmetry operations match none of the 530 space-group settings (spglib finds " +
+        std::to_string(m.number) + " but the operations differ)");
   return m;
 }
 

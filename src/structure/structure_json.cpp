@@ -8,7 +8,8 @@ namespace sgv {
 namespace {
 
 // Each atom's Wyckoff position in the listed setting (x_listed = P x_file + p), to the dedup tolerance.
-std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s, std::vector<WyckoffPosition>& positions) {
+std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s,
+                                                 std::vector<WyckoffPosition>& positions) {
   std::vector<Op> ops;
   for (const Operation& o : make_space_group(s.hall_number).operations) ops.push_back(o.op);
   positions = wyckoff_positions(s.hall_number, ops);
@@ -17,7 +18,8 @@ std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s, std::vector
   const ga::Vec3 p = s.transform.p();
   for (const Atom& a : s.atoms) {
     std::array<double, 3> x{};
-    for (int i = 0; i < 3; ++i) x[i] = P[i][0] * a.fract[0] + P[i][1] * a.fract[1] + P[i][2] * a.fract[2] + p[i];
+    for (int i = 0; i < 3; ++i)
+      x[i] = P[i][0] * a.fract[0] + P[i][1] * a.fract[1] + P[i][2] * a.fract[2] + p[i];
     out.push_back(&wyckoff_position_of(positions, ops, x, kPositionTolerance));
   }
   return out;
@@ -33,7 +35,7 @@ nlohmann::json structure_json(const Structure& s) {
   j["block"] = s.block;
   j["name"] = s.name;
   j["formula"] = s.formula;
-  j["cell"] = {{"a", s.cell.a}, {"b", s.cell.b}, {"c", s.cell.c},
+  j["cell"] = {{"a", s.cell.a},         {"b", s.cell.b},       {"c", s.cell.c},
                {"alpha", s.cell.alpha}, {"beta", s.cell.beta}, {"gamma", s.cell.gamma}};
   j["number"] = s.number;
   j["hall_number"] = s.hall_number;
@@ -89,12 +91,12 @@ std::string structure_text(const Structure& s) {
   std::string out;
   char buf[256];
   out += s.name + " (" + s.path + ", data_" + s.block + ")\n";
-  std::snprintf(buf, sizeof buf, "cell: a %g b %g c %g alpha %g beta %g gamma %g\n", s.cell.a, s.cell.b, s.cell.c,
-                s.cell.alpha, s.cell.beta, s.cell.gamma);
+  std::snprintf(buf, sizeof buf, "cell: a %g b %g c %g alpha %g beta %g gamma %g\n", s.cell.a, s.cell.b,
+                s.cell.c, s.cell.alpha, s.cell.beta, s.cell.gamma);
   out += buf;
-  std::snprintf(buf, sizeof buf, "space group: %d %s (Hall %d '%s'%s%s), from the %s\n", s.number, t.hm.c_str(),
-                s.hall_number, t.hall.c_str(), t.choice.empty() ? "" : ", choice ", t.choice.c_str(),
-                s.symmetry_from.c_str());
+  std::snprintf(buf, sizeof buf, "space group: %d %s (Hall %d '%s'%s%s), from the %s\n", s.number,
+                t.hm.c_str(), s.hall_number, t.hall.c_str(), t.choice.empty() ? "" : ", choice ",
+                t.choice.c_str(), s.symmetry_from.c_str());
   out += buf;
   if (!s.transform.is_identity()) {  // exact: "P = [0 1/2 1/2; 1/2 0 1/2; 1/2 1/2 0], p = (-1/8, 0, 0)"
     const SettingTransform& t = s.transform;
@@ -104,7 +106,8 @@ std::string structure_text(const Structure& s) {
       out += q(t.P_num[i][0]) + " " + q(t.P_num[i][1]) + " " + q(t.P_num[i][2]) + (i < 2 ? "; " : "], p = (");
     out += q(t.p_num[0]) + ", " + q(t.p_num[1]) + ", " + q(t.p_num[2]) + ")\n";
   }
-  std::snprintf(buf, sizeof buf, "%zu operations, %zu sites, %zu atoms in the cell (%d positions, occupancy sum %g)\n",
+  std::snprintf(buf, sizeof buf,
+                "%zu operations, %zu sites, %zu atoms in the cell (%d positions, occupancy sum %g)\n",
                 s.ops.size(), s.sites.size(), s.atoms.size(), position_count(s), occupancy_sum(s));
   out += buf;
   std::vector<WyckoffPosition> positions;
@@ -112,8 +115,8 @@ std::string structure_text(const Structure& s) {
   for (std::size_t i = 0; i < s.atoms.size(); ++i) {
     const Atom& a = s.atoms[i];
     std::snprintf(buf, sizeof buf, "  %-6s %-2s %8.5f %8.5f %8.5f  occ %-5g %3d%s %s\n", a.label.c_str(),
-                  a.element.c_str(), a.fract[0], a.fract[1], a.fract[2], a.occupancy, wyckoff[i]->multiplicity,
-                  wyckoff[i]->letter.c_str(), wyckoff[i]->site_symmetry.c_str());
+                  a.element.c_str(), a.fract[0], a.fract[1], a.fract[2], a.occupancy,
+                  wyckoff[i]->multiplicity, wyckoff[i]->letter.c_str(), wyckoff[i]->site_symmetry.c_str());
     out += buf;
   }
   return out;

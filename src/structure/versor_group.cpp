@@ -28,7 +28,9 @@ Cell listed_cell(const Cell& file_cell, const SettingTransform& t) {
   Vec3 v[3];
   for (int j = 0; j < 3; ++j) v[j] = {L[0][j], L[1][j], L[2][j]};
   auto len = [](const Vec3& x) { return ga::norm(x); };
-  auto ang = [&](const Vec3& x, const Vec3& y) { return std::acos(dot(x, y) / (len(x) * len(y))) * 180 / M_PI; };
+  auto ang = [&](const Vec3& x, const Vec3& y) {
+    return std::acos(dot(x, y) / (len(x) * len(y))) * 180 / M_PI;
+  };
   return {len(v[0]), len(v[1]), len(v[2]), ang(v[1], v[2]), ang(v[0], v[2]), ang(v[0], v[1])};
 }
 
@@ -45,7 +47,8 @@ Operation conjugate(const Operation& g, const SettingTransform& t, const ga::Euc
   r.op = unwrapped.wrapped();
   Vec3 shift{};
   for (int i = 0; i < 3; ++i) shift[i] = (r.op.tran[i] - unwrapped.tran[i]) / double(kDen);
-  r.versor = ga::normalized(ga::translated(ga::inverse(vm) * g.versor * vm, mul(cell_basis(file_cell), shift)));
+  r.versor =
+      ga::normalized(ga::translated(ga::inverse(vm) * g.versor * vm, mul(cell_basis(file_cell), shift)));
   return r;
 }
 

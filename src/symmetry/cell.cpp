@@ -34,14 +34,16 @@ ga::Mat3 cell_basis(const Cell& cell) {
                                 "': lengths a, b, c must be positive (expected a b c alpha beta gamma)");
   for (double ang : {cell.alpha, cell.beta, cell.gamma})
     if (!(ang > 0 && ang < 180))
-      throw std::invalid_argument("cell '" + cell_text(cell) + "': angles must lie strictly between 0 and 180 degrees");
+      throw std::invalid_argument("cell '" + cell_text(cell) +
+                                  "': angles must lie strictly between 0 and 180 degrees");
   const double ca = cos_deg(cell.alpha), cb = cos_deg(cell.beta), cg = cos_deg(cell.gamma);
   const double sg = sin_deg(cell.gamma);
   const double v2 = 1 - ca * ca - cb * cb - cg * cg + 2 * ca * cb * cg;  // (V / abc)^2
   if (!(v2 > 1e-10))
-    throw std::invalid_argument("cell '" + cell_text(cell) +
-                                "': these angles give no cell (each angle must be less than the sum of the other two, "
-                                "and their sum less than 360)");
+    throw std::invalid_argument(
+        "cell '" + cell_text(cell) +
+        "': these angles give no cell (each angle must be less than the sum of the other two, "
+        "and their sum less than 360)");
   // a along x, b in the xy plane (the usual convention, e.g. ITA 1.1.3)
   const double cx = cell.c * cb, cy = cell.c * (ca - cb * cg) / sg, cz = cell.c * std::sqrt(v2) / sg;
   return {{{cell.a, cell.b * cg, cx}, {0, cell.b * sg, cy}, {0, 0, cz}}};
@@ -59,13 +61,20 @@ CrystalSystem crystal_system_of(int number) {
 
 std::string to_string(CrystalSystem s) {
   switch (s) {
-    case CrystalSystem::Triclinic: return "triclinic";
-    case CrystalSystem::Monoclinic: return "monoclinic";
-    case CrystalSystem::Orthorhombic: return "orthorhombic";
-    case CrystalSystem::Tetragonal: return "tetragonal";
-    case CrystalSystem::Trigonal: return "trigonal";
-    case CrystalSystem::Hexagonal: return "hexagonal";
-    case CrystalSystem::Cubic: return "cubic";
+    case CrystalSystem::Triclinic:
+      return "triclinic";
+    case CrystalSystem::Monoclinic:
+      return "monoclinic";
+    case CrystalSystem::Orthorhombic:
+      return "orthorhombic";
+    case CrystalSystem::Tetragonal:
+      return "tetragonal";
+    case CrystalSystem::Trigonal:
+      return "trigonal";
+    case CrystalSystem::Hexagonal:
+      return "hexagonal";
+    case CrystalSystem::Cubic:
+      return "cubic";
   }
   return "unknown";
 }
@@ -74,13 +83,19 @@ std::string to_string(CrystalSystem s) {
 // cell looks more symmetric than its system (tetragonal c/a != 1, orthorhombic a != b != c, beta != 90, ...).
 Cell reference_cell(CrystalSystem s) {
   switch (s) {
-    case CrystalSystem::Triclinic: return {5.0, 5.8, 6.6, 78, 84, 73};
-    case CrystalSystem::Monoclinic: return {5.0, 5.8, 6.6, 90, 104, 90};
-    case CrystalSystem::Orthorhombic: return {4.6, 5.4, 6.2, 90, 90, 90};
-    case CrystalSystem::Tetragonal: return {5.0, 5.0, 6.4, 90, 90, 90};
+    case CrystalSystem::Triclinic:
+      return {5.0, 5.8, 6.6, 78, 84, 73};
+    case CrystalSystem::Monoclinic:
+      return {5.0, 5.8, 6.6, 90, 104, 90};
+    case CrystalSystem::Orthorhombic:
+      return {4.6, 5.4, 6.2, 90, 90, 90};
+    case CrystalSystem::Tetragonal:
+      return {5.0, 5.0, 6.4, 90, 90, 90};
     case CrystalSystem::Trigonal:
-    case CrystalSystem::Hexagonal: return {5.0, 5.0, 6.8, 90, 90, 120};
-    case CrystalSystem::Cubic: return {5.0, 5.0, 5.0, 90, 90, 90};
+    case CrystalSystem::Hexagonal:
+      return {5.0, 5.0, 6.8, 90, 90, 120};
+    case CrystalSystem::Cubic:
+      return {5.0, 5.0, 5.0, 90, 90, 90};
   }
   return {};
 }

@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "sgv/ga/euclidean.hpp"
-
 #include "tables.hpp"
 
 namespace sgv::detail {
@@ -27,7 +26,8 @@ std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, c
   for (int n = 0; n < 3; ++n) {
     const ga::Vec3& x = rows.vec[n];
     if (rows.kind[n] == 'h') {
-      for (int i = 0; i < 3; ++i) v[n][i] = basis_inv[0][i] * x[0] + basis_inv[1][i] * x[1] + basis_inv[2][i] * x[2];
+      for (int i = 0; i < 3; ++i)
+        v[n][i] = basis_inv[0][i] * x[0] + basis_inv[1][i] * x[1] + basis_inv[2][i] * x[2];
       v[n] = ga::unit(v[n]);
     } else if (rows.kind[n] == 'u') {
       v[n] = ga::unit(ga::mul(basis, x));
@@ -53,8 +53,10 @@ ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Ve
   ga::EuclideanVersor v;  // the identity: an empty word
   for (std::size_t k = 0; k < word.size(); ++k) {
     const ga::Vec3& n = vectors[word[k] - 'a'];
-    if (k == 0) v = ga::plane_flector(n, ga::dot(n, through));  // 1, then the plane: the plane
-    else v = ga::reflected(v, n, ga::dot(n, through));
+    if (k == 0)
+      v = ga::plane_flector(n, ga::dot(n, through));  // 1, then the plane: the plane
+    else
+      v = ga::reflected(v, n, ga::dot(n, through));
   }
   ga::translate(v, t, v);  // (exact for t = 0: no branch)
   // unit without renormalising: the planes' normals are unit and a translator has A = 1, so A ~A = 1 to
@@ -64,7 +66,8 @@ ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Ve
 
 namespace {
 
-// x -> nearest integer r (round half to even by the 1.5 * 2^52 shift; |x| < 2^31), and whether |x - r| < 1e-6.
+// x -> nearest integer r (round half to even by the 1.5 * 2^52 shift; |x| < 2^31), and whether |x - r| <
+// 1e-6.
 inline bool round_exact(double x, int& r) {
   constexpr double kShift = 6755399441055744.0;
   const double y = (x + kShift) - kShift;
@@ -76,10 +79,16 @@ inline int wrap24(int n) {  // unsigned remainder by a constant (no sign fix-up)
   if (n < -kDen * (1 << 20)) return modulo24(n);
   return static_cast<int>(static_cast<unsigned>(n + kDen * (1 << 20)) % unsigned(kDen));
 }
-inline IVec3 wrap(const IVec3& t) { return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])}; }
-inline IVec3 sub(const IVec3& a, const IVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline IVec3 wrap(const IVec3& t) {
+  return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])};
+}
+inline IVec3 sub(const IVec3& a, const IVec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 // a + b and a - b for wrapped a, b (components in [0, kDen)): one conditional step instead of a division
-inline int wrap_once(int n) { return n >= kDen ? n - kDen : n < 0 ? n + kDen : n; }
+inline int wrap_once(int n) {
+  return n >= kDen ? n - kDen : n < 0 ? n + kDen : n;
+}
 inline IVec3 add_wrapped(const IVec3& a, const IVec3& b) {
   return {wrap_once(a[0] + b[0]), wrap_once(a[1] + b[1]), wrap_once(a[2] + b[2])};
 }
@@ -88,7 +97,9 @@ inline IVec3 sub_wrapped(const IVec3& a, const IVec3& b) {
 }
 // Comparisons without early exits: one branch on the combined result (the closure's data-dependent branches
 // are what the benchmark's interleaved groups cannot predict).
-inline bool same(const IVec3& a, const IVec3& b) { return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2])) == 0; }
+inline bool same(const IVec3& a, const IVec3& b) {
+  return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2])) == 0;
+}
 
 // An op as three integers, one per row of the augmented matrix [W | 24 w]: code_i = (24 w)_i + 2^16 W_i0 +
 // 2^32 W_i1 + 2^48 W_i2, fields signed (arithmetic mod 2^64). The code of a product is linear in the codes of
@@ -105,11 +116,15 @@ struct Key {
   bool operator==(const Key& o) const { return ((c[0] ^ o.c[0]) | (c[1] ^ o.c[1]) | (c[2] ^ o.c[2])) == 0; }
 };
 inline Code code_of(const IMat3& m, const IVec3& t, int i) {
-  return Code(std::int64_t(t[i])) + (Code(std::int64_t(m[i][0])) << 16) + (Code(std::int64_t(m[i][1])) << 32) +
-         (Code(std::int64_t(m[i][2])) << 48);
+  return Code(std::int64_t(t[i])) + (Code(std::int64_t(m[i][0])) << 16) +
+         (Code(std::int64_t(m[i][1])) << 32) + (Code(std::int64_t(m[i][2])) << 48);
 }
-inline int translation_field(Code c) { return static_cast<std::int16_t>(c); }  // the low 16 bits, sign-extended
-inline Code linear_field(Code c) { return c - Code(std::int64_t(translation_field(c))); }
+inline int translation_field(Code c) {
+  return static_cast<std::int16_t>(c);
+}  // the low 16 bits, sign-extended
+inline Code linear_field(Code c) {
+  return c - Code(std::int64_t(translation_field(c)));
+}
 inline void decode_row(Code linear, int* w) {
   std::int64_t x = std::int64_t(linear) >> 16;  // W_i0 + 2^16 W_i1 + 2^32 W_i2 (exact: the low field is 0)
   w[0] = static_cast<std::int16_t>(x);
@@ -117,7 +132,9 @@ inline void decode_row(Code linear, int* w) {
   w[1] = static_cast<std::int16_t>(x);
   w[2] = static_cast<int>((x - w[1]) >> 16);
 }
-inline Key key_of(const Code* c) { return {{linear_field(c[0]), linear_field(c[1]), linear_field(c[2])}}; }
+inline Key key_of(const Code* c) {
+  return {{linear_field(c[0]), linear_field(c[1]), linear_field(c[2])}};
+}
 // Every linear field of a key in [-64, 64): biased by 64 each must leave bits 7..15 of each field clear (a
 // field out of range sets them; the fields below it, in range, carry nothing into it).
 inline bool fits_key(const Key& k) {
@@ -126,7 +143,8 @@ inline bool fits_key(const Key& k) {
   return (((k.c[0] + kBias) | (k.c[1] + kBias) | (k.c[2] + kBias)) & kHigh) == 0;
 }
 inline bool is_identity(const IMat3& m) {
-  return ((m[0][0] - 1) | m[0][1] | m[0][2] | m[1][0] | (m[1][1] - 1) | m[1][2] | m[2][0] | m[2][1] | (m[2][2] - 1)) == 0;
+  return ((m[0][0] - 1) | m[0][1] | m[0][2] | m[1][0] | (m[1][1] - 1) | m[1][2] | m[2][0] | m[2][1] |
+          (m[2][2] - 1)) == 0;
 }
 inline bool fits_key(const IMat3& m) {
   unsigned out = 0;
@@ -135,9 +153,9 @@ inline bool fits_key(const IMat3& m) {
   return out < 128;
 }
 
-// Per basis B (columns = cell vectors) and B^-1: the versor -> exact Op step of the closure. cell_basis() puts
-// a along x and b in the xy plane, so B and B^-1 are upper triangular, and diagonal for orthogonal axes; these
-// shapes skip the products with their zeros (entries below 1e-13 of the largest count as zero).
+// Per basis B (columns = cell vectors) and B^-1: the versor -> exact Op step of the closure. cell_basis()
+// puts a along x and b in the xy plane, so B and B^-1 are upper triangular, and diagonal for orthogonal axes;
+// these shapes skip the products with their zeros (entries below 1e-13 of the largest count as zero).
 struct Frame {
   enum class Shape { General, Triangular, Diagonal };
   double b[3][3], bi[3][3];
@@ -198,7 +216,8 @@ struct Frame {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) wb[i][j] = w[i][0] * b[0][j] + w[i][1] * b[1][j] + w[i][2] * b[2][j];
       for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) f[3 * i + j] = bi[i][0] * wb[0][j] + bi[i][1] * wb[1][j] + bi[i][2] * wb[2][j];
+        for (int j = 0; j < 3; ++j)
+          f[3 * i + j] = bi[i][0] * wb[0][j] + bi[i][1] * wb[1][j] + bi[i][2] * wb[2][j];
         f[9 + i] = kDen * (bi[i][0] * t[0] + bi[i][1] * t[1] + bi[i][2] * t[2]);
       }
     }
@@ -206,7 +225,8 @@ struct Frame {
     // propagates, and the linear part must fit the key
     constexpr double kShift = 6755399441055744.0;
     double deviation = 0;
-    for (int k = 0; k < 12; ++k) {  // straight into op (an int copy of a temporary stalls on store forwarding)
+    for (int k = 0; k < 12;
+         ++k) {  // straight into op (an int copy of a temporary stalls on store forwarding)
       const double y = (f[k] + kShift) - kShift;
       deviation += std::abs(f[k] - y);
       (k < 9 ? op.rot[k / 3][k % 3] : op.tran[k - 9]) = static_cast<int>(y);
@@ -239,14 +259,15 @@ struct Frame {
       for (int j = 0; j < 3; ++j) {
         const double f = bi[i][0] * wb[0][j] + bi[i][1] * wb[1][j] + bi[i][2] * wb[2][j];
         if (!round_exact(f, r) || r < -64 || r >= 64)
-          throw std::runtime_error("versor product is not a lattice symmetry (matrix entry " + std::to_string(f) +
-                                   "): the cell lacks the group's symmetry");
+          throw std::runtime_error("versor product is not a lattice symmetry (matrix entry " +
+                                   std::to_string(f) + "): the cell lacks the group's symmetry");
       }
       const double f = bi[i][0] * t[0] + bi[i][1] * t[1] + bi[i][2] * t[2];
       if (!round_exact(f * kDen, r))
         throw std::runtime_error("versor translation " + std::to_string(f) + " is not a multiple of 1/24");
     }
-    throw std::runtime_error("versor product is not a lattice symmetry (within 1e-6): the cell lacks the group's symmetry");
+    throw std::runtime_error(
+        "versor product is not a lattice symmetry (within 1e-6): the cell lacks the group's symmetry");
   }
   // V followed by the translation n/24 (fractional), into r (which may be v).
   void translate(const ga::EuclideanVersor& v, const IVec3& n24, ga::EuclideanVersor& r) const {
@@ -261,16 +282,16 @@ struct Frame {
 // the closure allocates nothing but its result.
 constexpr std::size_t kMaxLinear = 48, kMaxOrder = 192, kMaxGenerators = 8;
 
-// The state of a closure modulo Z^3: the lifts of the linear parts found so far (exact op, translation wrapped,
-// and the versor reproducing it) with their codes, keyed by W in an open-addressing table (slots hold index + 1,
-// 0 = empty), and T, the group's pure translations mod Z^3 so far.
+// The state of a closure modulo Z^3: the lifts of the linear parts found so far (exact op, translation
+// wrapped, and the versor reproducing it) with their codes, keyed by W in an open-addressing table (slots
+// hold index + 1, 0 = empty), and T, the group's pure translations mod Z^3 so far.
 struct Closure {
   const Frame& frame;
   std::size_t max_order;
   std::size_t n_lifts = 0, n_lattice = 1, n_linear = 0;
   Uninitialized<Operation, kMaxLinear> lifts;  // written one at a time as found: the closure does not fill 48
-  Code codes[kMaxLinear + 1][3];  // of the lifts; the one after the last is the candidate's
-  Key keys[kMaxLinear];           // of the lifts, for the lookups
+  Code codes[kMaxLinear + 1][3];               // of the lifts; the one after the last is the candidate's
+  Key keys[kMaxLinear];                        // of the lifts, for the lookups
   std::array<std::uint8_t, 128> slots{};
   IVec3 lattice[kMaxOrder];            // T: wrapped, 0 first
   IMat3 linear_parts[kMaxGenerators];  // of the generators: T must be invariant under them
@@ -319,8 +340,9 @@ struct Closure {
     }
   }
   // Looks up the candidate (codes[n_lifts], translation not wrapped): a known linear part adds w - w_W to T
-  // and returns false; a new one gets its W from the codes and its versor from fill(versor), is committed with
-  // its translation wrapped (the versor multiplied by the matching lattice translator), and true returned.
+  // and returns false; a new one gets its W from the codes and its versor from fill(versor), is committed
+  // with its translation wrapped (the versor multiplied by the matching lattice translator), and true
+  // returned.
   template <class Fill>
   bool commit(Fill&& fill) {
     Code* c = codes[n_lifts];
@@ -334,7 +356,8 @@ struct Closure {
       return false;
     }
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
-    if (!fits_key(key)) throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
+    if (!fits_key(key))
+      throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
     Operation& r = lifts[n_lifts];
     for (int i = 0; i < 3; ++i) decode_row(key.c[i], r.op.rot[i].data());
     // products of unit versors are unit (A ~A is multiplicative; the generators are normalised), and so are
@@ -367,24 +390,25 @@ Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::M
   return op;
 }
 
-// Dimino's algorithm (Butler, Fundamental Algorithms for Permutation Groups, 1991, ch. 7) on the linear parts,
-// with the translations tracked modulo Z^3: the group is a union of cosets lift(W) + T. H_0 = {1}; for each
-// generator g not yet in H_{i-1}, H_i = <H_{i-1}, g> is built coset by coset: each new coset H_{i-1} r adds
-// the versor products h r (new by construction), and r s for every generator s so far is looked up: a new W
-// starts another coset, a known W gives a translation w - w_W of the group (a Schreier generator of T). Each
-// generator's exact op is rounded from its versor's matrix (Frame::op_of, which rejects a versor that is no
-// lattice symmetry); every new element's versor is the geometric product of its factors' versors and its op
-// the exact product of their ops (so the product's matrix need not be rounded again; tests check that every
-// versor reproduces its op). A generator that is a pure translation adds its translation to T. At the end each
-// lift is multiplied by the translators of T (the identity's coset first, then each centring translation's, as
-// ITA lists them).
+// Dimino's algorithm (Butler, Fundamental Algorithms for Permutation Groups, 1991, ch. 7) on the linear
+// parts, with the translations tracked modulo Z^3: the group is a union of cosets lift(W) + T. H_0 = {1}; for
+// each generator g not yet in H_{i-1}, H_i = <H_{i-1}, g> is built coset by coset: each new coset H_{i-1} r
+// adds the versor products h r (new by construction), and r s for every generator s so far is looked up: a
+// new W starts another coset, a known W gives a translation w - w_W of the group (a Schreier generator of T).
+// Each generator's exact op is rounded from its versor's matrix (Frame::op_of, which rejects a versor that is
+// no lattice symmetry); every new element's versor is the geometric product of its factors' versors and its
+// op the exact product of their ops (so the product's matrix need not be rounded again; tests check that
+// every versor reproduces its op). A generator that is a pure translation adds its translation to T. At the
+// end each lift is multiplied by the translators of T (the identity's coset first, then each centring
+// translation's, as ITA lists them).
 std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
                                    const ga::Mat3& basis_inv, std::size_t max_order, Op* generator_ops) {
   if (generators.size() > kMaxGenerators)
     throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
   const Frame frame(basis, basis_inv);
   Closure cl(frame, max_order);
-  Uninitialized<Op, kMaxGenerators> local_ops;  // all rounded first: copying an op right after it was written stalls
+  Uninitialized<Op, kMaxGenerators>
+      local_ops;  // all rounded first: copying an op right after it was written stalls
   Op* gen_ops = generator_ops ? generator_ops : local_ops.data();
   for (std::size_t k = 0; k < generators.size(); ++k) frame.op_of(generators[k], gen_ops[k]);
   struct Gen {  // a generator with a linear part: its exact op (translation not wrapped) and versor
@@ -429,7 +453,8 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
     };
     const Gen& g = gens[i];
     for (int r = 0; r < 3; ++r) cl.codes[cl.n_lifts][r] = code_of(g.op->rot, g.op->tran, r);
-    if (!cl.commit([&](ga::EuclideanVersor& v) { v = *g.versor; })) continue;  // g already in H_{i-1} (its translation joined T)
+    if (!cl.commit([&](ga::EuclideanVersor& v) { v = *g.versor; }))
+      continue;  // g already in H_{i-1} (its translation joined T)
     add_coset(prev);
     for (std::size_t r = 0; r < n_reps; ++r)
       for (std::size_t s = 0; s <= i; ++s) {
@@ -440,7 +465,8 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
 
   std::vector<Operation> ops;
   ops.reserve(cl.n_lifts * cl.n_lattice);
-  ops.insert(ops.end(), cl.lifts.data(), cl.lifts.data() + cl.n_lifts);  // (written long before: whole copies do not stall)
+  ops.insert(ops.end(), cl.lifts.data(),
+             cl.lifts.data() + cl.n_lifts);  // (written long before: whole copies do not stall)
   for (std::size_t k = 1; k < cl.n_lattice; ++k)
     for (std::size_t j = 0; j < cl.n_lifts; ++j) {
       const Operation& l = cl.lifts[j];
@@ -465,8 +491,8 @@ IVec3 mul(const IMat3& m, const int* v) {
 }
 }  // namespace
 
-// A characteristic vector written in the setting's coordinates: (hkl) transforms with Q^-T (~ adj(Q)^T), [uvw]
-// with Q.
+// A characteristic vector written in the setting's coordinates: (hkl) transforms with Q^-T (~ adj(Q)^T),
+// [uvw] with Q.
 std::string vector_text(const detail::VecRow& v, const IMat3& q) {
   const int x[3] = {v.i, v.j, v.k};
   IVec3 r{};
@@ -483,7 +509,8 @@ std::string vector_text(const detail::VecRow& v, const IMat3& q) {
         int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
         adj[i][j] = q[i1][j1] * q[i2][j2] - q[i1][j2] * q[i2][j1];
       }
-    for (int i = 0; i < 3; ++i) r[i] = (adj[0][i] * x[0] + adj[1][i] * x[1] + adj[2][i] * x[2]) * (d < 0 ? -1 : 1);
+    for (int i = 0; i < 3; ++i)
+      r[i] = (adj[0][i] * x[0] + adj[1][i] * x[1] + adj[2][i] * x[2]) * (d < 0 ? -1 : 1);
     int g = std::gcd(std::gcd(std::abs(r[0]), std::abs(r[1])), std::abs(r[2]));
     if (g > 1)
       for (int& c : r) c /= g;

@@ -46,7 +46,10 @@ RVec3 solve(std::vector<std::array<Rational, 4>> rows) {
   for (int c = 0; c < 3 && r < static_cast<int>(rows.size()); ++c) {
     int p = -1;
     for (int i = r; i < static_cast<int>(rows.size()); ++i)
-      if (!rows[i][c].is_zero()) { p = i; break; }
+      if (!rows[i][c].is_zero()) {
+        p = i;
+        break;
+      }
     if (p < 0) continue;
     std::swap(rows[r], rows[p]);
     Rational inv = Rational(1) / rows[r][c];
@@ -81,11 +84,15 @@ bool congruent(const RVec3& a, const RVec3& b) {
   return true;
 }
 
-Rational dot(const IVec3& r, const RVec3& x) { return Rational(r[0]) * x[0] + Rational(r[1]) * x[1] + Rational(r[2]) * x[2]; }
+Rational dot(const IVec3& r, const RVec3& x) {
+  return Rational(r[0]) * x[0] + Rational(r[1]) * x[1] + Rational(r[2]) * x[2];
+}
 
 // Index set to zero in ITA's point on a line: z if the line is not normal to z, else x, else y
 // ("x,x-1/6,1/6", "x-1/3,x-1/6,x", "-x+1/2,1/4,x").
-int line_zero_index(const IVec3& u) { return u[2] != 0 ? 2 : (u[0] != 0 ? 0 : 1); }
+int line_zero_index(const IVec3& u) {
+  return u[2] != 0 ? 2 : (u[0] != 0 ? 0 : 1);
+}
 
 std::string line_text(const IVec3& u, const RVec3& p) {
   static constexpr char names[] = "xyz";
@@ -143,10 +150,12 @@ PlaneGeometry plane_geometry(const IVec3& row, Rational d) {
     c[0] = "x";
     c[1] = "y";
     std::string z = (d / rz).str();
-    if (row[0]) z += (Rational(-row[0]) / rz).sign() > 0 ? "+" + (Rational(-row[0]) / rz).str() + "x"
-                                                           : (Rational(-row[0]) / rz).str() + "x";
-    if (row[1]) z += (Rational(-row[1]) / rz).sign() > 0 ? "+" + (Rational(-row[1]) / rz).str() + "y"
-                                                           : (Rational(-row[1]) / rz).str() + "y";
+    if (row[0])
+      z += (Rational(-row[0]) / rz).sign() > 0 ? "+" + (Rational(-row[0]) / rz).str() + "x"
+                                               : (Rational(-row[0]) / rz).str() + "x";
+    if (row[1])
+      z += (Rational(-row[1]) / rz).sign() > 0 ? "+" + (Rational(-row[1]) / rz).str() + "y"
+                                               : (Rational(-row[1]) / rz).str() + "y";
     c[2] = z;
     g.basis = {cross(row, IVec3{0, 0, 1}), cross(row, IVec3{1, 0, 0})};
   }
@@ -201,7 +210,8 @@ IVec3 ita_direction_sign(IVec3 u) {
   if (nz == 1) {
     flip = pos == 0;
   } else if (nz == 2) {
-    int first = u[0] == 0 ? 1 : (u[1] == 0 ? 2 : 0);  // cyclically first non-zero: (x,y)->x, (y,z)->y, (z,x)->z
+    int first =
+        u[0] == 0 ? 1 : (u[1] == 0 ? 2 : 0);  // cyclically first non-zero: (x,y)->x, (y,z)->y, (z,x)->z
     flip = u[first] < 0;
   } else if (nz == 3) {
     flip = pos % 2 == 0;
@@ -211,18 +221,28 @@ IVec3 ita_direction_sign(IVec3 u) {
   return u;
 }
 
-std::string format_rvec(const RVec3& v) { return v[0].str() + "," + v[1].str() + "," + v[2].str(); }
+std::string format_rvec(const RVec3& v) {
+  return v[0].str() + "," + v[1].str() + "," + v[2].str();
+}
 
-std::string to_string(OpType t) { return t == OpType::Reflection ? "m" : std::to_string(static_cast<int>(t)); }
+std::string to_string(OpType t) {
+  return t == OpType::Reflection ? "m" : std::to_string(static_cast<int>(t));
+}
 
-std::string to_string(Sense s) { return s == Sense::Plus ? "+" : (s == Sense::Minus ? "-" : ""); }
+std::string to_string(Sense s) {
+  return s == Sense::Plus ? "+" : (s == Sense::Minus ? "-" : "");
+}
 
 std::string to_string(LocationKind k) {
   switch (k) {
-    case LocationKind::None: return "none";
-    case LocationKind::Point: return "point";
-    case LocationKind::Line: return "line";
-    case LocationKind::Plane: return "plane";
+    case LocationKind::None:
+      return "none";
+    case LocationKind::Point:
+      return "point";
+    case LocationKind::Line:
+      return "line";
+    case LocationKind::Plane:
+      return "plane";
   }
   return "?";
 }
@@ -235,8 +255,9 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
   const RVec3 w = to_rvec(op.tran);
   // 1. type and order from det and trace (ITA 1.2.2.4, table in ita-interpretation.md)
   using enum OpType;
-  static constexpr OpType proper[] = {Two, Three, Four, Six, One};                  // tr -1, 0, 1, 2, 3
-  static constexpr OpType improper[] = {BarOne, BarSix, BarFour, BarThree, Reflection};  // tr -3, -2, -1, 0, 1
+  static constexpr OpType proper[] = {Two, Three, Four, Six, One};  // tr -1, 0, 1, 2, 3
+  static constexpr OpType improper[] = {BarOne, BarSix, BarFour, BarThree,
+                                        Reflection};  // tr -3, -2, -1, 0, 1
   static constexpr int proper_order[] = {2, 3, 4, 6, 1}, improper_order[] = {2, 6, 4, 6, 2};
   if (det == 1 && tr >= -1 && tr <= 3) {
     info.type = proper[tr + 1];
@@ -283,7 +304,8 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
       IVec3 y{};
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) y[i] += det * W[i][j] * x[j];
-      int d = u[0] * (x[1] * y[2] - x[2] * y[1]) - u[1] * (x[0] * y[2] - x[2] * y[0]) + u[2] * (x[0] * y[1] - x[1] * y[0]);
+      int d = u[0] * (x[1] * y[2] - x[2] * y[1]) - u[1] * (x[0] * y[2] - x[2] * y[0]) +
+              u[2] * (x[0] * y[1] - x[1] * y[0]);
       info.sense = d > 0 ? Sense::Plus : Sense::Minus;
     }
   }
@@ -326,8 +348,10 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
         if (!dot(rs, cv).is_zero()) continue;  // not in the plane
         RVec3 g2;
         for (int i = 0; i < 3; ++i) g2[i] = info.intrinsic[i] + cv[i];
-        if (congruent(g2, RVec3{})) mirror = true;
-        else if (!congruent(g2, info.intrinsic) && !congruent(g2, minus_g)) other = true;
+        if (congruent(g2, RVec3{}))
+          mirror = true;
+        else if (!congruent(g2, info.intrinsic) && !congruent(g2, minus_g))
+          other = true;
       }
       info.double_glide = other && !mirror;
     }
@@ -335,7 +359,8 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
     loc.kind = LocationKind::Line;
     loc.direction = info.axis;
     std::vector<std::array<Rational, 4>> rows;
-    for (int i = 0; i < 3; ++i) rows.push_back({Rational(WmI[i][0]), Rational(WmI[i][1]), Rational(WmI[i][2]), -wl[i]});
+    for (int i = 0; i < 3; ++i)
+      rows.push_back({Rational(WmI[i][0]), Rational(WmI[i][1]), Rational(WmI[i][2]), -wl[i]});
     std::array<Rational, 4> fix{};
     fix[line_zero_index(info.axis)] = Rational(1);
     rows.push_back(fix);
@@ -345,9 +370,11 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
     loc.kind = LocationKind::Line;
     loc.direction = info.axis;
     std::vector<std::array<Rational, 4>> rows;
-    for (int i = 0; i < 3; ++i) rows.push_back({Rational(WmI[i][0]), Rational(WmI[i][1]), Rational(WmI[i][2]), -w[i]});
+    for (int i = 0; i < 3; ++i)
+      rows.push_back({Rational(WmI[i][0]), Rational(WmI[i][1]), Rational(WmI[i][2]), -w[i]});
     loc.point = solve(rows);
-    loc.text = line_text(info.axis, canonical_line_point(info.axis, loc.point)) + "; " + format_rvec(loc.point);
+    loc.text =
+        line_text(info.axis, canonical_line_point(info.axis, loc.point)) + "; " + format_rvec(loc.point);
   }
 
   // Seitz symbol {R|w} in ASCII: rotation part type+sense+direction, translation components
@@ -361,7 +388,8 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
   }
 
   // 6. ITA symbol, spacing as printed in ITA's symmetry-operation blocks
-  bool has_intrinsic = !(info.intrinsic[0].is_zero() && info.intrinsic[1].is_zero() && info.intrinsic[2].is_zero());
+  bool has_intrinsic =
+      !(info.intrinsic[0].is_zero() && info.intrinsic[1].is_zero() && info.intrinsic[2].is_zero());
   std::string vec = "(" + format_rvec(info.intrinsic) + ")";
   if (t == One) {
     info.ita = has_intrinsic ? "t " + vec : "1";
@@ -369,8 +397,10 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
     info.ita = "-1  " + loc.text;
   } else if (t == Reflection) {
     char L = info.glide;
-    if (L == 'm' || L == 'a' || L == 'b' || L == 'c') info.ita = std::string(1, L) + "  " + loc.text;
-    else info.ita = std::string(1, L) + " " + vec + " " + loc.text;
+    if (L == 'm' || L == 'a' || L == 'b' || L == 'c')
+      info.ita = std::string(1, L) + "  " + loc.text;
+    else
+      info.ita = std::string(1, L) + " " + vec + " " + loc.text;
   } else if (det == 1) {
     std::string head = type + sense;
     if (head.size() == 1) head += ' ';

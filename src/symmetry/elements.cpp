@@ -1,7 +1,7 @@
 // Enumeration of the symmetry elements that meet a box of cells (ITA 2016 1.2.3).
 // For each operation (W, w) of the general position and each lattice translation t that can move its element
-// into the box, the element of (W, w + t): its location is linear in t, so four analyses per operation give it
-// for every t; the t worth trying follow exactly from the box (no search radius to guess).
+// into the box, the element of (W, w + t): its location is linear in t, so four analyses per operation give
+// it for every t; the t worth trying follow exactly from the box (no search radius to guess).
 #include "sgv/symmetry/elements.hpp"
 
 #include <algorithm>
@@ -22,9 +22,15 @@ enum Category { kPlane, kRotationLine, kScrewLine, kInversionPoint, kRotoinversi
 
 using Key = std::vector<std::int64_t>;
 
-void push(Key& k, const Rational& r) { k.push_back(r.num), k.push_back(r.den); }
-void push(Key& k, const RVec3& v) { for (const auto& r : v) push(k, r); }
-void push(Key& k, const IVec3& v) { for (int c : v) k.push_back(c); }
+void push(Key& k, const Rational& r) {
+  k.push_back(r.num), k.push_back(r.den);
+}
+void push(Key& k, const RVec3& v) {
+  for (const auto& r : v) push(k, r);
+}
+void push(Key& k, const IVec3& v) {
+  for (int c : v) k.push_back(c);
+}
 
 RVec3 add_scaled(RVec3 a, const RVec3& b, Rational s) {
   if (!s.is_zero())
@@ -54,7 +60,8 @@ bool clip_line(const RVec3& p, const IVec3& u, const Box& b, bool allow_point, R
       if (p[i] < Rational(b.lo[i]) || p[i] > Rational(b.hi[i])) return false;
       continue;
     }
-    Rational s0 = (Rational(b.lo[i]) - p[i]) / Rational(u[i]), s1 = (Rational(b.hi[i]) - p[i]) / Rational(u[i]);
+    Rational s0 = (Rational(b.lo[i]) - p[i]) / Rational(u[i]),
+             s1 = (Rational(b.hi[i]) - p[i]) / Rational(u[i]);
     if (s1 < s0) std::swap(s0, s1);
     if (!bounded || s0 > smin) smin = s0;
     if (!bounded || s1 < smax) smax = s1;
@@ -159,7 +166,8 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
     if (op.rot == I) continue;
     const IMat3& W = op.rot;
     const OpInfo a0 = analyze_op(op);
-    std::array<OpInfo, 3> unit;  // responses to unit translations: location and intrinsic part are linear in w
+    std::array<OpInfo, 3>
+        unit;  // responses to unit translations: location and intrinsic part are linear in w
     for (int i = 0; i < 3; ++i) {
       Op e;
       e.rot = W;
@@ -182,7 +190,8 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
     };
 
     if (a0.type == OpType::BarOne || (op.det() < 0 && a0.type != OpType::Reflection)) {
-      // inversion centre or rotoinversion: the inversion point x(t) = x0 + N t; t = -(W - I) x - w over the box
+      // inversion centre or rotoinversion: the inversion point x(t) = x0 + N t; t = -(W - I) x - w over the
+      // box
       bool inversion = a0.type == OpType::BarOne;
       std::vector<RVec3> ts;
       for (const auto& c : corners) {

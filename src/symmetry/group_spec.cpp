@@ -7,9 +7,12 @@ namespace sgv {
 
 std::string_view to_string(GroupKind kind) {
   switch (kind) {
-    case GroupKind::Plane: return "plane group";
-    case GroupKind::Point: return "point group";
-    case GroupKind::Space: break;
+    case GroupKind::Plane:
+      return "plane group";
+    case GroupKind::Point:
+      return "point group";
+    case GroupKind::Space:
+      break;
   }
   return "space group";
 }
@@ -31,16 +34,20 @@ GroupSpec parse_group_spec(std::string_view text, GroupKind kind) {
       PointGroup pg = make_point_group(text);
       return {kind, pg.number, pg.hm};
     }
-    case GroupKind::Space: break;
+    case GroupKind::Space:
+      break;
   }
   return space_group_spec(find_hall_number(text));
 }
 
 SpaceGroup make_group(const GroupSpec& spec) {
   switch (spec.kind) {
-    case GroupKind::Plane: return plane_group_as_space_group(make_plane_group(spec.number));
-    case GroupKind::Point: return point_group_as_space_group(make_point_group(spec.symbol));
-    case GroupKind::Space: break;
+    case GroupKind::Plane:
+      return plane_group_as_space_group(make_plane_group(spec.number));
+    case GroupKind::Point:
+      return point_group_as_space_group(make_point_group(spec.symbol));
+    case GroupKind::Space:
+      break;
   }
   return make_space_group(spec.number);
 }
@@ -65,7 +72,8 @@ SpaceGroup point_group_as_space_group(const PointGroup& pg) {
   for (int i = 0; i < 3; ++i) mh[i] = -h[i];
   for (const auto& o : pg.operations) {
     // Conjugate by the translation to the cell centre: x -> W (x - c) + c.
-    Op op = Op::translation({kDen / 2, kDen / 2, kDen / 2}) * o.op * Op::translation({-kDen / 2, -kDen / 2, -kDen / 2});
+    Op op = Op::translation({kDen / 2, kDen / 2, kDen / 2}) * o.op *
+            Op::translation({-kDen / 2, -kDen / 2, -kDen / 2});
     g.operations.push_back({op, ga::euclidean_translator(h) * o.versor * ga::euclidean_translator(mh)});
   }
   return g;

@@ -24,11 +24,14 @@ std::string fraction24(int n) {
 
 int Op::det() const {
   const auto& m = rot;
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-int Op::trace() const { return rot[0][0] + rot[1][1] + rot[2][2]; }
+int Op::trace() const {
+  return rot[0][0] + rot[1][1] + rot[2][2];
+}
 
 Op Op::inverse() const {
   // W is unimodular for every crystallographic operation: the adjugate divided by det is integral.
@@ -79,8 +82,10 @@ std::string Op::triplet(char style) const {
     for (int j = 0; j < 3; ++j) {
       int c = rot[i][j];
       if (c == 0) continue;
-      if (c < 0) s += '-';
-      else if (!s.empty()) s += '+';
+      if (c < 0)
+        s += '-';
+      else if (!s.empty())
+        s += '+';
       if (c != 1 && c != -1) s += std::to_string(c < 0 ? -c : c) + "*";
       s += names[j];
     }
@@ -98,8 +103,8 @@ std::string Op::triplet(char style) const {
 
 namespace {
 
-// The one parser of coordinate triplets: `unimodular` for operations (det +-1), otherwise any invertible linear
-// part (a change of basis, ITA 1.5.1.2, e.g. det 3 for rhombohedral axes).
+// The one parser of coordinate triplets: `unimodular` for operations (det +-1), otherwise any invertible
+// linear part (a change of basis, ITA 1.5.1.2, e.g. det 3 for rhombohedral axes).
 Op parse_linear_triplet(std::string_view text, bool unimodular) {
   auto fail = [&](const std::string& why) {
     throw std::invalid_argument("bad symmetry operation '" + std::string(text) + "': " + why +
@@ -177,9 +182,12 @@ Op parse_linear_triplet(std::string_view text, bool unimodular) {
       int var = -1;
       if (i < p.size()) {
         char ch = static_cast<char>(std::tolower(static_cast<unsigned char>(p[i])));
-        if (ch == 'x' || ch == 'a') var = 0;
-        else if (ch == 'y' || ch == 'b') var = 1;
-        else if (ch == 'z' || ch == 'c') var = 2;
+        if (ch == 'x' || ch == 'a')
+          var = 0;
+        else if (ch == 'y' || ch == 'b')
+          var = 1;
+        else if (ch == 'z' || ch == 'c')
+          var = 2;
         if (var >= 0) ++i;
       }
       if (var >= 0) {
@@ -201,15 +209,20 @@ Op parse_linear_triplet(std::string_view text, bool unimodular) {
     for (int v : r)
       if (v > 6 || v < -6) fail("coefficient out of range");
   int d = op.det();
-  if (unimodular && d != 1 && d != -1) fail("the linear part is not unimodular (det " + std::to_string(d) + ")");
+  if (unimodular && d != 1 && d != -1)
+    fail("the linear part is not unimodular (det " + std::to_string(d) + ")");
   if (d == 0) fail("the linear part is singular (det 0)");
   return op;
 }
 
 }  // namespace
 
-Op parse_triplet(std::string_view text) { return parse_linear_triplet(text, true); }
-Op parse_change_of_basis(std::string_view text) { return parse_linear_triplet(text, false); }
+Op parse_triplet(std::string_view text) {
+  return parse_linear_triplet(text, true);
+}
+Op parse_change_of_basis(std::string_view text) {
+  return parse_linear_triplet(text, false);
+}
 
 std::size_t OpHash::operator()(const Op& op) const noexcept {
   std::size_t h = 1469598103934665603ull;

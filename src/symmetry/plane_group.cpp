@@ -9,16 +9,17 @@
 namespace sgv {
 
 namespace {
-const char* const kNames[17] = {"p1",   "p2",   "pm",   "pg", "cm",   "p2mm", "p2mg", "p2gg", "c2mm",
-                                "p4",   "p4mm", "p4gm", "p3", "p3m1", "p31m", "p6",   "p6mm"};
-const char* const kPointGroups[17] = {"1",   "2",   "m",  "m", "m",  "2mm", "2mm", "2mm", "2mm",
-                                      "4",   "4mm", "4mm", "3", "3m", "3m",  "6",   "6mm"};
+const char* const kNames[17] = {"p1", "p2",   "pm",   "pg", "cm",   "p2mm", "p2mg", "p2gg", "c2mm",
+                                "p4", "p4mm", "p4gm", "p3", "p3m1", "p31m", "p6",   "p6mm"};
+const char* const kPointGroups[17] = {"1", "2",   "m",   "m", "m",  "2mm", "2mm", "2mm", "2mm",
+                                      "4", "4mm", "4mm", "3", "3m", "3m",  "6",   "6mm"};
 // Short / older spellings (ITA 1983 full and short symbols).
 struct Alias {
   const char* name;
   int number;
 };
-const Alias kAliases[] = {{"pmm", 6}, {"pmg", 7}, {"pgg", 8}, {"cmm", 9}, {"p4m", 11}, {"p4g", 12}, {"p6m", 17}};
+const Alias kAliases[] = {{"pmm", 6},  {"pmg", 7},  {"pgg", 8}, {"cmm", 9},
+                          {"p4m", 11}, {"p4g", 12}, {"p6m", 17}};
 }  // namespace
 
 // Display cell of the plane (c = 1, perpendicular): oblique gamma != 90, rectangular a != b.
@@ -32,12 +33,14 @@ Cell plane_cell(int space_group_number) {
 int find_plane_group(const std::string& name) {
   std::string key;
   for (char c : name)
-    if (!std::isspace(static_cast<unsigned char>(c))) key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!std::isspace(static_cast<unsigned char>(c)))
+      key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (int i = 0; i < 17; ++i)
     if (key == kNames[i] || key == std::to_string(i + 1)) return i + 1;
   for (const Alias& a : kAliases)
     if (key == a.name) return a.number;
-  throw std::invalid_argument("unknown plane group '" + name + "': expected 1-17 or p1, p2, pm, pg, cm, p2mm, p2mg, "
+  throw std::invalid_argument("unknown plane group '" + name +
+                              "': expected 1-17 or p1, p2, pm, pg, cm, p2mm, p2mg, "
                               "p2gg, c2mm, p4, p4mm, p4gm, p3, p3m1, p31m, p6, p6mm");
 }
 
@@ -70,7 +73,8 @@ PlaneGroup make_plane_group(int number) {
     const IVec3 tr{t.trans[k][0], t.trans[k][1], t.trans[k][2]};
     const bool zero = tr == IVec3{0, 0, 0};
     ga::Vec3 tf{double(tr[0]) / kDen, double(tr[1]) / kDen, double(tr[2]) / kDen};
-    const ga::EuclideanVersor ver = ga::normalized(detail::word_versor(rule.words[k], v, through, ga::mul(g.basis, tf)));
+    const ga::EuclideanVersor ver =
+        ga::normalized(detail::word_versor(rule.words[k], v, through, ga::mul(g.basis, tf)));
     std::string name = rule.words[k] + (zero ? "" : " T" + detail::fraction_vector(tr));
     gens += (k ? "," : "") + rule.words[k] + (zero ? "" : "T" + detail::fraction_vector(tr));
     translated = translated || !zero;
@@ -78,7 +82,8 @@ PlaneGroup make_plane_group(int number) {
     versors[n++] = ver;
   }
   if (translated) g.geometric_symbol += " {" + gens + "}";
-  if (t.point[0] || t.point[1]) g.geometric_symbol += " @" + detail::fraction_vector({t.point[0], t.point[1], 0});
+  if (t.point[0] || t.point[1])
+    g.geometric_symbol += " @" + detail::fraction_vector({t.point[0], t.point[1], 0});
   g.centring.push_back(Op::identity());
   if (centred) {
     const IVec3 c{12, 12, 0};

@@ -18,14 +18,14 @@ struct ClassRow {
   int number;
 };
 const ClassRow kClasses[32] = {
-    {"1", "1~", 1},        {"-1", "(22)~", 2},    {"2", "2~", 3},        {"m", "1", 6},
-    {"2/m", "2~2", 10},    {"222", "2~2~", 16},   {"mm2", "2", 25},      {"mmm", "22", 47},
-    {"4", "4~", 75},       {"-4", "(42)~", 81},   {"4/m", "4~2", 83},    {"422", "4~2~", 89},
-    {"4mm", "4", 99},      {"-42m", "42~", 111},  {"4/mmm", "42", 123},  {"3", "3~", 143},
-    {"-3", "(62)~", 147},  {"32", "3~2~", 150},   {"3m", "3", 156},      {"-3m", "62~", 164},
-    {"6", "6~", 168},      {"-6", "3~2", 174},    {"6/m", "6~2", 175},   {"622", "6~2~", 177},
-    {"6mm", "6", 183},     {"-6m2", "32", 187},   {"6/mmm", "62", 191},  {"23", "3~3~", 195},
-    {"m-3", "43~", 200},   {"432", "4~3~", 207},  {"-43m", "33", 215},   {"m-3m", "43", 221},
+    {"1", "1~", 1},       {"-1", "(22)~", 2},   {"2", "2~", 3},       {"m", "1", 6},
+    {"2/m", "2~2", 10},   {"222", "2~2~", 16},  {"mm2", "2", 25},     {"mmm", "22", 47},
+    {"4", "4~", 75},      {"-4", "(42)~", 81},  {"4/m", "4~2", 83},   {"422", "4~2~", 89},
+    {"4mm", "4", 99},     {"-42m", "42~", 111}, {"4/mmm", "42", 123}, {"3", "3~", 143},
+    {"-3", "(62)~", 147}, {"32", "3~2~", 150},  {"3m", "3", 156},     {"-3m", "62~", 164},
+    {"6", "6~", 168},     {"-6", "3~2", 174},   {"6/m", "6~2", 175},  {"622", "6~2~", 177},
+    {"6mm", "6", 183},    {"-6m2", "32", 187},  {"6/mmm", "62", 191}, {"23", "3~3~", 195},
+    {"m-3", "43~", 200},  {"432", "4~3~", 207}, {"-43m", "33", 215},  {"m-3m", "43", 221},
 };
 
 // Other spellings: orientation variants (their own representative) and full / old symbols.
@@ -35,11 +35,12 @@ struct Alias {
   int number;
 };
 const Alias kAliases[] = {
-    {"-4m2", "-4m2", 115}, {"321", "321", 150},  {"312", "312", 149},       {"3m1", "3m1", 156},
-    {"31m", "31m", 157},   {"-3m1", "-3m1", 164}, {"-31m", "-31m", 162},    {"-62m", "-62m", 189},
+    {"-4m2", "-4m2", 115},    {"321", "321", 150},         {"312", "312", 149},   {"3m1", "3m1", 156},
+    {"31m", "31m", 157},      {"-3m1", "-3m1", 164},       {"-31m", "-31m", 162}, {"-62m", "-62m", 189},
     {"2/m2/m2/m", "mmm", 47}, {"4/m2/m2/m", "4/mmm", 123}, {"-32/m", "-3m", 164}, {"-32/m1", "-3m1", 164},
     {"-312/m", "-31m", 162},  {"6/m2/m2/m", "6/mmm", 191}, {"2/m-3", "m-3", 200}, {"4/m-32/m", "m-3m", 221},
-    {"m3", "m-3", 200},    {"m3m", "m-3m", 221},   {"2mm", "mm2", 25},    {"m2m", "mm2", 25}, {"112", "2", 3},
+    {"m3", "m-3", 200},       {"m3m", "m-3m", 221},        {"2mm", "mm2", 25},    {"m2m", "mm2", 25},
+    {"112", "2", 3},
 };
 
 std::string squash(std::string_view s) {
@@ -56,7 +57,8 @@ std::vector<Operation> close_rule(const std::string& geometric, const std::array
   std::size_t n = 0;
   for (const std::string& w : detail::generator_rule(geometric).words)
     gens[n++] = ga::normalized(detail::word_versor(w, v, {0, 0, 0}, {0, 0, 0}));
-  return detail::close_group(std::span<const ga::EuclideanVersor>(gens, n), basis, ga::inverse(basis), max_order);
+  return detail::close_group(std::span<const ga::EuclideanVersor>(gens, n), basis, ga::inverse(basis),
+                             max_order);
 }
 
 }  // namespace
@@ -81,8 +83,8 @@ PointGroup make_point_group(std::string_view name) {
   const std::string key = squash(name);
   PointGroup pg;
   int number = 0;
-  // HM first: the geometric symbols 1, 2, 3, 4, 6 (of m, mm2, 3m, 4mm, 6mm) are also HM symbols; "geo:" forces
-  // the geometric reading
+  // HM first: the geometric symbols 1, 2, 3, 4, 6 (of m, mm2, 3m, 4mm, 6mm) are also HM symbols; "geo:"
+  // forces the geometric reading
   const bool geo = key.rfind("geo:", 0) == 0;
   for (const ClassRow& c : kClasses)
     if (!geo && key == c.hm) number = c.number, pg.hm = c.hm;
@@ -91,9 +93,10 @@ PointGroup make_point_group(std::string_view name) {
   for (const ClassRow& c : kClasses)
     if (!number && key.substr(geo ? 4 : 0) == c.geometric) number = c.number, pg.hm = c.hm;
   if (!number)
-    throw std::invalid_argument("unknown point group '" + std::string(name) +
-                                "': expected one of the 32 classes (1, -1, 2, m, 2/m, ..., -42m, -4m2, ..., m-3m) or "
-                                "a geometric symbol (43, 4~3~, (42)~, 1~)");
+    throw std::invalid_argument(
+        "unknown point group '" + std::string(name) +
+        "': expected one of the 32 classes (1, -1, 2, m, 2/m, ..., -42m, -4m2, ..., m-3m) or "
+        "a geometric symbol (43, 4~3~, (42)~, 1~)");
   const detail::TypeRow& t = detail::type_row(number);
   pg.geometric_symbol = t.pg_geometric;
   for (int i = 0; i < 32; ++i)
@@ -118,7 +121,7 @@ struct PlaneClassRow {
   int plane_group;
 };
 const PlaneClassRow kPlaneClasses[10] = {
-    {"1", "1", "1~", 1},  {"2", "2", "2~", 2},    {"m", "m", "1", 3},  {"2mm", "mm", "2", 6},
+    {"1", "1", "1~", 1},  {"2", "2", "2~", 2},    {"m", "m", "1", 3},   {"2mm", "mm", "2", 6},
     {"3", "3", "3~", 13}, {"3m", "3m1", "3", 14}, {"4", "4", "4~", 10}, {"4mm", "4m", "4", 11},
     {"6", "6", "6~", 16}, {"6mm", "6m", "6", 17},
 };
@@ -145,8 +148,9 @@ PlanePointGroup make_plane_point_group(std::string_view name) {
     for (const PlaneClassRow& c : kPlaneClasses)
       if (key == c.geometric) row = &c;
   if (!row)
-    throw std::invalid_argument("unknown plane point group '" + std::string(name) +
-                                "': expected 1, 2, m, mm, 3, 3m, 4, 4m, 6, 6m or a geometric symbol (1~ ... 6~)");
+    throw std::invalid_argument(
+        "unknown plane point group '" + std::string(name) +
+        "': expected 1, 2, m, mm, 3, 3m, 4, 4m, 6, 6m or a geometric symbol (1~ ... 6~)");
   const detail::TypeRow& t = detail::plane_rows()[row->plane_group - 1];
   PlanePointGroup pg;
   pg.hm = row->hm;

@@ -28,13 +28,20 @@ std::vector<IVec3> centring_of(const char* hall) {
   const char* p = hall;
   if (*p == '-') ++p;
   switch (*p) {
-    case 'A': return {{0, 0, 0}, {0, 12, 12}};
-    case 'B': return {{0, 0, 0}, {12, 0, 12}};
-    case 'C': return {{0, 0, 0}, {12, 12, 0}};
-    case 'I': return {{0, 0, 0}, {12, 12, 12}};
-    case 'F': return {{0, 0, 0}, {0, 12, 12}, {12, 0, 12}, {12, 12, 0}};
-    case 'R': return {{0, 0, 0}, {16, 8, 8}, {8, 16, 16}};
-    default: return {{0, 0, 0}};
+    case 'A':
+      return {{0, 0, 0}, {0, 12, 12}};
+    case 'B':
+      return {{0, 0, 0}, {12, 0, 12}};
+    case 'C':
+      return {{0, 0, 0}, {12, 12, 0}};
+    case 'I':
+      return {{0, 0, 0}, {12, 12, 12}};
+    case 'F':
+      return {{0, 0, 0}, {0, 12, 12}, {12, 0, 12}, {12, 12, 0}};
+    case 'R':
+      return {{0, 0, 0}, {16, 8, 8}, {8, 16, 16}};
+    default:
+      return {{0, 0, 0}};
   }
 }
 
@@ -43,8 +50,12 @@ IVec3 mul(const IMat3& m, const int* v) {
   for (int i = 0; i < 3; ++i) r[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
   return r;
 }
-bool is_zero(const IVec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
-ga::Vec3 fractional(const IVec3& t24) { return {double(t24[0]) / kDen, double(t24[1]) / kDen, double(t24[2]) / kDen}; }
+bool is_zero(const IVec3& v) {
+  return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
+ga::Vec3 fractional(const IVec3& t24) {
+  return {double(t24[0]) / kDen, double(t24[1]) / kDen, double(t24[2]) / kDen};
+}
 
 // Point classes whose two orientations in the lattice share the geometric symbol (P-42m / P-4m2, P321 /
 // P312, P3m1 / P31m, P-3m1 / P-31m, P-6m2 / P-62m): their symbols carry the vector a.
@@ -105,7 +116,8 @@ const NameMaps& name_maps() {
 }
 
 int parse_number(std::string_view s) {
-  if (s.empty() || s.size() > 3 || !std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit((unsigned char)c); }))
+  if (s.empty() || s.size() > 3 ||
+      !std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit((unsigned char)c); }))
     return 0;
   int n = std::stoi(std::string(s));
   return n >= 1 && n <= 230 ? n : -1;
@@ -116,17 +128,17 @@ struct SettingConstants {
   std::string geometric_symbol;
   std::string point_group_hm;
   CrystalSystem crystal_system;
-  Op cob;                                  // x_set = Q x_ref + q
-  detail::GeneratorRule rule;              // words over {a, b, c}, p and q
-  double want_ab, want_bc;                 // cos(pi/p), cos(pi/q): the characteristic vectors' angles
-  detail::CharacteristicRows vectors;      // the row's characteristic vectors in the setting: Q^-T h, Q u
-  std::string point_group_geometric;       // TypeRow::pg_geometric
-  std::vector<ga::Vec3> translations;      // each word's translator, fractional in the setting
-  std::vector<Op> centring_ops;            // the centring translations as ops (identity included)
-  std::vector<ga::Vec3> centring_frac;     // the centring vectors other than 0, as fractions
-  ga::Vec3 invariant_point;                // fractional: the point the characteristic planes pass through
+  Op cob;                                    // x_set = Q x_ref + q
+  detail::GeneratorRule rule;                // words over {a, b, c}, p and q
+  double want_ab, want_bc;                   // cos(pi/p), cos(pi/q): the characteristic vectors' angles
+  detail::CharacteristicRows vectors;        // the row's characteristic vectors in the setting: Q^-T h, Q u
+  std::string point_group_geometric;         // TypeRow::pg_geometric
+  std::vector<ga::Vec3> translations;        // each word's translator, fractional in the setting
+  std::vector<Op> centring_ops;              // the centring translations as ops (identity included)
+  std::vector<ga::Vec3> centring_frac;       // the centring vectors other than 0, as fractions
+  ga::Vec3 invariant_point;                  // fractional: the point the characteristic planes pass through
   std::vector<std::string> generator_names;  // the words', then the centring translators'
-  Cell cell;                               // default_cell()
+  Cell cell;                                 // default_cell()
 };
 
 std::string compute_geometric_symbol(int hall_number) {
@@ -177,7 +189,8 @@ const SettingConstants& constants_of(int hall_number) {
       for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
         const IVec3 tr = mul(c.cob.rot, t.trans[k]);
         c.translations.push_back(fractional(tr));
-        c.generator_names.push_back(c.rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
+        c.generator_names.push_back(c.rule.words[k] +
+                                    (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
       }
       for (const IVec3& cv : centring_of(s.hall)) {
         c.centring_ops.push_back(Op::translation(cv));
@@ -187,8 +200,8 @@ const SettingConstants& constants_of(int hall_number) {
       }
       c.point_group_geometric = t.pg_geometric;
       const IVec3 o = mul(c.cob.rot, t.point);
-      c.invariant_point = fractional({modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]),
-                                      modulo24(o[2] + c.cob.tran[2])});
+      c.invariant_point = fractional(
+          {modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]), modulo24(o[2] + c.cob.tran[2])});
       c.cell = default_cell(h);
       v.push_back(std::move(c));
     }
@@ -210,7 +223,9 @@ const std::vector<Setting>& all_settings() {
   return settings;
 }
 
-int standard_hall_number(int number) { return detail::type_row(number).ref_hall; }
+int standard_hall_number(int number) {
+  return detail::type_row(number).ref_hall;
+}
 
 int find_hall_number(std::string_view spec) {
   const std::string text = collapse(spec);
@@ -220,11 +235,13 @@ int find_hall_number(std::string_view spec) {
     return standard_hall_number(n);
   }
   const NameMaps& m = name_maps();
-  // A Hall symbol first: squashing blanks would read the Hall symbol "P 4 2" (P 4 2 2) as the H-M symbol P4_2.
+  // A Hall symbol first: squashing blanks would read the Hall symbol "P 4 2" (P 4 2 2) as the H-M symbol
+  // P4_2.
   if (auto it = m.hall.find(text); it != m.hall.end()) return it->second;
   const std::string sq = squash(text);
   if (auto it = m.hm.find(sq); it != m.hm.end()) return it->second;
-  if (!sq.empty() && std::islower(static_cast<unsigned char>(sq[0]))) {  // "pnma", "fd-3m": the lattice letter
+  if (!sq.empty() &&
+      std::islower(static_cast<unsigned char>(sq[0]))) {  // "pnma", "fd-3m": the lattice letter
     std::string up = sq;
     up[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(up[0])));
     if (auto it = m.hm.find(up); it != m.hm.end()) return it->second;
@@ -252,18 +269,23 @@ int find_hall_number(std::string_view spec) {
   unknown(spec, "");
 }
 
-std::string geometric_symbol(int hall_number) { return constants_of(hall_number).geometric_symbol; }
+std::string geometric_symbol(int hall_number) {
+  return constants_of(hall_number).geometric_symbol;
+}
 
 std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, const ga::Mat3& basis,
                                      std::size_t max_order) {
   if (generators.size() > 8) throw std::invalid_argument("closure: more than 8 generators");
   ga::EuclideanVersor gens[8];
-  for (std::size_t k = 0; k < generators.size(); ++k) gens[k] = ga::normalized(ga::euclidean_versor(generators[k]));
-  return detail::close_group(std::span<const ga::EuclideanVersor>(gens, generators.size()), basis, ga::inverse(basis),
-                             max_order);
+  for (std::size_t k = 0; k < generators.size(); ++k)
+    gens[k] = ga::normalized(ga::euclidean_versor(generators[k]));
+  return detail::close_group(std::span<const ga::EuclideanVersor>(gens, generators.size()), basis,
+                             ga::inverse(basis), max_order);
 }
 
-SpaceGroup make_space_group(int hall_number) { return make_space_group(hall_number, constants_of(hall_number).cell); }
+SpaceGroup make_space_group(int hall_number) {
+  return make_space_group(hall_number, constants_of(hall_number).cell);
+}
 
 SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   const detail::SettingRow& s = row_of(hall_number);
@@ -278,15 +300,16 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   g.cell = cell;
   g.basis = cell_basis(cell);
 
-  // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written in
-  // the setting once (SettingConstants::vectors), and its invariant point give the versors in the setting's
-  // Cartesian frame directly.
+  // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written
+  // in the setting once (SettingConstants::vectors), and its invariant point give the versors in the
+  // setting's Cartesian frame directly.
   const ga::Mat3 binv = ga::inverse(g.basis);
   g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
   g.invariant_point = k.invariant_point;
   const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
 
-  detail::Uninitialized<ga::EuclideanVersor, 8> versors;  // the words' versors, then the centring translators (<= 3 + 3)
+  detail::Uninitialized<ga::EuclideanVersor, 8>
+      versors;  // the words' versors, then the centring translators (<= 3 + 3)
   std::size_t n = 0;
   try {
     // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
@@ -295,16 +318,19 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
     const double want[3] = {k.want_ab, k.rule.p == 1 ? -ga::dot(v[0], v[2]) : k.want_bc, 0};
     const double have[3] = {ga::dot(v[0], v[1]), ga::dot(v[1], v[2]), ga::dot(v[0], v[2])};
     for (int i = 0; i < 3; ++i)
-      if (std::abs(want[i] - have[i]) > 1e-7) throw std::runtime_error("the characteristic vectors' angles differ");
+      if (std::abs(want[i] - have[i]) > 1e-7)
+        throw std::runtime_error("the characteristic vectors' angles differ");
     for (std::size_t w = 0; w < k.rule.words.size(); ++w)
       versors[n++] = detail::word_versor(k.rule.words[w], v, through, ga::mul(g.basis, k.translations[w]));
     g.centring = k.centring_ops;
     for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(g.basis, c));
     detail::Uninitialized<Op, 8> ops;
-    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv, 192, ops.data());
+    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv,
+                                       192, ops.data());
     g.generators.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
-      g.generators.push_back({k.generator_names[i], ops[i], versors[i]});  // (no emplace: clang 14 lacks P0960)
+      g.generators.push_back(
+          {k.generator_names[i], ops[i], versors[i]});  // (no emplace: clang 14 lacks P0960)
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument("cell '" + std::to_string(cell.a) + " " + std::to_string(cell.b) + " " +
                                 std::to_string(cell.c) + " " + std::to_string(cell.alpha) + " " +

@@ -1,11 +1,11 @@
 #include "sgv/symmetry/symmetry_json.hpp"
 
-#include "sgv/symmetry/wyckoff.hpp"
-
 #include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
+
+#include "sgv/symmetry/wyckoff.hpp"
 
 namespace sgv {
 
@@ -18,8 +18,12 @@ json fraction_json(const Rational& r) {
 
 namespace {
 
-json rvec_json(const RVec3& v) { return json::array({fraction_json(v[0]), fraction_json(v[1]), fraction_json(v[2])}); }
-json ivec_json(const IVec3& v) { return json::array({v[0], v[1], v[2]}); }
+json rvec_json(const RVec3& v) {
+  return json::array({fraction_json(v[0]), fraction_json(v[1]), fraction_json(v[2])});
+}
+json ivec_json(const IVec3& v) {
+  return json::array({v[0], v[1], v[2]});
+}
 
 }  // namespace
 
@@ -139,7 +143,8 @@ std::string wyckoff_text(const SpaceGroup& g) {
   // ITA's layout: the general position first, one centring block of coordinates, four to a line
   for (auto w = positions.rbegin(); w != positions.rend(); ++w) {
     char head[64];
-    std::snprintf(head, sizeof head, "  %4d %s  %-8s", w->multiplicity, w->letter.c_str(), w->site_symmetry.c_str());
+    std::snprintf(head, sizeof head, "  %4d %s  %-8s", w->multiplicity, w->letter.c_str(),
+                  w->site_symmetry.c_str());
     std::vector<std::string> cells;
     std::size_t width = 0;
     for (std::size_t i = 0; i < w->coordinates.size() / blocks; ++i) {
@@ -214,8 +219,9 @@ json point_group_json(const PointGroup& g) {
 }
 
 std::string point_group_text(const PointGroup& g) {
-  std::string s = "point group " + std::to_string(g.number) + " " + g.hm + " (geometric " + g.geometric_symbol + "), " + to_string(g.crystal_system) +
-                  ", order " + std::to_string(g.order) + "\n";
+  std::string s = "point group " + std::to_string(g.number) + " " + g.hm + " (geometric " +
+                  g.geometric_symbol + "), " + to_string(g.crystal_system) + ", order " +
+                  std::to_string(g.order) + "\n";
   for (const auto& o : g.operations) s += "  " + o.op.triplet() + "    " + analyze_op(o.op).ita + "\n";
   return s;
 }
@@ -230,8 +236,9 @@ json plane_group_json(const PlaneGroup& g) {
 }
 
 std::string plane_group_text(const PlaneGroup& g) {
-  std::string s = "plane group " + std::to_string(g.number) + " " + g.hm + " (geometric " + g.geometric_symbol +
-                  "), point group " + g.point_group + ", " + std::to_string(g.operations.size()) + " operations\n";
+  std::string s = "plane group " + std::to_string(g.number) + " " + g.hm + " (geometric " +
+                  g.geometric_symbol + "), point group " + g.point_group + ", " +
+                  std::to_string(g.operations.size()) + " operations\n";
   for (const auto& o : g.operations) {
     std::string t = o.op.wrapped().triplet();
     s += "  " + t.substr(0, t.rfind(',')) + "\n";

@@ -22,7 +22,9 @@ static_assert(std::size(kTypes) == 230);
 static_assert(std::size(kPlane) == 17);
 }  // namespace
 
-std::span<const SettingRow> setting_rows() { return kSettings; }
+std::span<const SettingRow> setting_rows() {
+  return kSettings;
+}
 
 // The table's triplets are written by the tool ("x,y,z", "-y+z,x+z,-x+y+z", "x-1/4,y+1/4,z").
 Op change_of_basis(const SettingRow& row) {
@@ -37,7 +39,9 @@ const TypeRow& type_row(int number) {
     throw std::invalid_argument("space-group number " + std::to_string(number) + " is not in 1-230");
   return kTypes[number - 1];
 }
-std::span<const TypeRow> plane_rows() { return kPlane; }
+std::span<const TypeRow> plane_rows() {
+  return kPlane;
+}
 
 // Seed Table 2: pq: a,b,c; p~q: ab,c; pq~: a,bc; p~q~: ab,bc; (pq)~: abc; p: a,b; p~: ab; 1: a; 1~: none.
 GeneratorRule generator_rule(const std::string& g) {
@@ -60,18 +64,24 @@ GeneratorRule generator_rule(const std::string& g) {
   bool pbar = g.size() > 1 && g[1] == '~';
   std::size_t i = pbar ? 2 : 1;
   if (i == g.size()) {
-    if (r.p == 1) r.words = pbar ? std::vector<std::string>{} : std::vector<std::string>{"a"};
-    else r.words = pbar ? std::vector<std::string>{"ab"} : std::vector<std::string>{"a", "b"};
+    if (r.p == 1)
+      r.words = pbar ? std::vector<std::string>{} : std::vector<std::string>{"a"};
+    else
+      r.words = pbar ? std::vector<std::string>{"ab"} : std::vector<std::string>{"a", "b"};
     return r;
   }
   r.q = digit(i);
   bool qbar = i + 1 < g.size() && g[i + 1] == '~';
   if (i + 1 + (qbar ? 1 : 0) != g.size())
     throw std::invalid_argument("malformed geometric symbol '" + g + "': trailing characters");
-  if (!pbar && !qbar) r.words = {"a", "b", "c"};
-  else if (pbar && !qbar) r.words = {"ab", "c"};
-  else if (!pbar && qbar) r.words = {"a", "bc"};
-  else r.words = {"ab", "bc"};
+  if (!pbar && !qbar)
+    r.words = {"a", "b", "c"};
+  else if (pbar && !qbar)
+    r.words = {"ab", "c"};
+  else if (!pbar && qbar)
+    r.words = {"a", "bc"};
+  else
+    r.words = {"ab", "bc"};
   return r;
 }
 

@@ -3,9 +3,9 @@
 #pragma once
 #include <array>
 #include <new>
-#include <type_traits>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sgv/ga/conformal.hpp"
@@ -34,19 +34,19 @@ struct VecRow {
 };
 
 struct TypeRow {
-  int number;        // space-group type (or the plane group's space-group type)
-  int ref_hall;      // the Hall number the row is expressed in
+  int number;                // space-group type (or the plane group's space-group type)
+  int ref_hall;              // the Hall number the row is expressed in
   const char* pg_geometric;  // point-group geometric symbol, e.g. "43", "4~2", "(42)~"
-  VecRow vec[3];     // characteristic vectors a, b, c
-  int point[3];      // invariant point (1/24, fractional): the characteristic planes pass through it
-  int trans[3][3];   // translator of each generator (1/24, fractional), generator-rule order
+  VecRow vec[3];             // characteristic vectors a, b, c
+  int point[3];              // invariant point (1/24, fractional): the characteristic planes pass through it
+  int trans[3][3];           // translator of each generator (1/24, fractional), generator-rule order
 };
 
 std::span<const SettingRow> setting_rows();  // 530, index = hall_number - 1
 // The row's change of basis x_set = Q x_ref + q (Q integer, det 1 or 3: rhombohedral axes), q in 1/24.
 Op change_of_basis(const SettingRow& row);
-const TypeRow& type_row(int number);         // 1..230
-std::span<const TypeRow> plane_rows();       // 17
+const TypeRow& type_row(int number);    // 1..230
+std::span<const TypeRow> plane_rows();  // 17
 
 // The generator rule of a geometric symbol (seed Table 2, reference/geometric-symbols.md): words over
 // {a,b,c}, "ab" = reflect in a, then in b. Also returns p and q (q = 2 for one-digit symbols).
@@ -59,9 +59,9 @@ GeneratorRule generator_rule(const std::string& geometric);  // throws std::inva
 ga::Mat3 to_mat3(const IMat3& m);  // an integer matrix as doubles (linear algebra: sgv/ga/linalg.hpp)
 
 // Room for up to N values of T, left unwritten: T's member initialisers would otherwise write all N (the hot
-// path uses a few of 8, or of 48). T is an implicit-lifetime type (trivially copyable and destructible), so its
-// objects come into being in the bytes as they are written (C++20 implicit object creation, P0593); each is
-// written before it is read.
+// path uses a few of 8, or of 48). T is an implicit-lifetime type (trivially copyable and destructible), so
+// its objects come into being in the bytes as they are written (C++20 implicit object creation, P0593); each
+// is written before it is read.
 template <class T, std::size_t N>
 struct Uninitialized {
   static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
@@ -84,8 +84,8 @@ struct CharacteristicRows {
 std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, const ga::Mat3& basis,
                                                const ga::Mat3& basis_inv);
 
-// Versor of a generator word through the Cartesian point `through`, followed by the translator `t` (Cartesian):
-// a motor for a word of even length, a flector for an odd one (unit vectors, so unit A ~A).
+// Versor of a generator word through the Cartesian point `through`, followed by the translator `t`
+// (Cartesian): a motor for a word of even length, a flector for an odd one (unit vectors, so unit A ~A).
 ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
                                 const ga::Vec3& through, const ga::Vec3& t);
 
@@ -102,7 +102,8 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
                                    const ga::Mat3& basis_inv, std::size_t max_order = 192,
                                    Op* generator_ops = nullptr);
 
-// A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with Q.
+// A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with
+// Q.
 std::string vector_text(const VecRow& v, const IMat3& q);
 
 // "(0,1/4,1/4)" from 1/24 units.

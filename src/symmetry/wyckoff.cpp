@@ -1,16 +1,15 @@
 // Wyckoff positions from the exact operations (see sgv/symmetry/wyckoff.hpp and docs/wyckoff.md).
 //
-// A point's site-symmetry group is its stabiliser; the set of points a site-symmetry group S fixes is an affine
-// subspace ("flat"), and a Wyckoff position is a G-orbit of such flats (ITA 1.4.4.2: points whose site-symmetry
-// groups are conjugate in G). Every flat is found among
-//   - the fixed flats of single operations (W, w + t): planes of mirrors, lines of rotations, points of -1, -3,
+// A point's site-symmetry group is its stabiliser; the set of points a site-symmetry group S fixes is an
+// affine subspace ("flat"), and a Wyckoff position is a G-orbit of such flats (ITA 1.4.4.2: points whose
+// site-symmetry groups are conjugate in G). Every flat is found among
+//   - the fixed flats of single operations (W, w + t): planes of mirrors, lines of rotations, points of -1,
+//   -3,
 //     -4, -6; every such flat is the fixed set of its own stabiliser;
 //   - points of a rotation line fixed by a further operation (site groups 222, 32, 422, 622, 23, 432, ...);
 //   - the whole space (the general position).
 // Flats are compared modulo the lattice by an exact key.
 #include "sgv/symmetry/wyckoff.hpp"
-
-#include "sgv/symmetry/element.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +19,8 @@
 #include <numeric>
 #include <set>
 #include <stdexcept>
+
+#include "sgv/symmetry/element.hpp"
 
 namespace sgv {
 
@@ -62,7 +63,9 @@ IVec3 cross(const IVec3& a, const IVec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-bool is_zero(const IVec3& v) { return v[0] == 0 && v[1] == 0 && v[2] == 0; }
+bool is_zero(const IVec3& v) {
+  return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
 
 // Divided by the gcd of its components, first non-zero component positive.
 IVec3 primitive(IVec3 v) {
@@ -74,7 +77,9 @@ IVec3 primitive(IVec3 v) {
   return v;
 }
 
-Rational dot(const IVec3& r, const RVec3& p) { return r[0] * p[0] + r[1] * p[1] + r[2] * p[2]; }
+Rational dot(const IVec3& r, const RVec3& p) {
+  return r[0] * p[0] + r[1] * p[1] + r[2] * p[2];
+}
 
 RVec3 apply(const Op& g, const RVec3& p) {
   RVec3 r;
@@ -89,7 +94,8 @@ std::vector<IVec3> hermite_rows(std::vector<IVec3> rows) {
     for (;;) {  // Euclid on column `col` over rows r..end
       std::size_t best = rows.size();
       for (std::size_t i = r; i < rows.size(); ++i)
-        if (rows[i][col] != 0 && (best == rows.size() || std::abs(rows[i][col]) < std::abs(rows[best][col]))) best = i;
+        if (rows[i][col] != 0 && (best == rows.size() || std::abs(rows[i][col]) < std::abs(rows[best][col])))
+          best = i;
       if (best == rows.size()) break;
       std::swap(rows[r], rows[best]);
       bool done = true;
@@ -199,8 +205,8 @@ std::vector<Op> stabiliser(const Flat& f, const std::vector<Op>& ops) {
 }
 
 // The fixed flats of (W, w + t) for all lattice vectors t, one per class modulo the lattice among those
-// meeting the unit cube (which is all of them): with M = I - W the fixed points solve M x = w + t, and for x in
-// [0,1]^3 each t_i lies between the sums of the negative and of the positive entries of row i of M.
+// meeting the unit cube (which is all of them): with M = I - W the fixed points solve M x = w + t, and for x
+// in [0,1]^3 each t_i lies between the sums of the negative and of the positive entries of row i of M.
 void fixed_flats(const Op& g, std::vector<Flat>& out) {
   if (g.rot == kIdentity) return;
   int n = g.rotation_order();
@@ -274,7 +280,8 @@ void points_on_line(const Flat& f, const std::vector<Op>& ops, std::vector<Flat>
 // The symmetry directions of the lattice, in sets, in the order of the Hermann-Mauguin symbol.
 std::vector<std::vector<IVec3>> symmetry_directions(const Setting& st, const std::vector<Op>& ops) {
   switch (crystal_system_of(st.number)) {
-    case CrystalSystem::Triclinic: return {};
+    case CrystalSystem::Triclinic:
+      return {};
     case CrystalSystem::Monoclinic:
       for (const Op& o : ops) {
         if (o.rot == kIdentity) continue;
@@ -292,8 +299,10 @@ std::vector<std::vector<IVec3>> symmetry_directions(const Setting& st, const std
         }
       }
       return {};
-    case CrystalSystem::Orthorhombic: return {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
-    case CrystalSystem::Tetragonal: return {{{0, 0, 1}}, {{1, 0, 0}, {0, 1, 0}}, {{1, -1, 0}, {1, 1, 0}}};
+    case CrystalSystem::Orthorhombic:
+      return {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+    case CrystalSystem::Tetragonal:
+      return {{{0, 0, 1}}, {{1, 0, 0}, {0, 1, 0}}, {{1, -1, 0}, {1, 1, 0}}};
     case CrystalSystem::Trigonal:
     case CrystalSystem::Hexagonal:
       if (st.hm[0] == 'R') {
@@ -309,7 +318,9 @@ std::vector<std::vector<IVec3>> symmetry_directions(const Setting& st, const std
   return {};
 }
 
-bool parallel(const IVec3& a, const IVec3& b) { return is_zero(cross(a, b)); }
+bool parallel(const IVec3& a, const IVec3& b) {
+  return is_zero(cross(a, b));
+}
 
 // The symbol of the site group's operations along one direction d: rotations about d, rotoinversions about d,
 // a mirror perpendicular to d (-W a 2-fold about d). "" when there are none.
@@ -324,10 +335,14 @@ std::string direction_symbol(const std::vector<IMat3>& site, const IVec3& d) {
         for (int& c : r) c = -c;
     if (w == kIdentity || mat_vec(w, d) != d) continue;  // -W (or W) must be a rotation about d
     int order = Op{w, {}}.rotation_order();
-    if (proper) n = std::max(n, order);
-    else if (order == 2) mirror = true;
-    else if (order == 3) inv3 = true;  // -3
-    else if (order == 4) inv4 = true;  // -4 (-6 = 3 with a perpendicular mirror)
+    if (proper)
+      n = std::max(n, order);
+    else if (order == 2)
+      mirror = true;
+    else if (order == 3)
+      inv3 = true;  // -3
+    else if (order == 4)
+      inv4 = true;  // -4 (-6 = 3 with a perpendicular mirror)
   }
   if (n > 1 && mirror) return n == 3 ? "-6" : std::to_string(n) + "/m";
   if (inv3) return "-3";
@@ -336,7 +351,8 @@ std::string direction_symbol(const std::vector<IMat3>& site, const IVec3& d) {
   return mirror ? "m" : "";
 }
 
-std::string site_symbol(const Setting& st, const std::vector<std::vector<IVec3>>& sets, const std::vector<Op>& site) {
+std::string site_symbol(const Setting& st, const std::vector<std::vector<IVec3>>& sets,
+                        const std::vector<Op>& site) {
   std::vector<IMat3> w;
   bool inversion = false;
   for (const Op& o : site) {
@@ -454,8 +470,10 @@ std::string coordinate_text(const Op& map) {
     for (int j = 0; j < 3; ++j) {
       int c = map.rot[i][j];
       if (c == 0) continue;
-      if (c < 0) s += '-';
-      else if (!s.empty()) s += '+';
+      if (c < 0)
+        s += '-';
+      else if (!s.empty())
+        s += '+';
       if (c != 1 && c != -1) s += std::to_string(std::abs(c));
       s += "xyz"[j];
     }
@@ -496,9 +514,11 @@ std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vecto
     FlatKey key = key_of(f);
     std::size_t k = 0;
     while (k < derived.size() && !derived[k].orbit.count(key)) ++k;
-    std::string name = "Wyckoff position " + std::string(1, row->letter) + " of Hall " + std::to_string(hall_number);
+    std::string name =
+        "Wyckoff position " + std::string(1, row->letter) + " of Hall " + std::to_string(hall_number);
     if (k == derived.size() || used[k])
-      throw std::logic_error(name + ": ITA's representative " + coordinate_text(rep) + " matches no derived position");
+      throw std::logic_error(name + ": ITA's representative " + coordinate_text(rep) +
+                             " matches no derived position");
     used[k] = true;
     WyckoffPosition wp;
     wp.letter = std::string(1, row->letter);
@@ -531,7 +551,8 @@ std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vecto
   for (std::size_t k = 0; k < derived.size(); ++k)
     if (!used[k])
       throw std::logic_error("Hall " + std::to_string(hall_number) + ": the derived position " +
-                             format_rvec(derived[k].flat.p) + " (" + std::to_string(derived[k].flat.dim) + " parameters)" + " has no letter in ITA's table");
+                             format_rvec(derived[k].flat.p) + " (" + std::to_string(derived[k].flat.dim) +
+                             " parameters)" + " has no letter in ITA's table");
   return out;
 }
 
@@ -541,15 +562,17 @@ std::vector<WyckoffPosition> wyckoff_positions(const SpaceGroup& g) {
   return wyckoff_positions(g.setting.hall_number, ops);
 }
 
-const WyckoffPosition& wyckoff_position_of(const std::vector<WyckoffPosition>& positions, const std::vector<Op>& ops,
-                                           const std::array<double, 3>& fract, double tol) {
+const WyckoffPosition& wyckoff_position_of(const std::vector<WyckoffPosition>& positions,
+                                           const std::vector<Op>& ops, const std::array<double, 3>& fract,
+                                           double tol) {
   auto near_integer = [tol](double v) { return std::abs(v - std::round(v)) <= tol; };
   for (const WyckoffPosition& wp : positions) {
     const Op& rep = wp.coordinates.front();
     for (const Op& g : ops) {
       std::array<double, 3> y{};
       for (int i = 0; i < 3; ++i)
-        y[i] = g.rot[i][0] * fract[0] + g.rot[i][1] * fract[1] + g.rot[i][2] * fract[2] + g.tran[i] / double(kDen);
+        y[i] = g.rot[i][0] * fract[0] + g.rot[i][1] * fract[1] + g.rot[i][2] * fract[2] +
+               g.tran[i] / double(kDen);
       // The parameters from the rows in which one parameter stands alone (every ITA representative has one).
       std::array<double, 3> u{};
       for (int j = 0; j < 3; ++j)
@@ -562,7 +585,8 @@ const WyckoffPosition& wyckoff_position_of(const std::vector<WyckoffPosition>& p
         }
       bool on = true;
       for (int i = 0; i < 3 && on; ++i) {
-        double v = rep.rot[i][0] * u[0] + rep.rot[i][1] * u[1] + rep.rot[i][2] * u[2] + rep.tran[i] / double(kDen);
+        double v =
+            rep.rot[i][0] * u[0] + rep.rot[i][1] * u[1] + rep.rot[i][2] * u[2] + rep.tran[i] / double(kDen);
         on = near_integer(v - y[i]);
       }
       if (on) return wp;

@@ -1,8 +1,8 @@
 // Bad input never crashes or corrupts. Every row runs the command line (sgv::cli::run in process,
-// tests/cli/cli_support.hpp; process_test.cpp checks that the binary behaves the same) twice: once with no file at
-// the destination (none may appear, nor any other file in the directory) and once with a file of known content
-// there (it must stay byte for byte the same). Each run must fail with a short one-line reason on stderr: no stack
-// dump, no "terminate called", no CLI11 help text.
+// tests/cli/cli_support.hpp; process_test.cpp checks that the binary behaves the same) twice: once with no
+// file at the destination (none may appear, nor any other file in the directory) and once with a file of
+// known content there (it must stay byte for byte the same). Each run must fail with a short one-line reason
+// on stderr: no stack dump, no "terminate called", no CLI11 help text.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,8 +40,8 @@ void expect_short_reason(const SgvRun& r, const std::string& what) {
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << what << ": not one line:\n" << r.err;
   EXPECT_LT(r.err.size(), 600u) << what << ": reason too long:\n" << r.err.substr(0, 600);
   EXPECT_EQ(r.err.rfind("sgv: ", 0), 0u) << what << ": " << r.err;
-  for (const char* bad : {"terminate called", "what():", "Sanitizer", "runtime error", "Stack", "#0 ", "Options:",
-                          "Usage:", "Segmentation", "Aborted"})
+  for (const char* bad : {"terminate called", "what():", "Sanitizer", "runtime error", "Stack", "#0 ",
+                          "Options:", "Usage:", "Segmentation", "Aborted"})
     EXPECT_EQ(r.err.find(bad), std::string::npos) << what << ": '" << bad << "' in\n" << r.err;
 }
 
@@ -129,11 +129,12 @@ TEST(BadInput, GroupsSymbolsAndOptions) {
 }
 
 // A small valid CIF (rock salt in P m -3 m, with a primitive cell) whose fields the bad rows replace.
-std::string cif(const std::string& a = "5.64", const std::string& atoms_loop = "", const std::string& extra = "",
-                bool with_cell = true, bool with_atoms = true) {
+std::string cif(const std::string& a = "5.64", const std::string& atoms_loop = "",
+                const std::string& extra = "", bool with_cell = true, bool with_atoms = true) {
   std::string s = "data_test\n";
   if (with_cell)
-    s += "_cell_length_a " + a + "\n_cell_length_b 5.64\n_cell_length_c 5.64\n"
+    s += "_cell_length_a " + a +
+         "\n_cell_length_b 5.64\n_cell_length_c 5.64\n"
          "_cell_angle_alpha 90\n_cell_angle_beta 90\n_cell_angle_gamma 90\n";
   s += "_symmetry_space_group_name_H-M 'P m -3 m'\n" + extra;
   if (with_atoms)
@@ -144,7 +145,8 @@ std::string cif(const std::string& a = "5.64", const std::string& atoms_loop = "
 }
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size()) s.replace(p, from.size(), to);
+  for (size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size())
+    s.replace(p, from.size(), to);
   return s;
 }
 
@@ -152,7 +154,8 @@ TEST(BadInput, TheValidTemplateCifExports) {
   // The rows below are bad only by what they change.
   Scratch s("sgv-badinput");
   spit(s.dir / "good.cif", cif());
-  SgvRun r = run_sgv("export --cif '" + (s.dir / "good.cif").string() + "' -o '" + (s.dir / "good.glb").string() + "'");
+  SgvRun r = run_sgv("export --cif '" + (s.dir / "good.cif").string() + "' -o '" +
+                     (s.dir / "good.glb").string() + "'");
   EXPECT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp(s.dir / "good.glb").substr(0, 4), "glTF");
@@ -194,12 +197,17 @@ TEST(BadInput, Cifs) {
       {"infinite coordinate", cif("5.64", "Na1 Na inf 0 0\n"), ""},
       {"unknown element", cif("5.64", "Xq1 Xq 0 0 0\n"), "Xq"},
       {"angle 180", replace_all(cif(), "_cell_angle_alpha 90", "_cell_angle_alpha 180"), "180"},
-      {"angles that give no cell", replace_all(replace_all(replace_all(cif(), "alpha 90", "alpha 120"), "beta 90", "beta 120"), "gamma 90", "gamma 120"), "no cell"},
+      {"angles that give no cell",
+       replace_all(replace_all(replace_all(cif(), "alpha 90", "alpha 120"), "beta 90", "beta 120"),
+                   "gamma 90", "gamma 120"),
+       "no cell"},
       {"duplicate tag", cif("5.64", "", "_cell_angle_alpha 90\n"), "duplicate"},
-      {"missing coordinate column", "data_t\n_cell_length_a 5\n_cell_length_b 5\n_cell_length_c 5\n"
-                                    "_cell_angle_alpha 90\n_cell_angle_beta 90\n_cell_angle_gamma 90\n"
-                                    "_symmetry_space_group_name_H-M 'P 1'\nloop_\n_atom_site_label\n"
-                                    "_atom_site_fract_x\n_atom_site_fract_y\nNa1 0 0\n", ""},
+      {"missing coordinate column",
+       "data_t\n_cell_length_a 5\n_cell_length_b 5\n_cell_length_c 5\n"
+       "_cell_angle_alpha 90\n_cell_angle_beta 90\n_cell_angle_gamma 90\n"
+       "_symmetry_space_group_name_H-M 'P 1'\nloop_\n_atom_site_label\n"
+       "_atom_site_fract_x\n_atom_site_fract_y\nNa1 0 0\n",
+       ""},
       {"no data block", "_cell_length_a 5\n", ""},
       {"unknown symmetry", replace_all(cif(), "P m -3 m", "Q q q q"), ""},
       {"bad operation", cif("5.64", "", "loop_\n_symmetry_equiv_pos_as_xyz\nx,y,z\nx+y+q,1/0,z\n"), ""},
@@ -214,17 +222,20 @@ TEST(BadInput, Cifs) {
   for (size_t i = 0; i < bad.size(); ++i) {
     fs::path f = cifs / ("bad" + std::to_string(i) + ".cif");
     spit(f, bad[i].text);
-    check_case({"CIF " + bad[i].name, "export --cif '" + f.string() + "' -o {out}", "out.glb", bad[i].needle}, outdir);
+    check_case({"CIF " + bad[i].name, "export --cif '" + f.string() + "' -o {out}", "out.glb", bad[i].needle},
+               outdir);
     if (bad[i].text.size() < 100000)  // (the 10 MB rows take seconds each)
-      check_case({"info of CIF " + bad[i].name, "info --cif '" + f.string() + "'", "out.glb", bad[i].needle}, outdir);
+      check_case({"info of CIF " + bad[i].name, "info --cif '" + f.string() + "'", "out.glb", bad[i].needle},
+                 outdir);
   }
-  check_case({"CIF that does not exist", "export --cif '" + (cifs / "absent.cif").string() + "' -o {out}", "out.glb",
-              "absent.cif"},
+  check_case({"CIF that does not exist", "export --cif '" + (cifs / "absent.cif").string() + "' -o {out}",
+              "out.glb", "absent.cif"},
              outdir);
   check_case({"CIF that is a directory", "export --cif '" + cifs.string() + "' -o {out}"}, outdir);
 }
 
-// A name that contradicts the operation loop is not fatal: a warning, and the loop wins (the file is written).
+// A name that contradicts the operation loop is not fatal: a warning, and the loop wins (the file is
+// written).
 TEST(BadInput, ContradictorySymmetryWarnsAndTheLoopWins) {
   Scratch s("sgv-badinput");
   fs::path f = s.dir / "contradiction.cif";

@@ -1,13 +1,11 @@
 // `sgv info --cif`: JSON atoms for every shared CIF, and bad input (in process; non-zero exit, one line
 // on stderr).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -18,8 +16,8 @@ namespace {
 
 using sgv::cli_test::run_sgv;
 using sgv::cli_test::SgvRun;
-using sgv::cli_test::slurp;
 using sgv::cli_test::shell_quote;
+using sgv::cli_test::slurp;
 
 class CifCli : public ::testing::Test {
  protected:
@@ -37,17 +35,26 @@ class CifCli : public ::testing::Test {
   std::string dir;
 };
 
-std::string cif(const std::string& f) { return std::string(SGV_TEST_DATA) + "/cifs/" + f; }
+std::string cif(const std::string& f) {
+  return std::string(SGV_TEST_DATA) + "/cifs/" + f;
+}
 
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
-// Atoms per cell: the ITA Wyckoff multiplicities of each file's sites (see tests/structure/cif_files_test.cpp).
+// Atoms per cell: the ITA Wyckoff multiplicities of each file's sites (see
+// tests/structure/cif_files_test.cpp).
 TEST_F(CifCli, JsonAtomsForEverySharedFile) {
   const std::vector<std::tuple<const char*, int, size_t>> files = {
-      {"NaCl_halite_COD1000041.cif", 225, 8},          {"diamond_COD9008564.cif", 227, 8},
-      {"alpha-quartz_P3121_COD1526860.cif", 152, 9},   {"barite_COD1000037.cif", 62, 24},
-      {"barringerite_Fe2P_COD1011335.cif", 189, 11},   {"corundum_COD9000779.cif", 167, 30},
-      {"graphite-2H_COD1200017.cif", 186, 4},          {"moissanite-3C_SiC_COD1011031.cif", 216, 8},
+      {"NaCl_halite_COD1000041.cif", 225, 8},
+      {"diamond_COD9008564.cif", 227, 8},
+      {"alpha-quartz_P3121_COD1526860.cif", 152, 9},
+      {"barite_COD1000037.cif", 62, 24},
+      {"barringerite_Fe2P_COD1011335.cif", 189, 11},
+      {"corundum_COD9000779.cif", 167, 30},
+      {"graphite-2H_COD1200017.cif", 186, 4},
+      {"moissanite-3C_SiC_COD1011031.cif", 216, 8},
       {"spinel_MgAl2O4_origin2_COD9002741.cif", 227, 80}};
   for (const auto& [f, number, atoms] : files) {
     SgvRun r = run_sgv("info --cif " + shell_quote(cif(f)) + " --json");
@@ -77,7 +84,8 @@ TEST_F(CifCli, BadInputFailsWithOneLine) {
       {write("trunc.cif", nacl.substr(0, nacl.size() / 2)), "no atoms"},
       {write("noatoms.cif", nacl.substr(0, nacl.find("loop_\n_atom_site_label"))), "no atoms"},
       {write("neg.cif", std::string(nacl).replace(nacl.find("5.62"), 4, "-1")), "is not positive"},
-      {write("unknown.cif", std::string(nacl).replace(nacl.find("Cl1 Cl1-"), 8, "Qq1 Qq1-")), "unknown element"},
+      {write("unknown.cif", std::string(nacl).replace(nacl.find("Cl1 Cl1-"), 8, "Qq1 Qq1-")),
+       "unknown element"},
       {dir + "/missing.cif", "cannot open"},
   };
   for (const auto& [path, part] : bad) {
@@ -107,7 +115,9 @@ TEST_F(CifCli, BlockOption) {
   std::string text = slurp(cif("diamond_COD9008564.cif")) + slurp(cif("NaCl_halite_COD1000041.cif"));
   std::string p = write("two.cif", text);
   EXPECT_EQ(nlohmann::json::parse(run_sgv("info --cif " + shell_quote(p) + " --json").out)["number"], 227);
-  EXPECT_EQ(nlohmann::json::parse(run_sgv("info --cif " + shell_quote(p) + " --block 1000041 --json").out)["number"], 225);
+  EXPECT_EQ(nlohmann::json::parse(
+                run_sgv("info --cif " + shell_quote(p) + " --block 1000041 --json").out)["number"],
+            225);
   SgvRun r = run_sgv("info --cif " + shell_quote(p) + " --block nope");
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(lines(r.err), 1) << r.err;

@@ -1,7 +1,8 @@
-// The CLI tests run the command line as a user would: files in and out, a scratch directory, one run with its exit
-// status and its captured stdout and stderr. run_sgv calls sgv::cli::run in this process (src/cli/run.hpp, the
-// function main() calls) with string streams; run_sgv_process runs the real binary (SGV_BINARY) through the shell,
-// for what only a process shows: exit statuses, signals, what reaches the file descriptors.
+// The CLI tests run the command line as a user would: files in and out, a scratch directory, one run with its
+// exit status and its captured stdout and stderr. run_sgv calls sgv::cli::run in this process
+// (src/cli/run.hpp, the function main() calls) with string streams; run_sgv_process runs the real binary
+// (SGV_BINARY) through the shell, for what only a process shows: exit statuses, signals, what reaches the
+// file descriptors.
 #pragma once
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -26,7 +27,9 @@ inline std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-inline void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+inline void spit(const fs::path& p, const std::string& s) {
+  std::ofstream(p, std::ios::binary) << s;
+}
 
 // One shell word: 'text' with every ' written as '\''.
 inline std::string shell_quote(const std::string& s) {
@@ -57,7 +60,9 @@ inline std::vector<std::string> shell_words(const std::string& text) {
       for (++i;; ++i) {
         if (i >= text.size()) throw std::invalid_argument("unterminated \" in " + text);
         if (text[i] == '"') break;
-        if (text[i] == '\\' && i + 1 < text.size() && std::string("\"\\$`").find(text[i + 1]) != std::string::npos) ++i;
+        if (text[i] == '\\' && i + 1 < text.size() &&
+            std::string("\"\\$`").find(text[i + 1]) != std::string::npos)
+          ++i;
         w += text[i];
       }
     } else if (c == '\\' && i + 1 < text.size()) {
@@ -107,10 +112,12 @@ inline SgvRun run_sgv_argv(const std::vector<std::string>& args) {
 }
 
 // sgv ARGS in this process, ARGS as shell text (split by shell_words).
-inline SgvRun run_sgv(const std::string& args) { return run_sgv_argv(shell_words(args)); }
+inline SgvRun run_sgv(const std::string& args) {
+  return run_sgv_argv(shell_words(args));
+}
 
-// SGV_BINARY ARGS through the shell (ARGS is shell text), stdin from /dev/null; stdout and stderr go through files
-// in a scratch directory of their own, so that nothing appears in the directories a test lists.
+// SGV_BINARY ARGS through the shell (ARGS is shell text), stdin from /dev/null; stdout and stderr go through
+// files in a scratch directory of their own, so that nothing appears in the directories a test lists.
 inline SgvRun run_sgv_process(const std::string& args) {
   Scratch capture("sgv-run");
   const fs::path out = capture.dir / "stdout", err = capture.dir / "stderr";

@@ -61,7 +61,8 @@ std::uint32_t u32(const std::string& s, size_t at) {
   if (b.size() < 20) return ::testing::AssertionFailure() << "only " << b.size() << " bytes";
   if (b.compare(0, 4, "glTF") != 0) return ::testing::AssertionFailure() << "no glTF magic";
   if (u32(b, 4) != 2) return ::testing::AssertionFailure() << "version " << u32(b, 4);
-  if (u32(b, 8) != b.size()) return ::testing::AssertionFailure() << "header length " << u32(b, 8) << " != " << b.size();
+  if (u32(b, 8) != b.size())
+    return ::testing::AssertionFailure() << "header length " << u32(b, 8) << " != " << b.size();
   size_t at = 12;
   int chunks = 0;
   while (at < b.size()) {
@@ -70,7 +71,8 @@ std::uint32_t u32(const std::string& s, size_t at) {
     if (at + 8 + len > b.size()) return ::testing::AssertionFailure() << "chunk past the end at " << at;
     if (chunks == 0) {
       if (type != 0x4E4F534Au) return ::testing::AssertionFailure() << "first chunk is not JSON";
-      if (!nlohmann::json::accept(b.substr(at + 8, len))) return ::testing::AssertionFailure() << "JSON does not parse";
+      if (!nlohmann::json::accept(b.substr(at + 8, len)))
+        return ::testing::AssertionFailure() << "JSON does not parse";
     }
     at += 8 + len;
     ++chunks;
@@ -85,8 +87,10 @@ TEST(ExportDeterminism, SameInputSameBytes) {
     std::string ext;
     std::vector<std::string> files;  // what an export to out<ext> writes
   };
-  const std::vector<Format> formats = {{".glb", {"out.glb"}},   {".gltf", {"out.gltf", "out.bin"}},
-                                       {".usda", {"out.usda"}}, {".usdz", {"out.usdz"}},
+  const std::vector<Format> formats = {{".glb", {"out.glb"}},
+                                       {".gltf", {"out.gltf", "out.bin"}},
+                                       {".usda", {"out.usda"}},
+                                       {".usdz", {"out.usdz"}},
                                        {".html", {"out.html"}}};
   const std::vector<std::vector<std::string>> inputs = {
       {"Fd-3m"},
@@ -121,8 +125,8 @@ TEST(ExportDeterminism, SameInputSameBytes) {
     }
 }
 
-// SIGKILL an export of a large supercell after a range of delays: the destination is either absent or a complete
-// GLB, and nothing but a stale ".out.glb.sgv-tmp-*" may be left in the directory.
+// SIGKILL an export of a large supercell after a range of delays: the destination is either absent or a
+// complete GLB, and nothing but a stale ".out.glb.sgv-tmp-*" may be left in the directory.
 TEST(ExportAtomic, KilledExportLeavesNoFileOrACompleteOne) {
   Scratch s("sgv-atomic");
   const std::vector<std::string> args_base{"export", "Fd-3m", "--cells", "2"};  // ~5 MB, about a second

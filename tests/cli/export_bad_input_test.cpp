@@ -1,5 +1,5 @@
-// `sgv export` refuses bad input before any work: one-line reason on stderr, non-zero exit, no file left behind,
-// an existing file untouched.
+// `sgv export` refuses bad input before any work: one-line reason on stderr, non-zero exit, no file left
+// behind, an existing file untouched.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 using sgv::cli_test::SgvRun;
 
-SgvRun run(const std::string& args) { return sgv::cli_test::run_sgv("export " + args); }
+SgvRun run(const std::string& args) {
+  return sgv::cli_test::run_sgv("export " + args);
+}
 
 fs::path fresh_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("sgv_export_" + name + "_" + std::to_string(::getpid()));
@@ -77,7 +79,8 @@ TEST(ExportBadInput, CellsZeroNegativeTooLargeAndUnknownLayer) {
 TEST(ExportBadInput, MissingOrUnwritableDirectory) {
   fs::path d = fresh_dir("dir");
   expect_one_line_refusal(run("227 -o " + (d / "no" / "such" / "out.glb").string()), "does not exist");
-  // A parent that is a file, not a directory (permission bits cannot be tested here: the tests may run as root).
+  // A parent that is a file, not a directory (permission bits cannot be tested here: the tests may run as
+  // root).
   fs::path file = d / "plain";
   std::ofstream(file) << "x";
   expect_one_line_refusal(run("227 -o " + (file / "out.glb").string()), "does not exist");
@@ -101,8 +104,9 @@ TEST(ExportBadInput, ExistingGlbUntouchedOnBadGroup) {
 // The good path writes a GLB whose JSON chunk carries the contract (magic "glTF", 192 animations for Fd-3m).
 TEST(Export, GroupPointGroupPlaneGroupWriteFiles) {
   fs::path d = fresh_dir("good");
-  for (const std::string& args : {std::string("227"), std::string("--point-group m-3m"), std::string("--plane-group 11"),
-                                  std::string("--hall 1 --cells 2,1,1 --layers cell,motif")}) {
+  for (const std::string& args :
+       {std::string("227"), std::string("--point-group m-3m"), std::string("--plane-group 11"),
+        std::string("--hall 1 --cells 2,1,1 --layers cell,motif")}) {
     fs::path f = d / "out.glb";
     auto r = run(args + " -o " + f.string());
     EXPECT_EQ(r.status, 0) << args << ": " << r.err;
@@ -121,10 +125,11 @@ TEST(Export, GroupPointGroupPlaneGroupWriteFiles) {
 // (ITA: point-group classes 1..32 in Table 3.2.1.2 order, -42m/-4m2 = 14, m-3m = 32; plane groups 1..17).
 TEST(Export, KindAndNumberInTheMetadata) {
   fs::path d = fresh_dir("kind");
-  for (auto [args, kind, number] : {std::tuple{"227", "space group", 227}, std::tuple{"--point-group m-3m", "point group", 32},
-                                    std::tuple{"--point-group -4m2", "point group", 14},
-                                    std::tuple{"--point-group 312", "point group", 18},
-                                    std::tuple{"--plane-group 11", "plane group", 11}}) {
+  for (auto [args, kind, number] :
+       {std::tuple{"227", "space group", 227}, std::tuple{"--point-group m-3m", "point group", 32},
+        std::tuple{"--point-group -4m2", "point group", 14},
+        std::tuple{"--point-group 312", "point group", 18},
+        std::tuple{"--plane-group 11", "plane group", 11}}) {
     fs::path f = d / "out.gltf";
     auto r = run(std::string(args) + " --layers cell -o " + f.string());
     ASSERT_EQ(r.status, 0) << args << ": " << r.err;

@@ -1,7 +1,6 @@
 // `sgv export --cif`: the structure stage lays the atoms out in the drawn cells and finds the bonds; the file
 // shows them. Expected counts come from the crystal structures, not from sgv's output.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
@@ -21,8 +20,8 @@ namespace fs = std::filesystem;
 
 nlohmann::json export_cif(const std::string& cif, const std::string& extra = "") {
   fs::path out = fs::temp_directory_path() / ("sgv_export_cif_" + std::to_string(::getpid()) + ".glb");
-  const std::string args = "export --cif " + std::string(SGV_TEST_DATA) + "/cifs/" + cif + " " + extra + " -o " +
-                           out.string();
+  const std::string args =
+      "export --cif " + std::string(SGV_TEST_DATA) + "/cifs/" + cif + " " + extra + " -o " + out.string();
   const sgv::cli_test::SgvRun r = sgv::cli_test::run_sgv(args);
   EXPECT_EQ(r.status, 0) << args << ": " << r.err;
   std::ifstream f(out, std::ios::binary);

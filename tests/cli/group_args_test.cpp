@@ -1,8 +1,9 @@
-// `sgv info` and `sgv export` take the same group arguments (src/cli/group_args.cpp): each good argument of a table
-// names the same group in both (expected values from spglib's database and ITA's numbering, not from sgv), each bad
-// one is refused by both with the same one-line reason and the same non-zero exit, and export then writes no file.
-// Every Hall symbol of the 530 settings, spelled as spglib spells it, is accepted as the positional argument of
-// both commands without "--" (the centrosymmetric ones begin with '-') and names its own setting.
+// `sgv info` and `sgv export` take the same group arguments (src/cli/group_args.cpp): each good argument of a
+// table names the same group in both (expected values from spglib's database and ITA's numbering, not from
+// sgv), each bad one is refused by both with the same one-line reason and the same non-zero exit, and export
+// then writes no file. Every Hall symbol of the 530 settings, spelled as spglib spells it, is accepted as the
+// positional argument of both commands without "--" (the centrosymmetric ones begin with '-') and names its
+// own setting.
 #include <gtest/gtest.h>
 #include <spglib.h>
 
@@ -33,8 +34,8 @@ std::string shown(const Args& a) {
   return s;
 }
 
-// spglib's Hall number of a Hall symbol (its own spelling): the first setting with it (three pairs of settings of
-// C c c e share theirs, with the same operations: tests/symmetry/group_spec_test.cpp).
+// spglib's Hall number of a Hall symbol (its own spelling): the first setting with it (three pairs of
+// settings of C c c e share theirs, with the same operations: tests/symmetry/group_spec_test.cpp).
 int spglib_hall_number(const std::string& hall_symbol) {
   for (int h = 1; h <= 530; ++h)
     if (hall_symbol == spg_get_spacegroup_type(h).hall_symbol) return h;
@@ -74,7 +75,7 @@ TEST(GroupArguments, GoodOnesNameTheSameGroupInInfoAndExport) {
       {{"--point-group", "m-3m"}, "point group", 32, 0},
       {{"--point-group", "-4m2"}, "point group", 14, 0},
       {{"--point-group", "312"}, "point group", 18, 0},
-      {{"--point-group", "43"}, "point group", 32, 0},  // the geometric symbol of m-3m
+      {{"--point-group", "43"}, "point group", 32, 0},     // the geometric symbol of m-3m
       {{"--point-group", "geo:4"}, "point group", 13, 0},  // 4mm
       {{"--plane-group", "17"}, "plane group", 17, 0},
       {{"--plane-group", "p2mg"}, "plane group", 7, 0},
@@ -83,7 +84,8 @@ TEST(GroupArguments, GoodOnesNameTheSameGroupInInfoAndExport) {
   Scratch s("sgv-group-args");
   for (const Good& g : table) {
     SCOPED_TRACE(shown(g.args));
-    ASSERT_EQ(spg_get_spacegroup_type(g.hall_number ? g.hall_number : 1).number, g.hall_number ? g.number : 1);
+    ASSERT_EQ(spg_get_spacegroup_type(g.hall_number ? g.hall_number : 1).number,
+              g.hall_number ? g.number : 1);
     SgvRun info = run_sgv_argv(cat({"info", "--json"}, g.args));
     ASSERT_EQ(info.status, 0) << info.err;
     EXPECT_EQ(info.err, "");
@@ -157,8 +159,9 @@ TEST(GroupArguments, BadOnesAreRefusedAlikeByInfoAndExport) {
   }
 }
 
-// The 530 Hall symbols as spglib spells them, each as the positional argument of `info` and of `export` (in front
-// of the options or behind them), in four shards for ctest -j. Every one has a blank; 220 begin with '-'.
+// The 530 Hall symbols as spglib spells them, each as the positional argument of `info` and of `export` (in
+// front of the options or behind them), in four shards for ctest -j. Every one has a blank; 220 begin with
+// '-'.
 class EveryHallSymbol : public ::testing::TestWithParam<int> {};
 
 TEST_P(EveryHallSymbol, IsAcceptedWithoutDashDashAndNamesItsOwnSetting) {

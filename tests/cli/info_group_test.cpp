@@ -21,8 +21,8 @@ nlohmann::json json_of(const std::string& args) {
 
 TEST(CliInfo, Fd3mHas192OperationsAndTheFields) {
   auto j = json_of("info 227 --json");
-  for (const char* f : {"number", "hall_number", "hm", "hall", "setting", "geometric_symbol", "crystal_system",
-                        "lattice", "point_group", "generators", "operations", "elements"})
+  for (const char* f : {"number", "hall_number", "hm", "hall", "setting", "geometric_symbol",
+                        "crystal_system", "lattice", "point_group", "generators", "operations", "elements"})
     EXPECT_TRUE(j.contains(f)) << f;
   EXPECT_EQ(j["number"], 227);
   EXPECT_EQ(j["hall_number"], 526);  // a bare number is origin choice 2
@@ -58,8 +58,8 @@ TEST(CliInfo, SpellingsAndHallNumbersAgree) {
   EXPECT_NE(text.out.find("2 (0,1/2,0) 0,y,1/4"), std::string::npos) << text.out;
 }
 
-// A Hall symbol that starts with '-' needs no "--" in front (CLI11 alone would read "-F" as an option), in any
-// position; an option's value glued to it ("-o/tmp/a b.glb") stays that option's value.
+// A Hall symbol that starts with '-' needs no "--" in front (CLI11 alone would read "-F" as an option), in
+// any position; an option's value glued to it ("-o/tmp/a b.glb") stays that option's value.
 TEST(CliInfo, HallSymbolWithLeadingMinus) {
   EXPECT_EQ(json_of("info '-F 4vw 2vw 3' --json")["hall_number"], 526);
   EXPECT_EQ(json_of("info --json '-P 2ac 2n'")["number"], 62);

@@ -1,5 +1,5 @@
-// `sgv list [--json]` (in process, tests/cli/cli_support.hpp): all 530 settings, the documented field names, values from
-// spglib's spg_get_spacegroup_type.
+// `sgv list [--json]` (in process, tests/cli/cli_support.hpp): all 530 settings, the documented field names,
+// values from spglib's spg_get_spacegroup_type.
 #include <gtest/gtest.h>
 #include <spglib.h>
 

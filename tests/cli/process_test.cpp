@@ -1,7 +1,7 @@
-// End to end through the real binary (SGV_BINARY): what only a process shows. The exit statuses main() returns,
-// stdout and stderr as file descriptors (a refusal is one line on stderr, nothing on stdout), a Hall symbol with a
-// leading '-' passed through a real argv, and the in-process runs the other CLI tests use agreeing byte for byte
-// with the binary's.
+// End to end through the real binary (SGV_BINARY): what only a process shows. The exit statuses main()
+// returns, stdout and stderr as file descriptors (a refusal is one line on stderr, nothing on stdout), a Hall
+// symbol with a leading '-' passed through a real argv, and the in-process runs the other CLI tests use
+// agreeing byte for byte with the binary's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,11 +29,11 @@ TEST(Process, ExitStatusesAndOneLineOnStderr) {
                                        {"list", 0},
                                        {"--help", 0},
                                        {"--version", 0},
-                                       {"info 231", 1},            // bad input
+                                       {"info 231", 1},  // bad input
                                        {"info --point-group m-5m", 1},
                                        {"info '-Q 1'", 1},
                                        {"info", 1},
-                                       {"info --frobnicate", 2},   // bad command line
+                                       {"info --frobnicate", 2},  // bad command line
                                        {"frobnicate", 2},
                                        {"", 2},
                                        {"info --hall abc", 2}}) {
@@ -54,11 +54,12 @@ TEST(Process, ExitStatusesAndOneLineOnStderr) {
   EXPECT_NE(run_sgv_process("--help").out.find("export"), std::string::npos);
 }
 
-// The in-process run (sgv::cli::run with string streams) is what main() does: the same status and the same bytes.
+// The in-process run (sgv::cli::run with string streams) is what main() does: the same status and the same
+// bytes.
 TEST(Process, InProcessRunsAgreeWithTheBinary) {
-  for (const char* args : {"info 14", "info --json '-P 2ac 2n'", "info --plane-group p4gm --json",
-                           "info --point-group -4m2", "list --json", "info 231", "info --frobnicate", "--version",
-                           "info 227 --hall 1"}) {
+  for (const char* args :
+       {"info 14", "info --json '-P 2ac 2n'", "info --plane-group p4gm --json", "info --point-group -4m2",
+        "list --json", "info 231", "info --frobnicate", "--version", "info 227 --hall 1"}) {
     SCOPED_TRACE(args);
     SgvRun p = run_sgv_process(args), q = run_sgv(args);
     EXPECT_EQ(q.status, p.status);
@@ -70,7 +71,8 @@ TEST(Process, InProcessRunsAgreeWithTheBinary) {
 TEST(Process, ExportsAHallSymbolWithALeadingMinusAndRefusesWithoutAFile) {
   Scratch s("sgv-process");
   const fs::path out = s.dir / "x.glb";
-  SgvRun good = run_sgv_process("export '-F 4vw 2vw 3' --layers cell,mirrors -o " + shell_quote(out.string()));
+  SgvRun good =
+      run_sgv_process("export '-F 4vw 2vw 3' --layers cell,mirrors -o " + shell_quote(out.string()));
   EXPECT_EQ(good.status, 0) << good.err;
   EXPECT_EQ(good.out + good.err, "");
   EXPECT_EQ(slurp(out).substr(0, 4), "glTF");

@@ -1,8 +1,7 @@
-// `sgv export GROUP -o OUT.usda|.usdz` (in process, tests/cli/cli_support.hpp): for a spread of groups from every crystal
-// system, each operation's pose at the end of its range is the operation (usd_group_check.hpp, read with the
-// tests' own USDA reader), the .usdz holds the same layer; bad input leaves no file.
+// `sgv export GROUP -o OUT.usda|.usdz` (in process, tests/cli/cli_support.hpp): for a spread of groups from
+// every crystal system, each operation's pose at the end of its range is the operation (usd_group_check.hpp,
+// read with the tests' own USDA reader), the .usdz holds the same layer; bad input leaves no file.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
@@ -33,13 +32,18 @@ class UsdExport : public ::testing::Test {
     err = r.err;
     return r.status;
   }
-  size_t files() const { return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
+  size_t files() const {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
   std::string dir, err;
 };
 
 // The stored bytes of the first file of a zip (the tests' zip reader in usd_usdz_test.cpp checks the layout).
 std::string first_zip_entry(const std::string& z) {
-  auto u16 = [&](size_t o) { return static_cast<size_t>(static_cast<unsigned char>(z.at(o)) | static_cast<unsigned char>(z.at(o + 1)) << 8); };
+  auto u16 = [&](size_t o) {
+    return static_cast<size_t>(static_cast<unsigned char>(z.at(o)) | static_cast<unsigned char>(z.at(o + 1))
+                                                                         << 8);
+  };
   auto u32 = [&](size_t o) { return u16(o) | u16(o + 2) << 16; };
   if (u32(0) != 0x04034b50 || u16(8) != 0) throw std::runtime_error("not a stored zip entry");
   const size_t data = 30 + u16(26) + u16(28);
@@ -50,19 +54,23 @@ std::string first_zip_entry(const std::string& z) {
 }  // namespace
 
 TEST_F(UsdExport, EachOperationEndsOnTheOperation) {
-  // Triclinic, monoclinic, orthorhombic, tetragonal, trigonal (hexagonal and rhombohedral axes), hexagonal, cubic.
-  for (const char* group : {"2", "14", "15", "62", "88", "142", "148", "166:R", "167", "176", "194", "206", "227", "230"}) {
+  // Triclinic, monoclinic, orthorhombic, tetragonal, trigonal (hexagonal and rhombohedral axes), hexagonal,
+  // cubic.
+  for (const char* group :
+       {"2", "14", "15", "62", "88", "142", "148", "166:R", "167", "176", "194", "206", "227", "230"}) {
     const std::string out = dir + "/g.usda";
     ASSERT_EQ(run(std::string(group) + " -o " + out), 0) << group << ": " << err;
     const auto layer = usd_test::parse_usda(slurp(out));
     const auto r = usd_test::check_group_layer(layer, 1e-6);
     EXPECT_GT(r.operations, 0u) << group;
     EXPECT_GE(r.poses, r.operations) << group;
-    EXPECT_TRUE(r.failures.empty()) << group << ": " << r.failures.size() << " failures, first: " << r.failures.front();
+    EXPECT_TRUE(r.failures.empty()) << group << ": " << r.failures.size()
+                                    << " failures, first: " << r.failures.front();
     // Every mesh the stage shows has its geometry once the references are composed; most share a prototype.
     const auto m = usd_test::check_meshes(layer);
     EXPECT_GT(m.referencing, m.meshes / 2) << group;
-    EXPECT_TRUE(m.empty.empty()) << group << ": " << m.empty.size() << " meshes without geometry, first: " << m.empty.front();
+    EXPECT_TRUE(m.empty.empty()) << group << ": " << m.empty.size()
+                                 << " meshes without geometry, first: " << m.empty.front();
   }
 }
 

@@ -1,8 +1,9 @@
-// Checks an exported group's .usda against the scene contract (docs/scene.md) as USD carries it: customLayerData.sgv
-// has `basis` (a, b, c in scene coordinates) and `origin`; customLayerData.operations lists each operation's
-// "xyz", time range and moving prims. For each operation and each moving prim, read with the tests' own USDA
-// reader: world(end of its range) = G * world(rest), G the operation x -> W x + w mapped through basis/origin,
-// and the prim is back at rest in the middle of every other operation's range that does not move it.
+// Checks an exported group's .usda against the scene contract (docs/scene.md) as USD carries it:
+// customLayerData.sgv has `basis` (a, b, c in scene coordinates) and `origin`; customLayerData.operations
+// lists each operation's "xyz", time range and moving prims. For each operation and each moving prim, read
+// with the tests' own USDA reader: world(end of its range) = G * world(rest), G the operation x -> W x + w
+// mapped through basis/origin, and the prim is back at rest in the middle of every other operation's range
+// that does not move it.
 #pragma once
 #include <cmath>
 #include <string>
@@ -18,10 +19,12 @@ inline Mat4 scene_operation(const std::string& xyz, const Value& basis, const Va
   const sgv::Op op = sgv::parse_triplet(xyz);
   double B[3][3], Bi[3][3], o[3];
   for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) B[i][j] = basis.items.at(static_cast<size_t>(j)).items.at(static_cast<size_t>(i)).number();
+    for (int i = 0; i < 3; ++i)
+      B[i][j] = basis.items.at(static_cast<size_t>(j)).items.at(static_cast<size_t>(i)).number();
     o[j] = origin.items.at(static_cast<size_t>(j)).number();
   }
-  const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) - B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+  const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+                     B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
                      B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
@@ -62,8 +65,9 @@ struct GroupCheck {
   std::vector<std::string> failures;
 };
 
-// Geometry of the composed stage (parse_usda composes the layer's internal references): the Mesh prims outside
-// `class` scopes, how many of them got their content through a reference, and those without points/indices.
+// Geometry of the composed stage (parse_usda composes the layer's internal references): the Mesh prims
+// outside `class` scopes, how many of them got their content through a reference, and those without
+// points/indices.
 struct MeshCheck {
   size_t meshes = 0, referencing = 0;
   std::vector<std::string> empty;
@@ -73,11 +77,15 @@ inline MeshCheck check_meshes(const Layer& l) {
   for (const auto& [path, p] : l.prims) {
     if (p.type != "Mesh") continue;
     bool abstract = false;
-    for (const Prim* a = &p; a && !abstract; a = a->parent.empty() ? nullptr : &l.prims.at(a->parent)) abstract = a->specifier == "class";
+    for (const Prim* a = &p; a && !abstract; a = a->parent.empty() ? nullptr : &l.prims.at(a->parent))
+      abstract = a->specifier == "class";
     if (abstract) continue;
     ++r.meshes;
     if (p.meta.find("references")) ++r.referencing;
-    auto has = [&](const char* a) { auto it = p.attrs.find(a); return it != p.attrs.end() && !it->second.value.items.empty(); };
+    auto has = [&](const char* a) {
+      auto it = p.attrs.find(a);
+      return it != p.attrs.end() && !it->second.value.items.empty();
+    };
     if (!has("points") || !has("faceVertexIndices") || !has("faceVertexCounts")) r.empty.push_back(path);
   }
   return r;
@@ -89,7 +97,8 @@ inline GroupCheck check_group_layer(const Layer& l, double tol) {
   const Value& sgv = d.at("sgv");
   const Value& ops = d.at("operations");
   std::vector<std::pair<double, double>> ranges;
-  for (const auto& [key, op] : ops.entries) ranges.push_back({op.at("startTimeCode").number(), op.at("endTimeCode").number()});
+  for (const auto& [key, op] : ops.entries)
+    ranges.push_back({op.at("startTimeCode").number(), op.at("endTimeCode").number()});
   for (size_t k = 0; k < ops.entries.size(); ++k) {
     const auto& [key, op] = ops.entries[k];
     ++r.operations;
@@ -110,7 +119,9 @@ inline GroupCheck check_group_layer(const Layer& l, double tol) {
       const Mat4 end = world_matrix(l, m.text, ranges[k].second);
       const double e = max_diff(end, mul(g, rest));
       ++r.poses;
-      if (e > tol) r.failures.push_back(key + " (" + xyz + ") " + m.text + ": world(end) differs from G world(rest) by " + std::to_string(e));
+      if (e > tol)
+        r.failures.push_back(key + " (" + xyz + ") " + m.text +
+                             ": world(end) differs from G world(rest) by " + std::to_string(e));
       // Back at rest in the middle of the next operation that does not move it.
       for (size_t j = k + 1; j < ranges.size(); ++j) {
         const Value* mj = ops.entries[j].second.find("moving_prims");
@@ -120,7 +131,9 @@ inline GroupCheck check_group_layer(const Layer& l, double tol) {
         if (moves) continue;
         const double mid = 0.5 * (ranges[j].first + ranges[j].second);
         const double er = max_diff(world_matrix(l, m.text, mid), rest);
-        if (er > tol) r.failures.push_back(key + " " + m.text + ": not at rest during " + ops.entries[j].first + " (" + std::to_string(er) + ")");
+        if (er > tol)
+          r.failures.push_back(key + " " + m.text + ": not at rest during " + ops.entries[j].first + " (" +
+                               std::to_string(er) + ")");
         break;
       }
     }

@@ -1,5 +1,7 @@
 // glTF exporter: GLB framing, determinism, atomic writes, the .gltf + .bin pair, and the JSON rules of
 // shared/reference/viewers.md (TRS only, min/max, no byteStride on animation data, node order kept).
+#include "gltf/gltf_exporter.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -9,12 +11,11 @@
 #include <fstream>
 #include <iterator>
 
-#include "gltf/gltf_exporter.hpp"
 #include "synthetic_scene.hpp"
 
 namespace fs = std::filesystem;
-using sgv::exporters::GltfOptions;
 using nlohmann::json;
+using sgv::exporters::GltfOptions;
 
 namespace {
 
@@ -106,7 +107,8 @@ TEST(GltfExporter, NodesKeepSceneOrderAndUseTrs) {
   EXPECT_EQ(j["scenes"][0]["extras"], s.extras);
   EXPECT_EQ(j["animations"][1]["extras"], s.animations[1].extras);
   EXPECT_EQ(j["nodes"][orbit]["extras"]["copies"], 4);
-  // Instance names, when the scene gives them, name the child nodes (cut to 63 bytes, not inside a character).
+  // Instance names, when the scene gives them, name the child nodes (cut to 63 bytes, not inside a
+  // character).
   s.nodes[orbit].instance_names = {"a", "b", std::string(62, 'x') + "\u00e9", "d"};
   json k;
   split_glb(sgv::exporters::to_glb(s, {}), k, bin);
@@ -252,7 +254,9 @@ TEST(GltfExporter, WebProfileExtensions) {
   for (std::size_t i = 0; i < s.nodes.size(); ++i)
     if (s.nodes[i].name == "motif orbit") orbit = static_cast<int>(i);
   const auto& n = j["nodes"][orbit];
-  EXPECT_EQ(j["accessors"][n["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"].get<int>()]["count"], 2);
+  EXPECT_EQ(j["accessors"][n["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"].get<int>()]
+             ["count"],
+            2);
   ASSERT_EQ(n["children"].size(), 1u);
   const auto& m = j["nodes"][n["children"][0].get<int>()];
   EXPECT_EQ(m["name"], "motif orbit mirrored");
@@ -280,5 +284,6 @@ TEST(GltfExporter, QuantizedNormals) {
   // First face's normal, dequantised, is the source normal to 1/127.
   const auto& src = s.meshes[0].normals[0];
   for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(static_cast<std::int8_t>(bin[v.value("byteOffset", 0) + k]) / 127.0, src[k], 0.5 / 127 + 1e-6);
+    EXPECT_NEAR(static_cast<std::int8_t>(bin[v.value("byteOffset", 0) + k]) / 127.0, src[k],
+                0.5 / 127 + 1e-6);
 }

@@ -65,7 +65,8 @@ TEST(GltfTinygltfRead, SyntheticSceneInEveryLoadableProfile) {
     const auto& acc = m.accessors.at(prim.attributes.at("POSITION"));
     const auto& view = m.bufferViews.at(acc.bufferView);
     ASSERT_EQ(acc.count, s.meshes[0].positions.size());
-    const auto* p = reinterpret_cast<const float*>(m.buffers[0].data.data() + view.byteOffset + acc.byteOffset);
+    const auto* p =
+        reinterpret_cast<const float*>(m.buffers[0].data.data() + view.byteOffset + acc.byteOffset);
     for (std::size_t k = 0; k < acc.count; ++k)
       for (int c = 0; c < 3; ++c) EXPECT_EQ(p[3 * k + c], s.meshes[0].positions[k][c]);
     ASSERT_EQ(acc.minValues.size(), 3u);

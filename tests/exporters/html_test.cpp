@@ -1,17 +1,16 @@
-// to_html: the page carries the GLB byte for byte, the viewer and (only for Draco models) the decoder, takes its
-// header from scenes[0].extras.sgv or the options, escapes text, refers to nothing outside itself, and refuses
-// input that is not a GLB. The page's behaviour in a browser is tested by tests/tools/html.cmake.
+// to_html: the page carries the GLB byte for byte, the viewer and (only for Draco models) the decoder, takes
+// its header from scenes[0].extras.sgv or the options, escapes text, refers to nothing outside itself, and
+// refuses input that is not a GLB. The page's behaviour in a browser is tested by tests/tools/html.cmake.
+#include "html/html.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-
-#include "html/html.hpp"
 
 namespace {
 
@@ -50,7 +49,10 @@ nlohmann::json group_json() {
              {"nodes", nlohmann::json::array()},
              {"extras",
               {{"sgv",
-                {{"number", 227}, {"hall_number", 525}, {"hm", "Fd-3m"}, {"geometric_symbol", "4\u03043\u0304"}}}}}}}}};
+                {{"number", 227},
+                 {"hall_number", 525},
+                 {"hm", "Fd-3m"},
+                 {"geometric_symbol", "4\u03043\u0304"}}}}}}}}};
 }
 
 std::vector<std::uint8_t> decode_base64(const std::string& s) {
@@ -154,15 +156,17 @@ TEST(Html, SelfContained) {
   const std::string page = to_html(make_glb(group_json()));
   EXPECT_EQ(page.find("@SGV_"), std::string::npos);  // every placeholder filled
   // Nothing is loaded from elsewhere: no external scripts, style sheets, images or fonts ...
-  EXPECT_FALSE(std::regex_search(page, std::regex(R"(<(script|img|link|iframe|source)[^>]*\s(src|href)\s*=)",
-                                                  std::regex::icase)));
+  EXPECT_FALSE(std::regex_search(
+      page, std::regex(R"(<(script|img|link|iframe|source)[^>]*\s(src|href)\s*=)", std::regex::icase)));
   EXPECT_EQ(page.find("@import"), std::string::npos);
   // ... and the Content-Security-Policy forbids it: only inline code, data: and blob:.
-  EXPECT_NE(page.find("http-equiv=\"Content-Security-Policy\" content=\"default-src 'none';"), std::string::npos);
+  EXPECT_NE(page.find("http-equiv=\"Content-Security-Policy\" content=\"default-src 'none';"),
+            std::string::npos);
   // The viewer is inlined: three.js is in there, and exactly one executable script.
   EXPECT_NE(page.find("Three.js Authors"), std::string::npos);
   std::size_t scripts = 0;
-  for (auto at = page.find("<script>"); at != std::string::npos; at = page.find("<script>", at + 1)) ++scripts;
+  for (auto at = page.find("<script>"); at != std::string::npos; at = page.find("<script>", at + 1))
+    ++scripts;
   EXPECT_EQ(scripts, 1u);
   EXPECT_GT(page.size(), 200000u);
 }

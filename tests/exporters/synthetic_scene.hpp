@@ -1,9 +1,10 @@
 // A small scene exercising every feature the glTF exporter writes: a chiral triangle mesh with normals, a
-// translucent double-sided plane, lines, a statically mirrored node, instances (proper and mirrored), node extras,
-// and three animations carrying the sgv contract (scenes[0].extras.sgv basis/origin; animations[i].extras.sgv
-// xyz/ita/seitz/moving_nodes): a 2-fold rotation keyed every 90 degrees, a glide (scale 1 -> -1 through 0, plus
-// translation) and an inversion (uniform scale 1 -> -1). Used by tests/exporters/*.cpp and the sample writer
-// that feeds the validator, three.js and Blender tests (tests/tools/gltf.cmake).
+// translucent double-sided plane, lines, a statically mirrored node, instances (proper and mirrored), node
+// extras, and three animations carrying the sgv contract (scenes[0].extras.sgv basis/origin;
+// animations[i].extras.sgv xyz/ita/seitz/moving_nodes): a 2-fold rotation keyed every 90 degrees, a glide
+// (scale 1 -> -1 through 0, plus translation) and an inversion (uniform scale 1 -> -1). Used by
+// tests/exporters/*.cpp and the sample writer that feeds the validator, three.js and Blender tests
+// (tests/tools/gltf.cmake).
 #pragma once
 #include <cmath>
 
@@ -34,7 +35,8 @@ inline scene::Scene synthetic_scene() {
 
   s.materials.push_back({"proper", {0.8f, 0.3f, 0.2f, 1}, 0.0f, 0.5f, {0, 0, 0, 1}, false, false});
   s.materials.push_back({"mirror plane", {0.2f, 0.4f, 0.9f, 0.35f}, 0.0f, 0.8f, {0, 0, 0, 1}, true, true});
-  s.materials.push_back({"cell edges", {0.1f, 0.1f, 0.1f, 1}, 0.0f, 1.0f, {0.05f, 0.05f, 0.05f, 1}, false, false});
+  s.materials.push_back(
+      {"cell edges", {0.1f, 0.1f, 0.1f, 1}, 0.0f, 1.0f, {0.05f, 0.05f, 0.05f, 1}, false, false});
 
   // A chiral motif: an irregular tetrahedron, flat shaded (each face its own three vertices and normal).
   {
@@ -151,8 +153,11 @@ inline scene::Scene synthetic_scene() {
     Animation a;
     a.name = "a x,y,0";
     a.channels.push_back({n, Path::Scale, Interpolation::Linear, {0, 2}, {1, 1, 1, 1, -1, 1}});
-    a.channels.push_back(
-        {n, Path::Translation, Interpolation::Linear, {0, 2}, {origin[0], origin[1], origin[2], origin[0] + 2, origin[1], origin[2]}});
+    a.channels.push_back({n,
+                          Path::Translation,
+                          Interpolation::Linear,
+                          {0, 2},
+                          {origin[0], origin[1], origin[2], origin[0] + 2, origin[1], origin[2]}});
     a.extras = contract("x+1/2,y,-z", "a x,y,0", "{m 0 0 1|1/2 0 0}", n);
     s.animations.push_back(a);
   }

@@ -1,6 +1,7 @@
-// The USD timeline of the synthetic scene, read back with the tests' own reader: operations one after another,
-// the same motion as the glTF channels (keys, interpolation between them, STEP holds, clamping), the final key at
-// the end of each range, the rest pose wherever an operation does not move a node, and world poses.
+// The USD timeline of the synthetic scene, read back with the tests' own reader: operations one after
+// another, the same motion as the glTF channels (keys, interpolation between them, STEP holds, clamping), the
+// final key at the end of each range, the rest pose wherever an operation does not move a node, and world
+// poses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +33,9 @@ struct Timeline {
 };
 
 const char* op_name(Path p) {
-  return p == Path::Translation ? "xformOp:translate" : p == Path::Rotation ? "xformOp:orient" : "xformOp:scale";
+  return p == Path::Translation ? "xformOp:translate"
+         : p == Path::Rotation  ? "xformOp:orient"
+                                : "xformOp:scale";
 }
 
 // glTF's value of a channel at time t (seconds): clamped outside the keys, LINEAR = lerp (slerp for
@@ -46,13 +49,16 @@ Vec4 gltf_value(const Channel& ch, double t) {
   };
   size_t n = ch.times.size(), i = 0;
   Vec4 r;
-  if (t <= ch.times[0]) r = key(0);
-  else if (t >= ch.times[n - 1]) r = key(n - 1);
+  if (t <= ch.times[0])
+    r = key(0);
+  else if (t >= ch.times[n - 1])
+    r = key(n - 1);
   else {
     while (ch.times[i + 1] < t) ++i;
     const double u = (t - ch.times[i]) / (ch.times[i + 1] - ch.times[i]);
     Vec4 a = key(i), b = key(i + 1);
-    if (ch.interpolation == Interpolation::Step) r = a;
+    if (ch.interpolation == Interpolation::Step)
+      r = a;
     else if (ch.path != Path::Rotation) {
       for (int j = 0; j < 3; ++j) r[j] = a[j] + u * (b[j] - a[j]);
     } else {
@@ -113,7 +119,8 @@ TEST(UsdAnimation, FollowsEveryChannelAndEndsOnItsFinalKey) {
       for (int i = 1; i < 64; ++i) {
         const double sec = (end - start) / kFps * i / 64.0;
         if (ch.interpolation == Interpolation::Step &&
-            std::any_of(ch.times.begin(), ch.times.end(), [&](float kt) { return std::abs(kt - sec) * kFps < 2e-3; }))
+            std::any_of(ch.times.begin(), ch.times.end(),
+                        [&](float kt) { return std::abs(kt - sec) * kFps < 2e-3; }))
           continue;  // the step itself takes the hold gap
         expect_near(tl.at(prim, op_name(ch.path), start + sec * kFps), gltf_value(ch, sec), w,
                     what + " at " + std::to_string(sec) + " s", 1e-9);
@@ -130,20 +137,26 @@ TEST(UsdAnimation, RestPoseHoldsWhereAnOperationDoesNotMoveANode) {
       if (!attrs.count(op_name(p)) || attrs.at(op_name(p)).samples.empty()) continue;
       for (size_t k = 0; k < tl.scene.animations.size(); ++k) {
         const auto& chs = tl.scene.animations[k].channels;
-        if (std::any_of(chs.begin(), chs.end(), [&](const Channel& c) { return c.node == node && c.path == p; })) continue;
+        if (std::any_of(chs.begin(), chs.end(),
+                        [&](const Channel& c) { return c.node == node && c.path == p; }))
+          continue;
         const auto [start, end] = tl.ranges[k];
         for (double u : {0.01, 0.25, 0.5, 0.75, 1.0})
-          expect_near(tl.at(node_path(node), op_name(p), start + 2 * sgv::exporters::kUsdHoldGap + u * (end - start - 2 * sgv::exporters::kUsdHoldGap)),
-                      rest_of(tl.scene.nodes[static_cast<size_t>(node)], p), p == Path::Rotation ? 4 : 3,
-                      "node " + std::to_string(node) + " " + op_name(p) + " during " + tl.scene.animations[k].name);
+          expect_near(
+              tl.at(node_path(node), op_name(p),
+                    start + 2 * sgv::exporters::kUsdHoldGap +
+                        u * (end - start - 2 * sgv::exporters::kUsdHoldGap)),
+              rest_of(tl.scene.nodes[static_cast<size_t>(node)], p), p == Path::Rotation ? 4 : 3,
+              "node " + std::to_string(node) + " " + op_name(p) + " during " + tl.scene.animations[k].name);
       }
     }
   // The default values are the rest pose.
   for (int node : {4, 5})
     for (Path p : {Path::Translation, Path::Rotation, Path::Scale})
       if (tl.layer.prims.at(node_path(node)).attrs.count(op_name(p)))
-        expect_near(tl.at(node_path(node), op_name(p), usd_test::kDefault), rest_of(tl.scene.nodes[static_cast<size_t>(node)], p),
-                    p == Path::Rotation ? 4 : 3, "default");
+        expect_near(tl.at(node_path(node), op_name(p), usd_test::kDefault),
+                    rest_of(tl.scene.nodes[static_cast<size_t>(node)], p), p == Path::Rotation ? 4 : 3,
+                    "default");
   // Node 5's scale is animated by the mirror only: before, during the others and after, it is (1,1,1).
   expect_near(tl.at(kCopy, "xformOp:scale", 0), {1, 1, 1, 0}, 3, "start");
   expect_near(tl.at(kCopy, "xformOp:scale", 132), {1, 1, 1, 0}, 3, "end of the timeline");
@@ -153,8 +166,10 @@ TEST(UsdAnimation, RestPoseHoldsWhereAnOperationDoesNotMoveANode) {
 TEST(UsdAnimation, WorldPoseAtTheEndIsTheOperation) {
   Timeline tl;
   using M = usd_test::Mat4;
-  const M rot2 = {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 1, 0, 0.5, 1};   // 2-fold about y through (0.5, *, 0.25)
-  const M mirror = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0.5, 0.7, 1};  // z -> 0.7 - z (plane z = 0.35), y + 0.5
+  const M rot2 = {-1, 0, 0,  0, 0, 1, 0,   0,
+                  0,  0, -1, 0, 1, 0, 0.5, 1};  // 2-fold about y through (0.5, *, 0.25)
+  const M mirror = {1, 0, 0,  0, 0, 1,   0,   0,
+                    0, 0, -1, 0, 0, 0.5, 0.7, 1};  // z -> 0.7 - z (plane z = 0.35), y + 0.5
   const M* ops[] = {&rot2, &mirror};
   for (int k = 0; k < 2; ++k) {
     const auto [start, end] = tl.ranges[static_cast<size_t>(k)];
@@ -163,11 +178,13 @@ TEST(UsdAnimation, WorldPoseAtTheEndIsTheOperation) {
     (void)start;
     const M expected = usd_test::mul(*ops[k], usd_test::world_matrix(tl.layer, kCopy, usd_test::kDefault));
     const M got = usd_test::world_matrix(tl.layer, kCopy, end);
-    for (int i = 0; i < 16; ++i) EXPECT_NEAR(got[static_cast<size_t>(i)], expected[static_cast<size_t>(i)], 1e-12) << k << " " << i;
+    for (int i = 0; i < 16; ++i)
+      EXPECT_NEAR(got[static_cast<size_t>(i)], expected[static_cast<size_t>(i)], 1e-12) << k << " " << i;
   }
   // The mirror turns the handedness: determinant of the 3x3 part is -1 at the end, +1 at the start.
   auto det = [](const M& m) {
-    return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) + m[8] * (m[1] * m[6] - m[5] * m[2]);
+    return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
+           m[8] * (m[1] * m[6] - m[5] * m[2]);
   };
   EXPECT_NEAR(det(usd_test::world_matrix(tl.layer, kCopy, usd_test::kDefault)), 1, 1e-12);
   EXPECT_NEAR(det(usd_test::world_matrix(tl.layer, kCopy, tl.ranges[1].second)), -1, 1e-12);
@@ -179,7 +196,8 @@ TEST(UsdAnimation, TimeCodesPerSecondOption) {
   o.time_codes_per_second = 60;
   const auto layer = usd_test::parse_usda(sgv::exporters::to_usda(s, o));
   EXPECT_DOUBLE_EQ(layer.meta.at("endTimeCode").number(), 5.5 * 60);
-  EXPECT_DOUBLE_EQ(layer.meta.at("customLayerData").at("operations").at("op2").at("startTimeCode").number(), 120);
+  EXPECT_DOUBLE_EQ(layer.meta.at("customLayerData").at("operations").at("op2").at("startTimeCode").number(),
+                   120);
   o.time_codes_per_second = 0;
   EXPECT_THROW(sgv::exporters::to_usda(s, o), std::invalid_argument);
 }

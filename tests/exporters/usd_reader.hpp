@@ -1,7 +1,7 @@
 // A small, independent reader of USDA text for the tests: it tokenizes and parses the layer (metadata, prims,
 // properties, time samples) without using the exporter, and evaluates xform ops over time the way USD does
-// (linear interpolation between samples, quaternions by shortest-path slerp as GfSlerp, values held before the
-// first and after the last sample, ops composed in xformOpOrder).
+// (linear interpolation between samples, quaternions by shortest-path slerp as GfSlerp, values held before
+// the first and after the last sample, ops composed in xformOpOrder).
 #pragma once
 #include <algorithm>
 #include <array>
@@ -18,10 +18,10 @@ namespace usd_test {
 
 struct Value {
   enum Kind { Atom, String, Path, Tuple, List, Dict } kind = Atom;
-  std::string text;                                        // Atom, String (unescaped), Path
-  std::vector<Value> items;                                // Tuple, List
-  std::vector<std::pair<std::string, Value>> entries;      // Dict: key -> value
-  std::vector<std::string> types;                          // Dict: declared type of each entry ("" if none)
+  std::string text;                                    // Atom, String (unescaped), Path
+  std::vector<Value> items;                            // Tuple, List
+  std::vector<std::pair<std::string, Value>> entries;  // Dict: key -> value
+  std::vector<std::string> types;                      // Dict: declared type of each entry ("" if none)
 
   const Value* find(const std::string& key) const {
     for (const auto& [k, v] : entries)
@@ -79,14 +79,26 @@ inline std::vector<Token> tokenize(const std::string& s) {
   std::vector<Token> out;
   int line = 1;
   size_t i = 0;
-  auto err = [&](const std::string& m) { throw std::runtime_error("usda line " + std::to_string(line) + ": " + m); };
+  auto err = [&](const std::string& m) {
+    throw std::runtime_error("usda line " + std::to_string(line) + ": " + m);
+  };
   if (s.rfind("#usda 1.0", 0) != 0) err("missing '#usda 1.0' header");
   while (i < s.size() && s[i] != '\n') ++i;
   while (i < s.size()) {
     char c = s[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-    if (c == '#') { while (i < s.size() && s[i] != '\n') ++i; continue; }
+    if (c == '\n') {
+      ++line;
+      ++i;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
+    if (c == '#') {
+      while (i < s.size() && s[i] != '\n') ++i;
+      continue;
+    }
     if (c == '"' || c == '\'') {
       const char q = c;
       std::string v;
@@ -120,8 +132,15 @@ inline std::vector<Token> tokenize(const std::string& s) {
       ++i;
       continue;
     }
-    if (c == ':') { out.push_back({Token::Punct, ":", line}); ++i; continue; }
-    auto word_char = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || std::string("_.:+-").find(ch) != std::string::npos; };
+    if (c == ':') {
+      out.push_back({Token::Punct, ":", line});
+      ++i;
+      continue;
+    }
+    auto word_char = [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) ||
+             std::string("_.:+-").find(ch) != std::string::npos;
+    };
     if (!word_char(c)) err(std::string("unexpected character '") + c + "'");
     size_t j = i;
     while (j < s.size() && word_char(s[j])) ++j;
@@ -148,7 +167,8 @@ struct Parser {
 
   const Token& peek(size_t k = 0) const { return t[std::min(p + k, t.size() - 1)]; }
   [[noreturn]] void err(const std::string& m) const {
-    throw std::runtime_error("usda line " + std::to_string(peek().line) + ": " + m + " (at '" + peek().text + "')");
+    throw std::runtime_error("usda line " + std::to_string(peek().line) + ": " + m + " (at '" + peek().text +
+                             "')");
   }
   bool is(const char* punct) const { return peek().kind == Token::Punct && peek().text == punct; }
   void expect(const char* punct) {
@@ -163,9 +183,24 @@ struct Parser {
   Value value() {
     const Token& k = peek();
     Value v;
-    if (k.kind == Token::Str) { v.kind = Value::String; v.text = k.text; ++p; return v; }
-    if (k.kind == Token::PathTok) { v.kind = Value::Path; v.text = k.text; ++p; return v; }
-    if (k.kind == Token::Word) { v.kind = Value::Atom; v.text = k.text; ++p; return v; }
+    if (k.kind == Token::Str) {
+      v.kind = Value::String;
+      v.text = k.text;
+      ++p;
+      return v;
+    }
+    if (k.kind == Token::PathTok) {
+      v.kind = Value::Path;
+      v.text = k.text;
+      ++p;
+      return v;
+    }
+    if (k.kind == Token::Word) {
+      v.kind = Value::Atom;
+      v.text = k.text;
+      ++p;
+      return v;
+    }
     if (is("(") || is("[")) {
       const bool tuple = is("(");
       v.kind = tuple ? Value::Tuple : Value::List;
@@ -173,8 +208,10 @@ struct Parser {
       ++p;
       while (!is(close)) {
         v.items.push_back(value());
-        if (is(",")) ++p;
-        else if (!is(close)) err("expected ',' or a closing bracket");
+        if (is(","))
+          ++p;
+        else if (!is(close))
+          err("expected ',' or a closing bracket");
       }
       ++p;
       return v;
@@ -191,9 +228,13 @@ struct Parser {
     while (!is("}")) {
       std::vector<std::string> words;
       while (!is("=") && !is(":")) {
-        if (peek().kind == Token::Word || peek().kind == Token::Str) words.push_back(t[p++].text);
-        else if (is("[") && peek(1).kind == Token::Punct && peek(1).text == "]") { words.back() += "[]"; p += 2; }
-        else err("bad dictionary entry");
+        if (peek().kind == Token::Word || peek().kind == Token::Str)
+          words.push_back(t[p++].text);
+        else if (is("[") && peek(1).kind == Token::Punct && peek(1).text == "]") {
+          words.back() += "[]";
+          p += 2;
+        } else
+          err("bad dictionary entry");
       }
       ++p;
       if (words.empty()) err("dictionary entry without key");
@@ -213,9 +254,14 @@ struct Parser {
     Value v;
     v.kind = Value::Dict;
     while (!is(")")) {
-      if (peek().kind == Token::Str) { v.types.push_back(""); v.entries.push_back({"doc", value()}); continue; }
+      if (peek().kind == Token::Str) {
+        v.types.push_back("");
+        v.entries.push_back({"doc", value()});
+        continue;
+      }
       std::string key = word();
-      if (key == "prepend" || key == "append" || key == "delete" || key == "add" || key == "reorder") key = word();
+      if (key == "prepend" || key == "append" || key == "delete" || key == "add" || key == "reorder")
+        key = word();
       expect("=");
       v.types.push_back("");
       v.entries.push_back({key, value()});
@@ -238,8 +284,10 @@ struct Parser {
     const std::string path = pr.path;
     if (layer.prims.count(path)) err("duplicate prim " + path);
     layer.prims[path] = pr;
-    if (parent.empty()) layer.roots.push_back(path);
-    else layer.prims[parent].children.push_back(path);
+    if (parent.empty())
+      layer.roots.push_back(path);
+    else
+      layer.prims[parent].children.push_back(path);
     while (!is("}")) {
       const std::string& w = peek().text;
       if (peek().kind == Token::Word && (w == "def" || w == "class" || w == "over")) {
@@ -259,7 +307,11 @@ struct Parser {
       a.type = "rel";
     } else {
       a.type = w;
-      if (is("[")) { expect("["); expect("]"); a.type += "[]"; }
+      if (is("[")) {
+        expect("[");
+        expect("]");
+        a.type += "[]";
+      }
     }
     std::string name = word();
     bool samples = false;
@@ -279,7 +331,8 @@ struct Parser {
         if (v.kind != Value::Dict) err("time samples must be a dictionary");
         for (const auto& [k, x] : v.entries) dst.samples.push_back({std::stod(k), x});
         for (size_t i = 1; i < dst.samples.size(); ++i)
-          if (dst.samples[i].first <= dst.samples[i - 1].first) err("time samples of " + name + " do not increase");
+          if (dst.samples[i].first <= dst.samples[i - 1].first)
+            err("time samples of " + name + " do not increase");
       } else {
         dst.has_default = true;
         dst.value = v;
@@ -309,7 +362,8 @@ inline Layer parse_usda_layer(const std::string& text) {
 // visibility outside the source & target").
 inline std::string map_path(const std::string& p, const std::string& from, const std::string& to) {
   if (p == from) return to;
-  if (p.size() > from.size() && p.compare(0, from.size(), from) == 0 && (p[from.size()] == '/' || p[from.size()] == '.'))
+  if (p.size() > from.size() && p.compare(0, from.size(), from) == 0 &&
+      (p[from.size()] == '/' || p[from.size()] == '.'))
     return to + p.substr(from.size());
   return p;
 }
@@ -319,9 +373,10 @@ inline Value map_paths(Value v, const std::string& from, const std::string& to) 
   return v;
 }
 
-// Adds the opinions of prim `src` that `dst` lacks (type, metadata, attributes, child prims, recursively): the
-// referencing prim's own opinions are stronger.
-inline void graft(Layer& l, const std::string& src, const std::string& dst, const std::string& from, const std::string& to) {
+// Adds the opinions of prim `src` that `dst` lacks (type, metadata, attributes, child prims, recursively):
+// the referencing prim's own opinions are stronger.
+inline void graft(Layer& l, const std::string& src, const std::string& dst, const std::string& from,
+                  const std::string& to) {
   const Prim s = l.prims.at(src);  // a copy: l.prims grows below
   Prim& d = l.prims.at(dst);
   if (d.type.empty()) d.type = s.type;
@@ -368,10 +423,12 @@ inline void compose_references(Layer& l) {
         if (r.kind != Value::Path) throw std::runtime_error(path + ": only internal references are read");
         targets.push_back(r.text);
       }
-      if (refs->kind != Value::Path && refs->kind != Value::List) throw std::runtime_error(path + ": only internal references are read");
+      if (refs->kind != Value::Path && refs->kind != Value::List)
+        throw std::runtime_error(path + ": only internal references are read");
     }
     for (const auto& t : targets) {
-      if (!l.prims.count(t)) throw std::runtime_error(path + " references " + t + ", which the layer does not have");
+      if (!l.prims.count(t))
+        throw std::runtime_error(path + " references " + t + ", which the layer does not have");
       self(self, t);
       graft(l, t, path, t, path);
     }
@@ -448,9 +505,12 @@ inline Mat4 mul(const Mat4& a, const Mat4& b) {
     }
   return r;
 }
-inline Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+inline Mat4 identity() {
+  return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
 
-// Local transform of a prim at time t: the product of its xformOpOrder ops (translate, orient (w,x,y,z), scale).
+// Local transform of a prim at time t: the product of its xformOpOrder ops (translate, orient (w,x,y,z),
+// scale).
 inline Mat4 local_matrix(const Prim& pr, double t) {
   Mat4 m = identity();
   auto it = pr.attrs.find("xformOpOrder");
@@ -466,10 +526,22 @@ inline Mat4 local_matrix(const Prim& pr, double t) {
       o[0] = v[0], o[5] = v[1], o[10] = v[2];
     } else if (op.text == "xformOp:orient") {
       const double w = v[0], x = v[1], y = v[2], z = v[3];
-      o = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w), 0,
-           2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w), 0,
-           2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y), 0,
-           0, 0, 0, 1};
+      o = {1 - 2 * (y * y + z * z),
+           2 * (x * y + z * w),
+           2 * (x * z - y * w),
+           0,
+           2 * (x * y - z * w),
+           1 - 2 * (x * x + z * z),
+           2 * (y * z + x * w),
+           0,
+           2 * (x * z + y * w),
+           2 * (y * z - x * w),
+           1 - 2 * (x * x + y * y),
+           0,
+           0,
+           0,
+           0,
+           1};
     } else {
       throw std::runtime_error(pr.path + ": unexpected op " + op.text);
     }

@@ -1,8 +1,8 @@
-// A small synthetic scene for the USD exporter tests (no crystallography): three materials (opaque, translucent
-// double-sided, emissive), a tetrahedron shown by two nodes, a translucent quad, a line mesh, an instanced node
-// (with a mirrored instance), awkward and duplicate node names, and three animations: a 180-degree rotation in
-// three keys, a mirror (scale 1 -> -1 through 0) with a STEP translation of the same pivot, and a rotation whose
-// keys start late (held from the range start).
+// A small synthetic scene for the USD exporter tests (no crystallography): three materials (opaque,
+// translucent double-sided, emissive), a tetrahedron shown by two nodes, a translucent quad, a line mesh, an
+// instanced node (with a mirrored instance), awkward and duplicate node names, and three animations: a
+// 180-degree rotation in three keys, a mirror (scale 1 -> -1 through 0) with a STEP translation of the same
+// pivot, and a rotation whose keys start late (held from the range start).
 #pragma once
 #include <cmath>
 
@@ -46,21 +46,22 @@ inline sgv::scene::Scene synthetic_scene() {
     s.nodes.push_back(n);
     return static_cast<int>(s.nodes.size()) - 1;
   };
-  node("cell", -1, {1, 2});               // 0
-  node("cell edges", 2);                  // 1
-  node("mirror x,y,0", 1);                // 2
-  node("motif", -1, {4});                 // 3
-  node("pivot 2 0,y,0", -1, {5});         // 4
-  node("copy", 0);                        // 5
-  node("atoms", 0);                       // 6
-  node("motif", 0);                       // 7: same name as 3 (siblings at the root)
-  node("1st: -x,y,-z/[2]", 0);            // 8: characters that are not identifiers
+  node("cell", -1, {1, 2});        // 0
+  node("cell edges", 2);           // 1
+  node("mirror x,y,0", 1);         // 2
+  node("motif", -1, {4});          // 3
+  node("pivot 2 0,y,0", -1, {5});  // 4
+  node("copy", 0);                 // 5
+  node("atoms", 0);                // 6
+  node("motif", 0);                // 7: same name as 3 (siblings at the root)
+  node("1st: -x,y,-z/[2]", 0);     // 8: characters that are not identifiers
   s.nodes[3].extras = {{"sgv", {{"layer", "motif"}}}};
   s.nodes[4].transform.translation = {0.5, 0, 0.25};
   s.nodes[5].transform.translation = {0.3, 0.2, 0.1};
-  s.nodes[6].instances = {Transform{{0, 0, 0}, {0, 0, 0, 1}, {1, 1, 1}},
-                          Transform{{1, 0, 0}, {0, 0.7071067811865476, 0, 0.7071067811865476}, {0.5, 0.5, 0.5}},
-                          Transform{{0, 1, 0}, {0, 0, 0, 1}, {-1, 1, 1}}};
+  s.nodes[6].instances = {
+      Transform{{0, 0, 0}, {0, 0, 0, 1}, {1, 1, 1}},
+      Transform{{1, 0, 0}, {0, 0.7071067811865476, 0, 0.7071067811865476}, {0.5, 0.5, 0.5}},
+      Transform{{0, 1, 0}, {0, 0, 0, 1}, {-1, 1, 1}}};
   s.nodes[7].transform.scale = {1, 1, -1};
   s.nodes[8].transform.rotation = {0, 0, 0.3826834323650898, 0.9238795325112867};
   s.roots = {0, 3, 6, 7, 8};
@@ -68,7 +69,8 @@ inline sgv::scene::Scene synthetic_scene() {
   const double h = std::sqrt(0.5);
   Animation a;
   a.name = "2 0,y,0";
-  a.channels.push_back({4, Path::Rotation, Interpolation::Linear, {0, 1, 2}, {0, 0, 0, 1, 0, h, 0, h, 0, 1, 0, 0}});
+  a.channels.push_back(
+      {4, Path::Rotation, Interpolation::Linear, {0, 1, 2}, {0, 0, 0, 1, 0, h, 0, h, 0, 1, 0, 0}});
   a.extras = {{"sgv", {{"xyz", "-x,y,-z"}, {"ita", "2 0,y,0"}, {"moving_nodes", {5}}}}};
   Animation b;
   b.name = "m x,y,0";

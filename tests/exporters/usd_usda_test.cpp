@@ -166,11 +166,14 @@ TEST(UsdaLayer, MeshesWithNormalsAndBoundPreviewSurfaces) {
   EXPECT_EQ(shader.attrs.at("info:id").value.text, "UsdPreviewSurface");
   EXPECT_FLOAT_EQ(static_cast<float>(shader.attrs.at("inputs:opacity").value.number()), 0.3f);
   EXPECT_FLOAT_EQ(static_cast<float>(shader.attrs.at("inputs:roughness").value.number()), 0.1f);
-  EXPECT_EQ(f.prim(mat).attrs.at("outputs:surface.connect").value.text, mat + "/PreviewSurface.outputs:surface");
-  const auto& opaque = f.prim(f.prim(r + "motif_2/tetra").attrs.at("material:binding").value.text + "/PreviewSurface");
+  EXPECT_EQ(f.prim(mat).attrs.at("outputs:surface.connect").value.text,
+            mat + "/PreviewSurface.outputs:surface");
+  const auto& opaque =
+      f.prim(f.prim(r + "motif_2/tetra").attrs.at("material:binding").value.text + "/PreviewSurface");
   EXPECT_FLOAT_EQ(static_cast<float>(opaque.attrs.at("inputs:opacity").value.number()), 1.0f);
   EXPECT_FLOAT_EQ(static_cast<float>(opaque.attrs.at("inputs:metallic").value.number()), 0.2f);
-  const auto& glow = f.prim(f.prim(r + "cell/cell_edges/edges").attrs.at("material:binding").value.text + "/PreviewSurface");
+  const auto& glow =
+      f.prim(f.prim(r + "cell/cell_edges/edges").attrs.at("material:binding").value.text + "/PreviewSurface");
   EXPECT_EQ(glow.attrs.at("inputs:emissiveColor").value.numbers(), (std::vector<double>{0.5, 0.5, 0}));
 }
 
@@ -201,14 +204,18 @@ TEST(UsdaLayer, SharedMeshWrittenOnceAndReferenced) {
   }
   EXPECT_EQ(referencing, 4u);
   size_t pos = 0, copies = 0;
-  while ((pos = f.text.find("faceVertexIndices = [0, 2, 1, 0, 1, 3", pos)) != std::string::npos) ++copies, ++pos;
+  while ((pos = f.text.find("faceVertexIndices = [0, 2, 1, 0, 1, 3", pos)) != std::string::npos)
+    ++copies, ++pos;
   EXPECT_EQ(copies, 1u);
-  // Composed (the tests' reader maps the reference as USD does): the same mesh, bound to the same material, at
-  // every prim; the PointInstancer's prototype is a Mesh too.
-  for (const char* p : {"motif/pivot_2_0_y_0/copy/tetra", "motif_2/tetra", "_1st_x_y_z_2/tetra", "atoms/tetra_instances/Prototypes/tetra"}) {
+  // Composed (the tests' reader maps the reference as USD does): the same mesh, bound to the same material,
+  // at every prim; the PointInstancer's prototype is a Mesh too.
+  for (const char* p : {"motif/pivot_2_0_y_0/copy/tetra", "motif_2/tetra", "_1st_x_y_z_2/tetra",
+                        "atoms/tetra_instances/Prototypes/tetra"}) {
     const auto& m = f.prim(r + p);
     EXPECT_EQ(m.type, "Mesh") << p;
-    EXPECT_EQ(m.attrs.at("faceVertexIndices").value.numbers(), proto.attrs.at("faceVertexIndices").value.numbers()) << p;
+    EXPECT_EQ(m.attrs.at("faceVertexIndices").value.numbers(),
+              proto.attrs.at("faceVertexIndices").value.numbers())
+        << p;
     EXPECT_EQ(m.attrs.at("material:binding").value.text, r + "Materials/opaque_red") << p;
     EXPECT_EQ(m.meta.at("apiSchemas").items.at(0).text, "MaterialBindingAPI") << p;
   }
@@ -216,9 +223,11 @@ TEST(UsdaLayer, SharedMeshWrittenOnceAndReferenced) {
 
 TEST(UsdaLayer, ReaderComposesReferencesAndRejectsDanglingOnes) {
   // The tests' own reader: local opinions win, children are grafted with paths inside the target remapped.
-  const std::string text = "#usda 1.0\n"
-                           "class \"P\" { def Mesh \"M\" { int a = 1\n int b = 2\n rel r = </P/M/C>\n def Xform \"C\" { int c = 3 } } }\n"
-                           "def Xform \"X\" { def \"N\" ( references = </P/M> ) { int b = 5 } }\n";
+  const std::string text =
+      "#usda 1.0\n"
+      "class \"P\" { def Mesh \"M\" { int a = 1\n int b = 2\n rel r = </P/M/C>\n def Xform \"C\" { int c = 3 "
+      "} } }\n"
+      "def Xform \"X\" { def \"N\" ( references = </P/M> ) { int b = 5 } }\n";
   const auto l = usd_test::parse_usda(text);
   const auto& n = l.prims.at("/X/N");
   EXPECT_EQ(n.type, "Mesh");

@@ -1,10 +1,9 @@
 // The .usdz package checked by the tests' own zip reader (PKWARE APPNOTE 6.3 layout), and atomic writing.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 #include "usd/usd.hpp"
 #include "usd_reader.hpp"
@@ -19,7 +18,9 @@ std::uint32_t rd16(const std::vector<std::uint8_t>& b, size_t o) {
   if (o + 2 > b.size()) throw std::runtime_error("zip: read past the end");
   return b[o] | (b[o + 1] << 8);
 }
-std::uint32_t rd32(const std::vector<std::uint8_t>& b, size_t o) { return rd16(b, o) | (rd16(b, o + 2) << 16); }
+std::uint32_t rd32(const std::vector<std::uint8_t>& b, size_t o) {
+  return rd16(b, o) | (rd16(b, o + 2) << 16);
+}
 
 // Bit-by-bit CRC-32 (no table), independent of the exporter's.
 std::uint32_t slow_crc(const std::uint8_t* p, size_t n) {
@@ -65,7 +66,8 @@ std::vector<ZipEntry> read_zip(const std::vector<std::uint8_t>& z) {
         rd32(z, local + 18) != csize || rd32(z, local + 22) != usize)
       throw std::runtime_error("zip: local header disagrees with the central directory");
     const size_t lnlen = rd16(z, local + 26), lxlen = rd16(z, local + 28);
-    if (std::string(reinterpret_cast<const char*>(&z[local + 30]), lnlen) != e.name) throw std::runtime_error("zip: name differs");
+    if (std::string(reinterpret_cast<const char*>(&z[local + 30]), lnlen) != e.name)
+      throw std::runtime_error("zip: name differs");
     // Extra-field records must tile the extra field exactly.
     for (size_t x = local + 30 + lnlen; x < local + 30 + lnlen + lxlen;) {
       const size_t len = rd16(z, x + 2);
@@ -95,7 +97,9 @@ struct TempDir {
     fs::create_directories(path);
   }
   ~TempDir() { fs::remove_all(path); }
-  size_t count() const { return static_cast<size_t>(std::distance(fs::directory_iterator(path), fs::directory_iterator())); }
+  size_t count() const {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(path), fs::directory_iterator()));
+  }
 };
 
 }  // namespace
@@ -112,10 +116,10 @@ TEST(Usdz, PackageRules) {
   const auto entries = read_zip(z);
   ASSERT_EQ(entries.size(), 1u);
   const auto& e = entries[0];
-  EXPECT_EQ(e.name, "scene.usda");                       // the default layer comes first
-  EXPECT_EQ(e.method, 0u);                               // stored
-  EXPECT_EQ(e.flags & 1u, 0u);                           // not encrypted
-  EXPECT_EQ(e.data_offset % 64, 0u);                     // 64-byte aligned
+  EXPECT_EQ(e.name, "scene.usda");    // the default layer comes first
+  EXPECT_EQ(e.method, 0u);            // stored
+  EXPECT_EQ(e.flags & 1u, 0u);        // not encrypted
+  EXPECT_EQ(e.data_offset % 64, 0u);  // 64-byte aligned
   EXPECT_EQ(e.crc, slow_crc(reinterpret_cast<const std::uint8_t*>(e.data.data()), e.data.size()));
   EXPECT_EQ(e.data, to_usda(scene));
   EXPECT_NO_THROW(usd_test::parse_usda(e.data));
@@ -125,7 +129,8 @@ TEST(Usdz, PackageRules) {
 TEST(Usdz, EveryFileAlignedWhateverTheNameLengths) {
   for (size_t pad = 0; pad < 70; ++pad) {
     const std::string first = "a" + std::string(pad, 'x') + ".usda";
-    const auto z = usdz_package({{first, "#usda 1.0\n"}, {"tex/b.png", std::string(pad * 3 + 1, '\x89')}, {"c.usda", ""}});
+    const auto z = usdz_package(
+        {{first, "#usda 1.0\n"}, {"tex/b.png", std::string(pad * 3 + 1, '\x89')}, {"c.usda", ""}});
     const auto entries = read_zip(z);
     ASSERT_EQ(entries.size(), 3u);
     EXPECT_EQ(entries[0].name, first);

@@ -1,6 +1,7 @@
 // libFuzzer harness: the CIF path (gemmi's parser, then the structure stage: cell, symmetry, atom sites, cell
-// expansion), from memory. Any input must give a structure or throw std::invalid_argument / std::runtime_error
-// (the CLI prints those as one line); anything else - another exception, a crash, a sanitizer report - is a bug.
+// expansion), from memory. Any input must give a structure or throw std::invalid_argument /
+// std::runtime_error (the CLI prints those as one line); anything else - another exception, a crash, a
+// sanitizer report - is a bug.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

@@ -1,7 +1,7 @@
-// libFuzzer harness: the command line. The input is split at newlines into argv (argv[0] = "sgv") and parsed and
-// checked by sgv::cli::run without running the subcommand (no work, no file). run must return, never throw or
-// crash, whatever the arguments. The --help text and the one-line reasons are silenced by running with
-// -close_fd_mask=3 (libFuzzer and the sanitizers keep reporting on a duplicate of stderr).
+// libFuzzer harness: the command line. The input is split at newlines into argv (argv[0] = "sgv") and parsed
+// and checked by sgv::cli::run without running the subcommand (no work, no file). run must return, never
+// throw or crash, whatever the arguments. The --help text and the one-line reasons are silenced by running
+// with -close_fd_mask=3 (libFuzzer and the sanitizers keep reporting on a duplicate of stderr).
 #include <cstdint>
 #include <cstdlib>
 #include <string>

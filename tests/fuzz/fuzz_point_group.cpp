@@ -1,6 +1,6 @@
-// libFuzzer harness: the point-group name parser (Hermann-Mauguin and geometric symbols) and the --layers list
-// parser. Any input must give a group of a crystallographic order (1..48) / a list of known layers, or throw
-// std::invalid_argument.
+// libFuzzer harness: the point-group name parser (Hermann-Mauguin and geometric symbols) and the --layers
+// list parser. Any input must give a group of a crystallographic order (1..48) / a list of known layers, or
+// throw std::invalid_argument.
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>

@@ -1,5 +1,5 @@
-// libFuzzer harness: the group-name parser (numbers with setting suffixes, Hermann-Mauguin, Hall and geometric
-// symbols). Any input must give a Hall number in 1..530 or throw std::invalid_argument.
+// libFuzzer harness: the group-name parser (numbers with setting suffixes, Hermann-Mauguin, Hall and
+// geometric symbols). Any input must give a Hall number in 1..530 or throw std::invalid_argument.
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>

@@ -1,5 +1,6 @@
-// libFuzzer harness: the coordinate-triplet parser (CIF operation loops, `sgv info` xyz). Any input must either
-// parse into a unimodular operation that prints and re-parses to itself, or throw std::invalid_argument.
+// libFuzzer harness: the coordinate-triplet parser (CIF operation loops, `sgv info` xyz). Any input must
+// either parse into a unimodular operation that prints and re-parses to itself, or throw
+// std::invalid_argument.
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>

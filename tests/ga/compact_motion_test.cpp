@@ -51,9 +51,12 @@ TEST(CompactMotion, RandomMotorsAndFlectors) {
   std::mt19937 rng(30);
   for (int k = 0; k < 200; ++k) {
     Versor v;
-    for (int p = 0; p < 1 + k % 4; ++p) v = compose(v, versor_of_plane(random_unit(rng), random_vec(rng, 2)[0]));
-    if (v.parity) expect_same_improper(v);
-    else expect_same_screw(v);
+    for (int p = 0; p < 1 + k % 4; ++p)
+      v = compose(v, versor_of_plane(random_unit(rng), random_vec(rng, 2)[0]));
+    if (v.parity)
+      expect_same_improper(v);
+    else
+      expect_same_screw(v);
   }
 }
 
@@ -65,8 +68,10 @@ TEST(CompactMotion, CrystallographicOperations) {
     for (const Mat3& w : ops)
       for (const Vec3& t : {Vec3{0, 0, 0}, Vec3{0.5, 0, 0.25}, random_vec(rng, 1)}) {
         const Versor v = from_matrix(affine(w, t));
-        if (v.parity) expect_same_improper(v);
-        else expect_same_screw(v);
+        if (v.parity)
+          expect_same_improper(v);
+        else
+          expect_same_screw(v);
       }
 }
 
@@ -76,7 +81,8 @@ TEST(CompactMotion, NearTheEdges) {
   expect_same_screw(versor_of_translation({1, 2, 2}));
   expect_same_screw(versor_of_translation({0, 0, 1e-13}));
   // Near 0 and pi the matrix reading loses digits (its angle is good to ~1e-16 absolute, so to 1e-6
-  // relative at 1e-10); exactly 0 and pi are the cases the conventions decide, and there both agree to rounding.
+  // relative at 1e-10); exactly 0 and pi are the cases the conventions decide, and there both agree to
+  // rounding.
   for (double a : {1e-10, 1e-7, 1e-4, kPi / 2, kPi - 1e-4, kPi - 1e-7, kPi - 1e-10, kPi}) {
     const Vec3 u = random_unit(rng);
     const double tol = (a < 1e-3 || a > kPi - 1e-3) && a != kPi ? 1e-5 : 1e-10;

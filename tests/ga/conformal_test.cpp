@@ -1,4 +1,5 @@
-// The conformal model (seed A.4-A.10): points, planes, reflections, rotations, translators, matrix round trips.
+// The conformal model (seed A.4-A.10): points, planes, reflections, rotations, translators, matrix round
+// trips.
 #include "sgv/ga/conformal.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,8 @@ TEST(Conformal, PointsAreNullAndGiveDistances) {  // seed A.8, A.9
     EXPECT_LE(max_abs(X * X), 1e-11);
     EXPECT_NEAR((X | X).scalar(), 0, 1e-11);
     EXPECT_NEAR((X | einf()).scalar(), -1, 1e-12);
-    const double d2 = (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
+    const double d2 =
+        (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
     EXPECT_NEAR((X | Y).scalar(), -0.5 * d2, 1e-11);
     expect_vec_near(euclidean(X), x);
     expect_vec_near(euclidean(3.0 * X), x);  // homogeneous
@@ -151,7 +153,8 @@ TEST(Conformal, CubicAndHexagonalPointOperationsRoundTrip) {
 }
 
 TEST(Conformal, FromMatrixUsesAtMostThreeReflections) {
-  // The linear part is a product of at most 3 vectors: its multivector has grades <= 3, no einf part at w = 0.
+  // The linear part is a product of at most 3 vectors: its multivector has grades <= 3, no einf part at w =
+  // 0.
   for (const Mat3& w : cubic_point_operations()) {
     const Versor v = from_matrix(affine(w, {0, 0, 0}));
     for (int g = 4; g <= 5; ++g) EXPECT_TRUE(is_zero(grade(v.mv, g)));
@@ -171,13 +174,15 @@ TEST(Conformal, AtMostFourPlaneReflections) {
       EXPECT_EQ(planes.size() % 2, det3(w) < 0 ? 1u : 0u);
       Versor v;
       for (const Plane& p : planes) {
-        EXPECT_NEAR(p.normal[0] * p.normal[0] + p.normal[1] * p.normal[1] + p.normal[2] * p.normal[2], 1, 1e-12);
+        EXPECT_NEAR(p.normal[0] * p.normal[0] + p.normal[1] * p.normal[1] + p.normal[2] * p.normal[2], 1,
+                    1e-12);
         v = compose(v, versor_of_plane(p.normal, p.d));
       }
       expect_mat_near(to_matrix(v), m, 1e-12);
       // The versor of an isometry is unique up to a scalar: the planes' product is +-from_matrix.
       const Multivector u = from_matrix(m).mv;
-      EXPECT_TRUE(is_zero(v.mv - u, 1e-12) || is_zero(v.mv + u, 1e-12)) << to_string(v.mv) << " vs " << to_string(u);
+      EXPECT_TRUE(is_zero(v.mv - u, 1e-12) || is_zero(v.mv + u, 1e-12))
+          << to_string(v.mv) << " vs " << to_string(u);
     }
   EXPECT_TRUE(reflection_planes(affine(ops[0], {0, 0, 0})).empty());
   const std::vector<Plane> tr = reflection_planes(affine(ops[0], {0, 0, 3}));  // z = 0, then z = 3/2

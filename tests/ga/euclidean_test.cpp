@@ -135,9 +135,9 @@ TEST(EuclideanVersor, TranslatorAndNormalisation) {
 }
 
 TEST(EuclideanVersor, RejectsNonEuclideanMultivectors) {
-  EXPECT_THROW(euclidean_versor(Versor{e0(), 1}), std::invalid_argument);           // e0: not Euclidean
+  EXPECT_THROW(euclidean_versor(Versor{e0(), 1}), std::invalid_argument);                // e0: not Euclidean
   EXPECT_THROW(euclidean_versor(Versor{e1() + e1() * e2(), 1}), std::invalid_argument);  // mixed parity
-  EXPECT_THROW(euclidean_versor(Versor{point({1, 2, 3}), 1}), std::invalid_argument);   // a point has e0
+  EXPECT_THROW(euclidean_versor(Versor{point({1, 2, 3}), 1}), std::invalid_argument);    // a point has e0
 }
 
 }  // namespace

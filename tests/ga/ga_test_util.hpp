@@ -47,7 +47,8 @@ inline Vec3 mat_apply(const Mat4& m, const Vec3& x) {
   return r;
 }
 inline double det3(const Mat3& m) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
@@ -58,7 +59,8 @@ inline Vec3 rotate(const Quat& q, const Vec3& v) {
     return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
   };
   const Vec3 c = cr(u, v), cc = cr(u, c);
-  return {v[0] + 2 * (q[3] * c[0] + cc[0]), v[1] + 2 * (q[3] * c[1] + cc[1]), v[2] + 2 * (q[3] * c[2] + cc[2])};
+  return {v[0] + 2 * (q[3] * c[0] + cc[0]), v[1] + 2 * (q[3] * c[1] + cc[1]),
+          v[2] + 2 * (q[3] * c[2] + cc[2])};
 }
 
 // The 48 operations of m-3m: all signed permutation matrices.

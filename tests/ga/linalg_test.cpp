@@ -31,7 +31,8 @@ TEST(Inverse, TriangularPathAgreesWithTheGeneralFormula) {
     const Mat3 one = mul(b, fast);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        EXPECT_NEAR(fast[i][j], general[i][j], 1e-13 * (1 + std::abs(general[i][j]))) << b[0][0] << " " << i << j;
+        EXPECT_NEAR(fast[i][j], general[i][j], 1e-13 * (1 + std::abs(general[i][j])))
+            << b[0][0] << " " << i << j;
         EXPECT_NEAR(one[i][j], i == j ? 1.0 : 0.0, 1e-13) << b[0][0] << " " << i << j;
       }
   }

@@ -34,7 +34,9 @@ void check_screw(const Versor& m) {
   for (double s : {0.25, 0.7}) expect_mat_near(screw_matrix(sc, s), to_matrix(motor_exp(sc, s)));
 }
 
-Vec3 scaled_axis(const Vec3& u, double s) { return {s * u[0], s * u[1], s * u[2]}; }
+Vec3 scaled_axis(const Vec3& u, double s) {
+  return {s * u[0], s * u[1], s * u[2]};
+}
 
 Mat3 negated(Mat3 m) {
   for (auto& row : m)
@@ -121,7 +123,8 @@ TEST(Motor, RotationsWithoutTranslationAndNearEdges) {
     expect_mat_near(screw_matrix(sc, 1), to_matrix(m));
   }
   EXPECT_THROW(motor_log(versor_of_plane({1, 0, 0}, 0)), std::invalid_argument);
-  EXPECT_THROW(screw_of_matrix(affine(negated(cubic_point_operations()[0]), {0, 0, 0})), std::invalid_argument);
+  EXPECT_THROW(screw_of_matrix(affine(negated(cubic_point_operations()[0]), {0, 0, 0})),
+               std::invalid_argument);
 }
 
 TEST(Motor, ExpIsContinuousInS) {
@@ -156,8 +159,8 @@ TEST(Improper, EndpointsForAllCubicAndHexagonalOperations) {
         }
         if (im.kind == K::Mirror || im.kind == K::Glide) {
           EXPECT_NEAR(dot(im.glide, im.axis), 0, 1e-12);  // the glide lies in the plane
-          expect_vec_near(mat_apply(m, im.point), {im.point[0] + im.glide[0], im.point[1] + im.glide[1],
-                                                   im.point[2] + im.glide[2]});
+          expect_vec_near(mat_apply(m, im.point),
+                          {im.point[0] + im.glide[0], im.point[1] + im.glide[1], im.point[2] + im.glide[2]});
         } else {
           expect_vec_near(mat_apply(m, im.point), im.point);  // the inversion point is fixed
           expect_vec_near(mat_apply(improper_matrix(im, 0.3), im.point), im.point);

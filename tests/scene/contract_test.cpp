@@ -57,7 +57,8 @@ void check_contract(const SpaceGroup& g, const scene::SceneOptions& options,
     EXPECT_NEAR(end, options.seconds_per_operation, 1e-6);
     auto w0 = test::world_matrices(s, a, 0.0);
     auto w1 = test::world_matrices(s, a, end);
-    ASSERT_EQ(x.at("moving_nodes").size(), structure && options.animate == scene::AnimateWhat::Structure ? 2u : 1u);
+    ASSERT_EQ(x.at("moving_nodes").size(),
+              structure && options.animate == scene::AnimateWhat::Structure ? 2u : 1u);
     for (int node : x.at("moving_nodes")) {
       ASSERT_LT(node, int(s.nodes.size()));
       double d = test::m4_maxdiff(w1[node], test::m4_mul(G, w0[node]));
@@ -111,8 +112,9 @@ TEST(SceneContract, FailsForACorruptedVersor) {
     const SpaceGroup good = make_space_group(hall);
     EXPECT_EQ(failures_of(good), 0);
     const std::size_t k = good.operations.size() / 2;  // not the identity, which comes first
-    SpaceGroup moved = good;  // a quarter of a off: no lattice translation
-    moved.operations[k].versor = ga::translated(moved.operations[k].versor, ga::mul(good.basis, ga::Vec3{0.25, 0, 0}));
+    SpaceGroup moved = good;                           // a quarter of a off: no lattice translation
+    moved.operations[k].versor =
+        ga::translated(moved.operations[k].versor, ga::mul(good.basis, ga::Vec3{0.25, 0, 0}));
     EXPECT_GT(failures_of(moved), 0);
     for (std::size_t j = 1; j < good.operations.size(); ++j)  // another operation's versor of the same kind
       if (good.operations[j].op.rot != good.operations[k].op.rot &&
@@ -144,13 +146,14 @@ TEST(SceneContract, BlockOfCellsAndOtherDuration) {
   for (int hall : {1, 81, 300, 458, 485, 525, 529}) check_contract(test::spglib_group(hall), o);
 }
 
-// The real path: groups generated from versors (make_space_group), the motion read from each versor (motor log,
-// improper decomposition), checked against spglib's operations. A spread over every crystal system and centring.
+// The real path: groups generated from versors (make_space_group), the motion read from each versor (motor
+// log, improper decomposition), checked against spglib's operations. A spread over every crystal system and
+// centring.
 TEST(SceneContract, VersorGroupsFromEveryCrystalSystem) {
   scene::SceneOptions o;
   o.cells = {1, 2, 1};
-  for (int hall : {1, 2, 6, 9, 18, 57, 81, 90, 108, 142, 163, 210, 275, 336, 360, 400, 430, 433, 434, 445, 458, 462,
-                   477, 488, 501, 517, 525, 526, 529, 530})
+  for (int hall : {1,   2,   6,   9,   18,  57,  81,  90,  108, 142, 163, 210, 275, 336, 360,
+                   400, 430, 433, 434, 445, 458, 462, 477, 488, 501, 517, 525, 526, 529, 530})
     check_contract(make_space_group(hall), o);
 }
 

@@ -1,6 +1,6 @@
-// Atom colours and sizes for every element Z = 1..118, from the one element table (periodic_table.hpp), checked
-// against independent copies (tests/data/elements/): Jmol's CPK colours as pymatgen lists them, and the covalent
-// radii of Cordero et al. 2008 as ASE lists them (the same choices: C sp3, Mn/Fe/Co low spin).
+// Atom colours and sizes for every element Z = 1..118, from the one element table (periodic_table.hpp),
+// checked against independent copies (tests/data/elements/): Jmol's CPK colours as pymatgen lists them, and
+// the covalent radii of Cordero et al. 2008 as ASE lists them (the same choices: C sp3, Mn/Fe/Co low spin).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,9 @@ namespace {
 
 using namespace sgv;
 
-std::string data(const std::string& f) { return std::string(SGV_TEST_DATA) + "/elements/" + f; }
+std::string data(const std::string& f) {
+  return std::string(SGV_TEST_DATA) + "/elements/" + f;
+}
 
 // "  Fe: [224, 102, 51]" (the Jmol section, which comes first) -> "#E06633"
 std::map<std::string, std::string> jmol_colors() {

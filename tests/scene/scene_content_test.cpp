@@ -14,8 +14,9 @@ using namespace sgv;
 
 TEST(SceneContent, LayersAreTopLevelNodesWithTheDocumentedNames) {
   scene::Scene s = scene::build_group_scene(test::spglib_group(525), {});
-  std::vector<std::string> want = {"cell", "atoms", "bonds", "motif", "cluster", "vectors", "mirrors", "glides",
-                                   "rotations", "screws", "inversions", "rotoinversions"};
+  std::vector<std::string> want = {"cell",      "atoms",   "bonds",      "motif",
+                                   "cluster",   "vectors", "mirrors",    "glides",
+                                   "rotations", "screws",  "inversions", "rotoinversions"};
   std::vector<std::string> got;
   for (int r : s.roots) got.push_back(s.nodes[r].name);
   EXPECT_EQ(got, want);
@@ -119,7 +120,10 @@ TEST(Meshes, MotifIsNotPlanar) {
   // Non-planar: the points span 3D (volume of the bounding box of the vertex set > 0 in every direction).
   double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
   for (const auto& p : m.positions)
-    for (int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], double(p[i])); hi[i] = std::max(hi[i], double(p[i])); }
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], double(p[i]));
+      hi[i] = std::max(hi[i], double(p[i]));
+    }
   for (int i = 0; i < 3; ++i) EXPECT_GT(hi[i] - lo[i], 0.2);
 }
 
@@ -133,8 +137,8 @@ size_t count_instances(const sgv::scene::Scene& s, const std::string& name) {
   return 0;
 }
 
-// A point group: the orbit is the |G| images about the invariant point (48 for m-3m), every drawn element passes
-// through it, and each operation has its animation satisfying the contract there.
+// A point group: the orbit is the |G| images about the invariant point (48 for m-3m), every drawn element
+// passes through it, and each operation has its animation satisfying the contract there.
 TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
   using namespace sgv;
   for (const char* name : {"m-3m", "6/mmm", "-4m2", "2/m", "-1", "-3m"}) {
@@ -156,7 +160,8 @@ TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
       double c[3];
       for (int i = 0; i < 3; ++i)
         c[i] = sgv["origin"][i].get<double>() +
-               0.5 * (sgv["basis"][0][i].get<double>() + sgv["basis"][1][i].get<double>() + sgv["basis"][2][i].get<double>());
+               0.5 * (sgv["basis"][0][i].get<double>() + sgv["basis"][1][i].get<double>() +
+                      sgv["basis"][2][i].get<double>());
       for (int i = 0; i < 3; ++i) {
         double gc = G[i][3];
         for (int j = 0; j < 3; ++j) gc += G[i][j] * c[j];
@@ -164,12 +169,15 @@ TEST(PointGroupScene, OrbitAndElementsAboutTheInvariantPoint) {
       }
     }
   }
-  // m-3m: 9 mirror planes through the point, 3 + 4 + 6 rotation axes, one inversion centre; -1: only the centre.
+  // m-3m: 9 mirror planes through the point, 3 + 4 + 6 rotation axes, one inversion centre; -1: only the
+  // centre.
   PointGroup pg = make_point_group("m-3m");
   scene::SceneOptions o;
   o.kind = scene::GroupKind::Point;
   scene::Scene s = scene::build_group_scene(point_group_as_space_group(pg), o);
-  auto children = [&](const std::string& layer) { return s.nodes[s.extras["sgv"]["layers"][layer].get<int>()].children.size(); };
+  auto children = [&](const std::string& layer) {
+    return s.nodes[s.extras["sgv"]["layers"][layer].get<int>()].children.size();
+  };
   size_t highlights = 0;
   for (int c : s.nodes[s.extras["sgv"]["layers"]["mirrors"].get<int>()].children)
     highlights += s.nodes[c].name.rfind("highlight", 0) == 0;

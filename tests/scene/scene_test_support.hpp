@@ -1,6 +1,7 @@
-// Test support for the scene stage: a SpaceGroup filled straight from spglib (the International Tables), with a
-// cell whose metric the point group preserves, and an evaluator of the scene model's node transforms at a time
-// of one animation (glTF semantics: LINEAR = lerp / slerp, STEP = hold). Written independently of src/scene.
+// Test support for the scene stage: a SpaceGroup filled straight from spglib (the International Tables), with
+// a cell whose metric the point group preserves, and an evaluator of the scene model's node transforms at a
+// time of one animation (glTF semantics: LINEAR = lerp / slerp, STEP = hold). Written independently of
+// src/scene.
 #pragma once
 #include <spglib.h>
 
@@ -11,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "../symmetry/spglib_support.hpp"
 #include "sgv/ga/euclidean.hpp"
 #include "sgv/scene/scene.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
-#include "../symmetry/spglib_support.hpp"
 
 namespace sgv::test {
 
@@ -40,9 +41,9 @@ inline double m4_maxdiff(const M4& a, const M4& b) {
   return d;
 }
 
-// A SpaceGroup from spglib only: operations, centring, setting, and a generic cell whose metric is the average
-// of a generic metric over the point group (so every operation is an isometry), and each operation's versor
-// from its Cartesian matrix.
+// A SpaceGroup from spglib only: operations, centring, setting, and a generic cell whose metric is the
+// average of a generic metric over the point group (so every operation is an isometry), and each operation's
+// versor from its Cartesian matrix.
 inline SpaceGroup spglib_group(int hall) {
   SpaceGroup g;
   SpglibSpacegroupType t = spg_get_spacegroup_type(hall);
@@ -84,7 +85,8 @@ inline SpaceGroup spglib_group(int hall) {
   g.cell.gamma = std::acos(G[0][1] / (g.cell.a * g.cell.b)) * 180 / M_PI;
   for (const auto& op : ops) {
     // the versor through the full Cl(4,1) algebra (Cartan-Dieudonne from the matrix), not the closure
-    g.operations.push_back({op, ga::normalized(ga::euclidean_versor(ga::from_matrix(cartesian(op, g.basis))))});
+    g.operations.push_back(
+        {op, ga::normalized(ga::euclidean_versor(ga::from_matrix(cartesian(op, g.basis))))});
     if (op.rot == Op::identity().rot) g.centring.push_back(op);
   }
   g.characteristic_vectors = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
@@ -96,7 +98,10 @@ inline SpaceGroup spglib_group(int hall) {
 inline M4 trs_matrix(const scene::Vec3d& t, const scene::Quat& q, const scene::Vec3d& s) {
   double x = q[0], y = q[1], z = q[2], w = q[3];
   double n = std::sqrt(x * x + y * y + z * z + w * w);
-  x /= n; y /= n; z /= n; w /= n;
+  x /= n;
+  y /= n;
+  z /= n;
+  w /= n;
   double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
                     {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
                     {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
@@ -112,7 +117,9 @@ inline M4 trs_matrix(const scene::Vec3d& t, const scene::Quat& q, const scene::V
 inline std::vector<double> sample(const scene::Channel& c, double t) {
   int width = c.path == scene::Path::Rotation ? 4 : 3;
   int n = int(c.times.size());
-  auto key = [&](int i) { return std::vector<double>(c.values.begin() + i * width, c.values.begin() + (i + 1) * width); };
+  auto key = [&](int i) {
+    return std::vector<double>(c.values.begin() + i * width, c.values.begin() + (i + 1) * width);
+  };
   if (t <= c.times.front()) return key(0);
   if (t >= c.times.back()) return key(n - 1);
   int i = 0;
@@ -123,10 +130,16 @@ inline std::vector<double> sample(const scene::Channel& c, double t) {
   std::vector<double> r(width);
   if (width == 4) {
     double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    if (d < 0) { for (auto& x : b) x = -x; d = -d; }
+    if (d < 0) {
+      for (auto& x : b) x = -x;
+      d = -d;
+    }
     double th = std::acos(std::min(1.0, d));
     double wa = 1 - u, wb = u;
-    if (th > 1e-9) { wa = std::sin((1 - u) * th) / std::sin(th); wb = std::sin(u * th) / std::sin(th); }
+    if (th > 1e-9) {
+      wa = std::sin((1 - u) * th) / std::sin(th);
+      wb = std::sin(u * th) / std::sin(th);
+    }
     for (int k = 0; k < 4; ++k) r[k] = wa * a[k] + wb * b[k];
   } else {
     for (int k = 0; k < 3; ++k) r[k] = (1 - u) * a[k] + u * b[k];
@@ -143,9 +156,12 @@ inline std::vector<M4> world_matrices(const scene::Scene& s, int anim, double t)
     for (const auto& c : s.animations[anim].channels) {
       auto v = sample(c, t);
       auto& tr = local[c.node];
-      if (c.path == scene::Path::Translation) tr.translation = {v[0], v[1], v[2]};
-      else if (c.path == scene::Path::Scale) tr.scale = {v[0], v[1], v[2]};
-      else tr.rotation = {v[0], v[1], v[2], v[3]};
+      if (c.path == scene::Path::Translation)
+        tr.translation = {v[0], v[1], v[2]};
+      else if (c.path == scene::Path::Scale)
+        tr.scale = {v[0], v[1], v[2]};
+      else
+        tr.rotation = {v[0], v[1], v[2], v[3]};
     }
   std::vector<M4> world(n, m4_identity());
   std::vector<int> parent(n, -1);
@@ -171,8 +187,10 @@ inline M4 operation_in_scene(const nlohmann::json& sgv, const Op& op) {
   double B[3][3];
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i) B[i][j] = sgv["basis"][j][i].get<double>();
-  double o[3] = {sgv["origin"][0].get<double>(), sgv["origin"][1].get<double>(), sgv["origin"][2].get<double>()};
-  double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) - B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+  double o[3] = {sgv["origin"][0].get<double>(), sgv["origin"][1].get<double>(),
+                 sgv["origin"][2].get<double>()};
+  double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+               B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
                B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
   double Bi[3][3];
   for (int i = 0; i < 3; ++i)

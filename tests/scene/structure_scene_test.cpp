@@ -1,6 +1,7 @@
 // The structure in the scene: the atoms and bonds drawn are the structure stage's layout (display_atoms,
-// find_bonds) in the scene frame of the metadata (basis, origin), and diamond's cell shows what a crystallographer
-// counts: 8 corners + 6 face centres + 4 inside, each inner atom bonded to 4 neighbours at a sqrt(3)/4.
+// find_bonds) in the scene frame of the metadata (basis, origin), and diamond's cell shows what a
+// crystallographer counts: 8 corners + 6 face centres + 4 inside, each inner atom bonded to 4 neighbours at a
+// sqrt(3)/4.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,11 +15,13 @@ namespace {
 using namespace sgv;
 
 // The node drawing `mesh_prefix` meshes under the layer `layer` (the layer root is named like the layer).
-const scene::Node* drawing_node(const scene::Scene& s, const std::string& layer, const std::string& mesh_prefix) {
+const scene::Node* drawing_node(const scene::Scene& s, const std::string& layer,
+                                const std::string& mesh_prefix) {
   for (const auto& n : s.nodes)
     if (n.name == layer)
       for (int c : n.children)
-        if (s.nodes[c].mesh >= 0 && s.meshes[s.nodes[c].mesh].name.rfind(mesh_prefix, 0) == 0) return &s.nodes[c];
+        if (s.nodes[c].mesh >= 0 && s.meshes[s.nodes[c].mesh].name.rfind(mesh_prefix, 0) == 0)
+          return &s.nodes[c];
   return nullptr;
 }
 
@@ -33,7 +36,8 @@ std::array<double, 3> scene_position(const nlohmann::json& sgv, const ga::Vec3& 
 }
 
 double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 TEST(SceneStructure, AtomsAndBondsAreTheStructureStagesLayout) {
@@ -49,7 +53,8 @@ TEST(SceneStructure, AtomsAndBondsAreTheStructureStagesLayout) {
 
   const std::vector<DisplayAtom> shown = display_atoms(c, {1, 1, 1});
   const std::vector<Bond> bonds = find_bonds(c, shown);
-  EXPECT_EQ(shown.size(), 18u);  // 8 corners, 6 face centres (4a with boundary repeats), 4 inside (the 4 others)
+  EXPECT_EQ(shown.size(),
+            18u);  // 8 corners, 6 face centres (4a with boundary repeats), 4 inside (the 4 others)
   EXPECT_EQ(bonds.size(), 16u);  // the 4 inner atoms, 4 bonds each; no two boundary atoms are bonded
 
   const scene::Node* atoms = drawing_node(s, "atoms", "sphere atom C");
@@ -59,8 +64,8 @@ TEST(SceneStructure, AtomsAndBondsAreTheStructureStagesLayout) {
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const auto& d = shown[k];
     EXPECT_LT(distance(atoms->instances[k].translation, scene_position(sgv, d.fract)), 1e-9) << k;
-    std::string name = c.atoms[d.atom].label + " [" + std::to_string(d.offset[0]) + "," + std::to_string(d.offset[1]) +
-                       "," + std::to_string(d.offset[2]) + "]";
+    std::string name = c.atoms[d.atom].label + " [" + std::to_string(d.offset[0]) + "," +
+                       std::to_string(d.offset[1]) + "," + std::to_string(d.offset[2]) + "]";
     EXPECT_EQ(atoms->instance_names[k], name);
   }
 

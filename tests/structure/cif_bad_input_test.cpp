@@ -1,6 +1,5 @@
 // Bad CIFs, generated in a temporary directory: a one-line reason naming the file (and the line where known).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
@@ -26,7 +25,9 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-std::string shared_cif(const std::string& f) { return read(std::string(SGV_TEST_DATA) + "/cifs/" + f); }
+std::string shared_cif(const std::string& f) {
+  return read(std::string(SGV_TEST_DATA) + "/cifs/" + f);
+}
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   auto p = text.find(from);
@@ -73,7 +74,9 @@ class BadCif : public ::testing::Test {
 
 const std::string kNaCl = "NaCl_halite_COD1000041.cif";
 
-TEST_F(BadCif, EmptyFile) { expect_error<std::invalid_argument>(write("empty.cif", ""), "no data block"); }
+TEST_F(BadCif, EmptyFile) {
+  expect_error<std::invalid_argument>(write("empty.cif", ""), "no data block");
+}
 
 TEST_F(BadCif, RandomBytes) {
   std::mt19937 rng(42);
@@ -94,11 +97,15 @@ TEST_F(BadCif, TruncatedFiles) {
   auto from = t.find("-x,-y,z\n"), to = t.find("y,1/2+z,1/2-x\n");
   std::string holes = t.substr(0, from) + t.substr(to);
   int line = line_of(t, "loop_\n_symmetry_equiv_pos_as_xyz");
-  expect_error<std::invalid_argument>(write("holes.cif", holes), ":" + std::to_string(line) + ": the symmetry operations do not form a group");
+  expect_error<std::invalid_argument>(
+      write("holes.cif", holes),
+      ":" + std::to_string(line) + ": the symmetry operations do not form a group");
   // cut right after "loop_" before the atom sites
-  expect_error<std::runtime_error>(write("cut-atoms.cif", t.substr(0, t.find("_atom_site_label"))), "parse error");
+  expect_error<std::runtime_error>(write("cut-atoms.cif", t.substr(0, t.find("_atom_site_label"))),
+                                   "parse error");
   // cut inside a quoted string
-  expect_error<std::runtime_error>(write("cut-quote.cif", t.substr(0, t.find("'F m -3 m'") + 4)), "cut-quote.cif");
+  expect_error<std::runtime_error>(write("cut-quote.cif", t.substr(0, t.find("'F m -3 m'") + 4)),
+                                   "cut-quote.cif");
   // cut after a few bytes
   expect_error<std::invalid_argument>(write("cut-head.cif", t.substr(0, 200)), "cut-head.cif");
 }
@@ -120,17 +127,20 @@ TEST_F(BadCif, NonPositiveAndNonNumericCell) {
   int line = line_of(t, a);
   expect_error<std::invalid_argument>(write("neg.cif", replace(t, a, "_cell_length_a -5.62")),
                                       ":" + std::to_string(line) + ": _cell_length_a -5.62 is not positive");
-  expect_error<std::invalid_argument>(write("zero.cif", replace(t, a, "_cell_length_a 0")), "is not positive");
+  expect_error<std::invalid_argument>(write("zero.cif", replace(t, a, "_cell_length_a 0")),
+                                      "is not positive");
   expect_error<std::invalid_argument>(write("text.cif", replace(t, a, "_cell_length_a abc")),
                                       ":" + std::to_string(line) + ": _cell_length_a 'abc' is not a number");
-  expect_error<std::invalid_argument>(write("nan.cif", replace(t, a, "_cell_length_a NaN")), "'NaN' is not a number");
+  expect_error<std::invalid_argument>(write("nan.cif", replace(t, a, "_cell_length_a NaN")),
+                                      "'NaN' is not a number");
   expect_error<std::invalid_argument>(
       write("angle.cif", replace(t, "_cell_angle_beta                 90", "_cell_angle_beta 200")),
       "not an angle");
   expect_error<std::invalid_argument>(
-      write("flat.cif", replace(replace(replace(t, "_cell_angle_alpha                90", "_cell_angle_alpha 120"),
-                                        "_cell_angle_beta                 90", "_cell_angle_beta 120"),
-                                "_cell_angle_gamma                90", "_cell_angle_gamma 120")),
+      write("flat.cif",
+            replace(replace(replace(t, "_cell_angle_alpha                90", "_cell_angle_alpha 120"),
+                            "_cell_angle_beta                 90", "_cell_angle_beta 120"),
+                    "_cell_angle_gamma                90", "_cell_angle_gamma 120")),
       "give no cell");
 }
 
@@ -138,11 +148,12 @@ TEST_F(BadCif, UnknownElementAndNaNCoordinate) {
   std::string t = shared_cif(kNaCl);
   const std::string row = "Cl1 Cl1- 4 b 0.5 0.5 0.5 1. 0 d";
   int line = line_of(t, row);
-  expect_error<std::invalid_argument>(write("xx.cif", replace(replace(t, row, "Xx1 Xx1- 4 b 0.5 0.5 0.5 1. 0 d"),
-                                                              "Na1 Na1+", "Na1 Na1+")),
-                                      ":" + std::to_string(line) + ": atom 'Xx1': unknown element 'Xx1-'");
-  expect_error<std::invalid_argument>(write("nanx.cif", replace(t, row, "Cl1 Cl1- 4 b nan 0.5 0.5 1. 0 d")),
-                                      ":" + std::to_string(line) + ": _atom_site_fract_x of Cl1 'nan' is not a number");
+  expect_error<std::invalid_argument>(
+      write("xx.cif", replace(replace(t, row, "Xx1 Xx1- 4 b 0.5 0.5 0.5 1. 0 d"), "Na1 Na1+", "Na1 Na1+")),
+      ":" + std::to_string(line) + ": atom 'Xx1': unknown element 'Xx1-'");
+  expect_error<std::invalid_argument>(
+      write("nanx.cif", replace(t, row, "Cl1 Cl1- 4 b nan 0.5 0.5 1. 0 d")),
+      ":" + std::to_string(line) + ": _atom_site_fract_x of Cl1 'nan' is not a number");
   expect_error<std::invalid_argument>(write("occ.cif", replace(t, row, "Cl1 Cl1- 4 b 0.5 0.5 0.5 1.5 0 d")),
                                       "occupancy 1.5");
   expect_error<std::invalid_argument>(write("q.cif", replace(t, row, "Cl1 Cl1- 4 b 0.5 ? 0.5 1. 0 d")),
@@ -171,7 +182,8 @@ TEST_F(BadCif, UnknownBlock) {
     sgv::load_structure(write("nacl.cif", shared_cif(kNaCl)), "nope");
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no data block 'nope' (the file has: 1000041)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no data block 'nope' (the file has: 1000041)"), std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(sgv::load_structure(write("nacl2.cif", shared_cif(kNaCl)), "data_1000041").atoms.size(), 8u);
 }
@@ -199,7 +211,8 @@ TEST_F(BadCif, NameContradictsLoop) {
   EXPECT_EQ(s.number, 62);
   EXPECT_EQ(s.atoms.size(), 24u);
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find(p + ":" + std::to_string(line) + ": H-M symbol 'P 21 21 21' contradicts the operation loop"),
+  EXPECT_NE(s.warnings[0].find(p + ":" + std::to_string(line) +
+                               ": H-M symbol 'P 21 21 21' contradicts the operation loop"),
             std::string::npos)
       << s.warnings[0];
   // a Hall symbol of another origin choice contradicts too (the Hall symbol names the setting)
@@ -215,8 +228,9 @@ TEST_F(BadCif, NameContradictsLoop) {
 
 namespace {
 
-// A cubic group in a cell that misses cubic by a little more than CIF precision (0.2% in b): read, with one warning
-// and the versors built in the symmetrised cell; by 5% in b: the cell and the operations contradict each other.
+// A cubic group in a cell that misses cubic by a little more than CIF precision (0.2% in b): read, with one
+// warning and the versors built in the symmetrised cell; by 5% in b: the cell and the operations contradict
+// each other.
 TEST_F(BadCif, CellWithoutTheSymmetry) {
   std::string t = replace(shared_cif(kNaCl), "_cell_length_b                   5.62", "_cell_length_b 5.633");
   sgv::Structure s = sgv::load_structure(write("nearly.cif", t));
@@ -237,8 +251,8 @@ std::string without_op_loop(const std::string& t, const std::string& tag) {
   return t.substr(0, a) + t.substr(b);
 }
 
-// Name only, old symbol without origin choice: origin choice 2 with a warning; C at 0,0,0 is then 16c (ITA), so
-// the warning matters. With ":1" the diamond is right again.
+// Name only, old symbol without origin choice: origin choice 2 with a warning; C at 0,0,0 is then 16c (ITA),
+// so the warning matters. With ":1" the diamond is right again.
 TEST_F(BadCif, NameWithoutOriginChoice) {
   std::string t = without_op_loop(shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
   sgv::Structure s = sgv::load_structure(write("noloop.cif", t));
@@ -297,7 +311,8 @@ TEST_F(BadCif, LoopWithoutCentring) {
   EXPECT_EQ(s.ops.size(), 192u);
   EXPECT_EQ(s.atoms.size(), 8u);
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("lacks the centring translations of '-F 4 2 3'"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("lacks the centring translations of '-F 4 2 3'"), std::string::npos)
+      << s.warnings[0];
 }
 
 }  // namespace

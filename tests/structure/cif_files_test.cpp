@@ -1,5 +1,6 @@
-// Every CIF in tests/data/cifs/: group and setting identified (checked against spglib), atoms per cell from the
-// ITA Wyckoff multiplicities of the listed sites, the file's operations equal to the setting's, bonds plausible.
+// Every CIF in tests/data/cifs/: group and setting identified (checked against spglib), atoms per cell from
+// the ITA Wyckoff multiplicities of the listed sites, the file's operations equal to the setting's, bonds
+// plausible.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,30 +19,33 @@ extern "C" {
 
 namespace {
 
-std::string cif(const std::string& f) { return std::string(SGV_TEST_DATA) + "/cifs/" + f; }
+std::string cif(const std::string& f) {
+  return std::string(SGV_TEST_DATA) + "/cifs/" + f;
+}
 
 struct Expected {
   const char* file;
   int number;
-  const char* choice;          // spglib's setting choice of the file's setting ("" when the type has one)
-  size_t ops;                  // operations in the conventional cell, centring included (ITA general position)
-  std::vector<int> wyckoff;    // ITA multiplicity of each listed site, in file order
-  int positions;               // distinct positions in the cell
-  double occupancy_sum;        // atoms a chemist counts (Z x formula)
+  const char* choice;        // spglib's setting choice of the file's setting ("" when the type has one)
+  size_t ops;                // operations in the conventional cell, centring included (ITA general position)
+  std::vector<int> wyckoff;  // ITA multiplicity of each listed site, in file order
+  int positions;             // distinct positions in the cell
+  double occupancy_sum;      // atoms a chemist counts (Z x formula)
 };
 
-// Multiplicities from the Wyckoff letters in the files (or, where the file gives none, from the coordinates) and
-// ITA Vol. A: e.g. Fm-3m 4a, 4b; Fd-3m (origin 1) 8a at 0,0,0; P3121 6c general, 3a x,0,1/3.
+// Multiplicities from the Wyckoff letters in the files (or, where the file gives none, from the coordinates)
+// and ITA Vol. A: e.g. Fm-3m 4a, 4b; Fd-3m (origin 1) 8a at 0,0,0; P3121 6c general, 3a x,0,1/3.
 const std::vector<Expected> kFiles = {
-    {"NaCl_halite_COD1000041.cif", 225, "", 192, {4, 4}, 8, 8},                           // Na 4a, Cl 4b
-    {"diamond_COD9008564.cif", 227, "1", 192, {8}, 8, 8},                                 // C 8a (origin choice 1)
-    {"alpha-quartz_P3121_COD1526860.cif", 152, "", 6, {6, 3}, 9, 9},                      // O 6c, Si 3a
-    {"barite_COD1000037.cif", 62, "", 8, {4, 4, 4, 4, 8}, 24, 24},                        // 4c x4, O3 8d
-    {"barringerite_Fe2P_COD1011335.cif", 189, "", 12, {3, 3, 1, 4}, 11, 9},               // 3f 3g 1b 4h (occ 1/2)
-    {"corundum_COD9000779.cif", 167, "H", 36, {12, 18}, 30, 30},                          // Al 12c, O 18e
-    {"graphite-2H_COD1200017.cif", 186, "", 12, {2, 2}, 4, 4},                            // 2a, 2b
-    {"moissanite-3C_SiC_COD1011031.cif", 216, "", 96, {4, 4}, 8, 8},                      // Si 4a, C 4c
-    {"spinel_MgAl2O4_origin2_COD9002741.cif", 227, "2", 192, {8, 8, 16, 16, 32}, 56, 56}, // 8a Mg/Al, 16d Al/Mg, 32e
+    {"NaCl_halite_COD1000041.cif", 225, "", 192, {4, 4}, 8, 8},              // Na 4a, Cl 4b
+    {"diamond_COD9008564.cif", 227, "1", 192, {8}, 8, 8},                    // C 8a (origin choice 1)
+    {"alpha-quartz_P3121_COD1526860.cif", 152, "", 6, {6, 3}, 9, 9},         // O 6c, Si 3a
+    {"barite_COD1000037.cif", 62, "", 8, {4, 4, 4, 4, 8}, 24, 24},           // 4c x4, O3 8d
+    {"barringerite_Fe2P_COD1011335.cif", 189, "", 12, {3, 3, 1, 4}, 11, 9},  // 3f 3g 1b 4h (occ 1/2)
+    {"corundum_COD9000779.cif", 167, "H", 36, {12, 18}, 30, 30},             // Al 12c, O 18e
+    {"graphite-2H_COD1200017.cif", 186, "", 12, {2, 2}, 4, 4},               // 2a, 2b
+    {"moissanite-3C_SiC_COD1011031.cif", 216, "", 96, {4, 4}, 8, 8},         // Si 4a, C 4c
+    {"spinel_MgAl2O4_origin2_COD9002741.cif", 227, "2", 192, {8, 8, 16, 16, 32}, 56, 56},  // 8a Mg/Al, 16d
+                                                                                           // Al/Mg, 32e
 };
 
 class CifFile : public ::testing::TestWithParam<Expected> {};
@@ -91,7 +95,8 @@ TEST_P(CifFile, GroupSettingAndAtoms) {
       EXPECT_LT(x, 1.0);
     }
   }
-  for (size_t k = 0; k < e.wyckoff.size(); ++k) EXPECT_EQ(per_site[static_cast<int>(k)], e.wyckoff[k]) << s.sites[k].label;
+  for (size_t k = 0; k < e.wyckoff.size(); ++k)
+    EXPECT_EQ(per_site[static_cast<int>(k)], e.wyckoff[k]) << s.sites[k].label;
   EXPECT_EQ(sgv::position_count(s), e.positions);
   EXPECT_NEAR(sgv::occupancy_sum(s), e.occupancy_sum, 1e-6);
 
@@ -125,7 +130,8 @@ INSTANTIATE_TEST_SUITE_P(SharedData, CifFile, ::testing::ValuesIn(kFiles), [](co
 });
 
 // Neighbours of each atom of the middle cell of a 3x3x3 block: all of its bonds are inside the block.
-std::map<int, std::vector<double>> middle_cell_bonds(const sgv::Structure& s, std::vector<sgv::DisplayAtom>* out = nullptr) {
+std::map<int, std::vector<double>> middle_cell_bonds(const sgv::Structure& s,
+                                                     std::vector<sgv::DisplayAtom>* out = nullptr) {
   auto atoms = sgv::display_atoms(s, {3, 3, 3});
   auto bonds = sgv::find_bonds(s, atoms);
   std::map<int, std::vector<double>> nb;
@@ -147,8 +153,8 @@ TEST(CifBonds, DiamondHasFourBondsOf154) {
   }
 }
 
-// Rock salt: Na-Cl bonds (covalent radii 1.66 + 1.02 = 2.68 A, x 1.15 > a/2 = 2.81 A): six per atom, no Na-Na or
-// Cl-Cl. The covalent radii are the documented choice (no ionic radii).
+// Rock salt: Na-Cl bonds (covalent radii 1.66 + 1.02 = 2.68 A, x 1.15 > a/2 = 2.81 A): six per atom, no Na-Na
+// or Cl-Cl. The covalent radii are the documented choice (no ionic radii).
 TEST(CifBonds, RockSaltIsOctahedral) {
   sgv::Structure s = sgv::load_structure(cif("NaCl_halite_COD1000041.cif"));
   std::vector<sgv::DisplayAtom> atoms;
@@ -159,8 +165,7 @@ TEST(CifBonds, RockSaltIsOctahedral) {
     for (double l : lengths) EXPECT_NEAR(l, 5.62 / 2, 1e-6);
   }
   auto bonds = sgv::find_bonds(s, atoms);
-  for (const auto& b : bonds)
-    EXPECT_NE(s.atoms[atoms[b.a].atom].element, s.atoms[atoms[b.b].atom].element);
+  for (const auto& b : bonds) EXPECT_NE(s.atoms[atoms[b.a].atom].element, s.atoms[atoms[b.b].atom].element);
 }
 
 TEST(CifBonds, QuartzIsCornerSharingTetrahedra) {
@@ -175,8 +180,8 @@ TEST(CifBonds, QuartzIsCornerSharingTetrahedra) {
   EXPECT_EQ(nb.size(), 9u);
 }
 
-// Split half-occupied P (4h, z = +-0.125, 0.86 A apart) and the Mg/Al sharing spinel's sites are alternatives,
-// not bonds.
+// Split half-occupied P (4h, z = +-0.125, 0.86 A apart) and the Mg/Al sharing spinel's sites are
+// alternatives, not bonds.
 TEST(CifBonds, DisorderedAlternativesAreNotBonded) {
   for (const char* f : {"barringerite_Fe2P_COD1011335.cif", "spinel_MgAl2O4_origin2_COD9002741.cif"}) {
     sgv::Structure s = sgv::load_structure(cif(f));
@@ -202,18 +207,24 @@ TEST(CifBonds, GridEqualsBruteForce) {
         double r = 0;
         for (size_t m : {i, j}) {
           const std::string& el = s.atoms[atoms[m].atom].element;
-          r += el == "O" ? 0.66 : el == "Mg" ? 1.41 : el == "Al" ? 1.21 : el == "Ba" ? 2.15 : el == "S" ? 1.05 : 1.11;
+          r += el == "O"    ? 0.66
+               : el == "Mg" ? 1.41
+               : el == "Al" ? 1.21
+               : el == "Ba" ? 2.15
+               : el == "S"  ? 1.05
+                            : 1.11;
         }
         double d = std::sqrt(d2);
-        if (d <= o.factor * r && d > o.min_factor * r) brute.insert({static_cast<int>(i), static_cast<int>(j)});
+        if (d <= o.factor * r && d > o.min_factor * r)
+          brute.insert({static_cast<int>(i), static_cast<int>(j)});
       }
     EXPECT_EQ(grid, brute) << f;
     EXPECT_FALSE(grid.empty());
   }
 }
 
-// Boundary repeats, as crystallographers draw the rock-salt cell: 14 Na (8 corners, 6 faces), 13 Cl (12 edges,
-// the centre); diamond: 8 corners + 6 faces + 4 inside = 18.
+// Boundary repeats, as crystallographers draw the rock-salt cell: 14 Na (8 corners, 6 faces), 13 Cl (12
+// edges, the centre); diamond: 8 corners + 6 faces + 4 inside = 18.
 TEST(CifDisplay, BoundaryRepeats) {
   sgv::Structure nacl = sgv::load_structure(cif("NaCl_halite_COD1000041.cif"));
   auto atoms = sgv::display_atoms(nacl);

@@ -1,6 +1,6 @@
 // `sgv info --cif F --json`: each atom's Wyckoff letter, multiplicity and site symmetry. Expected values: the
-// textbook descriptions of spinel (Mg 8a, Al 16d, O 32e in Fd-3m origin choice 2; ITA's -43m, .-3m, .3m) and of
-// rock salt (Na 4a, Cl 4b, m-3m).
+// textbook descriptions of spinel (Mg 8a, Al 16d, O 32e in Fd-3m origin choice 2; ITA's -43m, .-3m, .3m) and
+// of rock salt (Na 4a, Cl 4b, m-3m).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -69,7 +69,9 @@ TEST(CifWyckoff, Spinel) {
   check(kSpinel, {{"Mg", {"a", "-43m", 8, 8}}, {"Al", {"d", ".-3m", 16, 16}}, {"O", {"e", ".3m", 32, 32}}});
 }
 
-TEST(CifWyckoff, RockSalt) { check(kRockSalt, {{"Na", {"a", "m-3m", 4, 4}}, {"Cl", {"b", "m-3m", 4, 4}}}); }
+TEST(CifWyckoff, RockSalt) {
+  check(kRockSalt, {{"Na", {"a", "m-3m", 4, 4}}, {"Cl", {"b", "m-3m", 4, 4}}});
+}
 
 TEST(CifWyckoff, TextShowsThem) {
   std::string t = structure_text(read_structure(kSpinel, "test.cif"));

@@ -9,7 +9,8 @@ namespace sgv_test {
 // Cartesian image of fractional points under (W, w) against the versor's matrix, to 1e-8 angstrom.
 inline void expect_versor_is_op(const sgv::Operation& o, const sgv::Cell& cell, const std::string& what) {
   const sgv::ga::Mat4 M = sgv::ga::to_matrix(o.versor);
-  for (const sgv::ga::Vec3& x : {sgv::ga::Vec3{0, 0, 0}, sgv::ga::Vec3{0.1, 0.2, 0.3}, sgv::ga::Vec3{0.7, -0.4, 0.9}}) {
+  for (const sgv::ga::Vec3& x :
+       {sgv::ga::Vec3{0, 0, 0}, sgv::ga::Vec3{0.1, 0.2, 0.3}, sgv::ga::Vec3{0.7, -0.4, 0.9}}) {
     sgv::ga::Vec3 y{};
     for (int i = 0; i < 3; ++i) {
       y[i] = o.op.tran[i] / double(sgv::kDen);

@@ -9,7 +9,9 @@
 namespace sgv {
 namespace {
 
-RVec3 r3(Rational a, Rational b, Rational c) { return {a, b, c}; }
+RVec3 r3(Rational a, Rational b, Rational c) {
+  return {a, b, c};
+}
 
 TEST(ElementsAnalysis, FourFoldScrewOfFd3m) {
   // Fd-3m origin 2, -y+1/4,x+1/4,z+1/4: 4+ about [001]; w_g = (1/4)(I+W+W^2+W^3)w = (0,0,1/4);

@@ -21,7 +21,6 @@ namespace sgv {
 namespace {
 using test::spglib_op_list;
 
-
 using Count = std::map<std::string, int>;  // "kind symbol" -> number of elements
 
 Count count(const std::vector<SymmetryElement>& els) {
@@ -39,8 +38,10 @@ bool half_open(const RVec3& p) {
 TEST(ElementsEnumeration, P21c) {
   // P2_1/c (14), unique axis b, cell choice 1 (Hall 81): x,y,z; -x,y+1/2,-z+1/2; -x,-y,-z; x,-y+1/2,z+1/2.
   // -1 + t: centres at t/2: every point with coordinates in {0,1/2,1}: 27 in the closed cell, 8 half-open.
-  // -x,y+1/2,-z+1/2 + t: screw (0,1/2+t2,0) never a lattice vector -> only 2_1 axes, at x = t1/2, z = 1/4 + t3/2:
-  //   x in {0,1/2,1}, z in {1/4,3/4}: 6 segments in the closed cell (ITA's diagram: 2_1 at x = 0, 1/2, z = 1/4).
+  // -x,y+1/2,-z+1/2 + t: screw (0,1/2+t2,0) never a lattice vector -> only 2_1 axes, at x = t1/2, z = 1/4 +
+  // t3/2:
+  //   x in {0,1/2,1}, z in {1/4,3/4}: 6 segments in the closed cell (ITA's diagram: 2_1 at x = 0, 1/2, z =
+  //   1/4).
   // x,-y+1/2,z+1/2 + t: plane y = 1/4 + t2/2 with glide (t1,0,1/2+t3) -> c glides at y = 1/4, 3/4; no mirror.
   auto els = enumerate_elements(spglib_op_list(81));
   Count c = count(els);
@@ -58,28 +59,30 @@ TEST(ElementsEnumeration, P21c) {
 }
 
 TEST(ElementsEnumeration, Pnma) {
-  // Pnma (62, Hall 292), ITA: (2) 2(0,0,1/2) 1/4,0,z (3) 2(0,1/2,0) 0,y,0 (4) 2(1/2,0,0) x,1/4,1/4 (5) -1 0,0,0
-  // (6) a x,y,1/4 (7) m x,1/4,z (8) n(0,1/2,1/2) 1/4,y,z. Adding t:
+  // Pnma (62, Hall 292), ITA: (2) 2(0,0,1/2) 1/4,0,z (3) 2(0,1/2,0) 0,y,0 (4) 2(1/2,0,0) x,1/4,1/4 (5) -1
+  // 0,0,0 (6) a x,y,1/4 (7) m x,1/4,z (8) n(0,1/2,1/2) 1/4,y,z. Adding t:
   //   (2): x = 1/4 + t1/2, y = t2/2: x in {1/4,3/4}, y in {0,1/2,1} -> 6 2_1 along c;
   //   (3): x, z in {0,1/2,1} -> 9 2_1 along b;  (4): y, z in {1/4,3/4} -> 4 2_1 along a;
   //   (5): 27 centres; (6) a planes z = 1/4, 3/4; (7) mirrors y = 1/4, 3/4; (8) n planes x = 1/4, 3/4.
   //   No screw part is ever a lattice vector: no 2-fold rotation axis (P 2_1/n 2_1/m 2_1/a).
   Count c = count(enumerate_elements(spglib_op_list(292)));
-  EXPECT_EQ(c, (Count{{"inversion -1", 27}, {"screw 2_1", 19}, {"glide a", 2}, {"mirror m", 2}, {"glide n", 2}}));
+  EXPECT_EQ(
+      c, (Count{{"inversion -1", 27}, {"screw 2_1", 19}, {"glide a", 2}, {"mirror m", 2}, {"glide n", 2}}));
 }
 
 TEST(ElementsEnumeration, P42mnm) {
   // P4_2/mnm (136, Hall 419), ITA: (2) 2 0,0,z (3) 4+(0,0,1/2) 0,1/2,z (5) 2(0,1/2,0) 1/4,y,1/4
-  // (6) 2(1/2,0,0) x,1/4,1/4 (7) 2 x,x,0 (8) 2 x,-x,0 (9) -1 0,0,0 (10) m x,y,0 (11) -4+ (13) n(1/2,0,1/2) x,1/4,z
-  // (14) n(0,1/2,1/2) 1/4,y,z (15) m x,-x,z (16) m x,x,z. Adding t:
+  // (6) 2(1/2,0,0) x,1/4,1/4 (7) 2 x,x,0 (8) 2 x,-x,0 (9) -1 0,0,0 (10) m x,y,0 (11) -4+ (13) n(1/2,0,1/2)
+  // x,1/4,z (14) n(0,1/2,1/2) 1/4,y,z (15) m x,-x,z (16) m x,x,z. Adding t:
   //   (2): 2-fold rotations at (t1/2, t2/2): 9 lines along c.
-  //   (3),(4): 4_2 at x = (t1-t2)/2, y = (t1+t2+1)/2, i.e. x + y half-integral: (0,1/2) (1/2,0) (1,1/2) (1/2,1): 4
+  //   (3),(4): 4_2 at x = (t1-t2)/2, y = (t1+t2+1)/2, i.e. x + y half-integral: (0,1/2) (1/2,0) (1,1/2)
+  //   (1/2,1): 4
   //       screw elements 4_2 (their squares are the rotations 2 already counted on those lines).
   //   (11),(12): -4 inversion points at those 4 lines, z = 1/4, 3/4: 8.
   //   (5),(6): 2_1 at x (resp. y), z in {1/4,3/4}: 4 + 4.
   //   (7): 2 along [110] at z = t3/2, x - y = (t1-t2)/2 with screw (t1+t2)/2 [110]: rotation iff x - y is an
-  //       integer. Lines meeting the closed cell with positive length: x - y in {-1/2, 0, 1/2}, z in {0,1/2,1}:
-  //       3 rotations + 6 2_1; (8) likewise along [1-10] (x + y in {1/2, 1, 3/2}): 3 + 6.
+  //       integer. Lines meeting the closed cell with positive length: x - y in {-1/2, 0, 1/2}, z in
+  //       {0,1/2,1}: 3 rotations + 6 2_1; (8) likewise along [1-10] (x + y in {1/2, 1, 3/2}): 3 + 6.
   //   (9): 27 centres. (10): mirrors z = 0, 1/2, 1: 3. (13),(14): n planes at 1/4, 3/4: 2 + 2.
   //   (15): x + y = (t1+t2)/2 with glide (t1-t2)/2 [1-10]: a mirror where x + y is an integer (x + y = 1), a
   //       glide (1/2,-1/2,0) - ITA's g - where it is half-integral (1/2, 3/2); (16) likewise: 1 mirror, 2 g.
@@ -100,15 +103,16 @@ TEST(ElementsEnumeration, Fd3mOrigin2) {
   // Inversion centres: the Wyckoff positions whose site symmetry contains -1 are 16c (0,0,0) and 16d
   // (1/2,1/2,1/2) (.-3m); all others (8a, 8b -43m, 32e .3m, 48f 2.mm, ...) lack -1: 32 in [0,1)^3.
   int inv = 0;
-  // d planes normal to a, b, c: for b, W = diag(1,-1,1) with w_y = 1/2 (x+3/4,-y+1/2,z+1/4 in ITA's list) plus
-  // the centrings' 0 or 1/2: planes y = w_y/2 in (1/4)Z, each with glides (3/4,0,1/4) and (1/4,0,3/4) (or
-  // (1/4,0,1/4) and (3/4,0,3/4)): all d, none a mirror. y = 0, 1/4, 1/2, 3/4, 1: 5 per axis, 15.
+  // d planes normal to a, b, c: for b, W = diag(1,-1,1) with w_y = 1/2 (x+3/4,-y+1/2,z+1/4 in ITA's list)
+  // plus the centrings' 0 or 1/2: planes y = w_y/2 in (1/4)Z, each with glides (3/4,0,1/4) and (1/4,0,3/4)
+  // (or (1/4,0,1/4) and (3/4,0,3/4)): all d, none a mirror. y = 0, 1/4, 1/2, 3/4, 1: 5 per axis, 15.
   int axial_d = 0;
-  // Axes along c: the four 4+ operations of the coset (-y+1/2,x+3/4,z+1/4; -y+1/2,x+1/4,z+3/4; -y,x+3/4,z+3/4;
-  // -y,x+1/4,z+1/4 with ITA locations -1/8,5/8; 1/8,3/8; -3/8,3/8; -1/8,1/8) move by ((n-m)/2, (n+m)/2): two
-  // lines each per cell: 4_1 at (7/8,5/8) (3/8,1/8) (7/8,1/8) (3/8,5/8), 4_3 at (1/8,3/8) (5/8,7/8) (5/8,3/8)
-  // (1/8,7/8). The 2-folds -x+3/4,-y+1/4,z+1/2 + centrings: at (3/8,1/8)+(1/2)Z^2 and (5/8,3/8)+(1/2)Z^2 they are
-  // 2_1 (on the 4_1 and 4_3 lines), at (3/8,3/8)+(1/2)Z^2 and (5/8,1/8)+(1/2)Z^2 rotations: 8 2-fold axes.
+  // Axes along c: the four 4+ operations of the coset (-y+1/2,x+3/4,z+1/4; -y+1/2,x+1/4,z+3/4;
+  // -y,x+3/4,z+3/4; -y,x+1/4,z+1/4 with ITA locations -1/8,5/8; 1/8,3/8; -3/8,3/8; -1/8,1/8) move by
+  // ((n-m)/2, (n+m)/2): two lines each per cell: 4_1 at (7/8,5/8) (3/8,1/8) (7/8,1/8) (3/8,5/8), 4_3 at
+  // (1/8,3/8) (5/8,7/8) (5/8,3/8) (1/8,7/8). The 2-folds -x+3/4,-y+1/4,z+1/2 + centrings: at
+  // (3/8,1/8)+(1/2)Z^2 and (5/8,3/8)+(1/2)Z^2 they are 2_1 (on the 4_1 and 4_3 lines), at (3/8,3/8)+(1/2)Z^2
+  // and (5/8,1/8)+(1/2)Z^2 rotations: 8 2-fold axes.
   int screw41 = 0, screw43 = 0, rot2_c = 0, other_c = 0;
   for (const auto& e : els) {
     if (e.kind == ElementKind::Inversion && half_open(e.location.point)) ++inv;
@@ -120,11 +124,16 @@ TEST(ElementsEnumeration, Fd3mOrigin2) {
         EXPECT_TRUE((e.location.point[i] * Rational(4)).is_integer()) << e.label;
       }
     }
-    if ((e.kind == ElementKind::Rotation || e.kind == ElementKind::Screw) && e.location.direction == IVec3{0, 0, 1}) {
-      if (e.symbol == "4_1") ++screw41;
-      else if (e.symbol == "4_3") ++screw43;
-      else if (e.symbol == "2") ++rot2_c;
-      else ++other_c;
+    if ((e.kind == ElementKind::Rotation || e.kind == ElementKind::Screw) &&
+        e.location.direction == IVec3{0, 0, 1}) {
+      if (e.symbol == "4_1")
+        ++screw41;
+      else if (e.symbol == "4_3")
+        ++screw43;
+      else if (e.symbol == "2")
+        ++rot2_c;
+      else
+        ++other_c;
     }
   }
   EXPECT_EQ(inv, 32);
@@ -171,8 +180,9 @@ TEST(ElementsEnumeration, MirrorAndGlideShareOnePlane) {
 }
 
 TEST(ElementsEnumeration, ScrewAndRotationOnOneLineAreTwoElements) {
-  // P6_3/mmc (194, Hall 488): the line 0,0,z carries 6_3+ = -y... (x-y,x,z+1/2), its square 3+ (screw 1 = a lattice
-  // vector: a rotation), its cube 2_1. Elements: "3-fold 0,0,z" {3+, 3-} and "screw 6_3 0,0,z" {6_3+, 2_1, 6_3-}.
+  // P6_3/mmc (194, Hall 488): the line 0,0,z carries 6_3+ = -y... (x-y,x,z+1/2), its square 3+ (screw 1 = a
+  // lattice vector: a rotation), its cube 2_1. Elements: "3-fold 0,0,z" {3+, 3-} and "screw 6_3 0,0,z" {6_3+,
+  // 2_1, 6_3-}.
   int seen = 0;
   for (const auto& e : enumerate_elements(spglib_op_list(488))) {
     if (e.location.text != "0,0,z" || e.kind == ElementKind::Rotoinversion) continue;
@@ -185,12 +195,13 @@ TEST(ElementsEnumeration, ScrewAndRotationOnOneLineAreTwoElements) {
     } else {
       EXPECT_EQ(e.kind, ElementKind::Screw);
       EXPECT_EQ(e.label, "screw 6_3 0,0,z");
-      EXPECT_EQ(ita, (std::vector<std::string>{"6+(0,0,1/2) 0,0,z", "2 (0,0,1/2) 0,0,z", "6-(0,0,1/2) 0,0,z"}));
+      EXPECT_EQ(ita,
+                (std::vector<std::string>{"6+(0,0,1/2) 0,0,z", "2 (0,0,1/2) 0,0,z", "6-(0,0,1/2) 0,0,z"}));
     }
   }
   EXPECT_EQ(seen, 2);
-  // Im-3m (229, Hall 529): 3+(1/2,1/2,1/2) x,x,x is a rotation times the I-centring along the axis: it belongs to
-  // the rotation axis, not to a screw axis.
+  // Im-3m (229, Hall 529): 3+(1/2,1/2,1/2) x,x,x is a rotation times the I-centring along the axis: it
+  // belongs to the rotation axis, not to a screw axis.
   for (const auto& e : enumerate_elements(spglib_op_list(529)))
     if (e.location.text == "x,x,x" && e.kind != ElementKind::Rotoinversion) {
       EXPECT_EQ(e.kind, ElementKind::Rotation);
@@ -215,7 +226,8 @@ TEST(ElementsEnumeration, DoubleGlidePlaneOfAem2) {
 // Properties over many groups: every operation of the general position lies on an element (after a lattice
 // translation), and every operation of an element maps its clipped item into the element's plane/line/point.
 TEST(ElementsEnumeration, EveryOperationOnAnElementAndElementsInvariant) {
-  for (int hall : {1, 2, 81, 108, 191, 292, 310, 419, 427, 430, 458, 459, 485, 488, 500, 510, 517, 525, 526, 530}) {
+  for (int hall :
+       {1, 2, 81, 108, 191, 292, 310, 419, 427, 430, 458, 459, 485, 488, 500, 510, 517, 525, 526, 530}) {
     auto ops = spglib_op_list(hall);
     auto els = enumerate_elements(ops, Box{{0, 0, 0}, {1, 1, 1}});
     for (const Op& op : ops) {
@@ -235,7 +247,8 @@ TEST(ElementsEnumeration, EveryOperationOnAnElementAndElementsInvariant) {
             for (int j = 0; j < 3; ++j) y[i] += Rational(o.op.rot[i][j]) * x[j];
           if (e.location.kind == LocationKind::Plane) {
             const IVec3& r = e.location.plane_row;
-            EXPECT_EQ(Rational(r[0]) * y[0] + Rational(r[1]) * y[1] + Rational(r[2]) * y[2], e.location.plane_d)
+            EXPECT_EQ(Rational(r[0]) * y[0] + Rational(r[1]) * y[1] + Rational(r[2]) * y[2],
+                      e.location.plane_d)
                 << e.label;
           } else if (e.kind == ElementKind::Inversion) {
             EXPECT_EQ(y, x) << e.label;
@@ -297,7 +310,8 @@ TEST(ElementsEnumeration, AllSettingsAnalyseAndEnumerate) {
       for (int i = 0; i < 3; ++i) wl[i] = w[i] - a.intrinsic[i];
       if (a.location.kind == LocationKind::Line && op.det() > 0) {
         EXPECT_EQ(apply(a.location.point, wl), a.location.point) << hall << " " << op.triplet();
-      } else if (a.location.kind != LocationKind::None) {  // planes, -1 and the inversion points of -3, -4, -6
+      } else if (a.location.kind !=
+                 LocationKind::None) {  // planes, -1 and the inversion points of -3, -4, -6
         EXPECT_EQ(apply(a.location.point, a.location.kind == LocationKind::Plane ? wl : w), a.location.point)
             << hall << " " << op.triplet();
       }

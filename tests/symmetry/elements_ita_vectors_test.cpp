@@ -37,11 +37,13 @@ std::vector<Vector> read_vectors() {
   return out;
 }
 
-// Vectors that we believe are wrong -> the symbol we print instead, with the reason (docs/symmetry-elements.md).
+// Vectors that we believe are wrong -> the symbol we print instead, with the reason
+// (docs/symmetry-elements.md).
 const std::map<std::string, std::string>& known_wrong() {
   static const std::map<std::string, std::string> m = {
       // I4_1/amd origin 2: the plane x,x,z (normal [1-10], lattice basis [110], [001]) with glide vector
-      // (3/4,3/4,1/4) = (-1/4,-1/4,1/4) + [110]: a quarter of the diagonal -(a+b)+c, and 2g = (3/2,3/2,1/2) is
+      // (3/4,3/4,1/4) = (-1/4,-1/4,1/4) + [110]: a quarter of the diagonal -(a+b)+c, and 2g = (3/2,3/2,1/2)
+      // is
       // an I-centring vector - a d glide by ITA's definition (Table 2.1.2.2). The same file calls the
       // congruent cases d: 141 "y+1/4,x+1/4,z+3/4" -> d (1/4,1/4,3/4) (the other glide of this very plane,
       // differing by the centring), 142 "y+3/4,x+3/4,z+3/4" -> d (3/4,3/4,3/4). The vector's 'g' is a slip.
@@ -67,7 +69,8 @@ TEST(ElementsItaVectors, AllAgreeExceptDocumented) {
       ADD_FAILURE() << v.number << " " << v.xyz << ": expected '" << v.ita << "', got '" << info.ita << "'";
     }
   }
-  std::printf("ITA vectors: %d of %zu agree, %d documented disagreements\n", agree, vectors.size(), documented);
+  std::printf("ITA vectors: %d of %zu agree, %d documented disagreements\n", agree, vectors.size(),
+              documented);
 }
 
 // ITA 2016 Table 1.2.2.1: the type of a rotation part as ITA spells it, with det W, tr W and the order.
@@ -78,11 +81,11 @@ struct TypeRow {
   bool sense;  // a sense of rotation is part of the symbol
 };
 constexpr TypeRow kTypes[] = {
-    {"1", OpType::One, 1, 3, 1, false},       {"2", OpType::Two, 1, -1, 2, false},
-    {"3", OpType::Three, 1, 0, 3, true},      {"4", OpType::Four, 1, 1, 4, true},
-    {"6", OpType::Six, 1, 2, 6, true},        {"-1", OpType::BarOne, -1, -3, 2, false},
+    {"1", OpType::One, 1, 3, 1, false},         {"2", OpType::Two, 1, -1, 2, false},
+    {"3", OpType::Three, 1, 0, 3, true},        {"4", OpType::Four, 1, 1, 4, true},
+    {"6", OpType::Six, 1, 2, 6, true},          {"-1", OpType::BarOne, -1, -3, 2, false},
     {"m", OpType::Reflection, -1, 1, 2, false}, {"-3", OpType::BarThree, -1, 0, 6, true},
-    {"-4", OpType::BarFour, -1, -1, 4, true}, {"-6", OpType::BarSix, -1, -2, 6, true},
+    {"-4", OpType::BarFour, -1, -1, 4, true},   {"-6", OpType::BarSix, -1, -2, 6, true},
 };
 const TypeRow* row_of(OpType t) {
   for (const auto& r : kTypes)
@@ -117,9 +120,12 @@ TEST(ElementsItaVectors, TypeAndSenseAsInTheSymbols) {
   for (const auto& v : read_vectors()) {
     std::string head = v.ita.substr(0, v.ita.find_first_of(" ("));
     std::string type = head, sense;
-    if (head == "t") type = "1";
-    else if (head.size() == 1 && std::string("abcndgem").find(head) != std::string::npos) type = "m";
-    else if (head.back() == '+' || head.back() == '-') type = head.substr(0, head.size() - 1), sense = head.back();
+    if (head == "t")
+      type = "1";
+    else if (head.size() == 1 && std::string("abcndgem").find(head) != std::string::npos)
+      type = "m";
+    else if (head.back() == '+' || head.back() == '-')
+      type = head.substr(0, head.size() - 1), sense = head.back();
     const TypeRow* row = row_of(type);
     ASSERT_NE(row, nullptr) << v.ita;
     OpInfo info = analyze_op(parse_triplet(v.xyz));

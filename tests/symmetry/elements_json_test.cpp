@@ -36,8 +36,8 @@ SpaceGroup from_spglib(int hall) {
 
 TEST(ElementsJson, Fd3mOperationsAndElements) {
   nlohmann::json j = space_group_json(from_spglib(526));
-  for (const char* f : {"number", "hall_number", "hm", "hall", "setting", "geometric_symbol", "crystal_system",
-                        "lattice", "point_group", "generators", "operations", "elements"})
+  for (const char* f : {"number", "hall_number", "hm", "hall", "setting", "geometric_symbol",
+                        "crystal_system", "lattice", "point_group", "generators", "operations", "elements"})
     EXPECT_TRUE(j.contains(f)) << f;
   EXPECT_EQ(j["number"], 227);
   EXPECT_EQ(j["hall_number"], 526);
@@ -69,7 +69,8 @@ TEST(ElementsJson, Fd3mOperationsAndElements) {
   EXPECT_TRUE(found);
   ASSERT_EQ(j["elements"].size(), 514u);
   for (const auto& e : j["elements"]) {
-    for (const char* f : {"kind", "symbol", "label", "operations", "location", "clip"}) ASSERT_TRUE(e.contains(f)) << f;
+    for (const char* f : {"kind", "symbol", "label", "operations", "location", "clip"})
+      ASSERT_TRUE(e.contains(f)) << f;
     EXPECT_FALSE(e["operations"].empty());
     if (e["kind"] == "mirror" || e["kind"] == "glide") {
       EXPECT_EQ(e["clip"]["kind"], "polygon");

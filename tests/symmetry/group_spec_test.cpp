@@ -1,5 +1,7 @@
-// The group specification (include/sgv/symmetry/group_spec.hpp): every kind parsed from what a user types and made
-// as one SpaceGroup value. Expected values from spglib's database and ITA's numbering.
+// The group specification (include/sgv/symmetry/group_spec.hpp): every kind parsed from what a user types and
+// made as one SpaceGroup value. Expected values from spglib's database and ITA's numbering.
+#include "sgv/symmetry/group_spec.hpp"
+
 #include <gtest/gtest.h>
 #include <spglib.h>
 
@@ -8,8 +10,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "sgv/symmetry/group_spec.hpp"
 
 namespace {
 
@@ -78,8 +78,8 @@ TEST(GroupSpec, KindsNumbersAndRefusals) {
   EXPECT_EQ(to_string(GroupKind::Space), "space group");
 }
 
-// make_group: a space group is its setting; a point group (order from ITA) fixes the centre of its cell and has
-// no Hall number; a plane group keeps z.
+// make_group: a space group is its setting; a point group (order from ITA) fixes the centre of its cell and
+// has no Hall number; a plane group keeps z.
 TEST(GroupSpec, MakeGroupOfEachKind) {
   const SpaceGroup fd3m = make_group(parse_group_spec("-F 4vw 2vw 3"));
   EXPECT_EQ(fd3m.setting.hall_number, 526);
@@ -99,7 +99,8 @@ TEST(GroupSpec, MakeGroupOfEachKind) {
   EXPECT_EQ(p6mm.operations.size(), 12u);
   for (const Operation& o : p6mm.operations) {
     EXPECT_EQ(o.op.rot[2][2], 1) << o.op.triplet();
-    EXPECT_EQ(o.op.rot[2][0] | o.op.rot[2][1] | o.op.rot[0][2] | o.op.rot[1][2] | o.op.tran[2], 0) << o.op.triplet();
+    EXPECT_EQ(o.op.rot[2][0] | o.op.rot[2][1] | o.op.rot[0][2] | o.op.rot[1][2] | o.op.tran[2], 0)
+        << o.op.triplet();
   }
 }
 

@@ -1,5 +1,5 @@
-// find_hall_number: numbers with settings, Hermann-Mauguin symbols in their common spellings, Hall symbols and
-// geometric symbols; expected Hall numbers come from spglib (number, choice).
+// find_hall_number: numbers with settings, Hermann-Mauguin symbols in their common spellings, Hall symbols
+// and geometric symbols; expected Hall numbers come from spglib (number, choice).
 #include <gtest/gtest.h>
 
 #include "sgv/symmetry/space_group.hpp"
@@ -12,25 +12,59 @@ using test::spglib_hall;
 
 TEST(Names, GoodInputs) {
   const std::vector<std::pair<std::string, int>> cases = {
-      {"227", spglib_hall(227, "2")},        {"227:1", spglib_hall(227, "1")},     {"227:2", spglib_hall(227, "2")},
-      {" 227 ", spglib_hall(227, "2")},      {"146", spglib_hall(146, "H")},       {"146:R", spglib_hall(146, "R")},
-      {"146:H", spglib_hall(146, "H")},      {"R 3:R", spglib_hall(146, "R")},     {"R3", spglib_hall(146, "H")},
-      {"14", spglib_hall(14, "b1")},         {"14:b1", spglib_hall(14, "b1")},     {"14:c2", spglib_hall(14, "c2")},
-      {"3", spglib_hall(3, "b")},            {"3:c", spglib_hall(3, "c")},         {"62:cab", spglib_hall(62, "cab")},
-      {"Fd-3m", spglib_hall(227, "2")},      {"F d -3 m", spglib_hall(227, "2")},  {"F 41/d -3 2/m", spglib_hall(227, "2")},
-      {"F 4_1/d -3 2/m", spglib_hall(227, "2")}, {"F d 3 m", spglib_hall(227, "2")}, {"Fd3m", spglib_hall(227, "2")},
-      {"Fd-3m:1", spglib_hall(227, "1")},    {"P21/c", spglib_hall(14, "b1")},     {"P 21/c", spglib_hall(14, "b1")},
-      {"P2_1/c", spglib_hall(14, "b1")},     {"P 1 21/c 1", spglib_hall(14, "b1")}, {"P 1 1 21/a", spglib_hall(14, "c1")},
-      {"P 1 21/n 1", spglib_hall(14, "b2")}, {"Pnma", spglib_hall(62, "")},        {"P b n m", spglib_hall(62, "cab")},
-      {"Pm-3m", spglib_hall(221, "")},       {"Pm3m", spglib_hall(221, "")},       {"Ia3d", spglib_hall(230, "")},
-      {"P63/mmc", spglib_hall(194, "")},     {"P 6_3/m m c", spglib_hall(194, "")}, {"P 4/m 2/m 2/m", spglib_hall(123, "")},
-      {"R-3m", spglib_hall(166, "H")},       {"R -3 m:R", spglib_hall(166, "R")},  {"C2/c", spglib_hall(15, "b1")},
-      {"-F 4vw 2vw 3", spglib_hall(227, "2")}, {"F 4d 2 3 -1d", spglib_hall(227, "1")}, {"-P 2ybc", spglib_hall(14, "b1")},
-      {"P 3*", spglib_hall(146, "R")},       {"pnma", spglib_hall(62, "")},        {"fd-3m", spglib_hall(227, "2")},       {"-P  2ybc", spglib_hall(14, "b1")},
+      {"227", spglib_hall(227, "2")},
+      {"227:1", spglib_hall(227, "1")},
+      {"227:2", spglib_hall(227, "2")},
+      {" 227 ", spglib_hall(227, "2")},
+      {"146", spglib_hall(146, "H")},
+      {"146:R", spglib_hall(146, "R")},
+      {"146:H", spglib_hall(146, "H")},
+      {"R 3:R", spglib_hall(146, "R")},
+      {"R3", spglib_hall(146, "H")},
+      {"14", spglib_hall(14, "b1")},
+      {"14:b1", spglib_hall(14, "b1")},
+      {"14:c2", spglib_hall(14, "c2")},
+      {"3", spglib_hall(3, "b")},
+      {"3:c", spglib_hall(3, "c")},
+      {"62:cab", spglib_hall(62, "cab")},
+      {"Fd-3m", spglib_hall(227, "2")},
+      {"F d -3 m", spglib_hall(227, "2")},
+      {"F 41/d -3 2/m", spglib_hall(227, "2")},
+      {"F 4_1/d -3 2/m", spglib_hall(227, "2")},
+      {"F d 3 m", spglib_hall(227, "2")},
+      {"Fd3m", spglib_hall(227, "2")},
+      {"Fd-3m:1", spglib_hall(227, "1")},
+      {"P21/c", spglib_hall(14, "b1")},
+      {"P 21/c", spglib_hall(14, "b1")},
+      {"P2_1/c", spglib_hall(14, "b1")},
+      {"P 1 21/c 1", spglib_hall(14, "b1")},
+      {"P 1 1 21/a", spglib_hall(14, "c1")},
+      {"P 1 21/n 1", spglib_hall(14, "b2")},
+      {"Pnma", spglib_hall(62, "")},
+      {"P b n m", spglib_hall(62, "cab")},
+      {"Pm-3m", spglib_hall(221, "")},
+      {"Pm3m", spglib_hall(221, "")},
+      {"Ia3d", spglib_hall(230, "")},
+      {"P63/mmc", spglib_hall(194, "")},
+      {"P 6_3/m m c", spglib_hall(194, "")},
+      {"P 4/m 2/m 2/m", spglib_hall(123, "")},
+      {"R-3m", spglib_hall(166, "H")},
+      {"R -3 m:R", spglib_hall(166, "R")},
+      {"C2/c", spglib_hall(15, "b1")},
+      {"-F 4vw 2vw 3", spglib_hall(227, "2")},
+      {"F 4d 2 3 -1d", spglib_hall(227, "1")},
+      {"-P 2ybc", spglib_hall(14, "b1")},
+      {"P 3*", spglib_hall(146, "R")},
+      {"pnma", spglib_hall(62, "")},
+      {"fd-3m", spglib_hall(227, "2")},
+      {"-P  2ybc", spglib_hall(14, "b1")},
       {"F43 {aT(0,1/4,1/4),b,c} @(0,1/4,0) :2", spglib_hall(227, "2")},
       {"F43{aT(0,1/4,1/4),b,c}@(0,1/4,0):2", spglib_hall(227, "2")},
-      {"P42~ a(100)", spglib_hall(115, "")}, {"P42~ a(110)", spglib_hall(111, "")}, {"I43", spglib_hall(229, "")},
-      {"P4", spglib_hall(75, "")},           {"geo:P4", spglib_hall(99, "")},      // HM first; geo: forces
+      {"P42~ a(100)", spglib_hall(115, "")},
+      {"P42~ a(110)", spglib_hall(111, "")},
+      {"I43", spglib_hall(229, "")},
+      {"P4", spglib_hall(75, "")},
+      {"geo:P4", spglib_hall(99, "")},  // HM first; geo: forces
   };
   for (const auto& [text, hall] : cases) {
     ASSERT_NE(hall, 0) << text;
@@ -43,7 +77,8 @@ TEST(Names, EveryTableNameResolvesToItsSetting) {
     int h = find_hall_number(s.hm);
     // HM symbols shared by several settings (e.g. origin choices) resolve to one of them
     EXPECT_EQ(all_settings()[h - 1].number, s.number) << s.hm;
-    EXPECT_EQ(find_hall_number(std::to_string(s.number) + (s.choice.empty() ? "" : ":" + s.choice)), s.hall_number);
+    EXPECT_EQ(find_hall_number(std::to_string(s.number) + (s.choice.empty() ? "" : ":" + s.choice)),
+              s.hall_number);
     EXPECT_EQ(find_hall_number(geometric_symbol(s.hall_number)) > 0, true);
   }
 }
@@ -84,7 +119,8 @@ TEST(Cells, BadCells) {
     EXPECT_THROW(cell_basis(c), std::invalid_argument);
   // a cell without the group's symmetry
   EXPECT_THROW(make_space_group(find_hall_number("Pm-3m"), Cell{5, 5, 6, 90, 90, 90}), std::invalid_argument);
-  EXPECT_THROW(make_space_group(find_hall_number("P6/mmm"), Cell{5, 5, 6, 90, 90, 90}), std::invalid_argument);
+  EXPECT_THROW(make_space_group(find_hall_number("P6/mmm"), Cell{5, 5, 6, 90, 90, 90}),
+               std::invalid_argument);
   EXPECT_NO_THROW(make_space_group(find_hall_number("P4/mmm"), Cell{3, 3, 7, 90, 90, 90}));
   EXPECT_THROW(default_cell(0), std::invalid_argument);
   EXPECT_THROW(make_space_group(531), std::invalid_argument);
@@ -96,12 +132,26 @@ TEST(Cells, DefaultsPerSystem) {
   for (const Setting& s : all_settings()) {
     Cell c = default_cell(s.hall_number);
     CrystalSystem sys = crystal_system_of(s.number);
-    int right = (std::abs(c.alpha - 90) < 1e-6) + (std::abs(c.beta - 90) < 1e-6) + (std::abs(c.gamma - 90) < 1e-6);
+    int right =
+        (std::abs(c.alpha - 90) < 1e-6) + (std::abs(c.beta - 90) < 1e-6) + (std::abs(c.gamma - 90) < 1e-6);
     switch (sys) {
-      case CrystalSystem::Triclinic: EXPECT_EQ(right, 0); EXPECT_TRUE(ne(c.a, c.b) && ne(c.b, c.c)); break;
-      case CrystalSystem::Monoclinic: EXPECT_EQ(right, 2) << s.hm; EXPECT_TRUE(ne(c.a, c.b) && ne(c.b, c.c) && ne(c.a, c.c)); break;
-      case CrystalSystem::Orthorhombic: EXPECT_EQ(right, 3); EXPECT_TRUE(ne(c.a, c.b) && ne(c.b, c.c) && ne(c.a, c.c)); break;
-      case CrystalSystem::Tetragonal: EXPECT_EQ(right, 3); EXPECT_NEAR(c.a, c.b, 1e-9); EXPECT_TRUE(ne(c.a, c.c)); break;
+      case CrystalSystem::Triclinic:
+        EXPECT_EQ(right, 0);
+        EXPECT_TRUE(ne(c.a, c.b) && ne(c.b, c.c));
+        break;
+      case CrystalSystem::Monoclinic:
+        EXPECT_EQ(right, 2) << s.hm;
+        EXPECT_TRUE(ne(c.a, c.b) && ne(c.b, c.c) && ne(c.a, c.c));
+        break;
+      case CrystalSystem::Orthorhombic:
+        EXPECT_EQ(right, 3);
+        EXPECT_TRUE(ne(c.a, c.b) && ne(c.b, c.c) && ne(c.a, c.c));
+        break;
+      case CrystalSystem::Tetragonal:
+        EXPECT_EQ(right, 3);
+        EXPECT_NEAR(c.a, c.b, 1e-9);
+        EXPECT_TRUE(ne(c.a, c.c));
+        break;
       case CrystalSystem::Trigonal:
       case CrystalSystem::Hexagonal:
         if (s.choice == "R") {  // rhombohedral axes
@@ -115,7 +165,10 @@ TEST(Cells, DefaultsPerSystem) {
           EXPECT_TRUE(ne(c.a, c.c));
         }
         break;
-      case CrystalSystem::Cubic: EXPECT_EQ(right, 3); EXPECT_NEAR(c.a, c.c, 1e-9); break;
+      case CrystalSystem::Cubic:
+        EXPECT_EQ(right, 3);
+        EXPECT_NEAR(c.a, c.c, 1e-9);
+        break;
     }
   }
   // unique axis c: gamma is the monoclinic angle

@@ -33,7 +33,6 @@ TEST(Op, ComposesInvertsAndWraps) {
   EXPECT_EQ(modulo24(-6), 18);
 }
 
-
 // One parser for operations and changes of basis: the same grammar, only the determinant differs.
 TEST(Op, ChangeOfBasisSharesTheTripletParser) {
   Op r = parse_change_of_basis("-y+z,x+z,-x+y+z");  // hexagonal -> rhombohedral axes, det 3

@@ -22,13 +22,13 @@ std::set<IMat3> rotations(const std::vector<Operation>& ops) {
 TEST(PointGroup, All32) {
   // ITA Table 3.2.3.2: HM, order, geometric symbol (reference/geometric-symbols.md)
   const std::vector<std::tuple<const char*, int, const char*>> expect = {
-      {"1", 1, "1~"},      {"-1", 2, "(22)~"},  {"2", 2, "2~"},      {"m", 2, "1"},       {"2/m", 4, "2~2"},
-      {"222", 4, "2~2~"},  {"mm2", 4, "2"},     {"mmm", 8, "22"},    {"4", 4, "4~"},      {"-4", 4, "(42)~"},
-      {"4/m", 8, "4~2"},   {"422", 8, "4~2~"},  {"4mm", 8, "4"},     {"-42m", 8, "42~"},  {"4/mmm", 16, "42"},
-      {"3", 3, "3~"},      {"-3", 6, "(62)~"},  {"32", 6, "3~2~"},   {"3m", 6, "3"},      {"-3m", 12, "62~"},
-      {"6", 6, "6~"},      {"-6", 6, "3~2"},    {"6/m", 12, "6~2"},  {"622", 12, "6~2~"}, {"6mm", 12, "6"},
-      {"-6m2", 12, "32"},  {"6/mmm", 24, "62"}, {"23", 12, "3~3~"},  {"m-3", 24, "43~"},  {"432", 24, "4~3~"},
-      {"-43m", 24, "33"},  {"m-3m", 48, "43"}};
+      {"1", 1, "1~"},     {"-1", 2, "(22)~"},  {"2", 2, "2~"},     {"m", 2, "1"},       {"2/m", 4, "2~2"},
+      {"222", 4, "2~2~"}, {"mm2", 4, "2"},     {"mmm", 8, "22"},   {"4", 4, "4~"},      {"-4", 4, "(42)~"},
+      {"4/m", 8, "4~2"},  {"422", 8, "4~2~"},  {"4mm", 8, "4"},    {"-42m", 8, "42~"},  {"4/mmm", 16, "42"},
+      {"3", 3, "3~"},     {"-3", 6, "(62)~"},  {"32", 6, "3~2~"},  {"3m", 6, "3"},      {"-3m", 12, "62~"},
+      {"6", 6, "6~"},     {"-6", 6, "3~2"},    {"6/m", 12, "6~2"}, {"622", 12, "6~2~"}, {"6mm", 12, "6"},
+      {"-6m2", 12, "32"}, {"6/mmm", 24, "62"}, {"23", 12, "3~3~"}, {"m-3", 24, "43~"},  {"432", 24, "4~3~"},
+      {"-43m", 24, "33"}, {"m-3m", 48, "43"}};
   ASSERT_EQ(point_group_names().size(), 32u);
   for (auto [hm, order, geo] : expect) {
     PointGroup pg = make_point_group(hm);
@@ -49,9 +49,10 @@ TEST(PointGroup, All32) {
 
 // The class number (1..32, ITA order) is spglib's: spg_get_pointgroup returns it for the rotations.
 TEST(PointGroup, NumberIsSpglibs) {
-  for (const char* name : {"1", "-1", "2", "m", "2/m", "222", "mm2", "mmm", "4", "-4", "4/m", "422", "4mm", "-42m",
-                           "-4m2", "4/mmm", "3", "-3", "321", "312", "3m1", "31m", "-3m1", "-31m", "6", "-6", "6/m",
-                           "622", "6mm", "-6m2", "-62m", "6/mmm", "23", "m-3", "432", "-43m", "m-3m"}) {
+  for (const char* name :
+       {"1",    "-1",   "2",     "m",    "2/m",  "222",   "mm2", "mmm", "4",   "-4",   "4/m",  "422", "4mm",
+        "-42m", "-4m2", "4/mmm", "3",    "-3",   "321",   "312", "3m1", "31m", "-3m1", "-31m", "6",   "-6",
+        "6/m",  "622",  "6mm",   "-6m2", "-62m", "6/mmm", "23",  "m-3", "432", "-43m", "m-3m"}) {
     PointGroup pg = make_point_group(name);
     std::vector<IMat3> rot;
     for (const Operation& o : pg.operations) rot.push_back(o.op.rot);
@@ -66,9 +67,14 @@ TEST(PointGroup, NumberIsSpglibs) {
 
 TEST(PointGroup, OrientationsAndSpellings) {
   // the second orientation of a class is that of its own space-group type (P-4m2 = 115, P312 = 149, ...)
-  for (auto [name, number] : std::vector<std::pair<const char*, int>>{
-           {"-4m2", 115}, {"312", 149}, {"321", 150}, {"31m", 157}, {"3m1", 156}, {"-31m", 162}, {"-3m1", 164},
-           {"-62m", 189}}) {
+  for (auto [name, number] : std::vector<std::pair<const char*, int>>{{"-4m2", 115},
+                                                                      {"312", 149},
+                                                                      {"321", 150},
+                                                                      {"31m", 157},
+                                                                      {"3m1", 156},
+                                                                      {"-31m", 162},
+                                                                      {"-3m1", 164},
+                                                                      {"-62m", 189}}) {
     PointGroup pg = make_point_group(name);
     EXPECT_EQ(rotations(pg.operations), test::spglib_rotations(standard_hall_number(number))) << name;
   }
@@ -76,8 +82,8 @@ TEST(PointGroup, OrientationsAndSpellings) {
   EXPECT_EQ(make_point_group("4/m 2/m 2/m").hm, "4/mmm");
   EXPECT_EQ(make_point_group("m3m").order, 48);
   EXPECT_EQ(make_point_group(" 2/m ").order, 4);
-  EXPECT_EQ(make_point_group("4~3~").hm, "432");   // unambiguous geometric symbols need no prefix
-  EXPECT_EQ(make_point_group("4").hm, "4");        // HM before geometric
+  EXPECT_EQ(make_point_group("4~3~").hm, "432");  // unambiguous geometric symbols need no prefix
+  EXPECT_EQ(make_point_group("4").hm, "4");       // HM before geometric
   EXPECT_EQ(make_point_group("geo:4").hm, "4mm");
   for (const char* bad : {"", "5", "4/mm", "m-3mm", "(43)~", "x"}) {
     try {
@@ -92,8 +98,8 @@ TEST(PointGroup, OrientationsAndSpellings) {
 TEST(PlanePointGroup, Ten) {
   // seed Table 1: geometric 1~ 2~ 1 2 3~ 3 4~ 4 6~ 6 = international 1 2 m mm 3 3m 4 4m 6 6m
   const std::vector<std::tuple<const char*, const char*, int>> expect = {
-      {"1", "1~", 1}, {"2", "2~", 2}, {"m", "1", 2},  {"mm", "2", 4},  {"3", "3~", 3},
-      {"3m", "3", 6}, {"4", "4~", 4}, {"4m", "4", 8}, {"6", "6~", 6},  {"6m", "6", 12}};
+      {"1", "1~", 1}, {"2", "2~", 2}, {"m", "1", 2},  {"mm", "2", 4}, {"3", "3~", 3},
+      {"3m", "3", 6}, {"4", "4~", 4}, {"4m", "4", 8}, {"6", "6~", 6}, {"6m", "6", 12}};
   ASSERT_EQ(plane_point_group_names().size(), 10u);
   for (auto [hm, geo, order] : expect) {
     PlanePointGroup pg = make_plane_point_group(hm);
@@ -113,9 +119,9 @@ TEST(PlaneGroup, Seventeen) {
   // ITA Table 1.4: name, order of the general position (centring included), the space-group type whose
   // operations (in a setting keeping z) are the plane group's
   const std::vector<std::tuple<const char*, int, int>> expect = {
-      {"p1", 1, 1},      {"p2", 2, 3},      {"pm", 2, 6},      {"pg", 2, 7},     {"cm", 4, 8},    {"p2mm", 4, 25},
-      {"p2mg", 4, 28},   {"p2gg", 4, 32},   {"c2mm", 8, 35},   {"p4", 4, 75},    {"p4mm", 8, 99}, {"p4gm", 8, 100},
-      {"p3", 3, 143},    {"p3m1", 6, 156},  {"p31m", 6, 157},  {"p6", 6, 168},   {"p6mm", 12, 183}};
+      {"p1", 1, 1},    {"p2", 2, 3},     {"pm", 2, 6},     {"pg", 2, 7},   {"cm", 4, 8},     {"p2mm", 4, 25},
+      {"p2mg", 4, 28}, {"p2gg", 4, 32},  {"c2mm", 8, 35},  {"p4", 4, 75},  {"p4mm", 8, 99},  {"p4gm", 8, 100},
+      {"p3", 3, 143},  {"p3m1", 6, 156}, {"p31m", 6, 157}, {"p6", 6, 168}, {"p6mm", 12, 183}};
   for (int n = 1; n <= 17; ++n) {
     auto [name, order, sg] = expect[n - 1];
     PlaneGroup g = make_plane_group(n);

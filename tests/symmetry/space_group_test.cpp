@@ -1,12 +1,13 @@
-// Space groups from versors against the International Tables as spglib holds them (spg_get_symmetry_from_database,
-// spg_get_spacegroup_type), for all 530 settings.
+// Space groups from versors against the International Tables as spglib holds them
+// (spg_get_symmetry_from_database, spg_get_spacegroup_type), for all 530 settings.
+#include "sgv/symmetry/space_group.hpp"
+
 #include <gtest/gtest.h>
 #include <spglib.h>
 
 #include <cmath>
 #include <set>
 
-#include "sgv/symmetry/space_group.hpp"
 #include "spglib_support.hpp"
 
 namespace sgv {
@@ -27,7 +28,8 @@ TEST(SpaceGroup, All530SettingsEqualSpglib) {
     for (const Operation& o : g.operations) mine.insert(o.op);
     EXPECT_EQ(mine.size(), g.operations.size()) << "duplicate keys in Hall " << h;
     std::set<Op> ref = spglib_ops(h);
-    EXPECT_EQ(mine, ref) << "Hall " << h << " " << g.setting.hm << ": " << mine.size() << " vs " << ref.size();
+    EXPECT_EQ(mine, ref) << "Hall " << h << " " << g.setting.hm << ": " << mine.size() << " vs "
+                         << ref.size();
     std::set<IMat3> rots;
     for (const Op& o : ref) rots.insert(o.rot);
     EXPECT_EQ(g.operations.size(), rots.size() * g.centring.size()) << h;
@@ -35,7 +37,8 @@ TEST(SpaceGroup, All530SettingsEqualSpglib) {
 }
 
 // Each operation's versor, read two ways (the compact form's affine parts, and the sandwich X -> V^-1 X V of
-// the full Cl(4,1) multivector), is its exact op: the closure composes exact ops alongside the versor products.
+// the full Cl(4,1) multivector), is its exact op: the closure composes exact ops alongside the versor
+// products.
 TEST(SpaceGroup, EveryVersorReproducesItsExactMatrix) {
   double worst = 0, worst_full = 0;
   for (int h = 1; h <= 530; ++h) {
@@ -87,8 +90,8 @@ TEST(SpaceGroup, GeneralPositionCounts) {
   EXPECT_EQ(make_space_group(find_hall_number("Fd-3m")).operations.size(), 192u);
   EXPECT_EQ(make_space_group(find_hall_number("P1")).operations.size(), 1u);
   EXPECT_EQ(make_space_group(find_hall_number("Ia-3d")).operations.size(), 96u);
-  EXPECT_EQ(make_space_group(find_hall_number("R-3m")).operations.size(), 36u);      // hexagonal axes
-  EXPECT_EQ(make_space_group(find_hall_number("146:R")).operations.size(), 3u);     // rhombohedral axes
+  EXPECT_EQ(make_space_group(find_hall_number("R-3m")).operations.size(), 36u);  // hexagonal axes
+  EXPECT_EQ(make_space_group(find_hall_number("146:R")).operations.size(), 3u);  // rhombohedral axes
 }
 
 TEST(SpaceGroup, GeometricSymbolsAreDistinctAndParse) {

@@ -12,7 +12,9 @@
 
 namespace sgv {
 // GoogleTest prints an Op as its triplet.
-inline void PrintTo(const Op& op, std::ostream* os) { *os << op.triplet(); }
+inline void PrintTo(const Op& op, std::ostream* os) {
+  *os << op.triplet();
+}
 }  // namespace sgv
 
 namespace sgv::test {
@@ -65,7 +67,8 @@ inline std::set<Op> op_set(const std::vector<Operation>& ops) {
 // The Cartesian affine matrix of an exact op in basis B (columns = cell vectors): B W B^-1, B w.
 inline ga::Mat4 cartesian(const Op& op, const ga::Mat3& b) {
   ga::Mat3 binv{};
-  double det = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
+  double det = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) -
+               b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
                b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {

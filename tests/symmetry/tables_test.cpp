@@ -1,5 +1,5 @@
-// The committed settings table (src/symmetry/settings_table.inc, written by tools/derive_tables.cpp) re-checked
-// against spglib so that it cannot rot; the standard settings; the seed's diamond generators.
+// The committed settings table (src/symmetry/settings_table.inc, written by tools/derive_tables.cpp)
+// re-checked against spglib so that it cannot rot; the standard settings; the seed's diamond generators.
 #include <gtest/gtest.h>
 #include <spglib.h>
 
@@ -37,11 +37,16 @@ TEST(SettingsTable, StandardSettings) {
     std::string c = t.choice;
     bool has_origin2 = test::spglib_hall(n, "2") != 0, has_b1 = test::spglib_hall(n, "b1") != 0,
          has_b = test::spglib_hall(n, "b") != 0, has_h = test::spglib_hall(n, "H") != 0;
-    if (has_origin2) EXPECT_EQ(c, "2") << n;
-    else if (has_b1) EXPECT_EQ(c, "b1") << n;
-    else if (has_b) EXPECT_EQ(c, "b") << n;
-    else if (has_h) EXPECT_EQ(c, "H") << n;
-    else EXPECT_EQ(c, "") << n;
+    if (has_origin2)
+      EXPECT_EQ(c, "2") << n;
+    else if (has_b1)
+      EXPECT_EQ(c, "b1") << n;
+    else if (has_b)
+      EXPECT_EQ(c, "b") << n;
+    else if (has_h)
+      EXPECT_EQ(c, "H") << n;
+    else
+      EXPECT_EQ(c, "") << n;
   }
 }
 
@@ -59,9 +64,9 @@ TEST(SeedDiamond, GeneratorsGiveFd3m) {
       ga::compose(ga::versor_of_plane(a, 0), ga::versor_of_translation(cart(0, 0.25, -0.25))),  // a T_{c/4}
       ga::versor_of_plane(b, 0),
       ga::versor_of_plane(c, 0),
-      ga::versor_of_translation(cart(1, 0, 0)),        // T_a
-      ga::versor_of_translation(cart(0.5, 0.5, 0)),    // T_{b/2}
-      ga::versor_of_translation(cart(0, 0.5, -0.5)),   // T_{c/2}
+      ga::versor_of_translation(cart(1, 0, 0)),       // T_a
+      ga::versor_of_translation(cart(0.5, 0.5, 0)),   // T_{b/2}
+      ga::versor_of_translation(cart(0, 0.5, -0.5)),  // T_{c/2}
   };
   std::vector<Operation> ops = close_versors(gens, basis);
   ASSERT_EQ(ops.size(), 192u);
@@ -75,4 +80,3 @@ TEST(SeedDiamond, GeneratorsGiveFd3m) {
 
 }  // namespace
 }  // namespace sgv
-

@@ -1,8 +1,8 @@
-// The two products of an Operation read the same way: for random pairs (a, b) of operations of every space-group
-// setting, of point groups and of plane groups, the versor product a.versor * b.versor is the isometry of the
-// exact product a.op * b.op ("b, then a"), in the compact algebra and in the full Cl(4,1) one (where "b, then a"
-// is the geometric product b a, compose(b, a)). The matrices of the exact ops are built in spglib_support.hpp,
-// independently of the code under test.
+// The two products of an Operation read the same way: for random pairs (a, b) of operations of every
+// space-group setting, of point groups and of plane groups, the versor product a.versor * b.versor is the
+// isometry of the exact product a.op * b.op ("b, then a"), in the compact algebra and in the full Cl(4,1) one
+// (where "b, then a" is the geometric product b a, compose(b, a)). The matrices of the exact ops are built in
+// spglib_support.hpp, independently of the code under test.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -19,10 +19,10 @@ namespace {
 using test::cartesian;
 using test::max_diff;
 
-// Checks `pairs` random pairs of `ops` (elements of `group`, basis B); returns how many of them do not commute,
-// judged by their exact ops, for which the reversed versor product must then fail to match.
-int check_pairs(const std::vector<Operation>& ops, const std::vector<Operation>& group_ops, const ga::Mat3& basis,
-                std::mt19937& rng, int pairs, const std::string& name) {
+// Checks `pairs` random pairs of `ops` (elements of `group`, basis B); returns how many of them do not
+// commute, judged by their exact ops, for which the reversed versor product must then fail to match.
+int check_pairs(const std::vector<Operation>& ops, const std::vector<Operation>& group_ops,
+                const ga::Mat3& basis, std::mt19937& rng, int pairs, const std::string& name) {
   SCOPED_TRACE(name);
   std::uniform_int_distribution<std::size_t> pick(0, ops.size() - 1);
   const std::set<Op> group = test::op_set(group_ops);
@@ -74,7 +74,8 @@ TEST(VersorProduct, ReadsAsTheExactProductInPointAndPlaneGroups) {
   EXPECT_GT(non_commuting, 200);
 }
 
-// The generators, with translations not wrapped: each versor is its exact op (as the closure starts from them).
+// The generators, with translations not wrapped: each versor is its exact op (as the closure starts from
+// them).
 TEST(VersorProduct, GeneratorsAndTheirProducts) {
   std::mt19937 rng(9);
   for (int h = 1; h <= 530; h += 7) {

@@ -1,6 +1,8 @@
 // Wyckoff positions derived from sgv's exact groups against two independent sources: ITA's tables as spglib
 // ships them (tests/data/wyckoff/Wyckoff.csv, BSD-3-Clause, all 530 settings) and spglib's own Wyckoff
 // assignment (spg_get_dataset) of structures with one atom type on each position.
+#include "sgv/symmetry/wyckoff.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "sgv/symmetry/symmetry_json.hpp"
-#include "sgv/symmetry/wyckoff.hpp"
 #include "spglib_support.hpp"
 
 namespace sgv {
@@ -39,8 +40,7 @@ std::map<int, std::vector<TablePosition>> read_table() {
       hall = std::stoi(f[0]);
       continue;
     }
-    if (f.size() > 3 && !f[3].empty())
-      table[hall].push_back({std::stoi(f[2]), f[3], f[4], {}});
+    if (f.size() > 3 && !f[3].empty()) table[hall].push_back({std::stoi(f[2]), f[3], f[4], {}});
     for (std::size_t i = 5; i < f.size(); ++i)
       if (!f[i].empty()) table[hall].back().coordinates.push_back(f[i].substr(1, f[i].size() - 2));
   }
@@ -62,11 +62,13 @@ Op parse_map(const std::string& text) {
     if (text[i] == '+' || text[i] == '-') sign = text[i++] == '-' ? -1 : 1;
     int num = 0, den = 1;
     bool has_num = false;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) num = num * 10 + (text[i++] - '0'), has_num = true;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+      num = num * 10 + (text[i++] - '0'), has_num = true;
     if (i < text.size() && text[i] == '/') {
       ++i;
       den = 0;
-      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) den = den * 10 + (text[i++] - '0');
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+        den = den * 10 + (text[i++] - '0');
     }
     if (i < text.size() && (text[i] == 'x' || text[i] == 'y' || text[i] == 'z')) {
       m.rot[row][text[i] - 'x'] += sign * (has_num ? num : 1);
@@ -86,7 +88,8 @@ Op parse_map(const std::string& text) {
 // for axis letter i (ITA Table 4.3.2.1: P 2 2 21 in "cab" is P 21 2 2).
 std::string oriented_to_setting(const std::string& symbol, int hall) {
   const Setting& st = all_settings().at(hall - 1);
-  if (crystal_system_of(st.number) != CrystalSystem::Orthorhombic || symbol == "1" || symbol == "-1") return symbol;
+  if (crystal_system_of(st.number) != CrystalSystem::Orthorhombic || symbol == "1" || symbol == "-1")
+    return symbol;
   std::string axes;
   for (char c : st.choice)
     if (c >= 'a' && c <= 'c') axes += c;
@@ -114,8 +117,9 @@ TEST(Wyckoff, CoordinateText) {
 }
 
 // Every setting: the same letters in the same order, and per letter the same multiplicity, oriented
-// site-symmetry symbol (orthorhombic settings: the table's, re-oriented to the setting's axes) and set of points in the cell (exact affine maps of x, y, z modulo the lattice; the
-// table's "(0,0,0)+" block times the centring translations of spglib's database).
+// site-symmetry symbol (orthorhombic settings: the table's, re-oriented to the setting's axes) and set of
+// points in the cell (exact affine maps of x, y, z modulo the lattice; the table's "(0,0,0)+" block times the
+// centring translations of spglib's database).
 TEST(Wyckoff, AllSettingsMatchItaTable) {
   auto table = read_table();
   ASSERT_EQ(table.size(), 530u);
@@ -136,7 +140,8 @@ TEST(Wyckoff, AllSettingsMatchItaTable) {
     const auto& expected = table.at(hall);
     ASSERT_EQ(wp.size(), expected.size());
     for (std::size_t k = 0; k < wp.size(); ++k) {
-      const TablePosition& t = expected[expected.size() - 1 - k];  // the file lists the general position first
+      const TablePosition& t =
+          expected[expected.size() - 1 - k];  // the file lists the general position first
       const WyckoffPosition& w = wp[k];
       SCOPED_TRACE("letter " + t.letter);
       EXPECT_EQ(w.letter, t.letter);
@@ -204,19 +209,24 @@ TEST(Wyckoff, SpglibAssignsTheSameLetters) {
     double lattice[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) lattice[i][j] = b[i][j];
-    SpglibDataset* ds = spg_get_dataset_with_hall_number(lattice, reinterpret_cast<double(*)[3]>(pos.data()),
-                                                         types.data(), static_cast<int>(pos.size()), hall, 1e-5);
+    SpglibDataset* ds =
+        spg_get_dataset_with_hall_number(lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(),
+                                         static_cast<int>(pos.size()), hall, 1e-5);
     ASSERT_NE(ds, nullptr) << spg_get_error_message(spg_get_error_code());
     EXPECT_EQ(ds->hall_number, hall);
     bool shifted = false;
-    for (int i = 0; i < 3; ++i) shifted = shifted || std::abs(ds->origin_shift[i] - std::round(ds->origin_shift[i])) > 1e-6;
-    EXPECT_FALSE(shifted) << "origin shift " << ds->origin_shift[0] << " " << ds->origin_shift[1] << " " << ds->origin_shift[2];
+    for (int i = 0; i < 3; ++i)
+      shifted = shifted || std::abs(ds->origin_shift[i] - std::round(ds->origin_shift[i])) > 1e-6;
+    EXPECT_FALSE(shifted) << "origin shift " << ds->origin_shift[0] << " " << ds->origin_shift[1] << " "
+                          << ds->origin_shift[2];
     if (!shifted)
       for (std::size_t a = 0; a < pos.size(); ++a) {
         const WyckoffPosition& w = wp[which[a]];
-        EXPECT_EQ(std::string(1, static_cast<char>('a' + ds->wyckoffs[a])), w.letter == "A" ? std::string(1, 'a' + 26) : w.letter)
+        EXPECT_EQ(std::string(1, static_cast<char>('a' + ds->wyckoffs[a])),
+                  w.letter == "A" ? std::string(1, 'a' + 26) : w.letter)
             << "atom " << a;
-        EXPECT_EQ(std::string(ds->site_symmetry_symbols[a]), w.site_symmetry) << "atom " << a << " " << w.letter;
+        EXPECT_EQ(std::string(ds->site_symmetry_symbols[a]), w.site_symmetry)
+            << "atom " << a << " " << w.letter;
       }
     spg_free_dataset(ds);
   }
@@ -245,8 +255,8 @@ TEST(Wyckoff, JsonField) {
   EXPECT_EQ(w[0].at("multiplicity"), 8);
   EXPECT_EQ(w[0].at("site_symmetry"), "-43m");
   std::set<std::string> a(w[0].at("coordinates").begin(), w[0].at("coordinates").end());
-  EXPECT_EQ(a, (std::set<std::string>{"0,0,0", "3/4,1/4,3/4", "0,1/2,1/2", "3/4,3/4,1/4", "1/2,0,1/2", "1/4,1/4,1/4",
-                                      "1/2,1/2,0", "1/4,3/4,3/4"}));
+  EXPECT_EQ(a, (std::set<std::string>{"0,0,0", "3/4,1/4,3/4", "0,1/2,1/2", "3/4,3/4,1/4", "1/2,0,1/2",
+                                      "1/4,1/4,1/4", "1/2,1/2,0", "1/4,3/4,3/4"}));
   EXPECT_EQ(w[0].at("coordinates")[0], "0,0,0");
   EXPECT_EQ(w[8].at("letter"), "i");
   EXPECT_EQ(w[8].at("multiplicity"), 192);

@@ -1,5 +1,5 @@
-// Named objects of the conformal model of Euclidean 3-space (seed, appendix A.4): points, planes, translators,
-// rotors, motors and general versors, and their conversion to and from 4x4 affine matrices.
+// Named objects of the conformal model of Euclidean 3-space (seed, appendix A.4): points, planes,
+// translators, rotors, motors and general versors, and their conversion to and from 4x4 affine matrices.
 #pragma once
 #include <array>
 #include <vector>
@@ -10,13 +10,13 @@
 
 namespace sgv::ga {
 
-Multivector vector(const Vec3& v);                 // v1 e1 + v2 e2 + v3 e3
-Multivector point(const Vec3& x);                  // X = x + 1/2 x^2 einf + e0
-Vec3 euclidean(const Multivector& X);              // back from a conformal point (normalised by -X.einf)
+Multivector vector(const Vec3& v);     // v1 e1 + v2 e2 + v3 e3
+Multivector point(const Vec3& x);      // X = x + 1/2 x^2 einf + e0
+Vec3 euclidean(const Multivector& X);  // back from a conformal point (normalised by -X.einf)
 // The plane n.x = d as m = n + d einf, so that X.m = n.x - d (X.einf = -1). The seed writes m = n - d einf
 // (A.9) with d measured the other way; the Euclidean plane, not the sign of d, is the contract here.
 Multivector plane(const Vec3& unit_normal, double d);
-Multivector translator(const Vec3& t);             // T_t = 1 + 1/2 t einf; T^-1 X T translates X by t
+Multivector translator(const Vec3& t);                   // T_t = 1 + 1/2 t einf; T^-1 X T translates X by t
 Multivector rotor(const Vec3& unit_axis, double angle);  // rotation by angle about the axis through 0
 
 // A versor: a geometric product of k invertible vectors. Its parity (k mod 2) decides the sign of the
@@ -28,16 +28,17 @@ struct Versor {
 
 Versor versor_of_plane(const Vec3& unit_normal, double d);  // reflection in the plane n.x = d
 Versor versor_of_translation(const Vec3& t);
-Versor compose(const Versor& first, const Versor& then);    // first, then `then`: mv = first.mv * then.mv
+Versor compose(const Versor& first, const Versor& then);  // first, then `then`: mv = first.mv * then.mv
 Versor inverse(const Versor& v);
 Versor normalized(const Versor& v);  // scale so that V ~V = +-1 (removes drift after many products)
 
 // (-1)^k V^-1 X V for a vector X (points, planes; seed eq. A.7). A blade of grade g gets (-1)^(k g), i.e. the
-// odd versor acts on the grade involution of X, so that outer products of transformed vectors stay consistent.
+// odd versor acts on the grade involution of X, so that outer products of transformed vectors stay
+// consistent.
 Multivector apply(const Versor& v, const Multivector& X);
 Vec3 apply_to_point(const Versor& v, const Vec3& x);
 
-Mat4 to_matrix(const Versor& v);    // the Euclidean isometry as a 4x4 affine matrix (Cartesian)
+Mat4 to_matrix(const Versor& v);  // the Euclidean isometry as a 4x4 affine matrix (Cartesian)
 // Cartan-Dieudonne: an orthogonal linear part W (Cartesian) is a product of at most three reflections through
 // the origin, found with Householder steps; the translation is then a translator: V = V_W T_w (first W, then
 // translate by w: x -> W x + w). Throws std::invalid_argument if W is not orthogonal (tolerance 1e-6) or the
@@ -63,27 +64,29 @@ struct Screw {
   double shift = 0;
 };
 
-// Motor log/exp: a motor M (even versor, a rotation and/or translation) is the exponential of a bivector built
-// from its screw line (Chasles); motor_exp(screw, s) is the motion M^s along that screw, s in [0,1]:
+// Motor log/exp: a motor M (even versor, a rotation and/or translation) is the exponential of a bivector
+// built from its screw line (Chasles); motor_exp(screw, s) is the motion M^s along that screw, s in [0,1]:
 // T_{-p} R(axis, s angle) T_{p + s shift axis} (first, then). motor_exp(motor_log(M), 1) is M's isometry (the
 // multivector may differ in sign). For a rotation by pi the axis sign is a free choice: its first component
-// with |u_i| > 1e-9 is made positive, and `shift` follows. motor_log throws std::invalid_argument for odd versors.
+// with |u_i| > 1e-9 is made positive, and `shift` follows. motor_log throws std::invalid_argument for odd
+// versors.
 Screw motor_log(const Versor& motor);
 Versor motor_exp(const Screw& screw, double s = 1.0);
-Screw screw_of_matrix(const Mat4& proper);  // the same from a proper affine isometry (det W = +1)
+Screw screw_of_matrix(const Mat4& proper);              // the same from a proper affine isometry (det W = +1)
 Mat4 screw_matrix(const Screw& screw, double s = 1.0);  // to_matrix(motor_exp(screw, s))
 
-// An improper isometry x -> W x + w (det W = -1) as an animation passes "through" its element. W = -R(axis, angle)
-// with R a rotation, angle in [0, pi]:
+// An improper isometry x -> W x + w (det W = -1) as an animation passes "through" its element. W = -R(axis,
+// angle) with R a rotation, angle in [0, pi]:
 //   angle = 0:      Inversion through `point` (W = -1); animate a uniform scale 1 -> -1 about `point`.
-//   angle = pi:     Mirror or Glide (|glide| > 1e-6): reflection in the plane through `point` with unit normal
-//                   `axis`, followed by `glide` (in the plane); animate a scale 1 -> -1 along `axis` about the
-//                   plane, plus s * glide.
+//   angle = pi:     Mirror or Glide (|glide| > 1e-6): reflection in the plane through `point` with unit
+//   normal
+//                   `axis`, followed by `glide` (in the plane); animate a scale 1 -> -1 along `axis` about
+//                   the plane, plus s * glide.
 //   otherwise:      Rotoinversion: rotation by `angle` about the axis through `point`, then inversion through
 //                   `point` (ITA's -n has angle 2pi/n: -3 120 deg, -4 90 deg, -6 60 deg); animate rotation by
 //                   s * angle together with the uniform scale 1 -> -1 about `point`.
-// `point` is the fixed point (inversion, rotoinversion) or the foot of the perpendicular from the origin on the
-// mirror plane. Axis sign as for Screw.
+// `point` is the fixed point (inversion, rotoinversion) or the foot of the perpendicular from the origin on
+// the mirror plane. Axis sign as for Screw.
 struct ImproperMotion {
   ElementKind kind = ElementKind::Inversion;  // Inversion, Mirror, Glide or Rotoinversion
   Vec3 point{};
@@ -106,8 +109,9 @@ Quat quaternion(const Vec3& unit_axis, double angle);  // (sin(a/2) axis, cos(a/
 // The rotation part of a rotor or motor (its Euclidean even blades 1, e23, e31, e12), normalised; the sign of
 // the multivector is kept, so a continuous family of motors gives a continuous quaternion track.
 Quat quaternion_of_rotor(const Multivector& rotor);
-Quat quaternion_of_matrix(const Mat3& rotation);       // w >= 0
-Quat quaternion_from_to(const Vec3& from, const Vec3& to);  // shortest rotation taking unit `from` to unit `to`
+Quat quaternion_of_matrix(const Mat3& rotation);  // w >= 0
+Quat quaternion_from_to(const Vec3& from,
+                        const Vec3& to);  // shortest rotation taking unit `from` to unit `to`
 
 // Same Euclidean isometry (V and -V are the same): compares the matrices to `tol`.
 bool same_isometry(const Versor& a, const Versor& b, double tol = 1e-9);

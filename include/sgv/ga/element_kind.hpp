@@ -14,17 +14,25 @@ enum class ElementKind { Mirror, Glide, Rotation, Screw, Inversion, Rotoinversio
 // "mirror", "glide", "rotation", "screw", "inversion", "rotoinversion" (the `kind` of the JSON output).
 inline std::string to_string(ElementKind k) {
   switch (k) {
-    case ElementKind::Mirror: return "mirror";
-    case ElementKind::Glide: return "glide";
-    case ElementKind::Rotation: return "rotation";
-    case ElementKind::Screw: return "screw";
-    case ElementKind::Inversion: return "inversion";
-    case ElementKind::Rotoinversion: return "rotoinversion";
+    case ElementKind::Mirror:
+      return "mirror";
+    case ElementKind::Glide:
+      return "glide";
+    case ElementKind::Rotation:
+      return "rotation";
+    case ElementKind::Screw:
+      return "screw";
+    case ElementKind::Inversion:
+      return "inversion";
+    case ElementKind::Rotoinversion:
+      return "rotoinversion";
   }
   return "?";
 }
 
 // Rotations and screws (translations and the identity included): det W = +1.
-constexpr bool is_proper(ElementKind k) { return k == ElementKind::Rotation || k == ElementKind::Screw; }
+constexpr bool is_proper(ElementKind k) {
+  return k == ElementKind::Rotation || k == ElementKind::Screw;
+}
 
 }  // namespace sgv::ga

@@ -1,9 +1,9 @@
-// Compact Euclidean versors of the conformal model, typed as plane-based geometric algebra types them (klein's
-// motors, Versor's flectors): the hot path of group generation.
+// Compact Euclidean versors of the conformal model, typed as plane-based geometric algebra types them
+// (klein's motors, Versor's flectors): the hot path of group generation.
 //
 // The versors of Euclidean isometries (products of planes n + d einf) never contain e0, so they live in the
-// subalgebra spanned by e1, e2, e3 and the null vector einf (einf^2 = 0, einf anticommutes with e1, e2, e3): a
-// degenerate Cl(3,0,1). An even versor, a Motor (rotation, translation, screw), has the 8 coefficients
+// subalgebra spanned by e1, e2, e3 and the null vector einf (einf^2 = 0, einf anticommutes with e1, e2, e3):
+// a degenerate Cl(3,0,1). An even versor, a Motor (rotation, translation, screw), has the 8 coefficients
 //   {1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf},
 // an odd one, a Flector (reflection, glide, inversion, rotoinversion), the 8 coefficients
 //   {e1, e2, e3, e123, einf, e12inf, e13inf, e23inf}
@@ -12,12 +12,12 @@
 // them vanish because einf^2 = 0), and the affine matrix comes straight from A and B: V = A T_t with
 // T_t = 1 + 1/2 t einf (seed eq. A.10), so the linear part is A's rotation (a quaternion) and t = 2 A^-1 B.
 //
-// Composition reads as Op and affine matrices do: a * b is the isometry "b, then a". Under the seed's sandwich
-// X -> (-1)^k V^-1 X V (eq. A.7) the geometric product A B applies A first, so a * b is the geometric product
-// b a; then(a, b) = b * a names the other reading ("a, then b": the geometric product a b, as a generator word
-// "ab" reads). The kinds are fixed at compile time: Motor * Motor is a Motor, Motor * Flector a Flector, ...
-// An operation list holds both kinds as an EuclideanVersor (the coefficients and which kind): its products
-// dispatch once on the two kinds, then run the typed product.
+// Composition reads as Op and affine matrices do: a * b is the isometry "b, then a". Under the seed's
+// sandwich X -> (-1)^k V^-1 X V (eq. A.7) the geometric product A B applies A first, so a * b is the
+// geometric product b a; then(a, b) = b * a names the other reading ("a, then b": the geometric product a b,
+// as a generator word "ab" reads). The kinds are fixed at compile time: Motor * Motor is a Motor, Motor *
+// Flector a Flector, ... An operation list holds both kinds as an EuclideanVersor (the coefficients and which
+// kind): its products dispatch once on the two kinds, then run the typed product.
 #pragma once
 #include <array>
 #include <cassert>
@@ -39,7 +39,7 @@ struct Flector {
 // A motor or a flector: what an operation list stores.
 struct EuclideanVersor {
   std::array<double, 8> c{1, 0, 0, 0, 0, 0, 0, 0};  // the Motor's or the Flector's; the identity by default
-  int parity = 0;                                     // 0 a Motor, 1 a Flector
+  int parity = 0;                                   // 0 a Motor, 1 a Flector
 
   EuclideanVersor() = default;
   EuclideanVersor(const Motor& m) : c(m.c), parity(0) {}
@@ -57,7 +57,8 @@ struct EuclideanVersor {
 
 // Motor, Flector or EuclideanVersor: the functions that read both kinds alike are templates over these.
 template <class V>
-concept is_compact_versor = std::is_same_v<V, Motor> || std::is_same_v<V, Flector> || std::is_same_v<V, EuclideanVersor>;
+concept is_compact_versor =
+    std::is_same_v<V, Motor> || std::is_same_v<V, Flector> || std::is_same_v<V, EuclideanVersor>;
 
 namespace euclidean_detail {
 
@@ -117,16 +118,21 @@ template <int PA, int PB, unsigned MaskA, unsigned MaskB, std::size_t... K>
 inline void multiply_unrolled(const double* a, const double* b, double* r, std::index_sequence<K...>) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {  // coefficients no term writes
     ((first_term<PA, PB, MaskA, MaskB>(I) == 64 ? void(r[I] = 0) : void()), ...);
-  }(std::make_index_sequence<8>{});
+  }
+  (std::make_index_sequence<8>{});
   (
       [&] {
         constexpr Term term = kProduct<PA, PB>.t[K / 8][K % 8];
         constexpr bool live = (MaskA >> (K / 8) & 1) && (MaskB >> (K % 8) & 1);
         constexpr bool first = live && term.sign != 0 && first_term<PA, PB, MaskA, MaskB>(term.index) == K;
-        if constexpr (first && term.sign > 0) r[term.index] = a[K / 8] * b[K % 8];
-        else if constexpr (first) r[term.index] = -(a[K / 8] * b[K % 8]);
-        else if constexpr (live && term.sign > 0) r[term.index] += a[K / 8] * b[K % 8];
-        else if constexpr (live && term.sign < 0) r[term.index] -= a[K / 8] * b[K % 8];
+        if constexpr (first && term.sign > 0)
+          r[term.index] = a[K / 8] * b[K % 8];
+        else if constexpr (first)
+          r[term.index] = -(a[K / 8] * b[K % 8]);
+        else if constexpr (live && term.sign > 0)
+          r[term.index] += a[K / 8] * b[K % 8];
+        else if constexpr (live && term.sign < 0)
+          r[term.index] -= a[K / 8] * b[K % 8];
       }(),
       ...);
 }
@@ -152,7 +158,9 @@ inline void translate(const double* c, const Vec3& t, double* r) {
 }
 
 // <~A B>_1 term by term: A = the first four coefficients, B the last four without their einf factor.
-constexpr int grade(int blade) { return __builtin_popcount(blade); }
+constexpr int grade(int blade) {
+  return __builtin_popcount(blade);
+}
 template <int P, std::size_t... K>
 inline void translation_unrolled(const double* c, Vec3& t, std::index_sequence<K...>) {
   (
@@ -161,8 +169,10 @@ inline void translation_unrolled(const double* c, Vec3& t, std::index_sequence<K
         constexpr BladeProduct bp = blade_product(a, b);
         constexpr int rev = (grade(a) == 2 || grade(a) == 3) ? -1 : 1;  // ~A flips grades 2 and 3
         constexpr int axis = bp.blade == 1 ? 0 : bp.blade == 2 ? 1 : bp.blade == 4 ? 2 : -1;
-        if constexpr (axis >= 0 && bp.sign * rev > 0) t[axis] += c[K / 4] * c[4 + K % 4];
-        else if constexpr (axis >= 0) t[axis] -= c[K / 4] * c[4 + K % 4];
+        if constexpr (axis >= 0 && bp.sign * rev > 0)
+          t[axis] += c[K / 4] * c[4 + K % 4];
+        else if constexpr (axis >= 0)
+          t[axis] -= c[K / 4] * c[4 + K % 4];
       }(),
       ...);
 }
@@ -171,8 +181,10 @@ inline void translation_unrolled(const double* c, Vec3& t, std::index_sequence<K
 // and (e1, e2, e3, -e123) for a flector's (e123 is central, e123 e1 = e23, ...; the linear part is then -R).
 template <int P>
 inline std::array<double, 4> quaternion_of(const double* c) {
-  if constexpr (P == 0) return {c[3], -c[2], c[1], c[0]};
-  else return {c[0], c[1], c[2], -c[3]};
+  if constexpr (P == 0)
+    return {c[3], -c[2], c[1], c[0]};
+  else
+    return {c[0], c[1], c[2], -c[3]};
 }
 
 // The linear part W (Cartesian) and the translation t of x -> W x + t, without sandwiching points: W = +-R(q)
@@ -193,7 +205,9 @@ inline void affine_parts(const double* c, Mat3& w, Vec3& t) {
 }
 
 // <V ~V>_0 = A ~A: the sum of squares of the four coefficients without einf (for both kinds).
-inline double norm2(const double* c) { return c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]; }
+inline double norm2(const double* c) {
+  return c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3];
+}
 
 // ~V: a motor's grade-2 blades (e12 .. e3inf) change sign, a flector's grade-3 blades (e123, e12inf ..).
 inline constexpr double kReverse[2][8] = {{1, -1, -1, -1, -1, -1, -1, 1}, {1, 1, 1, -1, 1, -1, -1, -1}};
@@ -213,20 +227,36 @@ inline R composed(const A& a, const B& b) {
 }  // namespace euclidean_detail
 
 // --- composition: a * b = b, then a (the geometric product b a) ---
-inline Motor operator*(const Motor& a, const Motor& b) { return euclidean_detail::composed<Motor, 0, 0>(a, b); }
-inline Flector operator*(const Motor& a, const Flector& b) { return euclidean_detail::composed<Flector, 0, 1>(a, b); }
-inline Flector operator*(const Flector& a, const Motor& b) { return euclidean_detail::composed<Flector, 1, 0>(a, b); }
-inline Motor operator*(const Flector& a, const Flector& b) { return euclidean_detail::composed<Motor, 1, 1>(a, b); }
+inline Motor operator*(const Motor& a, const Motor& b) {
+  return euclidean_detail::composed<Motor, 0, 0>(a, b);
+}
+inline Flector operator*(const Motor& a, const Flector& b) {
+  return euclidean_detail::composed<Flector, 0, 1>(a, b);
+}
+inline Flector operator*(const Flector& a, const Motor& b) {
+  return euclidean_detail::composed<Flector, 1, 0>(a, b);
+}
+inline Motor operator*(const Flector& a, const Flector& b) {
+  return euclidean_detail::composed<Motor, 1, 1>(a, b);
+}
 // r = a * b (b, then a), written straight into r (which may be a or b), one dispatch on the two kinds: hot
 // loops use this form, since a returned temporary may be copied through the stack.
 inline void multiply(const EuclideanVersor& a, const EuclideanVersor& b, EuclideanVersor& r) {
   using euclidean_detail::geometric_product;
   const double *x = b.c.data(), *y = a.c.data();
   switch (b.parity * 2 + a.parity) {
-    case 0: geometric_product<0, 0>(x, y, r.c.data()); break;
-    case 1: geometric_product<0, 1>(x, y, r.c.data()); break;
-    case 2: geometric_product<1, 0>(x, y, r.c.data()); break;
-    default: geometric_product<1, 1>(x, y, r.c.data()); break;
+    case 0:
+      geometric_product<0, 0>(x, y, r.c.data());
+      break;
+    case 1:
+      geometric_product<0, 1>(x, y, r.c.data());
+      break;
+    case 2:
+      geometric_product<1, 0>(x, y, r.c.data());
+      break;
+    default:
+      geometric_product<1, 1>(x, y, r.c.data());
+      break;
   }
   r.parity = (a.parity + b.parity) & 1;
 }
@@ -237,15 +267,19 @@ inline EuclideanVersor operator*(const EuclideanVersor& a, const EuclideanVersor
 }
 // "first, then next": next * first, the geometric product first next (of the kind the factors give).
 template <class A, class B>
-inline auto then(const A& first, const B& next) requires(is_compact_versor<A> && is_compact_versor<B>) {
+inline auto then(const A& first, const B& next) requires(is_compact_versor<A>&& is_compact_versor<B>) {
   return next * first;
 }
 
 // --- translations and reflections ---
 // The translator T_t = 1 + 1/2 t einf (seed eq. A.10): coefficients on e1inf, e2inf, e3inf.
-inline Motor euclidean_translator(const Vec3& t) { return {{1, 0, 0, 0, 0.5 * t[0], 0.5 * t[1], 0.5 * t[2], 0}}; }
+inline Motor euclidean_translator(const Vec3& t) {
+  return {{1, 0, 0, 0, 0.5 * t[0], 0.5 * t[1], 0.5 * t[2], 0}};
+}
 // The reflection in the plane n.x = d (unit n): the vector n + d einf (seed eq. A.9).
-inline Flector plane_flector(const Vec3& n, double d) { return {{n[0], n[1], n[2], 0, d, 0, 0, 0}}; }
+inline Flector plane_flector(const Vec3& n, double d) {
+  return {{n[0], n[1], n[2], 0, d, 0, 0, 0}};
+}
 
 // V, then the translation t (Cartesian): then(V, euclidean_translator(t)) with only the four B coefficients
 // computed (see euclidean_detail::translate). Into r (which may be v); the same formula for both kinds.
@@ -260,8 +294,8 @@ inline V translated(const V& v, const Vec3& t) requires(is_compact_versor<V>) {
   return r;
 }
 
-// V, then the reflection in the plane n.x = d (unit n): the plane's four coefficients e1, e2, e3, einf are the
-// only ones multiplied.
+// V, then the reflection in the plane n.x = d (unit n): the plane's four coefficients e1, e2, e3, einf are
+// the only ones multiplied.
 inline Flector reflected(const Motor& v, const Vec3& n, double d) {
   Flector r;
   euclidean_detail::geometric_product<0, 1, 0xff, 0x17>(v.c.data(), plane_flector(n, d).c.data(), r.c.data());
@@ -273,7 +307,8 @@ inline Motor reflected(const Flector& v, const Vec3& n, double d) {
   return r;
 }
 inline EuclideanVersor reflected(const EuclideanVersor& v, const Vec3& n, double d) {
-  return v.is_motor() ? EuclideanVersor(reflected(v.motor(), n, d)) : EuclideanVersor(reflected(v.flector(), n, d));
+  return v.is_motor() ? EuclideanVersor(reflected(v.motor(), n, d))
+                      : EuclideanVersor(reflected(v.flector(), n, d));
 }
 
 // --- norms, inverses ---
@@ -298,8 +333,10 @@ inline V normalized(const V& v) requires(is_compact_versor<V>) {
 template <class V>
 inline V inverse(const V& v) requires(is_compact_versor<V>) {
   int parity = 0;
-  if constexpr (std::is_same_v<V, Flector>) parity = 1;
-  else if constexpr (std::is_same_v<V, EuclideanVersor>) parity = v.parity;
+  if constexpr (std::is_same_v<V, Flector>)
+    parity = 1;
+  else if constexpr (std::is_same_v<V, EuclideanVersor>)
+    parity = v.parity;
   const double k = 1 / norm2(v);
   V r = v;
   for (int i = 0; i < 8; ++i) r.c[i] = v.c[i] * (k * euclidean_detail::kReverse[parity][i]);
@@ -309,11 +346,17 @@ inline V inverse(const V& v) requires(is_compact_versor<V>) {
 // --- isometries ---
 // The linear part W (Cartesian) and the translation t of x -> W x + t, without sandwiching points (A's
 // quaternion and 2 A^-1 B, see euclidean_detail::affine_parts). V need not be normalised.
-inline void affine_parts(const Motor& v, Mat3& w, Vec3& t) { euclidean_detail::affine_parts<0>(v.c.data(), w, t); }
-inline void affine_parts(const Flector& v, Mat3& w, Vec3& t) { euclidean_detail::affine_parts<1>(v.c.data(), w, t); }
+inline void affine_parts(const Motor& v, Mat3& w, Vec3& t) {
+  euclidean_detail::affine_parts<0>(v.c.data(), w, t);
+}
+inline void affine_parts(const Flector& v, Mat3& w, Vec3& t) {
+  euclidean_detail::affine_parts<1>(v.c.data(), w, t);
+}
 inline void affine_parts(const EuclideanVersor& v, Mat3& w, Vec3& t) {
-  if (v.parity == 0) euclidean_detail::affine_parts<0>(v.c.data(), w, t);
-  else euclidean_detail::affine_parts<1>(v.c.data(), w, t);
+  if (v.parity == 0)
+    euclidean_detail::affine_parts<0>(v.c.data(), w, t);
+  else
+    euclidean_detail::affine_parts<1>(v.c.data(), w, t);
 }
 template <class V>
 inline Mat4 to_matrix(const V& v) requires(is_compact_versor<V>) {
@@ -338,7 +381,11 @@ Mat4 motion_matrix(const EuclideanVersor& v, double s);
 // parity (it is then not a Euclidean versor).
 EuclideanVersor euclidean_versor(const Versor& v);
 Versor to_versor(const EuclideanVersor& v);
-inline Versor to_versor(const Motor& v) { return to_versor(EuclideanVersor(v)); }
-inline Versor to_versor(const Flector& v) { return to_versor(EuclideanVersor(v)); }
+inline Versor to_versor(const Motor& v) {
+  return to_versor(EuclideanVersor(v));
+}
+inline Versor to_versor(const Flector& v) {
+  return to_versor(EuclideanVersor(v));
+}
 
 }  // namespace sgv::ga

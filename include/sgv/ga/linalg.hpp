@@ -11,25 +11,41 @@ using Vec3 = std::array<double, 3>;
 using Mat3 = std::array<std::array<double, 3>, 3>;  // row-major: m[row][col]
 using Mat4 = std::array<std::array<double, 4>, 4>;  // affine, row-major, last row (0,0,0,1)
 
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 operator-(const Vec3& a) { return {-a[0], -a[1], -a[2]}; }
-inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline Vec3 operator+(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+inline Vec3 operator-(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline Vec3 operator-(const Vec3& a) {
+  return {-a[0], -a[1], -a[2]};
+}
+inline Vec3 operator*(double s, const Vec3& a) {
+  return {s * a[0], s * a[1], s * a[2]};
+}
 
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline double norm(const Vec3& a) {
+  return std::sqrt(dot(a, a));
+}
 // a / |a|: NaN for the zero vector (so that a degenerate input shows further on).
-inline Vec3 unit(const Vec3& a) { return (1 / norm(a)) * a; }
+inline Vec3 unit(const Vec3& a) {
+  return (1 / norm(a)) * a;
+}
 // a / |a|, the zero vector kept as it is.
 inline Vec3 normalized(const Vec3& a) {
   const double n = norm(a);
   return n > 0 ? (1 / n) * a : a;
 }
 
-inline Mat3 identity3() { return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
+inline Mat3 identity3() {
+  return {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+}
 inline Vec3 mul(const Mat3& m, const Vec3& v) {
   return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2], m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
           m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
@@ -52,14 +68,19 @@ inline Mat3 scaled(const Mat3& m, double s) {
     for (double& x : row) x *= s;
   return r;
 }
-inline Vec3 column(const Mat3& m, int j) { return {m[0][j], m[1][j], m[2][j]}; }
+inline Vec3 column(const Mat3& m, int j) {
+  return {m[0][j], m[1][j], m[2][j]};
+}
 inline double det(const Mat3& m) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
 namespace linalg_detail {
-[[noreturn]] inline void throw_singular() { throw std::invalid_argument("inverse: singular 3x3 matrix"); }
+[[noreturn]] inline void throw_singular() {
+  throw std::invalid_argument("inverse: singular 3x3 matrix");
+}
 }  // namespace linalg_detail
 
 // The one singularity rule: |det m| <= 1e-12 |m_0| |m_1| |m_2| (rows; Hadamard's bound, so the rule does not
@@ -99,7 +120,9 @@ inline Mat4 affine(const Mat3& w, const Vec3& t) {
 inline Mat3 linear_part(const Mat4& m) {
   return {{{m[0][0], m[0][1], m[0][2]}, {m[1][0], m[1][1], m[1][2]}, {m[2][0], m[2][1], m[2][2]}}};
 }
-inline Vec3 translation_part(const Mat4& m) { return {m[0][3], m[1][3], m[2][3]}; }
+inline Vec3 translation_part(const Mat4& m) {
+  return {m[0][3], m[1][3], m[2][3]};
+}
 inline Mat4 matmul(const Mat4& a, const Mat4& b) {  // a * b: apply b first
   Mat4 r{};
   for (int i = 0; i < 4; ++i)

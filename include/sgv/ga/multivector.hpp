@@ -14,7 +14,9 @@ using Blade = std::uint8_t;  // bit i set <=> e_{i+1} is a factor, factors in in
 constexpr int kDim = 5;
 constexpr int kBlades = 32;
 
-constexpr int grade_of(Blade b) { return __builtin_popcount(b); }
+constexpr int grade_of(Blade b) {
+  return __builtin_popcount(b);
+}
 
 // The geometric product of basis blades: e_a e_b = blade_sign(a, b) e_(a xor b), with (-1)^(swaps to sort the
 // factors) and e5 e5 = -1 (seed eqs. A.2, A.3). Built once, at compile time.
@@ -32,7 +34,9 @@ constexpr BladeSignTable make_blade_sign_table() {
   return t;
 }
 inline constexpr BladeSignTable kBladeSign = make_blade_sign_table();
-constexpr double blade_sign(Blade a, Blade b) { return kBladeSign.s[a][b]; }
+constexpr double blade_sign(Blade a, Blade b) {
+  return kBladeSign.s[a][b];
+}
 
 struct Multivector {
   std::array<double, kBlades> c{};  // c[blade]

@@ -1,11 +1,11 @@
-// Crystallography -> format-neutral scene: the Space Group Visualizer's picture of a group (seed, section 2) as
-// layers of shared meshes, and one animation per operation of the general position (docs/scene.md).
+// Crystallography -> format-neutral scene: the Space Group Visualizer's picture of a group (seed, section 2)
+// as layers of shared meshes, and one animation per operation of the general position (docs/scene.md).
 //
 // Scene frame: Y up with the crystal's c axis up: crystal Cartesian (x, y, z) -> scene (x, z, -y), a proper
-// rotation; 1 unit = 1 angstrom. scenes[0].extras.sgv carries `basis` (a, b, c in scene coordinates), `origin`
-// (scene position of fractional 0,0,0), `number`, `hall_number`, `hm`, `geometric_symbol`, `legend`,
-// `generators`, `layers`; animations[i].extras.sgv carries `xyz`, `ita`, `seitz`, `moving_nodes`, and for every
-// node in `moving_nodes` world(end) = G world(start) with G the operation mapped through basis/origin.
+// rotation; 1 unit = 1 angstrom. scenes[0].extras.sgv carries `basis` (a, b, c in scene coordinates),
+// `origin` (scene position of fractional 0,0,0), `number`, `hall_number`, `hm`, `geometric_symbol`, `legend`,
+// `generators`, `layers`; animations[i].extras.sgv carries `xyz`, `ita`, `seitz`, `moving_nodes`, and for
+// every node in `moving_nodes` world(end) = G world(start) with G the operation mapped through basis/origin.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -21,16 +21,28 @@
 namespace sgv::scene {
 
 // One top-level node per kind; the names are the `--layers` vocabulary.
-enum class Layer { Cell, Atoms, Bonds, Motif, Cluster, Vectors, Mirrors, Glides, Rotations, Screws, Inversions,
-                   Rotoinversions };
+enum class Layer {
+  Cell,
+  Atoms,
+  Bonds,
+  Motif,
+  Cluster,
+  Vectors,
+  Mirrors,
+  Glides,
+  Rotations,
+  Screws,
+  Inversions,
+  Rotoinversions
+};
 constexpr int kLayerCount = 12;
-std::string_view layer_name(Layer);            // "cell", "atoms", ...
+std::string_view layer_name(Layer);  // "cell", "atoms", ...
 std::vector<Layer> all_layers();
 // "cell,motif,mirrors" -> layers; throws std::invalid_argument naming an unknown layer.
 std::vector<Layer> parse_layers(std::string_view comma_list);
 
-// A structure to draw (and optionally animate), as the structure stage lays it out: the atoms of one cell, the
-// drawn copies of them in the block of cells (display_offsets / display_atoms: boundary repeats as
+// A structure to draw (and optionally animate), as the structure stage lays it out: the atoms of one cell,
+// the drawn copies of them in the block of cells (display_offsets / display_atoms: boundary repeats as
 // crystallographers draw cells) and the bonds between the copies (find_bonds). structure_input makes it.
 struct StructureAtom {
   std::string element;  // "C", "Na", ... (an element symbol: the structure stage resolves it)
@@ -55,8 +67,8 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
 
 enum class AnimateWhat { General, Structure };
 
-// What the scene shows (the symmetry stage's kind, include/sgv/symmetry/group_spec.hpp); written as `kind` in the
-// metadata ("space group", "plane group", "point group").
+// What the scene shows (the symmetry stage's kind, include/sgv/symmetry/group_spec.hpp); written as `kind` in
+// the metadata ("space group", "plane group", "point group").
 using sgv::GroupKind;
 
 struct SceneOptions {
@@ -66,8 +78,8 @@ struct SceneOptions {
   bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
   AnimateWhat animate = AnimateWhat::General;
   GroupKind kind = GroupKind::Space;
-  // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into the
-  // cell), the motif sits next to the invariant point, and only elements through that point are drawn.
+  // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into
+  // the cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free() const { return kind == GroupKind::Point; }
 };
 

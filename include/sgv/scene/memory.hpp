@@ -1,7 +1,8 @@
 // Big arrays filled once (a million atoms' instances and their glTF attributes): backed by 2 MiB transparent
-// huge pages where the kernel allows it (THP mode "madvise", Debian's default), so that their first touch takes
-// 512 times fewer page faults. Measured on a 50x50x50 rock-salt export (1,030,301 atoms): 1.14 s -> 0.5 s wall,
-// most of it page faults (docs/performance.md). Only a hint: nothing changes where the kernel says no.
+// huge pages where the kernel allows it (THP mode "madvise", Debian's default), so that their first touch
+// takes 512 times fewer page faults. Measured on a 50x50x50 rock-salt export (1,030,301 atoms): 1.14 s -> 0.5
+// s wall, most of it page faults (docs/performance.md). Only a hint: nothing changes where the kernel says
+// no.
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -1,15 +1,15 @@
 // The format-neutral scene: plain structs that every exporter (glTF, USD, HTML) reads and that the scene
 // builder (crystallography -> scene) fills. Nothing here knows crystallography or a file format.
 //
-// Conventions: right-handed, Y up (the crystal's c axis is drawn up), 1 unit = 1 angstrom for real structures;
-// rotations are unit quaternions stored (x, y, z, w) as in glTF; colours are linear RGBA in [0, 1].
+// Conventions: right-handed, Y up (the crystal's c axis is drawn up), 1 unit = 1 angstrom for real
+// structures; rotations are unit quaternions stored (x, y, z, w) as in glTF; colours are linear RGBA in [0,
+// 1].
 #pragma once
 #include <array>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace sgv::scene {
 

@@ -15,8 +15,8 @@ struct DisplayAtom {
 };
 
 // Atoms of the block of n1 x n2 x n3 cells starting at the origin. With `boundary_repeats`, atoms on faces,
-// edges and corners (within `tol` of a cell boundary) are also drawn on the opposite boundary of the block, as
-// crystallographers draw cells (an atom at the origin of one cell appears at all 8 corners).
+// edges and corners (within `tol` of a cell boundary) are also drawn on the opposite boundary of the block,
+// as crystallographers draw cells (an atom at the origin of one cell appears at all 8 corners).
 std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells = {1, 1, 1},
                                        bool boundary_repeats = true, double tol = kPositionTolerance);
 

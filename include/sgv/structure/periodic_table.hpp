@@ -1,5 +1,6 @@
-// Element data for drawing structures: symbols, Jmol CPK colours and covalent radii (a const table, Z = 1..118),
-// the one table of the structure stage (element resolution, bonds) and the scene (atom materials and sizes).
+// Element data for drawing structures: symbols, Jmol CPK colours and covalent radii (a const table, Z
+// = 1..118), the one table of the structure stage (element resolution, bonds) and the scene (atom materials
+// and sizes).
 #pragma once
 #include <string_view>
 
@@ -8,19 +9,19 @@ namespace sgv {
 struct ElementData {
   int z = 0;
   const char* symbol = "";
-  const char* srgb = "";        // "#RRGGBB", the Jmol CPK colour (jmol.sourceforge.net/jscolors; Jmol ends at Mt,
-                                // Ds..Og take Mt's colour)
-  double covalent_radius = 0;   // angstrom: Cordero et al., Dalton Trans. 2008, 2832 (Z <= 96; C sp3, Mn/Fe/Co
-                                // low spin); Pyykkoe & Atsumi, Chem. Eur. J. 15 (2009) 186 for Z > 96
+  const char* srgb = "";  // "#RRGGBB", the Jmol CPK colour (jmol.sourceforge.net/jscolors; Jmol ends at Mt,
+                          // Ds..Og take Mt's colour)
+  double covalent_radius = 0;  // angstrom: Cordero et al., Dalton Trans. 2008, 2832 (Z <= 96; C sp3, Mn/Fe/Co
+                               // low spin); Pyykkoe & Atsumi, Chem. Eur. J. 15 (2009) 186 for Z > 96
 };
 
 // Z = 1..118; throws std::out_of_range otherwise.
 const ElementData& element(int z);
 // "Fe" -> 26 (exact capitalisation as in the periodic table; "D" and "T" are hydrogen); 0 when unknown.
 int element_number(std::string_view symbol);
-// The element of a CIF type symbol or atom label: "O2-", "Fe3+", "Si4", "Na1+", "O-2", "C0", "Mg", "Ca1", "O1a",
-// "SI4+" (any case) -> Z; 0 when no element can be read. Two-letter symbols win over one-letter ones ("Ca1" is
-// calcium, "Co" is cobalt).
+// The element of a CIF type symbol or atom label: "O2-", "Fe3+", "Si4", "Na1+", "O-2", "C0", "Mg", "Ca1",
+// "O1a", "SI4+" (any case) -> Z; 0 when no element can be read. Two-letter symbols win over one-letter ones
+// ("Ca1" is calcium, "Co" is cobalt).
 int element_of_type_symbol(std::string_view type_symbol);
 
 }  // namespace sgv

@@ -23,30 +23,31 @@ struct AtomSite {
 
 // One atom of the full cell.
 struct Atom {
-  std::string label;   // the site's label
+  std::string label;  // the site's label
   std::string element;
   int z = 0;
-  ga::Vec3 fract{};    // in [0, 1)
+  ga::Vec3 fract{};  // in [0, 1)
   double occupancy = 1;
-  int site = 0;        // index into Structure::sites
-  int position = 0;    // distinct positions: sites sharing a position (mixed occupancy) share this index
+  int site = 0;      // index into Structure::sites
+  int position = 0;  // distinct positions: sites sharing a position (mixed occupancy) share this index
 };
 
-// The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p, exact as an
-// integer matrix and vector over one denominator: P = P_num / den, p = p_num / den (e.g. P = (0 1 1; 1 0 1;
-// 1 1 0) / 2 for rock salt's primitive cell, p = (-3, -8, -5) / 24 with P_num = 24 I for a shifted origin).
-// Identity when the file is exactly in the listed setting; P = I, p != 0 for a shifted origin.
+// The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p, exact as
+// an integer matrix and vector over one denominator: P = P_num / den, p = p_num / den (e.g. P = (0 1 1; 1 0
+// 1; 1 1 0) / 2 for rock salt's primitive cell, p = (-3, -8, -5) / 24 with P_num = 24 I for a shifted
+// origin). Identity when the file is exactly in the listed setting; P = I, p != 0 for a shifted origin.
 struct SettingTransform {
   IMat3 P_num{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   IVec3 p_num{0, 0, 0};
   int den = 1;  // > 0
   bool is_identity() const;
-  bool is_origin_shift() const;  // P = I, p != 0
+  bool is_origin_shift() const;     // P = I, p != 0
   bool linear_is_identity() const;  // P = I
-  ga::Mat3 P() const;  // P_num / den, for the Cartesian frames
-  ga::Vec3 p() const;  // p_num / den
+  ga::Mat3 P() const;               // P_num / den, for the Cartesian frames
+  ga::Vec3 p() const;               // p_num / den
 };
-// (P_num, p_num, den) with the common factors removed; throws std::invalid_argument for den <= 0 or det P = 0.
+// (P_num, p_num, den) with the common factors removed; throws std::invalid_argument for den <= 0 or det P =
+// 0.
 SettingTransform setting_transform(const IMat3& P_num, const IVec3& p_num, int den);
 
 struct Structure {
@@ -57,24 +58,25 @@ struct Structure {
   Cell cell;
 
   // Space-group type and setting.
-  int number = 0;             // 1..230
-  int hall_number = 0;        // the listed setting (1..530) the file is in, or is related to by `transform`
-  SettingTransform transform; // identity: exactly that setting
-  std::string symmetry_from;  // "operation loop", "Hall symbol", "H-M symbol" or "number"
-  std::vector<Op> ops;        // the file's own operations (wrapped), or the setting's when the file has no loop
+  int number = 0;              // 1..230
+  int hall_number = 0;         // the listed setting (1..530) the file is in, or is related to by `transform`
+  SettingTransform transform;  // identity: exactly that setting
+  std::string symmetry_from;   // "operation loop", "Hall symbol", "H-M symbol" or "number"
+  std::vector<Op> ops;  // the file's own operations (wrapped), or the setting's when the file has no loop
 
   // The versor group in the file's cell and setting (make_space_group, conjugated when the origin or basis
   // differs): the operations the cell is expanded with. Empty until the symmetry stage provides it.
   SpaceGroup group;
 
-  std::vector<AtomSite> sites;  // the asymmetric unit, as listed
-  std::vector<Atom> atoms;      // the full contents of one cell, special positions once
+  std::vector<AtomSite> sites;        // the asymmetric unit, as listed
+  std::vector<Atom> atoms;            // the full contents of one cell, special positions once
   std::vector<std::string> warnings;  // one line each, e.g. a name that contradicts the operation loop
 };
 
 // Reads a small-molecule CIF (gemmi), identifies the setting and expands the cell. `block`: the data block
-// ("data_" optional); empty picks the first block with atom sites. Throws std::runtime_error (unreadable file,
-// syntax error) or std::invalid_argument (missing or bad values), the message one line "FILE:LINE: reason".
+// ("data_" optional); empty picks the first block with atom sites. Throws std::runtime_error (unreadable
+// file, syntax error) or std::invalid_argument (missing or bad values), the message one line "FILE:LINE:
+// reason".
 Structure load_structure(const std::string& path, const std::string& block = "");
 // The same from text in memory; `name` stands for the file in messages.
 Structure read_structure(const std::string& cif_text, const std::string& name, const std::string& block = "");

@@ -1,9 +1,8 @@
-// `sgv info --cif FILE --json`: the structure as JSON (the setting, the file's operations, the sites and `atoms`,
-// the full contents of one cell, each {"label", "element", "fract"}).
+// `sgv info --cif FILE --json`: the structure as JSON (the setting, the file's operations, the sites and
+// `atoms`, the full contents of one cell, each {"label", "element", "fract"}).
 #pragma once
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "sgv/structure/structure.hpp"
 

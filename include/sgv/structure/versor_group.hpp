@@ -12,15 +12,15 @@ Cell listed_cell(const Cell& file_cell, const SettingTransform& t);
 // (cell_basis(listed_cell)): y = R x + B_listed p, with R = B_listed P B_file^-1 a rotation.
 ga::Mat4 listed_frame(const Cell& file_cell, const SettingTransform& t);
 
-// One operation of the listed setting as the same isometry in the file's setting: the Op (P, p)^-1 (W, w) (P, p)
-// (wrapped), the versor M^-1 V M (first M, then V, then M^-1; `vm` is listed_frame's M as a versor), the
+// One operation of the listed setting as the same isometry in the file's setting: the Op (P, p)^-1 (W, w) (P,
+// p) (wrapped), the versor M^-1 V M (first M, then V, then M^-1; `vm` is listed_frame's M as a versor), the
 // translator of the wrapping included.
 Operation conjugate(const Operation& g, const SettingTransform& t, const ga::EuclideanVersor& vm,
                     const Cell& file_cell);
 
-// make_space_group(hall_number, listed_cell) with every operation, generator and centring translation conjugated
-// into the file's setting (duplicates modulo the file's lattice removed); `cell` and `basis` are the file's.
-// For the identity transformation this is make_space_group(hall_number, file_cell) itself.
+// make_space_group(hall_number, listed_cell) with every operation, generator and centring translation
+// conjugated into the file's setting (duplicates modulo the file's lattice removed); `cell` and `basis` are
+// the file's. For the identity transformation this is make_space_group(hall_number, file_cell) itself.
 SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTransform& t);
 
 }  // namespace sgv

@@ -25,14 +25,16 @@ struct Box {
 // inversion centre; a rotoinversion axis with its inversion point (-3, -4, -6 and their inverses).
 struct SymmetryElement {
   ElementKind kind = ElementKind::Mirror;
-  // ITA's element symbol: "m"; glide "a" "b" "c" "n" "d" "e" "g"; "2" "3" "4" "6"; "2_1" "3_1" "4_2" "6_3" ...;
+  // ITA's element symbol: "m"; glide "a" "b" "c" "n" "d" "e" "g"; "2" "3" "4" "6"; "2_1" "3_1" "4_2" "6_3"
+  // ...;
   // "-1"; "-3" "-4" "-6".
   std::string symbol;
-  int order = 1;              // highest order among the operations (rotations and screws); 2 for planes, -1
-  std::string label;          // node name, <= 63 characters: "glide d x,3/8,z", "4-fold 0,0,z", "screw 4_1 1/4,0,z"
-  Location location;          // the geometric item in ITA's form (plane: point + normal; line: point + direction;
-                              // point); rotoinversions: the axis, `point` is the inversion point
-  std::vector<OpInfo> operations;  // each once modulo lattice translations along the element, ITA symbol included
+  int order = 1;      // highest order among the operations (rotations and screws); 2 for planes, -1
+  std::string label;  // node name, <= 63 characters: "glide d x,3/8,z", "4-fold 0,0,z", "screw 4_1 1/4,0,z"
+  Location location;  // the geometric item in ITA's form (plane: point + normal; line: point + direction;
+                      // point); rotoinversions: the axis, `point` is the inversion point
+  std::vector<OpInfo>
+      operations;  // each once modulo lattice translations along the element, ITA symbol included
   // The item clipped to the closed box, fractional coordinates: a plane as a convex polygon (ordered
   // vertices), a line as its two end points (rotoinversions too), a point as one point.
   std::vector<RVec3> clip;

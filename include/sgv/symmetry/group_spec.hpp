@@ -1,7 +1,7 @@
-// One group specification for every user of the symmetry stage: what the user typed plus which kind of group it
-// names, parsed once, and the group made from it. Space groups are named by their setting (a Hall number 1-530),
-// point groups by their class and orientation, plane groups by their number 1-17; further kinds (layer, rod,
-// frieze, magnetic groups) are further GroupKind values with their own parse and make branches.
+// One group specification for every user of the symmetry stage: what the user typed plus which kind of group
+// it names, parsed once, and the group made from it. Space groups are named by their setting (a Hall number
+// 1-530), point groups by their class and orientation, plane groups by their number 1-17; further kinds
+// (layer, rod, frieze, magnetic groups) are further GroupKind values with their own parse and make branches.
 #pragma once
 #include <string>
 #include <string_view>
@@ -18,8 +18,8 @@ std::string_view to_string(GroupKind);  // "space group", "plane group", "point 
 struct GroupSpec {
   GroupKind kind = GroupKind::Space;
   int number = 0;      // Space: the Hall number 1-530; Plane: 1-17; Point: the class 1-32 in ITA order
-  std::string symbol;  // Space: the setting's HM symbol; Plane: "p2mg"; Point: the HM symbol in the orientation
-                       // asked for ("-4m2" and "-42m" are one class, drawn differently)
+  std::string symbol;  // Space: the setting's HM symbol; Plane: "p2mg"; Point: the HM symbol in the
+                       // orientation asked for ("-4m2" and "-42m" are one class, drawn differently)
 };
 
 // What the user typed, read as a group of `kind`:
@@ -31,13 +31,13 @@ GroupSpec parse_group_spec(std::string_view text, GroupKind kind = GroupKind::Sp
 // A space-group setting by Hall number; throws std::invalid_argument outside 1-530.
 GroupSpec space_group_spec(int hall_number);
 
-// The group of a spec as one SpaceGroup value, so that one scene builder draws every kind (with the spec's kind
-// in SceneOptions): a point group through point_group_as_space_group, a plane group through
+// The group of a spec as one SpaceGroup value, so that one scene builder draws every kind (with the spec's
+// kind in SceneOptions): a point group through point_group_as_space_group, a plane group through
 // plane_group_as_space_group.
 SpaceGroup make_group(const GroupSpec& spec);
 
-// A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point; operations
-// conjugated there, versors too), lattice-free: no Hall number, no centring but the identity.
+// A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point;
+// operations conjugated there, versors too), lattice-free: no Hall number, no centring but the identity.
 SpaceGroup point_group_as_space_group(const PointGroup& pg);
 // A plane group as the space group of its slab (c = 1, all operations keep z).
 SpaceGroup plane_group_as_space_group(const PlaneGroup& pg);

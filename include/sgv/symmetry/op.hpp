@@ -20,7 +20,11 @@ struct Op {
   IVec3 tran{0, 0, 0};  // in 1/kDen
 
   static Op identity() { return Op{}; }
-  static Op translation(const IVec3& t24) { Op o; o.tran = t24; return o; }
+  static Op translation(const IVec3& t24) {
+    Op o;
+    o.tran = t24;
+    return o;
+  }
 
   int det() const;
   int trace() const;
@@ -48,10 +52,17 @@ struct Op {
 #if __cplusplus >= 202002L
   bool operator==(const Op&) const = default;
   auto operator<=>(const Op&) const = default;
-#else  // the CIF reader's translation unit is C++17 under clang (see CMakeLists.txt: gemmi 0.5.7 and clang 14)
-  bool operator==(const Op& o) const { return rot == o.rot && tran == o.tran; }
-  bool operator!=(const Op& o) const { return !(*this == o); }
-  bool operator<(const Op& o) const { return rot != o.rot ? rot < o.rot : tran < o.tran; }
+#else  // the CIF reader's translation unit is C++17 under clang (see CMakeLists.txt: gemmi 0.5.7 and clang
+       // 14)
+  bool operator==(const Op& o) const {
+    return rot == o.rot && tran == o.tran;
+  }
+  bool operator!=(const Op& o) const {
+    return !(*this == o);
+  }
+  bool operator<(const Op& o) const {
+    return rot != o.rot ? rot < o.rot : tran < o.tran;
+  }
 #endif
 
   // "-y+1/4,x+1/4,z+1/4": the ITA coordinate triplet, translations as reduced fractions (not wrapped).

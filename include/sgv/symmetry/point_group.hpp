@@ -12,8 +12,8 @@
 namespace sgv {
 
 struct PointGroup {
-  std::string hm;                // e.g. "m-3m", "-4m2" (the orientation asked for)
-  int number = 0;                 // the class 1..32 in the International Tables' order (1, -1, 2, m, ..., m-3m)
+  std::string hm;  // e.g. "m-3m", "-4m2" (the orientation asked for)
+  int number = 0;  // the class 1..32 in the International Tables' order (1, -1, 2, m, ..., m-3m)
   std::string geometric_symbol;  // ASCII: "43", "4~3~", "(42)~", "1~"
   CrystalSystem crystal_system = CrystalSystem::Triclinic;
   int order = 1;
@@ -29,7 +29,8 @@ struct PointGroup {
 // "mmm", "4", "-4", "4/m", "422", "4mm", "-42m", "-4m2", "4/mmm", "3", "-3", "32" ("321", "312"), "3m"
 // ("3m1", "31m"), "-3m" ("-3m1", "-31m"), "6", "-6", "6/m", "622", "6mm", "-6m2", "-62m", "6/mmm", "23",
 // "m-3", "432", "-43m", "m-3m", full symbols ("4/m 2/m 2/m") and old cubic ones ("m3m"), or a geometric
-// symbol ("43"; "geo:4" for 4mm, since a bare "4" is the HM symbol). Throws std::invalid_argument naming the text.
+// symbol ("43"; "geo:4" for 4mm, since a bare "4" is the HM symbol). Throws std::invalid_argument naming the
+// text.
 PointGroup make_point_group(std::string_view name);
 const std::vector<std::string>& point_group_names();  // the 32 classes, spglib's spelling, in ITA order
 std::string point_group_hm_of_geometric(std::string_view geometric);  // "43" -> "m-3m"

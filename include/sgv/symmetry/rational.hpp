@@ -27,8 +27,12 @@ struct Rational {
   friend constexpr Rational operator-(Rational a, Rational b) {
     return Rational(a.num * b.den - b.num * a.den, a.den * b.den);
   }
-  friend constexpr Rational operator*(Rational a, Rational b) { return Rational(a.num * b.num, a.den * b.den); }
-  friend constexpr Rational operator/(Rational a, Rational b) { return Rational(a.num * b.den, a.den * b.num); }
+  friend constexpr Rational operator*(Rational a, Rational b) {
+    return Rational(a.num * b.num, a.den * b.den);
+  }
+  friend constexpr Rational operator/(Rational a, Rational b) {
+    return Rational(a.num * b.den, a.den * b.num);
+  }
   constexpr Rational operator-() const { return Rational(-num, den); }
   constexpr Rational& operator+=(Rational b) { return *this = *this + b; }
   constexpr Rational& operator-=(Rational b) { return *this = *this - b; }
@@ -45,7 +49,9 @@ struct Rational {
   constexpr Rational abs() const { return Rational(num < 0 ? -num : num, den); }
   double to_double() const { return static_cast<double>(num) / static_cast<double>(den); }
   // "0", "1/4", "-1/2", "3", "5/12"
-  std::string str() const { return den == 1 ? std::to_string(num) : std::to_string(num) + "/" + std::to_string(den); }
+  std::string str() const {
+    return den == 1 ? std::to_string(num) : std::to_string(num) + "/" + std::to_string(den);
+  }
 };
 
 using RVec3 = std::array<Rational, 3>;

@@ -2,7 +2,6 @@
 // (stable field names: other tools read them).
 #pragma once
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "sgv/symmetry/elements.hpp"
@@ -20,9 +19,9 @@ nlohmann::json location_json(const Location& loc);
 nlohmann::json operation_json(const OpInfo& info);
 // {kind, symbol, label, order, location, operations [ITA symbols], xyz [...], clip {kind, vertices}}
 nlohmann::json element_json(const SymmetryElement& el);
-// The whole `sgv info --json` object: number, hall_number, hm, hall, setting, geometric_symbol, crystal_system,
-// lattice, point_group {hm, geometric_symbol, order}, generators [{versor, xyz}], operations, elements (box),
-// wyckoff.
+// The whole `sgv info --json` object: number, hall_number, hm, hall, setting, geometric_symbol,
+// crystal_system, lattice, point_group {hm, geometric_symbol, order}, generators [{versor, xyz}], operations,
+// elements (box), wyckoff.
 nlohmann::json space_group_json(const SpaceGroup& g, const Box& box = {});
 // [{letter, multiplicity, site_symmetry, coordinates ["x,1/4,z", ...: all points of the cell]}], a first.
 nlohmann::json wyckoff_json(const std::vector<WyckoffPosition>& positions);
