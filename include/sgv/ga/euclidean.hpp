@@ -56,9 +56,13 @@ struct EuclideanVersor {
 };
 
 // Motor, Flector or EuclideanVersor: the functions that read both kinds alike are templates over these.
+// (std::enable_if rather than a concept: the CIF reader's translation unit is C++17 under clang, see
+// CMakeLists.txt, and includes this header.)
 template <class V>
-concept is_compact_versor =
+inline constexpr bool is_compact_versor =
     std::is_same_v<V, Motor> || std::is_same_v<V, Flector> || std::is_same_v<V, EuclideanVersor>;
+template <class V>
+using if_compact_versor = std::enable_if_t<is_compact_versor<V>, int>;
 
 namespace euclidean_detail {
 
@@ -266,8 +270,8 @@ inline EuclideanVersor operator*(const EuclideanVersor& a, const EuclideanVersor
   return r;
 }
 // "first, then next": next * first, the geometric product first next (of the kind the factors give).
-template <class A, class B>
-inline auto then(const A& first, const B& next) requires(is_compact_versor<A>&& is_compact_versor<B>) {
+template <class A, class B, if_compact_versor<A> = 0, if_compact_versor<B> = 0>
+inline auto then(const A& first, const B& next) {
   return next * first;
 }
 
@@ -287,8 +291,8 @@ inline void translate(const EuclideanVersor& v, const Vec3& t, EuclideanVersor& 
   euclidean_detail::translate(v.c.data(), t, r.c.data());
   r.parity = v.parity;
 }
-template <class V>
-inline V translated(const V& v, const Vec3& t) requires(is_compact_versor<V>) {
+template <class V, if_compact_versor<V> = 0>
+inline V translated(const V& v, const Vec3& t) {
   V r = v;
   euclidean_detail::translate(v.c.data(), t, r.c.data());
   return r;
@@ -313,15 +317,15 @@ inline EuclideanVersor reflected(const EuclideanVersor& v, const Vec3& n, double
 
 // --- norms, inverses ---
 // <V ~V>_0 = A ~A: the sum of squares of the four coefficients without einf (for both kinds).
-template <class V>
-inline double norm2(const V& v) requires(is_compact_versor<V>) {
+template <class V, if_compact_versor<V> = 0>
+inline double norm2(const V& v) {
   return euclidean_detail::norm2(v.c.data());
 }
 
 // Scaled so that A ~A = 1; throws std::invalid_argument if A ~A is 0 or not finite. Inline: every generator
 // versor is normalised.
-template <class V>
-inline V normalized(const V& v) requires(is_compact_versor<V>) {
+template <class V, if_compact_versor<V> = 0>
+inline V normalized(const V& v) {
   const double n = norm2(v);
   if (!(n > 0) || !std::isfinite(n)) euclidean_detail::throw_not_a_versor();
   const double k = 1 / std::sqrt(n);
@@ -330,8 +334,8 @@ inline V normalized(const V& v) requires(is_compact_versor<V>) {
   return r;
 }
 // V^-1 = ~V / (V ~V) (V ~V = A ~A is a scalar for these versors): the inverse isometry.
-template <class V>
-inline V inverse(const V& v) requires(is_compact_versor<V>) {
+template <class V, if_compact_versor<V> = 0>
+inline V inverse(const V& v) {
   int parity = 0;
   if constexpr (std::is_same_v<V, Flector>)
     parity = 1;
@@ -358,8 +362,8 @@ inline void affine_parts(const EuclideanVersor& v, Mat3& w, Vec3& t) {
   else
     euclidean_detail::affine_parts<1>(v.c.data(), w, t);
 }
-template <class V>
-inline Mat4 to_matrix(const V& v) requires(is_compact_versor<V>) {
+template <class V, if_compact_versor<V> = 0>
+inline Mat4 to_matrix(const V& v) {
   Mat3 w;
   Vec3 t;
   affine_parts(v, w, t);
