@@ -6,6 +6,7 @@
 #include <fstream>
 #include <gemmi/cif.hpp>
 #include <gemmi/numb.hpp>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -52,6 +53,73 @@ const cif::Item* find_pair_item(const cif::Block& b, std::initializer_list<const
   return nullptr;
 }
 
+// Tags given more than once in a block (CIF forbids it; AMCSD files repeat _chemical_formula_sum): all but
+// the last occurrence are removed, with one warning per tag naming its lines.
+void drop_duplicate_tags(cif::Block& b, const Source& src, std::vector<std::string>& warnings) {
+  std::vector<std::string> order;                 // duplicated tags, as first written
+  std::map<std::string, std::vector<int>> lines;  // lower-case tag -> lines of the removed occurrences
+  std::map<std::string, int> last_line;
+  for (bool removed = true; removed;) {
+    removed = false;
+    std::map<std::string, std::pair<size_t, int>> seen;  // tag -> (item, column or -1 for a pair)
+    for (size_t i = 0; i < b.items.size() && !removed; ++i) {
+      cif::Item& item = b.items[i];
+      std::vector<std::string> tags;
+      if (item.type == cif::ItemType::Pair) tags.push_back(item.pair[0]);
+      if (item.type == cif::ItemType::Loop) tags = item.loop.tags;
+      for (size_t k = 0; k < tags.size() && !removed; ++k) {
+        std::string lc = gemmi::to_lower(tags[k]);
+        auto [it, fresh] =
+            seen.emplace(lc, std::make_pair(i, item.type == cif::ItemType::Pair ? -1 : int(k)));
+        if (fresh) continue;
+        cif::Item& earlier = b.items[it->second.first];
+        if (!lines.count(lc)) order.push_back(tags[k]);
+        lines[lc].push_back(earlier.line_number);
+        last_line[lc] = item.line_number;
+        int col = it->second.second;
+        if (col < 0 || earlier.loop.tags.size() == 1) {
+          earlier.erase();
+        } else {
+          cif::Loop& loop = earlier.loop;
+          size_t w = loop.width();
+          std::vector<std::string> kept;
+          for (size_t v = 0; v < loop.values.size(); ++v)
+            if (v % w != size_t(col)) kept.push_back(std::move(loop.values[v]));
+          loop.values = std::move(kept);
+          loop.tags.erase(loop.tags.begin() + col);
+        }
+        removed = true;
+      }
+    }
+  }
+  for (const std::string& tag : order) {
+    std::string lc = gemmi::to_lower(tag), at;
+    for (int l : lines[lc]) at += (at.empty() ? "" : ", ") + std::to_string(l);
+    const std::string* v = b.find_value(tag);
+    warnings.push_back(src.at(last_line[lc]) + "duplicate tag " + tag + " (also at line " + at +
+                       "); the last value" + (v ? " '" + shorten(cif::as_string(*v)) + "'" : "") +
+                       " is taken");
+  }
+}
+
+// The value of one of `tags`, written as a pair or as a loop of one row ("loop_ _cell_angle_beta 91.0");
+// nullptr when absent. A loop of several rows is refused: the tag has one value per block.
+const std::string* find_single_value(cif::Block& b, const Source& src,
+                                     std::initializer_list<const char*> tags, std::string* tag_used,
+                                     int* line) {
+  for (const char* t : tags) {
+    cif::Column col = b.find_values(t);
+    if (!col.item()) continue;
+    *tag_used = t;
+    *line = col.item()->line_number;
+    if (col.length() != 1)
+      throw std::invalid_argument(src.at(*line) + t + " has " + std::to_string(col.length()) +
+                                  " values in a loop; one is expected");
+    return &col[0];
+  }
+  return nullptr;
+}
+
 // A numeric value with an optional standard uncertainty, "5.431(2)".
 double number(const Source& src, int line, const std::string& tag, const std::string& raw) {
   std::string v = cif::as_string(raw);
@@ -74,7 +142,7 @@ int row_line(const Source& src, int loop_line, int after_line, const std::string
 
 constexpr double kMinCellLength = 0.1, kMaxCellLength = 1e5;  // angstrom
 
-Cell read_cell(const cif::Block& b, const Source& src, std::vector<std::string>& warnings) {
+Cell read_cell(cif::Block& b, const Source& src, std::vector<std::string>& warnings) {
   Cell c;
   double* fields[6] = {&c.a, &c.b, &c.c, &c.alpha, &c.beta, &c.gamma};
   const char* names[6][2] = {
@@ -83,24 +151,24 @@ Cell read_cell(const cif::Block& b, const Source& src, std::vector<std::string>&
       {"_cell_angle_beta", "_cell.angle_beta"}, {"_cell_angle_gamma", "_cell.angle_gamma"}};
   for (int k = 0; k < 6; ++k) {
     std::string tag;
-    const cif::Item* it = find_pair_item(b, {names[k][0], names[k][1]}, &tag);
-    if (!it || cif::is_null(it->pair[1])) {
+    int line = 0;
+    const std::string* raw = find_single_value(b, src, {names[k][0], names[k][1]}, &tag, &line);
+    if (!raw || cif::is_null(*raw)) {
       if (k < 3)
         throw std::invalid_argument(src.at(0) + "no cell: " + names[k][0] + " is missing in data_" + b.name);
       warnings.push_back(std::string(names[k][0]) + " is missing; taken as 90 degrees");
       *fields[k] = 90;
       continue;
     }
-    double v = number(src, it->line_number, tag, it->pair[1]);
+    double v = number(src, line, tag, *raw);
     if (k < 3 && !(v > 0))
-      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
-                                  " is not positive");
+      throw std::invalid_argument(src.at(line) + tag + " " + cif::as_string(*raw) + " is not positive");
     // Beyond any crystal (and where the metric's products overflow): refuse rather than draw nonsense.
     if (k < 3 && !(v >= kMinCellLength && v <= kMaxCellLength))
-      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
+      throw std::invalid_argument(src.at(line) + tag + " " + cif::as_string(*raw) +
                                   " angstrom is outside 0.1..100000 angstrom");
     if (k >= 3 && !(v > 0 && v < 180))
-      throw std::invalid_argument(src.at(it->line_number) + tag + " " + cif::as_string(it->pair[1]) +
+      throw std::invalid_argument(src.at(line) + tag + " " + cif::as_string(*raw) +
                                   " is not an angle between 0 and 180 degrees");
     *fields[k] = v;
   }
@@ -157,9 +225,15 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
         throw std::invalid_argument(src.at(a.line) + "atom " + a.label + ": occupancy " + row.str(5) +
                                     " is not in (0, 1]");
     }
+    // Without a type symbol the label must be an element symbol and a non-letter ("Si1", "O2a"): "Wat",
+    // "T1(o)", "M2" are names, not elements.
     a.type_symbol = row.has2(4) ? row.str(4) : a.label;
-    a.z = element_of_type_symbol(a.type_symbol);
-    if (a.z == 0 && row.has2(4)) a.z = element_of_type_symbol(a.label);  // e.g. type "Wat", label "O1"
+    a.z = row.has2(4) ? element_of_type_symbol(a.type_symbol) : element_of_label(a.label);
+    if (a.z == 0 && row.has2(4)) a.z = element_of_label(a.label);  // e.g. type "X", label "O1"
+    if (a.z == 0 && !row.has2(4))
+      throw std::invalid_argument(src.at(a.line) + "atom '" + shorten(a.label) +
+                                  "': unknown element: the label is not an element symbol followed by a "
+                                  "non-letter (Si1, O2a) and the site has no _atom_site_type_symbol");
     if (a.z == 0)
       throw std::invalid_argument(src.at(a.line) + "atom '" + a.label + "': unknown element '" +
                                   shorten(a.type_symbol) + "'");
@@ -254,8 +328,16 @@ Structure read_structure(const std::string& text, const std::string& name, const
   }
   if (text.find('\0') != std::string::npos) throw std::runtime_error(name + ": not a CIF (binary data)");
   cif::Document doc;
+  std::vector<std::string> duplicate_warnings;
   try {
-    doc = cif::read_memory(text.data(), text.size(), name.c_str());
+    // cif::read_memory without its duplicate check, which refuses files such as AMCSD's with
+    // "_chemical_formula_sum ''" twice: the later value is kept (as pymatgen's CifBlock.from_str does).
+    cif::pegtl::memory_input<> in(text.data(), text.size(), name);
+    doc.source = name;
+    cif::parse_input(doc, in);
+    cif::check_for_missing_values(doc);
+    for (cif::Block& blk : doc.blocks) drop_duplicate_tags(blk, src, duplicate_warnings);
+    cif::check_for_duplicates(doc);
   } catch (const std::exception& e) {
     throw std::runtime_error(first_line(e.what()));
   }
@@ -263,13 +345,17 @@ Structure read_structure(const std::string& text, const std::string& name, const
 
   cif::Block* b = nullptr;
   if (!block_name.empty()) {
-    std::string want = block_name.rfind("data_", 0) == 0 ? block_name.substr(5) : block_name;
+    // Block names are case-insensitive (CIF 1.1 syntax, as data names); gemmi::iequal wants its second
+    // argument in lower case.
+    std::string asked = gemmi::istarts_with(block_name, "data_") ? block_name.substr(5) : block_name;
+    std::string want = gemmi::to_lower(asked);
     for (auto& blk : doc.blocks)
       if (gemmi::iequal(blk.name, want)) b = &blk;
     if (!b) {
       std::string names;
       for (auto& blk : doc.blocks) names += (names.empty() ? "" : ", ") + blk.name;
-      throw std::invalid_argument(name + ": no data block '" + want + "' (the file has: " + names + ")");
+      throw std::invalid_argument(name + ": no data block '" + block_name + "' (the file has: " + names +
+                                  ")");
     }
   } else {
     for (auto& blk : doc.blocks)
@@ -283,6 +369,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
   Structure s;
   s.path = name;
   s.block = b->name;
+  s.warnings = duplicate_warnings;
   s.cell = read_cell(*b, src, s.warnings);
   s.sites = read_sites(*b, src);
   for (const char* tag : {"_chemical_formula_sum", "_chemical_formula.sum"})

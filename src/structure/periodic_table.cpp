@@ -78,4 +78,17 @@ int element_of_type_symbol(std::string_view text) {
   return element_number(two);
 }
 
+int element_of_label(std::string_view label) {
+  auto letter = [&](size_t i) {
+    return i < label.size() && std::isalpha(static_cast<unsigned char>(label[i]));
+  };
+  if (!letter(0)) return 0;
+  std::string sym(1, static_cast<char>(std::toupper(static_cast<unsigned char>(label[0]))));
+  if (letter(1)) {
+    sym += static_cast<char>(std::tolower(static_cast<unsigned char>(label[1])));
+    return letter(2) ? 0 : element_number(sym);
+  }
+  return sym == "D" || sym == "T" ? 0 : element_number(sym);
+}
+
 }  // namespace sgv

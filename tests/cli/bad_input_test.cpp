@@ -201,7 +201,8 @@ TEST(BadInput, Cifs) {
        replace_all(replace_all(replace_all(cif(), "alpha 90", "alpha 120"), "beta 90", "beta 120"),
                    "gamma 90", "gamma 120"),
        "no cell"},
-      {"duplicate tag", cif("5.64", "", "_cell_angle_alpha 90\n"), "duplicate"},
+      // a duplicated tag is read (the last value, with a warning: cif_wild_test); a duplicated block is not
+      {"duplicate block name", cif() + cif(), "duplicate block name"},
       {"missing coordinate column",
        "data_t\n_cell_length_a 5\n_cell_length_b 5\n_cell_length_c 5\n"
        "_cell_angle_alpha 90\n_cell_angle_beta 90\n_cell_angle_gamma 90\n"

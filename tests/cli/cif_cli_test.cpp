@@ -123,4 +123,18 @@ TEST_F(CifCli, BlockOption) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
+// `--block` in any case (ICSD's data_56291-ICSD), and a duplicated tag read with one warning line.
+TEST_F(CifCli, BlockInAnyCaseAndDuplicatedTag) {
+  std::string t = slurp(cif("NaCl_halite_COD1000041.cif"));
+  t.replace(t.find("data_1000041"), 12, "data_56291-ICSD\n_chemical_formula_sum ''");
+  SgvRun r = run_sgv("info --cif " + shell_quote(write("icsd.cif", t)) + " --block 56291-icsd --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("sgv: warning: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("duplicate tag _chemical_formula_sum"), std::string::npos) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["number"], 225);
+  EXPECT_EQ(j["atoms"].size(), 8u);
+}
+
 }  // namespace

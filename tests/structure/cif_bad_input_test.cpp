@@ -12,48 +12,19 @@ extern "C" {
 #include <spglib.h>
 }
 
+#include "cif_text.hpp"
 #include "sgv/structure/structure.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using sgv_test::line_of;
+using sgv_test::replace;
+using sgv_test::shared_cif;
 
-std::string shared_cif(const std::string& f) {
-  return read(std::string(SGV_TEST_DATA) + "/cifs/" + f);
-}
-
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  auto p = text.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  if (p != std::string::npos) text.replace(p, from.size(), to);
-  return text;
-}
-
-int line_of(const std::string& text, const std::string& what) {
-  auto p = text.find(what);
-  return p == std::string::npos ? 0 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + p, '\n'));
-}
-
-class BadCif : public ::testing::Test {
+class BadCif : public sgv_test::CifDir {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/sgv-badcif-XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::string p = dir + "/" + name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   // Loads and expects an exception of type E whose one-line message contains `part` (and the file's path).
   template <class E>
   void expect_error(const std::string& path, const std::string& part) {
@@ -69,7 +40,6 @@ class BadCif : public ::testing::Test {
       ADD_FAILURE() << path << ": wrong exception type: " << e.what();
     }
   }
-  std::string dir;
 };
 
 const std::string kNaCl = "NaCl_halite_COD1000041.cif";

@@ -24,4 +24,10 @@ int element_number(std::string_view symbol);
 // ("Ca1" is calcium, "Co" is cobalt).
 int element_of_type_symbol(std::string_view type_symbol);
 
+// The element of an atom label read when the site has no type symbol: an element symbol (any case, two
+// letters before one) followed by the end or by a character that is not a letter: "Si1", "O2a", "Fe",
+// "CA1", "O(3)" -> Z; "Wat", "T1(o)", "M2", "OW1" -> 0 (a label is a name, not a type: no guessing from
+// its first letters, and no D or T for hydrogen).
+int element_of_label(std::string_view label);
+
 }  // namespace sgv
