@@ -96,9 +96,9 @@ void drop_duplicate_tags(cif::Block& b, const Source& src, std::vector<std::stri
     std::string lc = gemmi::to_lower(tag), at;
     for (int l : lines[lc]) at += (at.empty() ? "" : ", ") + std::to_string(l);
     const std::string* v = b.find_value(tag);
-    warnings.push_back(src.at(last_line[lc]) + "duplicate tag " + tag + " (also at line " + at +
-                       "); the last value" + (v ? " '" + shorten(cif::as_string(*v)) + "'" : "") +
-                       " is taken");
+    warnings.push_back(src.at(last_line[lc]) + "duplicate tag " + tag + " (also at line" +
+                       (lines[lc].size() > 1 ? "s " : " ") + at + "); the last value" +
+                       (v ? " '" + shorten(cif::as_string(*v)) + "'" : "") + " is taken");
   }
 }
 

@@ -118,7 +118,7 @@ TEST_F(WildCif, DuplicatedTagKeepsTheLastValueWithOneWarning) {
   int f1 = line_of(t, "_chemical_formula_sum 'Na Cl'"), a1 = line_of(t, "_cell_length_a 5.60");
   ASSERT_EQ(s.warnings.size(), 2u);
   EXPECT_EQ(s.warnings[0], p + ":" + std::to_string(f1 + 2) +
-                               ": duplicate tag _chemical_formula_sum (also at line " + std::to_string(f1) +
+                               ": duplicate tag _chemical_formula_sum (also at lines " + std::to_string(f1) +
                                ", " + std::to_string(f1 + 1) + "); the last value 'Cl Na' is taken");
   EXPECT_EQ(s.warnings[1], p + ":" + std::to_string(a1 + 1) +
                                ": duplicate tag _cell_length_a (also at line " + std::to_string(a1) +
