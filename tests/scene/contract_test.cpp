@@ -61,11 +61,11 @@ void check_contract(const SpaceGroup& g, const scene::SceneOptions& options,
               structure && options.animate == scene::AnimateWhat::Structure ? 2u : 1u);
     for (int node : x.at("moving_nodes")) {
       ASSERT_LT(node, int(s.nodes.size()));
-      double d = test::m4_maxdiff(w1[node], test::m4_mul(G, w0[node]));
+      double d = sgv::ga::max_abs_diff(w1[node], sgv::ga::matmul(G, w0[node]));
       EXPECT_LT(d, tol) << anim.name << " xyz " << x["xyz"] << " node " << s.nodes[node].name;
       // The rest pose is the start of every animation.
       auto rest = test::world_matrices(s, -1, 0.0);
-      EXPECT_LT(test::m4_maxdiff(rest[node], w0[node]), tol);
+      EXPECT_LT(sgv::ga::max_abs_diff(rest[node], w0[node]), tol);
     }
     // No LINEAR rotation segment of 180 degrees or more (slerp would take the short way).
     for (const auto& c : anim.channels)
@@ -194,9 +194,10 @@ TEST(SceneContract, ProperMotionIsContinuousScrew) {
         w0i[i][3] = 0;
         for (int j = 0; j < 3; ++j) w0i[i][3] -= w0[j][i] * w0[j][3];
       }
-      M4 H = test::m4_mul(wh, w0i);
+      M4 H = sgv::ga::matmul(wh, w0i);
       M4 G = test::operation_in_scene(sgv, op);
-      EXPECT_LT(test::m4_maxdiff(test::m4_mul(H, H), G), 1e-7 * scene_size(sgv)) << s.animations[a].name;
+      EXPECT_LT(sgv::ga::max_abs_diff(sgv::ga::matmul(H, H), G), 1e-7 * scene_size(sgv))
+          << s.animations[a].name;
     }
   }
 }

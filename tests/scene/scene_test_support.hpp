@@ -20,27 +20,13 @@
 
 namespace sgv::test {
 
-using M4 = std::array<std::array<double, 4>, 4>;
+using M4 = ga::Mat4;  // products and differences: ga::matmul, ga::max_abs_diff (sgv/ga/linalg.hpp)
 
 inline M4 m4_identity() {
   M4 m{};
   for (int i = 0; i < 4; ++i) m[i][i] = 1;
   return m;
 }
-inline M4 m4_mul(const M4& a, const M4& b) {
-  M4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
-inline double m4_maxdiff(const M4& a, const M4& b) {
-  double d = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) d = std::max(d, std::fabs(a[i][j] - b[i][j]));
-  return d;
-}
-
 // A SpaceGroup from spglib only: operations, centring, setting, and a generic cell whose metric is the
 // average of a generic metric over the point group (so every operation is an isometry), and each operation's
 // versor from its Cartesian matrix.
@@ -173,7 +159,7 @@ inline std::vector<M4> world_matrices(const scene::Scene& s, int anim, double t)
     M4 m = trs_matrix(local[i].translation, local[i].rotation, local[i].scale);
     if (parent[i] >= 0) {
       visit(parent[i]);
-      m = m4_mul(world[parent[i]], m);
+      m = ga::matmul(world[parent[i]], m);
     }
     world[i] = m;
     done[i] = true;
@@ -212,7 +198,7 @@ inline M4 operation_in_scene(const nlohmann::json& sgv, const Op& op) {
     Fi[i][3] = 0;
     for (int j = 0; j < 3; ++j) Fi[i][3] -= Bi[i][j] * o[j];
   }
-  return m4_mul(F, m4_mul(W, Fi));
+  return ga::matmul(F, ga::matmul(W, Fi));
 }
 
 }  // namespace sgv::test
