@@ -156,7 +156,8 @@ void run_export(const Opts& o, Streams io) {
     g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
     structure = std::make_unique<scene::StructureInput>();
     structure->name = s.name;
-    for (const auto& a : s.atoms) structure->atoms.push_back({a.element, a.label, a.fract, a.occupancy});
+    for (const auto& a : s.atoms)
+      structure->atoms.push_back({a.element, a.label, a.fract, a.occupancy, {}, 0, {}});
     cif_structure = std::make_unique<Structure>(std::move(s));
   } else {
     g = make_group(*spec);
@@ -193,9 +194,10 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
                   "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")
       ->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
-  sub->add_option("--layers", o->layers,
-                  "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
-                  "inversions,rotoinversions (default all)");
+  sub->add_option(
+      "--layers", o->layers,
+      "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
+      "inversions,rotoinversions,wyckoff (default all but wyckoff); '+wyckoff': the default and wyckoff");
   sub->add_option("--block", o->block, "with --cif: the data block to read (default: the first with atoms)");
   sub->add_flag("--no-bonds", o->no_bonds, "with --cif: draw no bonds");
   sub->add_option("--bond-factor", o->bond_factor,

@@ -29,22 +29,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Transform hidden() {
-  Transform t;
-  t.scale = {0, 0, 0};
-  return t;
-}
-
-Channel step_visible(int node, float end) {
-  Channel c;
-  c.node = node;
-  c.path = Path::Scale;
-  c.interpolation = Interpolation::Step;
-  c.times = {0.0f, end};
-  c.values = {1, 1, 1, 1, 1, 1};
-  return c;
-}
-
 // Where the operation's element is drawn while it plays, and in which layer.
 Layer layer_of(const Motion& m) {
   switch (m.kind) {

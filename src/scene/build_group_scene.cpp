@@ -14,6 +14,7 @@
 #include "sgv/scene/build.hpp"
 #include "sgv/scene/memory.hpp"
 #include "sgv/scene/meshes.hpp"
+#include "sgv/structure/structure_json.hpp"
 
 namespace sgv::scene {
 
@@ -25,8 +26,8 @@ using namespace geom;  // vector operators on std::array
 namespace {
 
 constexpr std::array<std::string_view, kLayerCount> kLayerNames{
-    "cell",    "atoms",  "bonds",     "motif",  "cluster",    "vectors",
-    "mirrors", "glides", "rotations", "screws", "inversions", "rotoinversions"};
+    "cell",   "atoms",     "bonds",  "motif",      "cluster",        "vectors", "mirrors",
+    "glides", "rotations", "screws", "inversions", "rotoinversions", "wyckoff"};
 
 // The general position of the motif's foot: no special coordinates in any setting (x != y != z, x != 2y,
 // ...).
@@ -53,8 +54,16 @@ std::vector<Layer> all_layers() {
   return v;
 }
 
+std::vector<Layer> default_layers() {
+  std::vector<Layer> v = all_layers();
+  v.erase(std::find(v.begin(), v.end(), Layer::Wyckoff));
+  return v;
+}
+
 std::vector<Layer> parse_layers(std::string_view list) {
   std::vector<Layer> out;
+  // "+wyckoff" (any word with a leading '+'): the default layers and these
+  if (list.find('+') != std::string_view::npos) out = default_layers();
   size_t pos = 0;
   while (pos <= list.size()) {
     size_t comma = list.find(',', pos);
@@ -62,6 +71,7 @@ std::vector<Layer> parse_layers(std::string_view list) {
     std::string_view word = list.substr(pos, comma - pos);
     while (!word.empty() && word.front() == ' ') word.remove_prefix(1);
     while (!word.empty() && word.back() == ' ') word.remove_suffix(1);
+    if (!word.empty() && word.front() == '+') word.remove_prefix(1);
     auto it = std::find(kLayerNames.begin(), kLayerNames.end(), word);
     if (it == kLayerNames.end()) {
       std::string known;
@@ -100,6 +110,9 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
     elements = elements || has(l);
   if (elements)
     n += 6 * ops * (o.elements_in_one_cell ? 1 : cells);  // parts per element (rod, symbols, arcs)
+  // Wyckoff positions (at most 26 special ones): points and lines are instances, planes one node each (a
+  // plane position has at most |G| / 2 planes per cell, stacked along the box), two nodes per moving copy.
+  if (has(Layer::Wyckoff)) n += 26 * (2 * ops + 4) + ops * (o.elements_in_one_cell ? 3 : n1 + n2 + n3);
   // Animations: pivot nodes and the moving copy per operation (with the structure, its atoms too).
   n += 6 * ops + (o.animate == AnimateWhat::Structure ? ops * (atoms * 3 + 1) : ops);
   return n;
@@ -517,6 +530,21 @@ void add_bonds(Context& ctx, const std::vector<DrawnAtom>& atoms, const Structur
     ctx.scene.nodes[node].instances.push_back(rod_between(atoms[i].pos, atoms[j].pos, ctx.rod_radius * 1.5));
 }
 
+// Each atom node (one per element and occupancy, its instances named "label [i,j,k]") lists the Wyckoff
+// positions of its cell atoms by label: extras.sgv.sites = {"C1": {wyckoff, multiplicity, site_symmetry}}.
+void add_atom_sites(Context& ctx, const StructureInput& s) {
+  std::map<std::string, int> by_name;
+  for (int child : ctx.scene.nodes[ctx.layer(Layer::Atoms)].children)
+    by_name[ctx.scene.nodes[child].name] = child;
+  for (const auto& a : s.atoms) {
+    if (a.wyckoff.empty()) continue;
+    auto it = by_name.find("atoms " + a.element + detail::occupancy_text(a.occupancy));
+    if (it == by_name.end()) continue;
+    ctx.scene.nodes[it->second].extras["sgv"]["sites"][a.label.empty() ? a.element : a.label] = {
+        {"wyckoff", a.wyckoff}, {"multiplicity", a.multiplicity}, {"site_symmetry", a.site_symmetry}};
+  }
+}
+
 nlohmann::json versor_json(const ga::Versor& v) {
   nlohmann::json c = nlohmann::json::array();
   for (double x : v.mv.c) c.push_back(std::fabs(x) < 1e-15 ? 0.0 : x);
@@ -532,7 +560,12 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   StructureInput in;
   in.name = s.name;
   in.atoms.reserve(s.atoms.size());
-  for (const auto& a : s.atoms) in.atoms.push_back({a.element, a.label, a.fract, a.occupancy});
+  const std::vector<AtomWyckoff> wyckoff = atom_wyckoff_positions(s);
+  for (std::size_t i = 0; i < s.atoms.size(); ++i) {
+    const Atom& a = s.atoms[i];
+    in.atoms.push_back({a.element, a.label, a.fract, a.occupancy, wyckoff[i].letter, wyckoff[i].multiplicity,
+                        wyckoff[i].site_symmetry});
+  }
   const IVec3 n{cells[0], cells[1], cells[2]};
   if (!bonds) {
     in.copies = display_offsets(s, n);  // 16 bytes per atom, no positions
@@ -594,6 +627,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
         [&](std::size_t i) { return ctx.to_scene(copy_fract(st.atoms[st.copies[i].atom], st.copies[i])); },
         [&](std::size_t i) { return copy_name(st.atoms[st.copies[i].atom], st.copies[i]); },
         ctx.layer(Layer::Atoms), "atoms ");
+    add_atom_sites(ctx, st);
   }
   if (structure && (ctx.has_layer(Layer::Bonds) || options.animate == AnimateWhat::Structure)) {
     auto atoms = atoms_in_box(ctx, *structure);
@@ -602,6 +636,7 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   }
   detail::add_elements(ctx, group, centre);
   detail::add_animations(ctx, group, motif_start, drawn);
+  nlohmann::json wyckoff = detail::add_wyckoff(ctx, group, motif_start);
 
   // Metadata contract (docs/scene.md): scenes[0].extras.sgv.
   nlohmann::json sgv;
@@ -638,8 +673,10 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   nlohmann::json legend = nlohmann::json::array();
   for (const auto* e = palette::begin(); e != palette::end(); ++e)
     if (ctx.materials.count(std::string(e->key)))
-      legend.push_back(
-          {{"material", e->key}, {"color", e->srgb}, {"alpha", e->alpha}, {"meaning", e->meaning}});
+      legend.push_back({{"material", e->key},
+                        {"color", e->srgb},
+                        {"alpha", scene.materials[ctx.materials.at(std::string(e->key))].base_color.a},
+                        {"meaning", e->meaning}});
   for (const auto& [key, idx] : ctx.materials)
     if (key.rfind("atom ", 0) == 0) {
       std::string element = key.substr(5, key.find(' ', 5) - 5);
@@ -650,12 +687,14 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         {"meaning", "atoms of " + key.substr(5)}});
     }
   sgv["legend"] = legend;
+  if (ctx.has_layer(Layer::Wyckoff)) sgv["wyckoff"] = wyckoff;
   sgv["crystal_system"] = to_string(group.crystal_system);
   // The operations again, in animation order: Blender's importer keeps scene extras but drops animation
   // extras, and the add-on (tools/blender/sgv_blender.py) lists the operations from here.
   nlohmann::json operations = nlohmann::json::array();
   for (const auto& a : scene.animations) {
     const nlohmann::json& e = a.extras["sgv"];
+    if (!e.contains("xyz")) continue;  // the Wyckoff collapses: listed in `wyckoff`
     operations.push_back(
         {{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
   }

@@ -53,11 +53,31 @@ struct DrawnAtom {
 // Atoms as one node per element (instances of one sphere mesh), under `parent`, names prefix + element.
 void add_atom_nodes(Context& ctx, const std::vector<DrawnAtom>& atoms, int parent, const std::string& prefix);
 
+// Animated parts are shown only while their animation plays: scale 0 at rest, 1 (STEP) from 0 to `end`.
+inline Transform hidden() {
+  Transform t;
+  t.scale = {0, 0, 0};
+  return t;
+}
+inline Channel step_visible(int node, float end) {
+  Channel c;
+  c.node = node;
+  c.path = Path::Scale;
+  c.interpolation = Interpolation::Step;
+  c.times = {0.0f, end};
+  c.values = {1, 1, 1, 1, 1, 1};
+  return c;
+}
+
 // Builders of the parts (one file each).
 // With options.lattice_free(), only the elements through `centre` (scene) are drawn.
 void add_elements(Context& ctx, const SpaceGroup& group, const geom::V3& centre);
 // `structure`: atoms moved as one copy per operation (empty: only the general element moves).
 void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,
                     const std::vector<DrawnAtom>& structure);
+// The `wyckoff` layer (space groups): each special position's loci in the box and its collapse animation
+// (the general element's orbit moving onto the position), appended after the operations' animations.
+// Returns the positions' metadata for scenes[0].extras.sgv.wyckoff.
+nlohmann::json add_wyckoff(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start);
 
 }  // namespace sgv::scene::detail

@@ -10,7 +10,7 @@ namespace {
 
 // Symmetry elements: Jmol `draw spacegroup` colours (ita-graphics.md) where it names one; the rest chosen to
 // stay apart from those. The motif's two colours carry the handedness (proper vs improper copies).
-constexpr std::array<Entry, 32> kEntries{{
+constexpr std::array<Entry, 59> kEntries{{
     {"cell edge", "#505050", 1.0f, "cell edges"},
     {"lattice point", "#FFD700", 1.0f, "lattice points (centring translations in gold, as Jmol)"},
     {"motif proper", "#1F9E89", 1.0f, "general element, copies by proper operations (det +1)"},
@@ -44,6 +44,35 @@ constexpr std::array<Entry, 32> kEntries{{
     {"highlight plane", "#FFFF40", 0.5f, "the plane of the operation whose animation plays"},
     {"bond", "#A0A0A0", 1.0f, "bonds"},
     {"point", "#FFFFFF", 1.0f, "invariant point of the point-group cluster"},
+    // Wyckoff positions by letter (ITA's alpha, Pmmm's 27th, is "A"): hues a golden angle apart, so that
+    // neighbouring letters differ; planes use the colour at alpha 0.25.
+    {"wyckoff a", "#F24830", 1.0f, "Wyckoff position a: points, lines or planes (faint) in the cell"},
+    {"wyckoff b", "#28C769", 1.0f, "Wyckoff position b: points, lines or planes (faint) in the cell"},
+    {"wyckoff c", "#CB6DF2", 1.0f, "Wyckoff position c: points, lines or planes (faint) in the cell"},
+    {"wyckoff d", "#C7C628", 1.0f, "Wyckoff position d: points, lines or planes (faint) in the cell"},
+    {"wyckoff e", "#30BBF2", 1.0f, "Wyckoff position e: points, lines or planes (faint) in the cell"},
+    {"wyckoff f", "#C75A88", 1.0f, "Wyckoff position f: points, lines or planes (faint) in the cell"},
+    {"wyckoff g", "#49F230", 1.0f, "Wyckoff position g: points, lines or planes (faint) in the cell"},
+    {"wyckoff h", "#4228C7", 1.0f, "Wyckoff position h: points, lines or planes (faint) in the cell"},
+    {"wyckoff i", "#F2AA6D", 1.0f, "Wyckoff position i: points, lines or planes (faint) in the cell"},
+    {"wyckoff j", "#28C79F", 1.0f, "Wyckoff position j: points, lines or planes (faint) in the cell"},
+    {"wyckoff k", "#F230EB", 1.0f, "Wyckoff position k: points, lines or planes (faint) in the cell"},
+    {"wyckoff l", "#A3C75A", 1.0f, "Wyckoff position l: points, lines or planes (faint) in the cell"},
+    {"wyckoff m", "#307AF2", 1.0f, "Wyckoff position m: points, lines or planes (faint) in the cell"},
+    {"wyckoff n", "#C72836", 1.0f, "Wyckoff position n: points, lines or planes (faint) in the cell"},
+    {"wyckoff o", "#6DF288", 1.0f, "Wyckoff position o: points, lines or planes (faint) in the cell"},
+    {"wyckoff p", "#7728C7", 1.0f, "Wyckoff position p: points, lines or planes (faint) in the cell"},
+    {"wyckoff q", "#F2C930", 1.0f, "Wyckoff position q: points, lines or planes (faint) in the cell"},
+    {"wyckoff r", "#5ABEC7", 1.0f, "Wyckoff position r: points, lines or planes (faint) in the cell"},
+    {"wyckoff s", "#F230AA", 1.0f, "Wyckoff position s: points, lines or planes (faint) in the cell"},
+    {"wyckoff t", "#5DC728", 1.0f, "Wyckoff position t: points, lines or planes (faint) in the cell"},
+    {"wyckoff u", "#6D73F2", 1.0f, "Wyckoff position u: points, lines or planes (faint) in the cell"},
+    {"wyckoff v", "#C74F28", 1.0f, "Wyckoff position v: points, lines or planes (faint) in the cell"},
+    {"wyckoff w", "#30F299", 1.0f, "Wyckoff position w: points, lines or planes (faint) in the cell"},
+    {"wyckoff x", "#B45AC7", 1.0f, "Wyckoff position x: points, lines or planes (faint) in the cell"},
+    {"wyckoff y", "#DAF230", 1.0f, "Wyckoff position y: points, lines or planes (faint) in the cell"},
+    {"wyckoff z", "#2885C7", 1.0f, "Wyckoff position z: points, lines or planes (faint) in the cell"},
+    {"wyckoff A", "#F26D94", 1.0f, "Wyckoff position alpha: points, lines or planes (faint) in the cell"},
 }};
 
 }  // namespace

@@ -27,6 +27,14 @@ std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s,
 
 }  // namespace
 
+std::vector<AtomWyckoff> atom_wyckoff_positions(const Structure& s) {
+  std::vector<WyckoffPosition> positions;
+  std::vector<AtomWyckoff> out;
+  for (const WyckoffPosition* wp : atom_wyckoff(s, positions))
+    out.push_back({wp->letter, wp->multiplicity, wp->site_symmetry});
+  return out;
+}
+
 nlohmann::json structure_json(const Structure& s) {
   using nlohmann::json;
   const Setting& t = all_settings().at(s.hall_number - 1);

@@ -9,9 +9,13 @@
 //   - choosing an operation (a real click) selects it, and its animation changes the picture (time set to the
 //     start and to the end through the page's test hook window.sgv); play advances the time; the scrubber seeks;
 //   - one toggle per top-level layer node, and hiding a layer changes the picture, showing it restores it;
-//   - the views along a, b, c and the ITA projection render.
+//   - the views along a, b, c and the ITA projection render;
+//   - with the wyckoff layer (animations with extras.sgv.kind "wyckoff", not operations): one row of the Wyckoff
+//     table per entry of scenes[0].extras.sgv.wyckoff, in order, labelled "8a" with its site symmetry (and with
+//     --expect-wyckoff N, N rows); a real click on a row marks it, hides the other positions and plays the
+//     position's collapse, which changes the picture.
 // Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
-// Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-draco] [--http] PAGE.html ...
+// Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-wyckoff N] [--expect-draco] [--http] PAGE.html ...
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -24,12 +28,13 @@ const { chromium } = require('playwright-core');
 
 const CHROMIUM = '/usr/bin/chromium';
 const args = process.argv.slice(2);
-const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectDraco: false, http: false, pages: [] };
+const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectWyckoff: null, expectDraco: false, http: false, pages: [] };
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === '--artifacts') opt.artifacts = args[++i];
   else if (a === '--expect-ops') opt.expectOps = Number(args[++i]);
   else if (a === '--expect-draco') opt.expectDraco = true;
+  else if (a === '--expect-wyckoff') opt.expectWyckoff = Number(args[++i]);
   else if (a === '--http') opt.http = true;
   else if (a.startsWith('--')) { console.error(`html_check: unknown option ${a}`); process.exit(2); }
   else opt.pages.push(a);
@@ -94,8 +99,11 @@ async function pixelStats(page, png, other) {
 async function checkPage(context, file, serverUrl) {
   const html = fs.readFileSync(file, 'utf8');
   const { bytes, json } = glbOfPage(html);
-  const animations = json.animations || [];
+  const isCollapse = (a) => ((a.extras && a.extras.sgv) || {}).kind === 'wyckoff';
+  const animations = (json.animations || []).filter((a) => !isCollapse(a));
+  const collapses = (json.animations || []).filter(isCollapse);
   const scene0 = (json.scenes || [])[json.scene || 0] || {};
+  const wyckoffList = ((scene0.extras || {}).sgv || {}).wyckoff || [];
   const topNames = (scene0.nodes || []).map((i) => json.nodes[i].name).filter(Boolean);
   const usesDraco = (json.extensionsUsed || []).includes('KHR_draco_mesh_compression');
   if (opt.expectDraco) check(usesDraco, 'expected a model with KHR_draco_mesh_compression');
@@ -203,6 +211,46 @@ async function checkPage(context, file, serverUrl) {
 
     if (solo) await page.evaluate((ls) => { for (const [l, v] of Object.entries(ls)) window.sgv.setLayer(l, v); }, allLayers);
 
+    // The Wyckoff table: one row per special position, in the scene's order; a click plays its collapse.
+    const rows = await page.$$eval('[data-sgv-wyckoff]', (els) => els.map((e) => ({ key: e.dataset.sgvWyckoff, text: e.textContent })));
+    check(rows.length === wyckoffList.length, `${rows.length} Wyckoff rows for ${wyckoffList.length} positions in the scene`);
+    check(collapses.length === wyckoffList.length, `${collapses.length} collapse animations for ${wyckoffList.length} positions`);
+    if (opt.expectWyckoff !== null) check(rows.length === opt.expectWyckoff, `${rows.length} Wyckoff positions offered, expected ${opt.expectWyckoff}`);
+    wyckoffList.forEach((w, i) => {
+      const key = `${w.multiplicity}${w.letter}`;
+      check(rows[i].key === key, `Wyckoff row ${i}: ${rows[i].key}, the scene says ${key}`);
+      const bare = (s) => s.replace(/[\s_\u2212-]/g, '');
+      check(bare(rows[i].text).includes(bare(key + w.site_symmetry)), `Wyckoff row ${key} does not show "${w.site_symmetry}": "${rows[i].text}"`);
+    });
+    report.wyckoffChecked = [];
+    if (rows.length) {
+      const ls = await page.evaluate(() => window.sgv.layers);
+      await page.evaluate((l) => { for (const k of Object.keys(l)) window.sgv.setLayer(k, k === 'wyckoff'); }, ls);
+      for (const i of [...new Set([0, rows.length - 1])]) {
+        const key = rows[i].key;
+        const before = await shot(`wyckoff-${key}-before`);
+        const row = page.locator(`[data-sgv-wyckoff="${key}"]`);
+        await row.scrollIntoViewIfNeeded();
+        await row.click();
+        check(await row.getAttribute('aria-pressed') === 'true', `clicking Wyckoff ${key} did not mark it as chosen`);
+        const w = await page.evaluate((k) => window.sgv.wyckoff.find((p) => `${p.multiplicity}${p.letter}` === k), key);
+        check(w && w.duration > 0, `Wyckoff ${key}: no collapse animation`);
+        await page.evaluate(() => window.sgv.setTime(0));
+        const s0 = await shot(`wyckoff-${key}-start`);
+        await page.evaluate((t) => window.sgv.setTime(t), w.duration * 0.6);
+        const s1 = await shot(`wyckoff-${key}-at0.6`);
+        await page.evaluate((t) => window.sgv.setTime(t), w.duration);
+        await shot(`wyckoff-${key}-end`);
+        const dChoice = (await pixelStats(page, before, s1)).changed;
+        const dMotion = (await pixelStats(page, s0, s1)).changed;
+        check(dChoice >= 40, `Wyckoff ${key}: choosing it did not change the picture (${dChoice} pixels)`);
+        check(dMotion >= 40, `Wyckoff ${key}: its collapse does not move anything (${dMotion} pixels changed)`);
+        report.wyckoffChecked.push({ key, changedByChoice: dChoice, changedByMotion: dMotion });
+      }
+      await page.evaluate((l) => { for (const [k, v] of Object.entries(l)) window.sgv.setLayer(k, v); }, ls);
+      await page.click('[data-sgv-op]');  // choosing an operation shows every position again
+    }
+
     // Layers: one toggle per top-level node; hiding one changes the picture, showing it again restores it.
     const layers = await page.$$eval('[data-sgv-layer]', (els) => els.map((e) => e.dataset.sgvLayer));
     check(layers.length === new Set(topNames).size && topNames.every((n) => layers.includes(n)),
@@ -274,7 +322,7 @@ try {
       try {
         const r = await checkPage(context, file, serverUrl);
         console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
-          `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
+          `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, wyckoff ${JSON.stringify(r.wyckoffChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
       } catch (e) {
         status = 1;
         console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError ? e.message : e.stack}`);

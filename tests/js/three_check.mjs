@@ -8,7 +8,9 @@
 // AnimationClip.findByName. For every animation carrying animations[i].extras.sgv (or those named by --clips), the
 // clip is played once to its end with an AnimationMixer (LoopOnce, clamped, in 8 steps) and for every node in
 // `moving_nodes`: world(end) = G * world(start), with G the operation `xyz` mapped through scenes[0].extras.sgv
-// `basis`/`origin` (tests/js/gltf_io.mjs). InstancedMesh objects must not mix instance handedness.
+// `basis`/`origin` (tests/js/gltf_io.mjs). Wyckoff collapses (extras.sgv.kind "wyckoff", docs/wyckoff.md) instead:
+// every moving node keeps its orientation, and their end positions are `multiplicity` distinct points with
+// |moving_nodes| / multiplicity copies on each. InstancedMesh objects must not mix instance handedness.
 // --print NAME prints start, end and expected matrices of that clip's moving nodes.
 // --same-as REF (a file, or a directory with files of the same names): every file draws the same meshes as REF (e.g. the default-profile export of the same scene): the
 // multiset of (primitive kind and index count, handedness, world-space bounding box) over all drawn copies, instances included, agrees.
@@ -184,8 +186,11 @@ for (const file of files) {
     if (!sgv || !sceneSgv) { problems.push(`animation '${a.name}' has no sgv contract`); continue; }
     const clip = THREE.AnimationClip.findByName(gltf.animations, a.name);
     if (!clip) continue;
+    const collapse = sgv.kind === 'wyckoff';
     let G;
-    try { G = operationMatrix(sceneSgv, sgv.xyz); } catch (e) { problems.push(`'${a.name}': ${e.message}`); continue; }
+    if (!collapse) {
+      try { G = operationMatrix(sceneSgv, sgv.xyz); } catch (e) { problems.push(`'${a.name}': ${e.message}`); continue; }
+    }
     restore();
     const mixer = new THREE.AnimationMixer(root);
     const action = mixer.clipAction(clip);
@@ -200,6 +205,30 @@ for (const file of files) {
     for (let k = 0; k < 8; ++k) mixer.update(clip.duration / 8);
     root.updateMatrixWorld(true);
     if (!action.paused && action.isRunning()) problems.push(`'${a.name}': clip still running after its duration`);
+    if (collapse) {
+      const ends = [];
+      moving.forEach((n, k) => {
+        const o = byNode.get(n);
+        if (!o) { problems.push(`'${a.name}': moving node ${n} not in the three.js scene`); return; }
+        const end = o.matrixWorld.toArray();
+        const rot = (m) => [0, 1, 2, 4, 5, 6, 8, 9, 10].map(i => m[i]);
+        const d = Math.max(...rot(end).map((x, i) => Math.abs(x - rot(start[k])[i])));
+        if (d > 1e-4) problems.push(`'${a.name}' node ${n}: the copy turns while it collapses (${d})`);
+        ends.push([end[12], end[13], end[14]]);
+        ++checks;
+      });
+      const points = [];
+      for (const e of ends) {
+        const p = points.find(q => Math.max(...q.at.map((x, i) => Math.abs(x - e[i]))) < 1e-4);
+        if (p) ++p.count; else points.push({ at: e, count: 1 });
+      }
+      if (points.length !== sgv.multiplicity) problems.push(`'${a.name}': the copies end on ${points.length} points, not ${sgv.multiplicity}`);
+      for (const p of points)
+        if (p.count * sgv.multiplicity !== moving.length) problems.push(`'${a.name}': ${p.count} copies meet at one point, not ${moving.length / sgv.multiplicity}`);
+      mixer.stopAllAction();
+      mixer.uncacheRoot(root);
+      continue;
+    }
     moving.forEach((n, k) => {
       const o = byNode.get(n);
       if (!o) { problems.push(`'${a.name}': moving node ${n} not in the three.js scene`); return; }

@@ -14,73 +14,14 @@
 
 #include "sgv/symmetry/symmetry_json.hpp"
 #include "spglib_support.hpp"
+#include "wyckoff_table_support.hpp"
 
 namespace sgv {
 namespace {
 
-struct TablePosition {
-  int multiplicity = 0;
-  std::string letter, site_symmetry;
-  std::vector<std::string> coordinates;  // as listed: one centring class ("(0,0,0)+" block)
-};
-
-// hall -> positions in the file's order (general position first).
-std::map<int, std::vector<TablePosition>> read_table() {
-  std::ifstream in(SGV_SOURCE_DIR "/tests/data/wyckoff/Wyckoff.csv");
-  std::map<int, std::vector<TablePosition>> table;
-  std::string line;
-  int hall = 0;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string part; std::getline(ss, part, ':');) f.push_back(part);
-    if (f.empty()) continue;
-    if (f[0] == "end of data") break;
-    if (!f[0].empty()) {
-      hall = std::stoi(f[0]);
-      continue;
-    }
-    if (f.size() > 3 && !f[3].empty()) table[hall].push_back({std::stoi(f[2]), f[3], f[4], {}});
-    for (std::size_t i = 5; i < f.size(); ++i)
-      if (!f[i].empty()) table[hall].back().coordinates.push_back(f[i].substr(1, f[i].size() - 2));
-  }
-  return table;
-}
-
-// "-x+1/2,3/4,2x+z": an affine map of x, y, z (test-local parser; W may be singular).
-Op parse_map(const std::string& text) {
-  Op m;
-  m.rot = IMat3{};
-  int row = 0;
-  std::size_t i = 0;
-  while (i <= text.size()) {
-    if (i == text.size() || text[i] == ',') {
-      ++row, ++i;
-      continue;
-    }
-    int sign = 1;
-    if (text[i] == '+' || text[i] == '-') sign = text[i++] == '-' ? -1 : 1;
-    int num = 0, den = 1;
-    bool has_num = false;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
-      num = num * 10 + (text[i++] - '0'), has_num = true;
-    if (i < text.size() && text[i] == '/') {
-      ++i;
-      den = 0;
-      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
-        den = den * 10 + (text[i++] - '0');
-    }
-    if (i < text.size() && (text[i] == 'x' || text[i] == 'y' || text[i] == 'z')) {
-      m.rot[row][text[i] - 'x'] += sign * (has_num ? num : 1);
-      ++i;
-    } else {
-      EXPECT_EQ(kDen % den, 0) << text;
-      m.tran[row] += sign * num * (kDen / den);
-    }
-  }
-  EXPECT_EQ(row, 3) << text;
-  return m;
-}
+using test::parse_map;
+using test::read_table;
+using test::TablePosition;
 
 // The table gives the site-symmetry symbols of an orthorhombic setting in the directions of the standard
 // setting; sgv orients them to the setting's own axes a, b, c. The setting symbol ("cab", "ba-c", "1bca")

@@ -8,10 +8,10 @@ set(_bl_dir ${CMAKE_BINARY_DIR}/test-artifacts/blender)
 set(_bl ${SGV_BLENDER} -b --factory-startup -noaudio --python-exit-code 1 --python)
 
 add_test(NAME blender.export_fixtures
-         COMMAND sh -c "mkdir -p '${_bl_dir}' && '$<TARGET_FILE:sgv>' export 227 -o '${_bl_dir}/diamond.glb' && '$<TARGET_FILE:sgv>' export 14 -o '${_bl_dir}/p21c.glb' && '$<TARGET_FILE:sgv>' export 152 -o '${_bl_dir}/p3121.glb'")
+         COMMAND sh -c "mkdir -p '${_bl_dir}' && '$<TARGET_FILE:sgv>' export 227 -o '${_bl_dir}/diamond.glb' && '$<TARGET_FILE:sgv>' export 14 -o '${_bl_dir}/p21c.glb' && '$<TARGET_FILE:sgv>' export 152 -o '${_bl_dir}/p3121.glb' && '$<TARGET_FILE:sgv>' export 227 --layers +wyckoff -o '${_bl_dir}/diamond-wyckoff.glb' && '$<TARGET_FILE:sgv>' export 14 --layers +wyckoff -o '${_bl_dir}/p21c-wyckoff.glb'")
 set_tests_properties(blender.export_fixtures PROPERTIES FIXTURES_SETUP sgv_blender_files LABELS blender)
 
-foreach(f diamond p21c p3121)
+foreach(f diamond p21c p3121 diamond-wyckoff p21c-wyckoff)
   add_test(NAME blender.addon_play_${f}
            COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tests/tools/blender_addon_check.py --
                    ${PROJECT_SOURCE_DIR}/tools/blender/sgv_blender.py ${_bl_dir}/${f}.glb 6)

@@ -4,7 +4,10 @@
 # bpy.ops.sgv.play_operation(name=<ITA symbol>) and checks that at the last frame of the operation every
 # object it moves is where the operation puts it: world(end) = G world(start), G the operation's xyz mapped
 # through scenes[0].extras.sgv basis/origin (and Blender's Y-up -> Z-up conversion). Also play by xyz,
-# play_all, the layer toggles and that an unknown name is refused. Exits 1 on any failure.
+# play_all, the layer toggles and that an unknown name is refused. With the wyckoff layer: the add-on lists the
+# scene's Wyckoff positions; for up to N of them play_operation(name="8a") and by animation name chooses the
+# collapse, shows only that position within the layer, and at the last frame its copies stand on
+# `multiplicity` points, |copies| / multiplicity on each, oriented as at the start. Exits 1 on any failure.
 import importlib.util
 import json
 import struct
@@ -90,7 +93,8 @@ def main():
     missing = [a["name"] for a in anims if a["name"] not in tracks]
     if missing:
         fail("animations without NLA tracks after import: %s" % missing[:5])
-    picks = sorted(set(round(i * (len(anims) - 1) / max(1, count - 1)) for i in range(count)))
+    ops = [i for i, a in enumerate(anims) if a["extras"]["sgv"].get("kind") != "wyckoff"]
+    picks = sorted(set(ops[round(i * (len(ops) - 1) / max(1, count - 1))] for i in range(count)))
     checked = 0
     for i in picks:
         a = anims[i]
@@ -112,6 +116,42 @@ def main():
                 if not close(end, want, 2e-3 * max(1.0, max(abs(x) for row in want for x in row))):
                     fail("%s: object %r at the last frame:\n%s\nexpected\n%s" % (ita, n, end, want))
                 checked += 1
+    positions = meta.get("wyckoff", [])
+    if [w["animation"] for w in addon.wyckoff_positions(scene)] != [w["animation"] for w in positions]:
+        fail("the add-on lists the Wyckoff positions %s, the file has %s" % (
+            [w.get("animation") for w in addon.wyckoff_positions(scene)], [w["animation"] for w in positions]))
+    collapses = 0
+    for w in positions[:count]:
+        a = next(x for x in anims if x["name"] == w["animation"])
+        sg = a["extras"]["sgv"]
+        for name in ("%d%s" % (w["multiplicity"], w["letter"]), w["animation"]):
+            if bpy.ops.sgv.play_operation(name=name) != {"FINISHED"}:
+                fail("play_operation(%r) did not finish" % name)
+            if scene.get("sgv_current") != w["animation"]:
+                fail("play_operation(%r) chose %r" % (name, scene.get("sgv_current")))
+            layer = bpy.data.objects["wyckoff"]
+            for o in layer.children:
+                if o.hide_get() != (o.name != w["animation"]):
+                    fail("playing %s: position object %r %s" % (name, o.name, "hidden" if o.hide_get() else "shown"))
+            moving = [doc["nodes"][n]["name"] for n in sg["moving_nodes"]]
+            scene.frame_set(scene.frame_start)
+            start = {n: bpy.data.objects[n].matrix_world.copy() for n in moving}
+            scene.frame_set(scene.frame_end)
+            points = []
+            for n in moving:
+                end = bpy.data.objects[n].matrix_world
+                if max(abs(end[i][j] - start[n][i][j]) for i in range(3) for j in range(3)) > 1e-4:
+                    fail("%s: copy %r turns while it collapses" % (name, n))
+                for p in points:
+                    if (p[0] - end.translation).length < 2e-3:
+                        p[1] += 1
+                        break
+                else:
+                    points.append([end.translation.copy(), 1])
+            if len(points) != w["multiplicity"] or any(c * w["multiplicity"] != len(moving) for _, c in points):
+                fail("%s: the copies end on %d points %s, expected %d with %d each" % (
+                    name, len(points), [c for _, c in points], w["multiplicity"], len(moving) // w["multiplicity"]))
+            collapses += 1
     if bpy.ops.sgv.play_all() != {"FINISHED"}:
         fail("play_all did not finish")
     try:
@@ -130,8 +170,8 @@ def main():
     bpy.ops.sgv.toggle_layer(layer=layer.name)
     if layer.hide_get():
         fail("toggle_layer did not show layer %r again" % layer.name)
-    print("blender_addon_check: OK: %d animations imported, %d moving objects checked, play_all, layers" %
-          (len(anims), checked))
+    print("blender_addon_check: OK: %d animations imported, %d moving objects checked, %d Wyckoff collapses, "
+          "play_all, layers" % (len(anims), checked, collapses))
 
 
 main()

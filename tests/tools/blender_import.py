@@ -7,7 +7,9 @@
 # Action per animated node, named "<animation>_<object>"; for up to N animations (default 4, spread over the list)
 # that carry animations[i].extras.sgv, each moving node's object at the action's last frame satisfies
 # world(end) = C G C^-1 world(start), with G the operation `xyz` mapped through scenes[0].extras.sgv basis/origin
-# (as in tests/js/gltf_io.mjs) and C the importer's Y-up -> Z-up change (x, y, z) -> (x, -z, y).
+# (as in tests/js/gltf_io.mjs) and C the importer's Y-up -> Z-up change (x, y, z) -> (x, -z, y); for Wyckoff
+# collapses (extras.sgv.kind "wyckoff") the copies keep their orientation and end on `multiplicity` points,
+# as many on each.
 # Objects are found by node name (the glTF JSON is read here too); names must be unique and at most 63 bytes.
 # Exit codes: 0 all files pass, 1 a check fails, 2 usage, 3 an import fails (Python errors also give non-zero).
 import json
@@ -104,7 +106,8 @@ def check_file(path, max_checks):
         if not scene_sgv:
             problems.append("animation %r has a contract but scenes[0].extras.sgv is missing" % a["name"])
             break
-        G = C @ operation_matrix(scene_sgv, sgv["xyz"]) @ C.inverted()
+        collapse = sgv.get("kind") == "wyckoff"
+        G = None if collapse else C @ operation_matrix(scene_sgv, sgv["xyz"]) @ C.inverted()
         animated = {c["target"]["node"] for c in a["channels"]}
         # Give every animated object of this animation its action, and no other object an action.
         for o in bpy.data.objects:
@@ -123,7 +126,27 @@ def check_file(path, max_checks):
         start = {n: objects[nodes[n]["name"]].matrix_world.copy() for n in sgv["moving_nodes"] if nodes[n]["name"] in objects}
         frame = end_time * fps
         scene.frame_set(int(frame), subframe=frame - int(frame))
-        for n, m0 in start.items():
+        if collapse:  # a Wyckoff collapse: multiplicity points, |moving| / multiplicity copies on each
+            points = []
+            for n, m0 in start.items():
+                end = objects[nodes[n]["name"]].matrix_world
+                d = max(abs(end[r][c] - m0[r][c]) for r in range(3) for c in range(3))
+                if d > 1e-4:
+                    problems.append("%r node %r turns while it collapses (%g)" % (a["name"], nodes[n]["name"], d))
+                e = end.translation
+                for p in points:
+                    if (p[0] - e).length < 1e-4:
+                        p[1] += 1
+                        break
+                else:
+                    points.append([e.copy(), 1])
+                checks += 1
+            if len(points) != sgv["multiplicity"]:
+                problems.append("%r: the copies end on %d points, not %d" % (a["name"], len(points), sgv["multiplicity"]))
+            for p in points:
+                if p[1] * sgv["multiplicity"] != len(sgv["moving_nodes"]):
+                    problems.append("%r: %d copies meet at one point" % (a["name"], p[1]))
+        for n, m0 in ([] if collapse else start.items()):
             obj = objects[nodes[n]["name"]]
             end = obj.matrix_world
             want = G @ m0

@@ -79,3 +79,20 @@ add_test(NAME gltf_groups_blender
 set_tests_properties(gltf_groups_validator_all gltf_groups_validator_web gltf_groups_three_default
                      gltf_groups_three_web gltf_groups_blender PROPERTIES
                      FIXTURES_REQUIRED gltf_groups LABELS tools TIMEOUT 600)
+
+# The wyckoff layer (docs/wyckoff.md): Fd-3m (8 special positions, 192 copies collapsing) and P2_1/c (4) with
+# their loci and collapse animations; the validator, three.js and Blender (the collapses at the last frame).
+set(SGV_GLTF_WYCKOFF ${PROJECT_BINARY_DIR}/test-gltf-wyckoff)
+add_test(NAME gltf_wyckoff_write
+         COMMAND bash ${SGV_EXPORT_GROUPS} $<TARGET_FILE:sgv> ${SGV_GLTF_WYCKOFF} glb --layers +wyckoff -- 14 227)
+set_tests_properties(gltf_wyckoff_write PROPERTIES FIXTURES_SETUP gltf_wyckoff LABELS tools)
+add_test(NAME gltf_wyckoff_validator COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_GLTF_WYCKOFF})
+add_test(NAME gltf_wyckoff_three COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs ${SGV_GLTF_WYCKOFF}/14.glb
+                                          ${SGV_GLTF_WYCKOFF}/227.glb)
+add_test(NAME gltf_wyckoff_blender
+         COMMAND ${SGV_BLENDER} -b --factory-startup -noaudio
+                 --python ${PROJECT_SOURCE_DIR}/tests/tools/blender_import.py -- --max-checks 12
+                 ${SGV_GLTF_WYCKOFF}/14.glb ${SGV_GLTF_WYCKOFF}/227.glb)
+set_tests_properties(gltf_wyckoff_validator gltf_wyckoff_three gltf_wyckoff_blender PROPERTIES
+                     FIXTURES_REQUIRED gltf_wyckoff LABELS tools TIMEOUT 600
+                     ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")

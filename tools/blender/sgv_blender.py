@@ -5,8 +5,12 @@
 # as toggles. Blender's glTF importer makes only the first animation active and stashes every other one on a
 # muted NLA track named after it (one action per moved object, `<animation>_<object>`); choosing an
 # operation here makes that operation's actions active on every object that has them, sets the frame range
-# to it and plays it. Scriptable:
+# to it and plays it. Scenes exported with the wyckoff layer (--layers +wyckoff) list their special Wyckoff
+# positions too (letter, multiplicity, site symmetry, first coordinates); choosing one shows only that
+# position's loci and plays its collapse (the general orbit moving onto it) in the same way. With a CIF, the
+# active atom's Wyckoff position is shown. Scriptable:
 #     bpy.ops.sgv.play_operation(name="4+(0,0,1/4) 0,0,z")   # ITA symbol, xyz triplet or animation name
+#     bpy.ops.sgv.play_operation(name="wyckoff 8a")           # a Wyckoff collapse (also "8a")
 #     bpy.ops.sgv.play_all()                                  # every operation in turn, as one NLA sequence
 # Metadata comes from the scene's custom property "sgv" (glTF scenes[0].extras.sgv).
 
@@ -23,7 +27,7 @@ bl_info = {
 import bpy
 
 LAYERS = ("cell", "atoms", "bonds", "motif", "cluster", "vectors", "mirrors", "glides", "rotations", "screws",
-          "inversions", "rotoinversions")
+          "inversions", "rotoinversions", "wyckoff")
 ALL_TRACK = "sgv: all operations"
 
 
@@ -52,14 +56,49 @@ def operation_names(scene):
     return seen
 
 
+def wyckoff_positions(scene):
+    """The special Wyckoff positions of the scene (metadata `wyckoff`), a first: [] without the layer."""
+    return list(_meta(scene).get("wyckoff", []) or [])
+
+
 def resolve_operation(scene, name):
-    """Animation name for `name`, given as animation name, ITA symbol or xyz triplet; None if unknown."""
+    """Animation name for `name`, given as animation name, ITA symbol, xyz triplet or Wyckoff position
+    ("8a"); None if unknown."""
     tracks = set(operation_names(scene))
     if name in tracks:
         return name
     for op in _meta(scene).get("operations", []):
         if name in (op.get("ita"), op.get("xyz"), op.get("seitz")):
             return op.get("animation") or op.get("ita")
+    for w in wyckoff_positions(scene):
+        if name in (w.get("animation"), "%s%s" % (w.get("multiplicity"), w.get("letter"))):
+            return w.get("animation")
+    return None
+
+
+def show_wyckoff_position(scene, animation):
+    """Within the wyckoff layer show only the position whose collapse is `animation` (None: all)."""
+    root = layer_object(scene, "wyckoff")
+    if root is None or root.hide_get():
+        return
+    for o in root.children:
+        set_layer_visible(o, animation is None or o.name == animation)
+
+
+def atom_site(obj):
+    """(label, {wyckoff, multiplicity, site_symmetry}) of an atom object ("C1 [0,0,0]" under "atoms C"),
+    from its parent's sites, or None."""
+    for o in (obj, obj.parent if obj else None):
+        if o is None or "sgv" not in o:
+            continue
+        sgv = o["sgv"]
+        sites = sgv.get("sites") if hasattr(sgv, "get") else None
+        if not sites:
+            continue
+        label = obj.name.split(" [")[0]
+        if label in sites:
+            s = sites[label]
+            return label, (s.to_dict() if hasattr(s, "to_dict") else dict(s))
     return None
 
 
@@ -140,6 +179,8 @@ class SGV_OT_play_operation(bpy.types.Operator):
             self.report({"ERROR"}, "sgv: operation '%s' moves no object" % self.name)
             return {"CANCELLED"}
         context.scene["sgv_current"] = track
+        is_wyckoff = any(w.get("animation") == track for w in wyckoff_positions(context.scene))
+        show_wyckoff_position(context.scene, track if is_wyckoff else None)
         _play(context, start, end)
         return {"FINISHED"}
 
@@ -260,6 +301,22 @@ class SGV_PT_panel(bpy.types.Panel):
             b = row.operator(SGV_OT_play_operation.bl_idname, text=label,
                              depress=(current == (op.get("animation") or label)))
             b.name = op.get("animation") or label
+        positions = wyckoff_positions(scene)
+        if positions:
+            layout.label(text="Wyckoff positions")
+            col = layout.column(align=True)
+            for w in positions:
+                coords = w.get("coordinates") or [""]
+                label = "%s%s  %s  %s" % (w.get("multiplicity", ""), w.get("letter", ""),
+                                          w.get("site_symmetry", ""), coords[0])
+                b = col.operator(SGV_OT_play_operation.bl_idname, text=label,
+                                 depress=(current == w.get("animation")))
+                b.name = w.get("animation", "")
+        site = atom_site(context.active_object)
+        if site:
+            label, s = site
+            layout.label(text="%s: Wyckoff %s%s, site symmetry %s" % (
+                label, s.get("multiplicity", ""), s.get("wyckoff", ""), s.get("site_symmetry", "")))
         layout.label(text="Layers")
         grid = layout.grid_flow(columns=2, align=True)
         for name in LAYERS:

@@ -8,6 +8,7 @@
 //   animations[i].extras.sgv  xyz, ita, seitz (the operation's symmetry element is highlighted by the animation
 //                             itself: the scene keys a highlight node's scale)
 //   top-level nodes           the layers (cell, atoms, mirrors, ...), one toggle each
+//   scenes[0].extras.sgv.wyckoff and animations with extras.sgv.kind "wyckoff": the Wyckoff table (wyckoff.js)
 //
 // Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render), used by
 // tests/js/html_check.mjs to drive the page deterministically.
@@ -18,6 +19,7 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { DRACOLoader } from 'three/examples/jsm/loaders/DRACOLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { setupWyckoff } from './wyckoff.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -42,11 +44,12 @@ class InlineDracoLoader extends DRACOLoader {
 
 // Layer order and labels as the scene writes them (--layers); unknown layers keep their own name.
 const LAYER_ORDER = ['cell', 'atoms', 'bonds', 'motif', 'cluster', 'vectors', 'mirrors', 'glides', 'rotations',
-  'screws', 'inversions', 'rotoinversions'];
+  'screws', 'inversions', 'rotoinversions', 'wyckoff'];
 const LAYER_LABEL = {
   cell: 'Cell', atoms: 'Atoms', bonds: 'Bonds', motif: 'General element', cluster: 'Point-group cluster',
   vectors: 'Characteristic vectors', mirrors: 'Mirror planes', glides: 'Glide planes', rotations: 'Rotation axes',
   screws: 'Screw axes', inversions: 'Inversion centres', rotoinversions: 'Rotoinversion axes',
+  wyckoff: 'Wyckoff positions',
 };
 
 // Typesets a symbol as the International Tables print it: "-3" gets an overbar, "2_1" a subscript and, with
@@ -241,21 +244,29 @@ function main() {
     playBtn.setAttribute('aria-pressed', String(state.playing));
   }
 
-  function select(key, { autoplay = true } = {}) {
-    const i = typeof key === 'number' ? key : state.ops.findIndex((o) => o.xyz === key || o.name === key);
-    if (i < 0 || i >= state.ops.length) throw new Error(`no operation ${key}`);
-    const op = state.ops[i];
+  // Starts one animation clip (an operation's or a Wyckoff collapse) from its beginning.
+  function startClip(clip, autoplay) {
     mixer.stopAllAction();
-    const action = mixer.clipAction(op.clip);
+    const action = mixer.clipAction(clip);
     action.reset();
     action.setLoop(loopBox.checked ? LoopRepeat : LoopOnce, Infinity);
     action.clampWhenFinished = true;
     action.play();
     state.action = action;
-    state.current = i;
+    state.current = -1;
     state.playing = autoplay;
     action.paused = !autoplay;
     mixer.update(0);
+    for (const el of document.querySelectorAll('[data-sgv-op], [data-sgv-wyckoff]')) el.setAttribute('aria-pressed', 'false');
+  }
+
+  function select(key, { autoplay = true } = {}) {
+    const i = typeof key === 'number' ? key : state.ops.findIndex((o) => o.xyz === key || o.name === key);
+    if (i < 0 || i >= state.ops.length) throw new Error(`no operation ${key}`);
+    const op = state.ops[i];
+    startClip(op.clip, autoplay);
+    if (wyckoff) wyckoff.showAll();
+    state.current = i;
     for (const el of document.querySelectorAll('[data-sgv-op]')) el.setAttribute('aria-pressed', String(Number(el.dataset.index) === i));
     opTitle.textContent = '';
     const ita = document.createElement('span');
@@ -303,6 +314,7 @@ function main() {
 
   // --- layers ---
   const layerNodes = {};
+  let wyckoff = null; // the Wyckoff table (wyckoff.js), when the scene has the layer
   function setLayer(name, visible) {
     const obj = layerNodes[name];
     if (!obj) throw new Error(`no layer ${name}`);
@@ -372,9 +384,11 @@ function main() {
 
     // Operations: one animation each, in the file's order.
     const opList = $('sgv-ops');
-    (json.animations || []).forEach((a, i) => {
+    (json.animations || []).forEach((a, n) => {
       const x = (a.extras && a.extras.sgv) || {};
-      const clip = gltf.animations[i];
+      if (x.kind === 'wyckoff') return; // listed in the Wyckoff table
+      const i = state.ops.length;
+      const clip = gltf.animations[n];
       const op = {
         index: i, name: clip.name, clip, xyz: x.xyz || clip.name, ita: x.ita || clip.name, seitz: x.seitz || '',
       };
@@ -398,6 +412,17 @@ function main() {
       opList.append(btn);
     });
     $('sgv-op-count').textContent = String(state.ops.length);
+    wyckoff = setupWyckoff({
+      json, gltf, sceneExtras, layerNodes, render, typeset,
+      play: (clip, title) => {
+        startClip(clip, true);
+        opTitle.textContent = '';
+        opTitle.append(title);
+        updateTimeUi();
+        render();
+      },
+      after: $('sgv-ops').closest('section'),
+    });
     if (!state.ops.length) { opList.textContent = 'This scene has no animations.'; $('sgv-player').hidden = true; }
 
     const filter = $('sgv-filter');
@@ -442,6 +467,9 @@ function main() {
     get current() { return state.current; },
     get currentView() { return state.view; },
     select: (key, opts) => select(key, opts), setTime, play, pause, setLayer, view, render,
+    get wyckoff() { return wyckoff ? wyckoff.positions : []; },
+    selectWyckoff: (key) => { if (!wyckoff) throw new Error('this scene has no Wyckoff positions'); wyckoff.select(key); },
+    atomSite: (object) => (wyckoff ? wyckoff.atomSite(object) : null),
   };
 }
 

@@ -33,11 +33,15 @@ enum class Layer {
   Rotations,
   Screws,
   Inversions,
-  Rotoinversions
+  Rotoinversions,
+  Wyckoff  // special Wyckoff positions and their collapse animations (space groups; off by default)
 };
-constexpr int kLayerCount = 12;
+constexpr int kLayerCount = 13;
 std::string_view layer_name(Layer);  // "cell", "atoms", ...
 std::vector<Layer> all_layers();
+// What `sgv export` draws without --layers: every layer but `wyckoff` (tens of positions and one more
+// animation each would bury the operations; docs/wyckoff.md).
+std::vector<Layer> default_layers();
 // "cell,motif,mirrors" -> layers; throws std::invalid_argument naming an unknown layer.
 std::vector<Layer> parse_layers(std::string_view comma_list);
 
@@ -49,6 +53,10 @@ struct StructureAtom {
   std::string label;    // "C1"
   std::array<double, 3> fract{};
   double occupancy = 1;  // partial occupancy is drawn translucent
+  // The atom's Wyckoff position in its group (empty letter: unknown), written to the atom nodes' extras.
+  std::string wyckoff;
+  int multiplicity = 0;
+  std::string site_symmetry;
 };
 // One drawn copy of a cell atom (index into StructureInput::atoms): the atom's fract plus a lattice offset,
 // named "label [i,j,k]" (16 bytes each: the compact form for millions of atoms).
@@ -73,7 +81,7 @@ using sgv::GroupKind;
 
 struct SceneOptions {
   std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
-  std::vector<Layer> layers = all_layers();
+  std::vector<Layer> layers = default_layers();
   double seconds_per_operation = 2.0;
   bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
   AnimateWhat animate = AnimateWhat::General;

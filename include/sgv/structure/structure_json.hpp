@@ -3,6 +3,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sgv/structure/structure.hpp"
 
@@ -11,5 +12,14 @@ namespace sgv {
 nlohmann::json structure_json(const Structure& s);
 // The same as readable text for `sgv info --cif FILE` (one atom per line).
 std::string structure_text(const Structure& s);
+
+// Each atom's Wyckoff position (in `s.atoms` order), found in the listed setting (x_listed = P x_file + p)
+// to the structure stage's position tolerance: what `atoms` in structure_json prints.
+struct AtomWyckoff {
+  std::string letter;
+  int multiplicity = 0;
+  std::string site_symmetry;
+};
+std::vector<AtomWyckoff> atom_wyckoff_positions(const Structure& s);
 
 }  // namespace sgv
