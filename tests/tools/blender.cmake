@@ -11,10 +11,14 @@ add_test(NAME blender.export_fixtures
          COMMAND sh -c "mkdir -p '${_bl_dir}' && '$<TARGET_FILE:sgv>' export 227 -o '${_bl_dir}/diamond.glb' && '$<TARGET_FILE:sgv>' export 14 -o '${_bl_dir}/p21c.glb' && '$<TARGET_FILE:sgv>' export 152 -o '${_bl_dir}/p3121.glb' && '$<TARGET_FILE:sgv>' export 227 --layers +wyckoff -o '${_bl_dir}/diamond-wyckoff.glb' && '$<TARGET_FILE:sgv>' export 14 --layers +wyckoff -o '${_bl_dir}/p21c-wyckoff.glb'")
 set_tests_properties(blender.export_fixtures PROPERTIES FIXTURES_SETUP sgv_blender_files LABELS blender)
 
-foreach(f diamond p21c p3121 diamond-wyckoff p21c-wyckoff)
+# diamond-wyckoff: 3500 animated objects (192 copies per collapse), 2 operations and 2 collapses (6 take 20 min)
+foreach(f diamond:6 p21c:6 p3121:6 diamond-wyckoff:2 p21c-wyckoff:6)
+  string(REPLACE ":" ";" _fn ${f})
+  list(GET _fn 0 f)
+  list(GET _fn 1 _n)
   add_test(NAME blender.addon_play_${f}
            COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tests/tools/blender_addon_check.py --
-                   ${PROJECT_SOURCE_DIR}/tools/blender/sgv_blender.py ${_bl_dir}/${f}.glb 6)
+                   ${PROJECT_SOURCE_DIR}/tools/blender/sgv_blender.py ${_bl_dir}/${f}.glb ${_n})
   set_tests_properties(blender.addon_play_${f} PROPERTIES FIXTURES_REQUIRED sgv_blender_files LABELS blender
                        PASS_REGULAR_EXPRESSION "blender_addon_check: OK" FAIL_REGULAR_EXPRESSION "FAIL|Traceback")
 endforeach()
