@@ -82,7 +82,10 @@ def show_wyckoff_position(scene, animation):
     if root is None or root.hide_get():
         return
     for o in root.children:
-        set_layer_visible(o, animation is None or o.name == animation)
+        visible = animation is None or o.name == animation
+        if o.hide_get() != visible:  # hide_set is slow over thousands of objects: only what changes
+            continue
+        set_layer_visible(o, visible)
 
 
 def atom_site(obj):
