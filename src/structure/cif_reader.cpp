@@ -2,6 +2,7 @@
 // operation loop is read here (gemmi 0.5.7's small-structure reader ignores it and knows only the name).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <gemmi/cif.hpp>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sgv/ga/linalg.hpp"
 #include "sgv/structure/identify.hpp"
 #include "sgv/structure/periodic_table.hpp"
 #include "sgv/structure/structure.hpp"
@@ -188,13 +190,22 @@ double snap24(double x) {
   return std::abs(x * kDen - k) < kDen * 1e-4 ? k / kDen : x;
 }
 
-std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
+// The largest fraction of a mixed site, the first written of equals.
+const MixtureComponent& majority(const std::vector<MixtureComponent>& m) {
+  size_t best = 0;
+  for (size_t i = 1; i < m.size(); ++i)
+    if (m[i].fraction > m[best].fraction + 1e-9) best = i;
+  return m[best];
+}
+
+std::vector<AtomSite> read_sites(cif::Block& b, const Source& src, std::vector<std::string>& skipped) {
   cif::Table t =
       b.find("_atom_site_", {"fract_x", "fract_y", "fract_z", "?label", "?type_symbol", "?occupancy"});
   if (!t.ok() || t.length() == 0)
     throw std::invalid_argument(src.at(0) + "no atoms: data_" + b.name + " has no _atom_site_fract_x/y/z");
   int loop_line = t.loop_item ? t.loop_item->line_number : 0;
   std::vector<AtomSite> sites;
+  std::string first_skipped;
   int last = 0;
   for (size_t r = 0; r < t.length(); ++r) {
     auto row = t[static_cast<int>(r)];
@@ -211,13 +222,20 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
       if (const cif::Item* it = b.find_pair_item("_atom_site_fract_x")) a.line = it->line_number;
     }
     const char* axes[3] = {"_atom_site_fract_x", "_atom_site_fract_y", "_atom_site_fract_z"};
-    for (int i = 0; i < 3; ++i) {
-      if (!row.has2(i))
-        throw std::invalid_argument(src.at(a.line) + "atom " +
-                                    (a.label.empty() ? "#" + std::to_string(r + 1) : a.label) + ": " +
-                                    axes[i] + " is missing ('?' or '.')");
-      a.fract[i] = snap24(number(src, a.line, std::string(axes[i]) + " of " + a.label, row[i]));
+    // A coordinate written '?' (unknown) or '.' (inapplicable): the site has no position and is left out,
+    // with a warning naming it (hydrogens not located, dummy atoms); the others are drawn.
+    int unknown = -1;
+    for (int i = 2; i >= 0; --i)
+      if (!row.has2(i)) unknown = i;
+    if (unknown >= 0) {
+      skipped.push_back(src.at(a.line) + "atom '" +
+                        (a.label.empty() ? "#" + std::to_string(r + 1) : shorten(a.label)) + "': " +
+                        axes[unknown] + " is '" + row[unknown] + "' (no value); the site is left out");
+      if (first_skipped.empty()) first_skipped = skipped.back();
+      continue;
     }
+    for (int i = 0; i < 3; ++i)
+      a.fract[i] = snap24(number(src, a.line, std::string(axes[i]) + " of " + a.label, row[i]));
     a.occupancy = 1;
     if (row.has2(5)) {
       a.occupancy = number(src, a.line, "_atom_site_occupancy of " + a.label, row[5]);
@@ -226,21 +244,31 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
                                     " is not in (0, 1]");
     }
     // Without a type symbol the label must be an element symbol and a non-letter ("Si1", "O2a"): "Wat",
-    // "T1(o)", "M2" are names, not elements.
+    // "T1(o)", "M2" are names, not elements. A type symbol is an element symbol with an optional charge, or
+    // a mixture ("0.75Si + 0.25Al", drawn as its majority element); else the label must say the element.
     a.type_symbol = row.has2(4) ? row.str(4) : a.label;
-    a.z = row.has2(4) ? element_of_type_symbol(a.type_symbol) : element_of_label(a.label);
-    if (a.z == 0 && row.has2(4)) a.z = element_of_label(a.label);  // e.g. type "X", label "O1"
-    if (a.z == 0 && !row.has2(4))
-      throw std::invalid_argument(src.at(a.line) + "atom '" + shorten(a.label) +
-                                  "': unknown element: the label is not an element symbol followed by a "
-                                  "non-letter (Si1, O2a) and the site has no _atom_site_type_symbol");
-    if (a.z == 0)
-      throw std::invalid_argument(src.at(a.line) + "atom '" + a.label + "': unknown element '" +
-                                  shorten(a.type_symbol) + "'");
+    if (row.has2(4)) {
+      a.mixture = parse_mixture(a.type_symbol);
+      a.z = a.mixture.empty() ? element_of_type_symbol(a.type_symbol) : majority(a.mixture).z;
+      if (a.z == 0) a.z = element_of_label(a.label);  // e.g. type "X", label "O1"
+      if (a.z == 0)
+        throw std::invalid_argument(src.at(a.line) + "atom '" + shorten(a.label) + "': unknown element '" +
+                                    shorten(a.type_symbol) +
+                                    "': the type symbol is not an element symbol (O2-, Fe3+) nor a mixture "
+                                    "(0.75Si + 0.25Al), and the label is not an element symbol either");
+    } else {
+      a.z = element_of_label(a.label);
+      if (a.z == 0)
+        throw std::invalid_argument(src.at(a.line) + "atom '" + shorten(a.label) +
+                                    "': unknown element: the label is not an element symbol followed by a "
+                                    "non-letter (Si1, O2a) and the site has no _atom_site_type_symbol");
+    }
     a.element = element(a.z).symbol;
     if (a.label.empty()) a.label = a.element + std::to_string(r + 1);
     sites.push_back(std::move(a));
   }
+  if (sites.empty())
+    throw std::invalid_argument(first_skipped + "; no site of data_" + b.name + " has a position");
   return sites;
 }
 
@@ -254,31 +282,127 @@ int hall_of_name(const std::string& name) {
   }
 }
 
+// The two listed settings of the type of `h` with `choice` "1" and "2" (or "H" and "R"); 0 when absent.
+int setting_with_choice(int h, const std::string& choice) {
+  for (const auto& x : all_settings())
+    if (x.number == number_of(h) && x.choice == choice) return x.hall_number;
+  return 0;
+}
+
 // An H-M symbol without ":choice" for a type with two settings of the same axes: rhombohedral types follow
-// the cell (hexagonal axes: gamma = 120; rhombohedral: a = b = c, alpha = beta = gamma); for two origin
-// choices origin choice 2 is assumed, with a warning (the symbol does not say, and the atoms depend on it).
+// the cell (hexagonal axes: gamma = 120; rhombohedral: a = b = c, alpha = beta = gamma). Two origin choices
+// are decided later from the atoms (choose_origin); origin choice 2 until then.
 int unspecified_choice(int h, const Cell& c, const std::string& what, std::vector<std::string>& warnings) {
-  const auto& all = all_settings();
-  const Setting& st = all.at(h - 1);
-  auto find = [&](const std::string& choice) {
-    for (const auto& x : all)
-      if (x.number == st.number && x.choice == choice) return x.hall_number;
-    return 0;
-  };
   auto near = [](double a, double b) { return std::abs(a - b) < 1e-3 * std::max(1.0, std::abs(a)); };
-  if (int hex = find("H"), rho = find("R"); hex && rho) {
+  if (int hex = setting_with_choice(h, "H"), rho = setting_with_choice(h, "R"); hex && rho) {
     if (near(c.gamma, 120) && near(c.alpha, 90) && near(c.beta, 90)) return hex;
     if (near(c.a, c.b) && near(c.b, c.c) && near(c.alpha, c.beta) && near(c.beta, c.gamma)) return rho;
     warnings.push_back(what +
                        ": the cell fits neither hexagonal nor rhombohedral axes; hexagonal axes assumed");
     return hex;
   }
-  if (int o1 = find("1"), o2 = find("2"); o1 && o2) {
-    warnings.push_back(what +
-                       " gives no origin choice and there is no operation loop; origin choice 2 assumed");
-    return o2;
-  }
+  if (int o2 = setting_with_choice(h, "2")) return o2;
   return h;
+}
+
+// An H-M symbol as files write it, with the setting as a suffix: "R -3 c R", "R -3 H", "R -3 m HR" (axes:
+// the cell decides, see unspecified_choice), "F d -3 m (origin choice 2)", "F d -3 m Z" / "S" (ICSD:
+// origin choice 2 / 1), ":1", ":2", ":H", ":R". The symbol without the suffix, and the origin choice when
+// the suffix gives one ("" otherwise).
+std::string hm_without_suffix(std::string hm, std::string* choice) {
+  choice->clear();
+  std::string lc = gemmi::to_lower(hm);
+  for (const char* oc : {"(origin choice 1)", "(origin choice 2)", "origin choice 1", "origin choice 2"})
+    if (auto p = lc.find(oc); p != std::string::npos) {
+      *choice = std::string(1, oc[std::strlen(oc) - (oc[0] == '(' ? 2 : 1)]);
+      hm = hm.substr(0, p);
+      lc = lc.substr(0, p);
+      break;
+    }
+  auto trim = [](std::string& t) {
+    while (!t.empty() && (std::isspace(static_cast<unsigned char>(t.back())) || t.back() == ':' ||
+                          t.back() == ','))
+      t.pop_back();
+  };
+  trim(hm);
+  if (auto colon = hm.rfind(':'); colon != std::string::npos) {
+    std::string c = hm.substr(colon + 1);
+    while (!c.empty() && std::isspace(static_cast<unsigned char>(c.front()))) c.erase(0, 1);
+    if (c == "1" || c == "2") *choice = c;
+    hm = hm.substr(0, colon);
+    trim(hm);
+    return hm;
+  }
+  // a last word of setting letters after a space: "R -3 c R", "R -3 m HR", "F d -3 m Z"
+  if (auto sp = hm.rfind(' '); sp != std::string::npos) {
+    std::string w = hm.substr(sp + 1);
+    if (w == "H" || w == "R" || w == "HR" || w == "RH" || w == "Z" || w == "S") {
+      if (w == "Z") *choice = "2";
+      if (w == "S") *choice = "1";
+      hm = hm.substr(0, sp);
+      trim(hm);
+    }
+  }
+  return hm;
+}
+
+// The shortest contact of the expanded cell relative to the sum of the covalent radii (Cordero 2008), over
+// pairs of atoms at distinct positions that can be present together (occupancies summing above 1).
+struct Contact {
+  double ratio = 1e9;  // distance / (r1 + r2)
+  double distance = 0;
+  std::string pair;  // "C-C"
+};
+
+Contact shortest_contact(const Structure& s) {
+  Contact best;
+  const ga::Mat3 B = cell_basis(s.cell);
+  for (size_t i = 0; i < s.atoms.size(); ++i)
+    for (size_t j = i + 1; j < s.atoms.size(); ++j) {
+      const Atom &a = s.atoms[i], &b = s.atoms[j];
+      if (a.position == b.position || a.occupancy + b.occupancy <= 1 + 1e-6) continue;
+      ga::Vec3 d{};
+      for (int k = 0; k < 3; ++k) d[k] = b.fract[k] - a.fract[k] - std::round(b.fract[k] - a.fract[k]);
+      double r = element(a.z).covalent_radius + element(b.z).covalent_radius;
+      for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y)
+          for (int z = -1; z <= 1; ++z) {
+            ga::Vec3 c = ga::mul(B, ga::Vec3{d[0] + x, d[1] + y, d[2] + z});
+            double dist = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+            if (dist / r < best.ratio) {
+              best.ratio = dist / r;
+              best.distance = dist;
+              best.pair = a.element + "-" + b.element;
+            }
+          }
+    }
+  return best;
+}
+
+// Atoms per element in the cell (occupancies summed) against Z x _chemical_formula_sum ("Al Si2 O6 H"):
+// true when every element matches within 2%; false when the formula cannot be read.
+bool cell_matches_formula(const Structure& s, double z_units) {
+  std::map<std::string, double> want, have;
+  std::istringstream in(s.formula);
+  for (std::string tok; in >> tok;) {
+    size_t k = 0;
+    while (k < tok.size() && std::isalpha(static_cast<unsigned char>(tok[k]))) ++k;
+    std::string el = tok.substr(0, k);
+    if (!element_number(el)) return false;
+    double n = 1;
+    if (k < tok.size()) {
+      char* end = nullptr;
+      n = std::strtod(tok.c_str() + k, &end);
+      if (*end != '\0' || !(n > 0)) return false;
+    }
+    want[el] += n * z_units;
+  }
+  if (want.empty()) return false;
+  for (const Atom& a : s.atoms) have[a.element] += a.occupancy;
+  if (have.size() != want.size()) return false;
+  for (const auto& [el, n] : want)
+    if (!(std::abs(have[el] - n) <= 0.02 * n + 0.05)) return false;
+  return true;
 }
 
 // The group in the file's cell; a cell that misses the symmetry within CIF precision is replaced for the
@@ -315,6 +439,109 @@ SpaceGroup group_in_cell(Structure& s) {
       s.warnings.push_back(s.path + ": " + buf + " (" + first_line(e.what()) + ")");
     return versor_group(s.hall_number, c, s.transform);
   }
+}
+
+// The operations of the first of `tags` present: "x,y,z" or, when `magnetic`, "x,y,z,+1" (the time
+// reversal, +1 or -1, into `time_reversal`). False when no tag is present.
+bool read_operations(cif::Block& b, const Source& src, std::initializer_list<const char*> tags, bool magnetic,
+                     std::vector<Op>& ops, std::vector<int>& time_reversal, int* loop_line) {
+  for (const char* tag : tags) {
+    cif::Column col = b.find_values(tag);
+    if (!col.item()) continue;
+    *loop_line = col.item()->line_number;
+    const int last = 0;
+    for (const std::string& raw : col) {
+      std::string v = cif::as_string(raw);
+      auto where = [&] {
+        int line = *loop_line;
+        for (int l = std::max(*loop_line, last + 1); l <= static_cast<int>(src.lines.size()); ++l)
+          if (src.lines[l - 1].find(v) != std::string::npos) return l;
+        return line;
+      };
+      std::string xyz = v;
+      int theta = 1;
+      if (magnetic) {
+        auto comma = v.rfind(',');
+        std::string t = comma == std::string::npos ? "" : v.substr(comma + 1);
+        t.erase(std::remove_if(t.begin(), t.end(), [](unsigned char c) { return std::isspace(c); }), t.end());
+        if (t != "1" && t != "+1" && t != "-1")
+          throw std::invalid_argument(src.at(where()) + tag + " '" + shorten(v) +
+                                      "' does not end in the time reversal ,+1 or ,-1");
+        theta = t == "-1" ? -1 : 1;
+        xyz = v.substr(0, comma);
+      }
+      try {
+        ops.push_back(parse_triplet(xyz));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(src.at(where()) + first_line(e.what()));
+      }
+      time_reversal.push_back(theta);
+    }
+    return true;
+  }
+  return false;
+}
+
+// Magnetic moments (_atom_site_moment.label with .crystalaxis_x/y/z, or the same with "_" for "."), in
+// Bohr magnetons along the unit vectors of a, b, c, onto the sites of the same label; the number read.
+int read_moments(cif::Block& b, const Source& src, std::vector<AtomSite>& sites) {
+  int n = 0;
+  for (const char* prefix : {"_atom_site_moment.", "_atom_site_moment_"}) {
+    cif::Table t = b.find(prefix, {"label", "crystalaxis_x", "crystalaxis_y", "crystalaxis_z"});
+    if (!t.ok()) continue;
+    for (size_t r = 0; r < t.length(); ++r) {
+      auto row = t[static_cast<int>(r)];
+      std::string label = row.str(0);
+      auto site = std::find_if(sites.begin(), sites.end(), [&](const AtomSite& a) { return a.label == label; });
+      if (site == sites.end()) continue;  // a moment of a site left out, or of none
+      for (int i = 0; i < 3; ++i)
+        site->moment[i] =
+            row.has2(i + 1) ? number(src, site->line, std::string(prefix) + "crystalaxis of " + label, row[i + 1])
+                            : 0;
+      site->has_moment = true;
+      ++n;
+    }
+    break;
+  }
+  return n;
+}
+
+// A type of two origin choices named without the choice and without an operation loop: both are expanded,
+// and the one that fits is taken, with a warning saying which and why: the one whose cell holds Z x
+// _chemical_formula_sum atoms when only one does, else the one without impossibly short contacts (the
+// larger shortest contact relative to the covalent radii: diamond's C-C 1.54 A in origin choice 1 against
+// 1.26 A in choice 2 for C at 0, 0, 0); origin choice 2 when both give the same contacts.
+void choose_origin(Structure& s, int o1, int o2, const std::string& what, double z_units) {
+  Structure c[2] = {s, s};
+  for (int k = 0; k < 2; ++k) {
+    c[k].hall_number = k == 0 ? o1 : o2;
+    c[k].ops = setting_ops(c[k].hall_number);
+    c[k].group = group_in_cell(c[k]);
+    expand_structure(c[k]);
+  }
+  bool fits[2] = {z_units > 0 && cell_matches_formula(c[0], z_units),
+                  z_units > 0 && cell_matches_formula(c[1], z_units)};
+  Contact contact[2] = {shortest_contact(c[0]), shortest_contact(c[1])};
+  int k = 1;
+  std::string why;
+  char buf[160];
+  if (fits[0] != fits[1]) {
+    k = fits[0] ? 0 : 1;
+    std::snprintf(buf, sizeof buf, "its %zu atoms are Z = %g times the formula '%s' (origin choice %d: %zu)",
+                  c[k].atoms.size(), z_units, shorten(s.formula).c_str(), 2 - k, c[1 - k].atoms.size());
+    why = buf;
+  } else if (std::abs(contact[0].ratio - contact[1].ratio) > 1e-3 * contact[1].ratio) {
+    k = contact[0].ratio > contact[1].ratio ? 0 : 1;
+    std::snprintf(buf, sizeof buf, "its shortest contact is %s %.3f A (origin choice %d: %s %.3f A)",
+                  contact[k].pair.c_str(), contact[k].distance, 2 - k, contact[1 - k].pair.c_str(),
+                  contact[1 - k].distance);
+    why = buf;
+  } else {
+    why = "both give the same contacts";
+  }
+  s = std::move(c[k]);
+  s.warnings.push_back(what + " gives no origin choice and there is no operation loop; origin choice " +
+                       std::to_string(k + 1) + " taken: " + why);
 }
 
 }  // namespace
@@ -371,7 +598,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
   s.block = b->name;
   s.warnings = duplicate_warnings;
   s.cell = read_cell(*b, src, s.warnings);
-  s.sites = read_sites(*b, src);
+  s.sites = read_sites(*b, src, s.warnings);
+  const int moments = read_moments(*b, src, s.sites);
   for (const char* tag : {"_chemical_formula_sum", "_chemical_formula.sum"})
     if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v)) s.formula = cif::as_string(*v);
   for (const char* tag : {"_chemical_name_mineral", "_chemical_name_systematic", "_chemical_name_common"})
@@ -380,30 +608,39 @@ Structure read_structure(const std::string& text, const std::string& name, const
   if (s.name.empty()) s.name = s.formula.empty() ? s.block : s.formula;
 
   // Symmetry: the operation loop wins; names are checked against it.
+  // Without a loop: what names a type of two origin choices without saying which, and its line.
+  std::string origin_unknown;
+  int origin_line = 0;
   int ops_line = 0;
-  std::string ops_tag;
-  for (const char* tag : {"_space_group_symop_operation_xyz", "_symmetry_equiv_pos_as_xyz",
-                          "_space_group_symop.operation_xyz"}) {
-    cif::Column col = b->find_values(tag);
-    if (!col.item()) continue;
-    ops_tag = tag;
-    ops_line = col.item()->line_number;
-    int last = 0;
-    for (const std::string& raw : col) {
-      std::string v = cif::as_string(raw);
-      try {
-        s.ops.push_back(parse_triplet(v));
-      } catch (const std::invalid_argument& e) {
-        int line = ops_line;
-        for (int l = std::max(ops_line, last + 1); l <= static_cast<int>(src.lines.size()); ++l)
-          if (src.lines[l - 1].find(v) != std::string::npos) {
-            line = l;
-            break;
-          }
-        throw std::invalid_argument(src.at(line) + first_line(e.what()));
+  std::vector<int> time_reversal;
+  bool magnetic = false;
+  if (!read_operations(*b, src,
+                       {"_space_group_symop_operation_xyz", "_symmetry_equiv_pos_as_xyz",
+                        "_space_group_symop.operation_xyz"},
+                       false, s.ops, time_reversal, &ops_line)) {
+    // Magnetic CIFs (magCIF): "x,y,z,+1", the spatial part and the time reversal; the operations are the
+    // products of the centring loop and the operation loop.
+    std::vector<Op> ops, centring;
+    std::vector<int> t_ops, t_centring;
+    int centring_line = 0;
+    magnetic = read_operations(*b, src,
+                               {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
+                                "_space_group_symop_magn_operation_xyz"},
+                               true, ops, t_ops, &ops_line);
+    if (magnetic) {
+      if (!read_operations(*b, src,
+                           {"_space_group_symop_magn_centering.xyz", "_space_group_symop.magn_centering_xyz",
+                            "_space_group_symop_magn_centering_xyz"},
+                           true, centring, t_centring, &centring_line)) {
+        centring = {Op{}};
+        t_centring = {1};
       }
+      for (size_t c = 0; c < centring.size(); ++c)
+        for (size_t o = 0; o < ops.size(); ++o) {
+          s.ops.push_back(centring[c] * ops[o]);
+          time_reversal.push_back(t_centring[c] * t_ops[o]);
+        }
     }
-    break;
   }
   std::string hm, hall_symbol;
   int hm_line = 0, hall_line = 0, number = 0, number_line = 0;
@@ -430,6 +667,13 @@ Structure read_structure(const std::string& text, const std::string& name, const
     number_line = it->line_number;
   }
   int hm_hall = hm.empty() ? 0 : hall_of_name(hm);
+  bool hm_explicit = hm.find(':') != std::string::npos;  // the symbol names the origin or axes
+  if (!hm.empty() && !hm_hall) {
+    std::string choice, base = hm_without_suffix(hm, &choice);
+    if (!choice.empty()) hm_hall = hall_of_name(base + ":" + choice);
+    hm_explicit = hm_hall != 0;
+    if (!hm_hall) hm_hall = hall_of_name(base);
+  }
   int hall_hall = hall_symbol.empty() ? 0 : hall_of_name(hall_symbol);
 
   if (!s.ops.empty()) {
@@ -437,7 +681,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     // Some files list the operations without the centring translations that the lattice letter of the name
     // implies (48 operations for F m -3 m): the name's setting is the loop times its centring.
     for (int h : {hall_hall, hm_hall}) {
-      if (!h) continue;
+      if (!h || magnetic) continue;
       const std::vector<Op> named = setting_ops(h), listed = op_set(s.ops);
       if (named.size() <= listed.size() ||
           !std::includes(named.begin(), named.end(), listed.begin(), listed.end()))
@@ -462,6 +706,15 @@ Structure read_structure(const std::string& text, const std::string& name, const
     s.hall_number = m.hall_number;
     s.transform = m.transform;
     s.symmetry_from = "operation loop";
+    if (magnetic) {
+      // the time reversal of each operation, modulo lattice translations (the first where a grey group
+      // lists both)
+      std::map<Op, int> reversal;
+      for (size_t k = 0; k < time_reversal.size(); ++k)
+        reversal.emplace(s.ops[k].wrapped(), time_reversal[k]);
+      s.ops = op_set(s.ops);
+      for (const Op& op : s.ops) s.time_reversal.push_back(reversal.count(op) ? reversal[op] : 1);
+    }
     s.ops = op_set(s.ops);
     auto contradicts = [&](int h, const std::string& what, const std::string& text, int line) {
       if (!h) return;
@@ -473,7 +726,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     };
     // A Hall symbol names one setting; an H-M symbol without ":choice" only the type and axes.
     contradicts(hall_hall, "Hall symbol", hall_symbol, hall_line);
-    if (hm_hall && hm.find(':') == std::string::npos && number_of(hm_hall) == m.number) {
+    if (hm_hall && !hm_explicit && number_of(hm_hall) == m.number) {
       // e.g. "F d 3 m" for origin choice 1: the name does not say which origin
     } else {
       contradicts(hm_hall, "H-M symbol", hm, hm_line);
@@ -496,8 +749,10 @@ Structure read_structure(const std::string& text, const std::string& name, const
       h = hm_hall;
       s.symmetry_from = "H-M symbol";
       line = hm_line;
-      if (hm.find(':') == std::string::npos)
+      if (!hm_explicit) {
         h = unspecified_choice(h, s.cell, src.at(hm_line) + "H-M symbol '" + hm + "'", s.warnings);
+        origin_unknown = "H-M symbol '" + hm + "'";
+      }
     } else if (number) {
       h = hall_of_name(std::to_string(number));
       s.symmetry_from = "number";
@@ -505,6 +760,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
       s.warnings.push_back(src.at(number_line) +
                            "no operation loop and no usable symbol: standard setting of " +
                            std::to_string(number) + " assumed");
+      origin_unknown = "space-group number " + std::to_string(number);
     }
     if (!h) {
       if (!hm.empty() || !hall_symbol.empty())
@@ -514,7 +770,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
       throw std::invalid_argument(src.at(0) + "no symmetry: no operation loop (" +
                                   "_space_group_symop_operation_xyz), no space-group name or number");
     }
-    (void)line;
+    origin_line = line;
     s.hall_number = h;
     s.number = number_of(h);
     s.ops = setting_ops(h);
@@ -522,6 +778,10 @@ Structure read_structure(const std::string& text, const std::string& name, const
       s.warnings.push_back(src.at(number_line) + "space-group number " + std::to_string(number) +
                            " contradicts the symbol (" + std::to_string(s.number) + ")");
   }
+  if (magnetic)
+    s.warnings.push_back(src.at(ops_line) + "magnetic data read (" + std::to_string(s.ops.size()) +
+                         " operations with time reversal, " + std::to_string(moments) +
+                         " moments), moments not drawn yet");
   // The metric must be invariant under the operations' linear parts (W^T G W = G), within CIF precision.
   {
     ga::Vec3 e[3];
@@ -566,6 +826,14 @@ Structure read_structure(const std::string& text, const std::string& name, const
         break;
       }
     }
+  }
+  int o1 = setting_with_choice(s.hall_number, "1"), o2 = setting_with_choice(s.hall_number, "2");
+  if (!origin_unknown.empty() && o1 && o2) {
+    double z_units = 0;
+    if (const std::string* v = b->find_value("_cell_formula_units_Z"); v && !cif::is_null(*v))
+      z_units = cif::as_number(*v, 0.0);
+    choose_origin(s, o1, o2, src.at(origin_line) + origin_unknown, z_units);
+    return s;
   }
   s.group = group_in_cell(s);
   expand_structure(s);

@@ -84,7 +84,11 @@ void expand_structure(Structure& s) {
     const AtomSite& site = s.sites[si];
     std::vector<Vec3> images{
         {wrap01(site.fract[0]), wrap01(site.fract[1]), wrap01(site.fract[2])}};  // listed first
-    for (const auto& m : maps) {
+    // A moment is an axial vector, reversed by time reversal: m' = theta det(W) W m (magCIF, in the
+    // crystal-axis components, which W mixes only between axes of equal length).
+    std::vector<Vec3> moments{site.moment};
+    for (size_t k = 0; k < maps.size(); ++k) {
+      const FractMap& m = maps[k];
       Vec3 x{};
       for (int i = 0; i < 3; ++i) {
         x[i] = m.w[i];
@@ -97,14 +101,26 @@ void expand_structure(Structure& s) {
           dup = true;
           break;
         }
-      if (!dup) images.push_back(x);
+      if (!dup) {
+        images.push_back(x);
+        const Op& op = s.group.operations[k].op;
+        auto it = std::find(s.ops.begin(), s.ops.end(), op);
+        int theta = it != s.ops.end() && size_t(it - s.ops.begin()) < s.time_reversal.size()
+                        ? s.time_reversal[it - s.ops.begin()]
+                        : 1;
+        Vec3 mm{};
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) mm[i] += theta * op.det() * op.rot[i][j] * site.moment[j];
+        moments.push_back(mm);
+      }
     }
     // orbit-stabiliser: the multiplicity divides the group order (modulo lattice translations)
     if (order % static_cast<int>(images.size()) != 0)
       s.warnings.push_back("site " + site.label + " at " + fmt(site.fract) + " gives " +
                            std::to_string(images.size()) + " atoms, not a divisor of " +
                            std::to_string(order) + ": coordinates near, but not on, a special position?");
-    for (const auto& x : images) {
+    for (size_t n = 0; n < images.size(); ++n) {
+      const Vec3& x = images[n];
       Atom a;
       a.label = site.label;
       a.element = site.element;
@@ -112,6 +128,7 @@ void expand_structure(Structure& s) {
       a.fract = x;
       a.occupancy = site.occupancy;
       a.site = static_cast<int>(si);
+      a.moment = moments[n];
       s.atoms.push_back(std::move(a));
     }
   }

@@ -203,10 +203,29 @@ Op transform_op(const Op& o, const SettingTransform& t) {
   return r;
 }
 
+std::vector<Op> lattice_translations(const SettingTransform& t) {
+  std::vector<Op> gens, out{Op::identity()};
+  for (int i = 0; i < 3; ++i) {
+    IVec3 e{0, 0, 0};
+    e[i] = kDen;
+    gens.push_back(transform_op(Op::translation(e), t).wrapped());
+  }
+  for (size_t k = 0; k < out.size(); ++k)  // closure modulo the file's lattice: |det P| elements at most
+    for (const Op& g : gens) {
+      Op n = (g * out[k]).wrapped();
+      if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    }
+  return op_set(out);
+}
+
 std::vector<Op> transform_ops(const std::vector<Op>& listed, const SettingTransform& t) {
   std::vector<Op> out;
-  out.reserve(listed.size());
-  for (const auto& o : listed) out.push_back(transform_op(o, t));
+  const std::vector<Op> lattice = lattice_translations(t);
+  out.reserve(listed.size() * lattice.size());
+  for (const auto& o : listed) {
+    const Op c = transform_op(o, t);
+    for (const Op& l : lattice) out.push_back(l * c);
+  }
   return op_set(out);
 }
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sgv {
 namespace {
@@ -66,29 +67,67 @@ int element_number(std::string_view symbol) {
   return 0;
 }
 
-int element_of_type_symbol(std::string_view text) {
-  if (text.empty() || !std::isalpha(static_cast<unsigned char>(text[0]))) return 0;
-  std::string two;
-  two += static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
-  if (text.size() > 1 && std::isalpha(static_cast<unsigned char>(text[1]))) {
-    two += static_cast<char>(std::tolower(static_cast<unsigned char>(text[1])));
-    if (int z = element_number(two)) return z;
-    two.pop_back();
+namespace {
+
+// An element symbol (any case, two letters before one) followed by the end or a non-letter; a lone "T" is
+// a site name ("T1(o)", tetrahedral), "D" deuterium only where `deuterium`.
+int symbol_then_non_letter(std::string_view text, bool deuterium) {
+  auto letter = [&](size_t i) { return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); };
+  if (!letter(0)) return 0;
+  std::string sym(1, static_cast<char>(std::toupper(static_cast<unsigned char>(text[0]))));
+  if (letter(1)) {
+    // two letters: a two-letter symbol, or a one-letter symbol and a name ("Wat", "Oh"): no element
+    sym += static_cast<char>(std::tolower(static_cast<unsigned char>(text[1])));
+    return letter(2) ? 0 : element_number(sym);
   }
-  return element_number(two);
+  if (sym == "T" || (sym == "D" && !deuterium)) return 0;
+  return element_number(sym);
+}
+
+}  // namespace
+
+int element_of_type_symbol(std::string_view text) {
+  return symbol_then_non_letter(text, true);
+}
+
+std::vector<MixtureComponent> parse_mixture(std::string_view text) {
+  std::vector<MixtureComponent> out;
+  size_t i = 0;
+  auto skip = [&] {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  };
+  for (;;) {
+    skip();
+    size_t start = i;
+    while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
+    if (i == start || i == text.size()) return {};
+    MixtureComponent c;
+    try {
+      c.fraction = std::stod(std::string(text.substr(start, i - start)));
+    } catch (const std::exception&) {
+      return {};
+    }
+    size_t sym = i;
+    while (i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]))) ++i;
+    if (i - sym < 1 || i - sym > 2) return {};
+    c.z = element_number(text.substr(sym, i - sym));
+    if (c.z == 0 || !(c.fraction > 0)) return {};
+    while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '+' ||
+                               text[i] == '-') &&
+           !(text[i] == '+' && i + 1 < text.size() && std::isspace(static_cast<unsigned char>(text[i + 1]))))
+      ++i;  // a charge ("Fe2+") up to the separating " + "
+    c.element = element(c.z).symbol;
+    out.push_back(c);
+    skip();
+    if (i == text.size()) break;
+    if (text[i] != '+') return {};
+    ++i;
+  }
+  return out.size() >= 2 ? out : std::vector<MixtureComponent>{};
 }
 
 int element_of_label(std::string_view label) {
-  auto letter = [&](size_t i) {
-    return i < label.size() && std::isalpha(static_cast<unsigned char>(label[i]));
-  };
-  if (!letter(0)) return 0;
-  std::string sym(1, static_cast<char>(std::toupper(static_cast<unsigned char>(label[0]))));
-  if (letter(1)) {
-    sym += static_cast<char>(std::tolower(static_cast<unsigned char>(label[1])));
-    return letter(2) ? 0 : element_number(sym);
-  }
-  return sym == "D" || sym == "T" ? 0 : element_number(sym);
+  return symbol_then_non_letter(label, false);
 }
 
 }  // namespace sgv

@@ -25,6 +25,14 @@ std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s,
   return out;
 }
 
+// A mixed site's components, [{"element": "Si", "fraction": 0.75}, ...]; null for a site of one element.
+nlohmann::json mixture_json(const AtomSite& site) {
+  if (site.mixture.empty()) return nullptr;
+  nlohmann::json m = nlohmann::json::array();
+  for (const MixtureComponent& c : site.mixture) m.push_back({{"element", c.element}, {"fraction", c.fraction}});
+  return m;
+}
+
 }  // namespace
 
 nlohmann::json structure_json(const Structure& s) {
@@ -59,12 +67,15 @@ nlohmann::json structure_json(const Structure& s) {
   for (const auto& o : s.group.operations) group_ops.push_back(o.op.triplet());
   j["operations"] = group_ops;
   json sites = json::array();
-  for (const auto& a : s.sites)
+  for (const auto& a : s.sites) {
     sites.push_back({{"label", a.label},
                      {"type_symbol", a.type_symbol},
                      {"element", a.element},
                      {"fract", {a.fract[0], a.fract[1], a.fract[2]}},
                      {"occupancy", a.occupancy}});
+    if (!a.mixture.empty()) sites.back()["mixture"] = mixture_json(a);
+    if (a.has_moment) sites.back()["moment"] = {a.moment[0], a.moment[1], a.moment[2]};
+  }
   j["sites"] = sites;
   json atoms = json::array();
   std::vector<WyckoffPosition> positions;
@@ -80,6 +91,9 @@ nlohmann::json structure_json(const Structure& s) {
                      {"wyckoff", wyckoff[i]->letter},
                      {"multiplicity", wyckoff[i]->multiplicity},
                      {"site_symmetry", wyckoff[i]->site_symmetry}});
+    const AtomSite& site = s.sites.at(a.site);
+    if (!site.mixture.empty()) atoms.back()["mixture"] = mixture_json(site);
+    if (site.has_moment) atoms.back()["moment"] = {a.moment[0], a.moment[1], a.moment[2]};  // crystal axes
   }
   j["atoms"] = atoms;
   j["warnings"] = s.warnings;

@@ -60,10 +60,20 @@ SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTra
   const Mat3 Rt = ga::transpose(ga::linear_part(M));  // R^-1 = R^T: listed Cartesian directions to the file's
   std::set<Op> seen;
   std::vector<Operation> ops;
-  for (const auto& o : g.operations) {
-    Operation c = conjugate(o, t, vm, file_cell);
-    if (seen.insert(c.op).second) ops.push_back(c);
-  }
+  // A file cell larger than the listed one (C -1 for P -1): the listed lattice translations are centrings
+  // of the file's cell, composed with every operation.
+  const std::vector<Op> lattice = lattice_translations(t);
+  const Mat3 Bf = cell_basis(file_cell);
+  for (const Op& l : lattice)
+    for (const auto& o : g.operations) {
+      Operation c = conjugate(o, t, vm, file_cell);
+      const Op moved = (l * c.op).wrapped();
+      Vec3 shift{};
+      for (int i = 0; i < 3; ++i) shift[i] = (moved.tran[i] - c.op.tran[i]) / double(kDen);
+      c.versor = ga::normalized(ga::translated(c.versor, mul(Bf, shift)));
+      c.op = moved;
+      if (seen.insert(c.op).second) ops.push_back(c);
+    }
   g.operations = std::move(ops);
   for (auto& gen : g.generators) {
     Operation c = conjugate({gen.op, gen.versor}, t, vm, file_cell);
@@ -71,7 +81,8 @@ SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTra
     gen.versor = c.versor;
   }
   std::set<Op> centring;
-  for (const auto& c : g.centring) centring.insert(transform_op(c, t).wrapped());
+  for (const auto& c : g.centring)
+    for (const Op& l : lattice) centring.insert((l * transform_op(c, t)).wrapped());
   g.centring.assign(centring.begin(), centring.end());
   for (auto& v : g.characteristic_vectors) v = mul(Rt, v);
   const Vec3 p = t.p();

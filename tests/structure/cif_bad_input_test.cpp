@@ -126,8 +126,11 @@ TEST_F(BadCif, UnknownElementAndNaNCoordinate) {
       ":" + std::to_string(line) + ": _atom_site_fract_x of Cl1 'nan' is not a number");
   expect_error<std::invalid_argument>(write("occ.cif", replace(t, row, "Cl1 Cl1- 4 b 0.5 0.5 0.5 1.5 0 d")),
                                       "occupancy 1.5");
-  expect_error<std::invalid_argument>(write("q.cif", replace(t, row, "Cl1 Cl1- 4 b 0.5 ? 0.5 1. 0 d")),
-                                      "_atom_site_fract_y is missing");
+  // '?' as a coordinate leaves the site out with a warning (SiteCif.UnknownCoordinatesLeaveTheSiteOut); with
+  // no site left the file is refused
+  expect_error<std::invalid_argument>(
+      write("q.cif", replace(replace(t, row, "Cl1 Cl1- 4 b 0.5 ? 0.5 1. 0 d"), "4 a 0. 0. 0.", "4 a 0. . 0.")),
+      "_atom_site_fract_y is '.' (no value); the site is left out; no site of data_1000041 has a position");
 }
 
 TEST_F(BadCif, BadOperation) {
@@ -221,16 +224,21 @@ std::string without_op_loop(const std::string& t, const std::string& tag) {
   return t.substr(0, a) + t.substr(b);
 }
 
-// Name only, old symbol without origin choice: origin choice 2 with a warning; C at 0,0,0 is then 16c (ITA),
-// so the warning matters. With ":1" the diamond is right again.
+// Name only, old symbol without origin choice: both origins are expanded and the one without impossibly
+// short contacts is taken, with a warning. COD 9008564 is written in origin choice 1 (C at 0,0,0, 8a);
+// read in origin choice 2 that is 16c with C-C a sqrt(2)/4 = 1.26 A, far below the 1.52 A of two C radii
+// (Cordero); the bond a sqrt(3)/4 = 1.544 A (a = 3.56679 A) is right. With ":1" there is nothing to choose.
 TEST_F(BadCif, NameWithoutOriginChoice) {
   std::string t = without_op_loop(shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
   sgv::Structure s = sgv::load_structure(write("noloop.cif", t));
-  EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "2");
+  EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "1");
   EXPECT_EQ(s.symmetry_from, "H-M symbol");
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("origin choice 2 assumed"), std::string::npos) << s.warnings[0];
-  EXPECT_EQ(s.atoms.size(), 16u);  // Fd-3m origin choice 2, 16c at 0,0,0
+  EXPECT_NE(s.warnings[0].find("origin choice 1 taken: its shortest contact is C-C 1.544 A (origin choice 2: "
+                               "C-C 1.261 A)"),
+            std::string::npos)
+      << s.warnings[0];
+  EXPECT_EQ(s.atoms.size(), 8u);  // 8a
   sgv::Structure one = sgv::load_structure(write("noloop1.cif", replace(t, "'F d 3 m'", "'F d -3 m :1'")));
   EXPECT_STREQ(spg_get_spacegroup_type(one.hall_number).choice, "1");
   EXPECT_TRUE(one.warnings.empty());

@@ -21,8 +21,13 @@ void check_group(const std::vector<Op>& ops, const std::string& where);
 // The conjugated operations (P, p)^-1 (W, w) (P, p) for x' = P x + p: the operations of a listed setting
 // expressed in coordinates x of another setting, wrapped and as a set. Throws std::invalid_argument when an
 // operation does not become integral (P does not relate the lattices).
+// When the file's cell is larger than the listed one (det P < 1: "C -1", "F 1" against P -1, P 1), the
+// listed lattice's translations are centrings of the file's cell: transform_ops includes them.
 Op transform_op(const Op& listed_op, const SettingTransform& t);  // one operation, not wrapped
 std::vector<Op> transform_ops(const std::vector<Op>& listed_ops, const SettingTransform& t);
+// The listed setting's lattice translations in the file's coordinates, modulo the file's lattice: the
+// identity alone unless the file's cell is larger than the listed one.
+std::vector<Op> lattice_translations(const SettingTransform& t);
 
 struct SettingMatch {
   int number = 0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sgv/ga/conformal.hpp"
+#include "sgv/structure/periodic_table.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
@@ -19,6 +20,13 @@ struct AtomSite {
   ga::Vec3 fract{};         // fractional coordinates as in the file (standard uncertainties dropped)
   double occupancy = 1;     // _atom_site_occupancy (1 when absent)
   int line = 0;             // line of the row in the file (0 when unknown)
+  // A mixed site written as one type symbol ("0.75Si + 0.25Al"): the components as written; `element` is
+  // the majority one (the first of equals). Empty for a site of one element.
+  std::vector<MixtureComponent> mixture;
+  // Magnetic CIFs: the moment in Bohr magnetons along the unit vectors of a, b, c
+  // (_atom_site_moment.crystalaxis_x/y/z).
+  bool has_moment = false;
+  ga::Vec3 moment{};
 };
 
 // One atom of the full cell.
@@ -30,6 +38,7 @@ struct Atom {
   double occupancy = 1;
   int site = 0;      // index into Structure::sites
   int position = 0;  // distinct positions: sites sharing a position (mixed occupancy) share this index
+  ga::Vec3 moment{};  // the site's moment carried by the operation (magnetic CIFs; zero otherwise)
 };
 
 // The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p, exact as
@@ -63,6 +72,8 @@ struct Structure {
   SettingTransform transform;  // identity: exactly that setting
   std::string symmetry_from;   // "operation loop", "Hall symbol", "H-M symbol" or "number"
   std::vector<Op> ops;  // the file's own operations (wrapped), or the setting's when the file has no loop
+  // Magnetic CIFs: the time reversal (+1 or -1) of each entry of `ops`; empty for a non-magnetic file.
+  std::vector<int> time_reversal;
 
   // The versor group in the file's cell and setting (make_space_group, conjugated when the origin or basis
   // differs): the operations the cell is expanded with. Empty until the symmetry stage provides it.
