@@ -228,9 +228,9 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src, std::vector<s
     for (int i = 2; i >= 0; --i)
       if (!row.has2(i)) unknown = i;
     if (unknown >= 0) {
-      skipped.push_back(src.at(a.line) + "atom '" +
-                        (a.label.empty() ? "#" + std::to_string(r + 1) : shorten(a.label)) + "': " +
-                        axes[unknown] + " is '" + row[unknown] + "' (no value); the site is left out");
+      skipped.push_back(
+          src.at(a.line) + "atom '" + (a.label.empty() ? "#" + std::to_string(r + 1) : shorten(a.label)) +
+          "': " + axes[unknown] + " is '" + row[unknown] + "' (no value); the site is left out");
       if (first_skipped.empty()) first_skipped = skipped.back();
       continue;
     }
@@ -320,8 +320,8 @@ std::string hm_without_suffix(std::string hm, std::string* choice) {
       break;
     }
   auto trim = [](std::string& t) {
-    while (!t.empty() && (std::isspace(static_cast<unsigned char>(t.back())) || t.back() == ':' ||
-                          t.back() == ','))
+    while (!t.empty() &&
+           (std::isspace(static_cast<unsigned char>(t.back())) || t.back() == ':' || t.back() == ','))
       t.pop_back();
   };
   trim(hm);
@@ -492,12 +492,14 @@ int read_moments(cif::Block& b, const Source& src, std::vector<AtomSite>& sites)
     for (size_t r = 0; r < t.length(); ++r) {
       auto row = t[static_cast<int>(r)];
       std::string label = row.str(0);
-      auto site = std::find_if(sites.begin(), sites.end(), [&](const AtomSite& a) { return a.label == label; });
+      auto site =
+          std::find_if(sites.begin(), sites.end(), [&](const AtomSite& a) { return a.label == label; });
       if (site == sites.end()) continue;  // a moment of a site left out, or of none
       for (int i = 0; i < 3; ++i)
         site->moment[i] =
-            row.has2(i + 1) ? number(src, site->line, std::string(prefix) + "crystalaxis of " + label, row[i + 1])
-                            : 0;
+            row.has2(i + 1)
+                ? number(src, site->line, std::string(prefix) + "crystalaxis of " + label, row[i + 1])
+                : 0;
       site->has_moment = true;
       ++n;
     }
@@ -623,10 +625,11 @@ Structure read_structure(const std::string& text, const std::string& name, const
     std::vector<Op> ops, centring;
     std::vector<int> t_ops, t_centring;
     int centring_line = 0;
-    magnetic = read_operations(*b, src,
-                               {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
-                                "_space_group_symop_magn_operation_xyz"},
-                               true, ops, t_ops, &ops_line);
+    magnetic =
+        read_operations(*b, src,
+                        {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
+                         "_space_group_symop_magn_operation_xyz"},
+                        true, ops, t_ops, &ops_line);
     if (magnetic) {
       if (!read_operations(*b, src,
                            {"_space_group_symop_magn_centering.xyz", "_space_group_symop.magn_centering_xyz",
@@ -646,7 +649,9 @@ Structure read_structure(const std::string& text, const std::string& name, const
   int hm_line = 0, hall_line = 0, number = 0, number_line = 0;
   std::string tag_used;
   if (auto* it = find_pair_item(
-          *b, {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M", "_space_group.name_H-M_alt"},
+          *b,
+          {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M", "_space_group.name_H-M_alt",
+           "_space_group_name_H-M_ref", "_space_group.name_H-M_ref"},
           &tag_used);
       it && !cif::is_null(it->pair[1])) {
     hm = cif::as_string(it->pair[1]);

@@ -72,7 +72,9 @@ namespace {
 // An element symbol (any case, two letters before one) followed by the end or a non-letter; a lone "T" is
 // a site name ("T1(o)", tetrahedral), "D" deuterium only where `deuterium`.
 int symbol_then_non_letter(std::string_view text, bool deuterium) {
-  auto letter = [&](size_t i) { return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); };
+  auto letter = [&](size_t i) {
+    return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]));
+  };
   if (!letter(0)) return 0;
   std::string sym(1, static_cast<char>(std::toupper(static_cast<unsigned char>(text[0]))));
   if (letter(1)) {
@@ -112,8 +114,8 @@ std::vector<MixtureComponent> parse_mixture(std::string_view text) {
     if (i - sym < 1 || i - sym > 2) return {};
     c.z = element_number(text.substr(sym, i - sym));
     if (c.z == 0 || !(c.fraction > 0)) return {};
-    while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '+' ||
-                               text[i] == '-') &&
+    while (i < text.size() &&
+           (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '+' || text[i] == '-') &&
            !(text[i] == '+' && i + 1 < text.size() && std::isspace(static_cast<unsigned char>(text[i + 1]))))
       ++i;  // a charge ("Fe2+") up to the separating " + "
     c.element = element(c.z).symbol;

@@ -29,7 +29,8 @@ std::vector<const WyckoffPosition*> atom_wyckoff(const Structure& s,
 nlohmann::json mixture_json(const AtomSite& site) {
   if (site.mixture.empty()) return nullptr;
   nlohmann::json m = nlohmann::json::array();
-  for (const MixtureComponent& c : site.mixture) m.push_back({{"element", c.element}, {"fraction", c.fraction}});
+  for (const MixtureComponent& c : site.mixture)
+    m.push_back({{"element", c.element}, {"fraction", c.fraction}});
   return m;
 }
 

@@ -129,7 +129,8 @@ TEST_F(BadCif, UnknownElementAndNaNCoordinate) {
   // '?' as a coordinate leaves the site out with a warning (SiteCif.UnknownCoordinatesLeaveTheSiteOut); with
   // no site left the file is refused
   expect_error<std::invalid_argument>(
-      write("q.cif", replace(replace(t, row, "Cl1 Cl1- 4 b 0.5 ? 0.5 1. 0 d"), "4 a 0. 0. 0.", "4 a 0. . 0.")),
+      write("q.cif",
+            replace(replace(t, row, "Cl1 Cl1- 4 b 0.5 ? 0.5 1. 0 d"), "4 a 0. 0. 0.", "4 a 0. . 0.")),
       "_atom_site_fract_y is '.' (no value); the site is left out; no site of data_1000041 has a position");
 }
 
@@ -218,11 +219,7 @@ TEST_F(BadCif, CellWithoutTheSymmetry) {
 
 namespace {
 
-std::string without_op_loop(const std::string& t, const std::string& tag) {
-  auto a = t.find("loop_\n" + tag);
-  auto b = t.find("loop_", a + 5);
-  return t.substr(0, a) + t.substr(b);
-}
+using sgv_test::without_op_loop;
 
 // Name only, old symbol without origin choice: both origins are expanded and the one without impossibly
 // short contacts is taken, with a warning. COD 9008564 is written in origin choice 1 (C at 0,0,0, 8a);
@@ -251,15 +248,7 @@ TEST_F(BadCif, RhombohedralAxesFromTheCell) {
   std::string t = shared_cif("corundum_COD9000779.cif");
   sgv::Structure hex = sgv::load_structure(write("hex.cif", t));
   EXPECT_STREQ(spg_get_spacegroup_type(hex.hall_number).choice, "H");
-  t = replace(replace(replace(t, "_cell_angle_alpha                90", "_cell_angle_alpha 55.28"),
-                      "_cell_angle_beta                 90", "_cell_angle_beta 55.28"),
-              "_cell_angle_gamma                120", "_cell_angle_gamma 55.28");
-  t = replace(replace(t, "_cell_length_a                   4.7602", "_cell_length_a 5.128"),
-              "_cell_length_b                   4.7602", "_cell_length_b 5.128");
-  t = replace(t, "_cell_length_c                   12.9933", "_cell_length_c 5.128");
-  // hexagonal (0,0,z) -> rhombohedral (z,z,z); (x,0,1/4) -> (x+1/4, -x+1/4, 1/4) (ITA 1.5.1.3, obverse)
-  t = replace(t, "Al1 Al 0 0 0.35228 1", "Al1 Al 0.35228 0.35228 0.35228 1");
-  t = replace(t, "O1 O 0.30624 0 0.25 1", "O1 O 0.55624 -0.05624 0.25 1");
+  t = sgv_test::corundum_rhombohedral();
   sgv::Structure rho = sgv::load_structure(write("rho.cif", t));
   EXPECT_STREQ(spg_get_spacegroup_type(rho.hall_number).choice, "R");
   EXPECT_TRUE(rho.warnings.empty()) << rho.warnings.front();

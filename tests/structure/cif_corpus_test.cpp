@@ -1,8 +1,8 @@
 // The real-CIF corpus (tests/data/cifs-wild, files from other projects' test suites, SOURCES.md): every
 // file is read by sgv and checked against data sgv does not produce:
 //   - group: the number the file declares (_space_group_IT_number, else gemmi's reading of its H-M or Hall
-//     symbol; the BNS family for a magnetic file) equals sgv's, and spglib finds every one of sgv's
-//     operations in sgv's expanded cell (and, for a non-magnetic file, the declared number);
+//     symbol; the BNS type for a magnetic file without anti-translations) equals sgv's, and spglib finds
+//     every one of sgv's operations in sgv's expanded cell (it may find more: pseudo-symmetric atoms);
 //   - atoms: gemmi's own expansion (gemmi::SmallStructure, the file's operations through gemmi's triplet
 //     parser, else gemmi's table for the symbol) gives as many atoms, or, for a symbol without an origin
 //     choice, Z x _chemical_formula_sum agrees;
@@ -53,9 +53,10 @@ struct Reference {
   bool readable = false;  // gemmi reads a cell, sites and a symmetry
   std::string why_not;
   bool magnetic = false;
-  bool from_loop = false;  // symmetry from an operation loop
-  bool origin_unknown = false;  // a symbol of a type with two origin choices, no choice, no loop
-  int declared = 0;  // the declared type number
+  bool anti_translation = false;      // a magnetic centring with time reversal (BNS type IV)
+  bool from_loop = false;             // symmetry from an operation loop
+  bool origin_unknown = false;        // a symbol of a type with two origin choices, no choice, no loop
+  int declared = 0;                   // the declared type number
   std::vector<std::string> elements;  // per site with a position, "" for none
   size_t atoms = 0;
   double z_units = 0;
@@ -73,7 +74,8 @@ std::string mixture_majority(const std::string& t) {
   // split on " + " (the charge '+' is glued to its element)
   std::vector<std::string> parts;
   size_t start = 0;
-  for (size_t p; (p = t.find(" + ", start)) != std::string::npos; start = p + 3) parts.push_back(t.substr(start, p - start));
+  for (size_t p; (p = t.find(" + ", start)) != std::string::npos; start = p + 3)
+    parts.push_back(t.substr(start, p - start));
   parts.push_back(t.substr(start));
   for (const std::string& s : parts) {
     std::smatch m;
@@ -130,9 +132,9 @@ Reference reference_of(const std::string& path) {
   }
   // symmetry: the loop through gemmi's triplet parser, else gemmi's table
   std::vector<gemmi::Op> ops;
-  for (const char* tag : {"_space_group_symop_operation_xyz", "_symmetry_equiv_pos_as_xyz",
-                          "_space_group_symop.operation_xyz", "_space_group_symop_magn_operation.xyz",
-                          "_space_group_symop.magn_operation_xyz"}) {
+  for (const char* tag :
+       {"_space_group_symop_operation_xyz", "_symmetry_equiv_pos_as_xyz", "_space_group_symop.operation_xyz",
+        "_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz"}) {
     cif::Column col = const_cast<cif::Block&>(b).find_values(tag);
     if (!col.item()) continue;
     r.magnetic = std::string(tag).find("magn") != std::string::npos;
@@ -144,13 +146,15 @@ Reference reference_of(const std::string& path) {
         listed.push_back(gemmi::parse_triplet(v));
       }
       std::vector<gemmi::Op> centring{gemmi::Op::identity()};
-      for (const char* ctag : {"_space_group_symop_magn_centering.xyz", "_space_group_symop.magn_centering_xyz"}) {
+      for (const char* ctag :
+           {"_space_group_symop_magn_centering.xyz", "_space_group_symop.magn_centering_xyz"}) {
         cif::Column c = const_cast<cif::Block&>(b).find_values(ctag);
         if (!c.item() || !r.magnetic) continue;
         centring.clear();
         for (const std::string& raw : c) {
           std::string v = cif::as_string(raw);
           centring.push_back(gemmi::parse_triplet(v.substr(0, v.rfind(','))));
+          if (v.substr(v.rfind(',') + 1).find('-') != std::string::npos) r.anti_translation = true;
         }
       }
       for (const gemmi::Op& c : centring)
@@ -162,8 +166,9 @@ Reference reference_of(const std::string& path) {
     r.from_loop = true;
     break;
   }
-  const std::string* hm = value(b, {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M",
-                                    "_space_group.name_H-M_alt", "_space_group_name_H-M_ref"});
+  const std::string* hm =
+      value(b, {"_space_group_name_H-M_alt", "_symmetry_space_group_name_H-M", "_space_group.name_H-M_alt",
+                "_space_group_name_H-M_ref", "_space_group.name_H-M_ref"});
   const std::string* hall = value(b, {"_space_group_name_Hall", "_symmetry_space_group_name_Hall"});
   const std::string* num = value(b, {"_space_group_IT_number", "_symmetry_Int_Tables_number"});
   const gemmi::SpaceGroup* sg = nullptr;
@@ -174,10 +179,14 @@ Reference reference_of(const std::string& path) {
     }
   if (!sg && hm) sg = gemmi::find_spacegroup_by_name(cif::as_string(*hm), st.cell.alpha, st.cell.gamma);
   if (!sg && num) sg = gemmi::find_spacegroup_by_number(cif::as_int(*num));
-  if (num) r.declared = cif::as_int(*num);
-  else if (sg) r.declared = sg->number;
+  if (num)
+    r.declared = cif::as_int(*num);
+  else if (sg)
+    r.declared = sg->number;
   if (const std::string* bns = value(b, {"_space_group_magn.number_BNS", "_space_group.magn_number_BNS"})) {
-    r.declared = std::atoi(cif::as_string(*bns).c_str());  // "15.89" -> 15
+    // "15.89" -> 15, the type of the spatial parts; with an anti-translation (type IV, "C_c 2/c") the
+    // spatial parts have a smaller lattice than the BNS type's, and no number is compared
+    r.declared = r.anti_translation ? 0 : std::atoi(cif::as_string(*bns).c_str());
     r.magnetic = true;
   }
   if (ops.empty()) {
@@ -203,9 +212,11 @@ Reference reference_of(const std::string& path) {
       }
     }
   }
+  st.cell.images.clear();  // make_small_structure_from_block set them from the H-M symbol alone
   for (gemmi::Op op : ops) {
     if (op.wrap() == gemmi::Op::identity()) continue;
-    st.cell.images.push_back(gemmi::FTransform(gemmi::Transform{gemmi::rot_as_mat33(op), gemmi::tran_as_vec3(op)}));
+    st.cell.images.push_back(
+        gemmi::FTransform(gemmi::Transform{gemmi::rot_as_mat33(op), gemmi::tran_as_vec3(op)}));
   }
   // sites with a position; elements
   std::vector<gemmi::SmallStructure::Site> kept;
@@ -254,7 +265,7 @@ bool matches_formula(const sgv::Structure& s, const Reference& r) {
 }
 
 // spglib on sgv's expanded cell: one type per distinct position content (elements and occupancies).
-std::string check_with_spglib(const sgv::Structure& s, const Reference& r) {
+std::string check_with_spglib(const sgv::Structure& s) {
   const sgv::Cell& c = s.cell;
   const double d2r = M_PI / 180;
   double lattice[3][3];
@@ -288,8 +299,9 @@ std::string check_with_spglib(const sgv::Structure& s, const Reference& r) {
   std::vector<int> rot(9 * 192 * 64);
   std::vector<double> tr(3 * 192 * 64);
   const double symprec = 0.02;  // angstrom: CIF coordinates to 3-4 decimals
-  int nops = spg_get_symmetry(reinterpret_cast<int(*)[3][3]>(rot.data()), reinterpret_cast<double(*)[3]>(tr.data()),
-                              192 * 64, lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(), n, symprec);
+  int nops = spg_get_symmetry(reinterpret_cast<int(*)[3][3]>(rot.data()),
+                              reinterpret_cast<double(*)[3]>(tr.data()), 192 * 64, lattice,
+                              reinterpret_cast<double(*)[3]>(pos.data()), types.data(), n, symprec);
   if (nops <= 0) return "spglib finds no symmetry";
   for (const sgv::Op& op : s.ops) {
     bool found = false;
@@ -304,21 +316,15 @@ std::string check_with_spglib(const sgv::Structure& s, const Reference& r) {
     }
     if (!found) return "spglib does not find sgv's operation " + op.triplet() + " in the expanded cell";
   }
-  if (!r.magnetic) {
-    SpglibDataset* ds = spg_get_dataset(lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(), n, symprec);
-    if (!ds) return "spglib gives no dataset";
-    int number = ds->spacegroup_number;
-    spg_free_dataset(ds);
-    if (r.declared && number != r.declared)
-      return "spglib identifies the expanded cell as " + std::to_string(number) + ", the file declares " +
-             std::to_string(r.declared);
-  }
+  // spglib may find more symmetry than the file declares (one atom in P 1, graphite's P 63 m c): that is the
+  // atoms', not a wrong reading; fewer would be.
   return "";
 }
 
 std::vector<std::string> corpus_files() {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(SGV_TEST_DATA) + "/cifs-wild")) {
+  for (const auto& e :
+       std::filesystem::recursive_directory_iterator(std::string(SGV_TEST_DATA) + "/cifs-wild")) {
     std::string ext = e.path().extension().string();
     if (e.is_regular_file() && (ext == ".cif" || ext == ".mcif")) files.push_back(e.path().string());
   }
@@ -355,7 +361,8 @@ TEST(CifCorpus, RealFilesAgreeWithIndependentReaders) {
     if (read) {
       // elements, site by site
       if (s.sites.size() != r.elements.size()) {
-        why = "sgv keeps " + std::to_string(s.sites.size()) + " sites, gemmi " + std::to_string(r.elements.size());
+        why = "sgv keeps " + std::to_string(s.sites.size()) + " sites, gemmi " +
+              std::to_string(r.elements.size());
       } else {
         for (size_t i = 0; i < s.sites.size() && why.empty(); ++i)
           if (s.sites[i].element != r.elements[i]) {
@@ -366,11 +373,13 @@ TEST(CifCorpus, RealFilesAgreeWithIndependentReaders) {
       }
       if (why.empty() && r.declared && s.number != r.declared)
         why = "sgv's group " + std::to_string(s.number) + ", the file declares " + std::to_string(r.declared);
-      if (why.empty()) why = check_with_spglib(s, r);
+      if (why.empty()) why = check_with_spglib(s);
       if (why.empty() && s.atoms.size() != r.atoms && !(r.origin_unknown && matches_formula(s, r)))
-        why = "sgv gives " + std::to_string(s.atoms.size()) + " atoms, gemmi's expansion " + std::to_string(r.atoms);
+        why = "sgv gives " + std::to_string(s.atoms.size()) + " atoms, gemmi's expansion " +
+              std::to_string(r.atoms);
     } else {
-      bool has_element = std::all_of(r.elements.begin(), r.elements.end(), [](const std::string& e) { return !e.empty(); });
+      bool has_element =
+          std::all_of(r.elements.begin(), r.elements.end(), [](const std::string& e) { return !e.empty(); });
       if (!has_element && why.find("unknown element") != std::string::npos) {
         // the reference has no element either: a correct refusal
         ++passed;
@@ -385,8 +394,9 @@ TEST(CifCorpus, RealFilesAgreeWithIndependentReaders) {
   std::ostringstream report;
   char rate[64];
   std::snprintf(rate, sizeof rate, "%.1f%%", counted ? 100.0 * passed / counted : 0.0);
-  report << "cif_corpus: " << passed << " of " << counted << " files pass (" << rate << "); " << not_counted.size()
-         << " not counted (gemmi cannot read them); " << wrong_elements << " wrong elements\n";
+  report << "cif_corpus: " << passed << " of " << counted << " files pass (" << rate << "); "
+         << not_counted.size() << " not counted (gemmi cannot read them); " << wrong_elements
+         << " wrong elements\n";
   for (const auto& l : failures) report << "  FAIL " << l << "\n";
   for (const auto& l : not_counted) report << "  not counted: " << l << "\n";
   std::cout << report.str();

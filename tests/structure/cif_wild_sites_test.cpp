@@ -55,8 +55,8 @@ TEST_F(SiteCif, MixedSiteTypeSymbols) {
       EXPECT_EQ(a["mixture"][1], nlohmann::json::parse(R"({"element":"Cl","fraction":0.66})"));
     }
   }
-  EXPECT_FALSE(sgv::structure_json(sgv::load_structure(write("plain.cif", nacl())))["atoms"][0].contains(
-      "mixture"));
+  EXPECT_FALSE(
+      sgv::structure_json(sgv::load_structure(write("plain.cif", nacl())))["atoms"][0].contains("mixture"));
 }
 
 // A type symbol that is a site name ("Wat" water, "T1(o)" tetrahedral site, "M2" metal site, "Oh"): never
@@ -68,8 +68,8 @@ TEST_F(SiteCif, TypeSymbolsThatAreNamesAreNotElements) {
   for (const char* type : {"Wat", "T1(o)", "M2", "Oh", "Tz", "0.5Cl + 0.5Xx"}) {
     SCOPED_TRACE(type);
     // the label says the element
-    sgv::Structure s =
-        sgv::load_structure(write("label.cif", replace(nacl(), "Cl1 Cl1- 4 b", "Cl1 '" + std::string(type) + "' 4 b")));
+    sgv::Structure s = sgv::load_structure(
+        write("label.cif", replace(nacl(), "Cl1 Cl1- 4 b", "Cl1 '" + std::string(type) + "' 4 b")));
     EXPECT_EQ(s.sites[1].element, "Cl");
     // nothing says it: refused
     std::string p = write("bad.cif", replace(nacl(), "Cl1 Cl1- 4 b", "Wat1 '" + std::string(type) + "' 4 b"));
@@ -89,24 +89,8 @@ TEST_F(SiteCif, TypeSymbolsThatAreNamesAreNotElements) {
   EXPECT_EQ(d.sites[1].z, 1);
 }
 
-std::string without_op_loop(const std::string& t, const std::string& tag) {
-  auto a = t.find("loop_\n" + tag);
-  auto b = t.find("loop_", a + 5);
-  return t.substr(0, a) + t.substr(b);
-}
-
-std::string corundum_rhombohedral() {
-  std::string t = sgv_test::shared_cif("corundum_COD9000779.cif");
-  t = replace(replace(replace(t, "_cell_angle_alpha                90", "_cell_angle_alpha 55.28"),
-                      "_cell_angle_beta                 90", "_cell_angle_beta 55.28"),
-              "_cell_angle_gamma                120", "_cell_angle_gamma 55.28");
-  t = replace(replace(t, "_cell_length_a                   4.7602", "_cell_length_a 5.128"),
-              "_cell_length_b                   4.7602", "_cell_length_b 5.128");
-  t = replace(t, "_cell_length_c                   12.9933", "_cell_length_c 5.128");
-  // hexagonal (0,0,z) -> rhombohedral (z,z,z); (x,0,1/4) -> (x+1/4, -x+1/4, 1/4) (ITA 1.5.1.3, obverse)
-  t = replace(t, "Al1 Al 0 0 0.35228 1", "Al1 Al 0.35228 0.35228 0.35228 1");
-  return replace(t, "O1 O 0.30624 0 0.25 1", "O1 O 0.55624 -0.05624 0.25 1");
-}
+using sgv_test::corundum_rhombohedral;
+using sgv_test::without_op_loop;
 
 // Symbol-only files with the setting as a suffix (ICSD, AMCSD, Pauling File): rhombohedral axes follow the
 // cell whatever the suffix; an origin-choice suffix is taken as written.
@@ -114,20 +98,22 @@ TEST_F(SiteCif, SymbolSuffixesWithoutOperationLoop) {
   const std::string hex = sgv_test::shared_cif("corundum_COD9000779.cif");
   for (const char* hm : {"R -3 c H", "R -3 c HR", "R -3 c :H", "R-3cH"}) {
     SCOPED_TRACE(hm);
-    sgv::Structure s = sgv::load_structure(write("h.cif", replace(hex, "'R -3 c'", std::string("'") + hm + "'")));
+    sgv::Structure s =
+        sgv::load_structure(write("h.cif", replace(hex, "'R -3 c'", std::string("'") + hm + "'")));
     EXPECT_EQ(spg_get_spacegroup_type(s.hall_number).number, 167);
     EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "H");
     EXPECT_EQ(s.atoms.size(), 30u);  // 12 Al (12c) + 18 O (18e)
   }
   for (const char* hm : {"R -3 c R", "R -3 c", "R -3 c :R", "R -3 c HR"}) {
     SCOPED_TRACE(hm);
-    sgv::Structure s =
-        sgv::load_structure(write("r.cif", replace(corundum_rhombohedral(), "'R -3 c'", std::string("'") + hm + "'")));
+    sgv::Structure s = sgv::load_structure(
+        write("r.cif", replace(corundum_rhombohedral(), "'R -3 c'", std::string("'") + hm + "'")));
     EXPECT_EQ(spg_get_spacegroup_type(s.hall_number).number, 167);
     EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "R");
     EXPECT_EQ(s.atoms.size(), 10u);  // 4 Al (4c) + 6 O (6e)
   }
-  const std::string diamond = without_op_loop(sgv_test::shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
+  const std::string diamond =
+      without_op_loop(sgv_test::shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
   // C at 0,0,0: 8a in origin choice 1, 16c in origin choice 2 (ITA 227)
   for (auto [hm, choice, atoms] : {std::tuple{"F d -3 m (origin choice 1)", "1", 8u},
                                    {"F d -3 m S", "1", 8u},
@@ -135,7 +121,8 @@ TEST_F(SiteCif, SymbolSuffixesWithoutOperationLoop) {
                                    {"F d -3 m (origin choice 2)", "2", 16u},
                                    {"F d -3 m Z", "2", 16u}}) {
     SCOPED_TRACE(hm);
-    sgv::Structure s = sgv::load_structure(write("d.cif", replace(diamond, "'F d 3 m'", std::string("'") + hm + "'")));
+    sgv::Structure s =
+        sgv::load_structure(write("d.cif", replace(diamond, "'F d 3 m'", std::string("'") + hm + "'")));
     EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, choice);
     EXPECT_EQ(s.atoms.size(), atoms);
     EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
@@ -148,8 +135,8 @@ TEST_F(SiteCif, SymbolSuffixesWithoutOperationLoop) {
 TEST_F(SiteCif, OriginChoiceFromTheAtoms) {
   std::string spinel = sgv_test::shared_cif("spinel_MgAl2O4_origin2_COD9002741.cif");
   spinel = without_op_loop(spinel, "_symmetry_equiv_pos_as_xyz");
-  spinel = replace(replace(spinel, "_symmetry_space_group_name_Hall  '-F 4vw 2vw 3'\n", ""),
-                   "'F d -3 m :2'", "'F d -3 m'");
+  spinel = replace(replace(spinel, "_symmetry_space_group_name_Hall  '-F 4vw 2vw 3'\n", ""), "'F d -3 m :2'",
+                   "'F d -3 m'");
   sgv::Structure s = sgv::load_structure(write("spinel.cif", spinel));
   EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "2");
   ASSERT_EQ(s.warnings.size(), 1u);
@@ -158,7 +145,8 @@ TEST_F(SiteCif, OriginChoiceFromTheAtoms) {
   EXPECT_NEAR(sgv::occupancy_sum(s), 56, 1e-6);  // Z = 8 MgAl2O4
 
   // diamond with Z = 8 written: the count decides
-  std::string d = without_op_loop(sgv_test::shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
+  std::string d =
+      without_op_loop(sgv_test::shared_cif("diamond_COD9008564.cif"), "_symmetry_equiv_pos_as_xyz");
   d = replace(d, "_cell_volume ", "_cell_formula_units_Z 8\n_cell_volume ");
   s = sgv::load_structure(write("diamondZ.cif", d));
   EXPECT_STREQ(spg_get_spacegroup_type(s.hall_number).choice, "1");
@@ -199,17 +187,20 @@ TEST_F(SiteCif, UnknownCoordinatesLeaveTheSiteOut) {
     EXPECT_EQ(s.atoms.size(), 8u);
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_EQ(s.warnings[0], p + ":" + std::to_string(line_of(text, "H9 H")) +
-                                 ": atom 'H9': _atom_site_fract_y is '" + v + "' (no value); the site is left out");
+                                 ": atom 'H9': _atom_site_fract_y is '" + v +
+                                 "' (no value); the site is left out");
   }
-  std::string none = replace(replace(nacl(), "4 a 0. 0. 0.", "4 a ? 0. 0."), "4 b 0.5 0.5 0.5", "4 b . 0.5 0.5");
+  std::string none =
+      replace(replace(nacl(), "4 a 0. 0. 0.", "4 a ? 0. 0."), "4 b 0.5 0.5 0.5", "4 b . 0.5 0.5");
   std::string p = write("none.cif", none);
   try {
     sgv::load_structure(p);
     ADD_FAILURE() << "no error without any position";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), p + ":" + std::to_string(line_of(none, "Na1 Na1+")) +
-                                         ": atom 'Na1': _atom_site_fract_x is '?' (no value); the site is left "
-                                         "out; no site of data_1000041 has a position");
+    EXPECT_EQ(std::string(e.what()),
+              p + ":" + std::to_string(line_of(none, "Na1 Na1+")) +
+                  ": atom 'Na1': _atom_site_fract_x is '?' (no value); the site is left "
+                  "out; no site of data_1000041 has a position");
   }
 }
 
@@ -221,17 +212,25 @@ TEST_F(SiteCif, MagneticCifSpatialStructureAndMoments) {
   for (const char* spelling : {"dot", "underscore"}) {
     SCOPED_TRACE(spelling);
     const bool dot = std::string(spelling) == "dot";
-    std::string ops_tag = dot ? "_space_group_symop_magn_operation.xyz" : "_space_group_symop.magn_operation_xyz";
-    std::string cen_tag = dot ? "_space_group_symop_magn_centering.xyz" : "_space_group_symop.magn_centering_xyz";
+    std::string ops_tag =
+        dot ? "_space_group_symop_magn_operation.xyz" : "_space_group_symop.magn_operation_xyz";
+    std::string cen_tag =
+        dot ? "_space_group_symop_magn_centering.xyz" : "_space_group_symop.magn_centering_xyz";
     std::string mom = dot ? "_atom_site_moment.crystalaxis_" : "_atom_site_moment_crystalaxis_";
-    std::string text = "data_mag\n_cell_length_a 4\n_cell_length_b 5\n_cell_length_c 6\n_cell_angle_alpha 90\n"
-                       "_cell_angle_beta 90\n_cell_angle_gamma 90\n"
-                       "loop_\n" + ops_tag + "\nx,y,z,+1\n-x,-y,-z,-1\nx,-y,-z,+1\n-x,y,z,-1\n"
-                       "loop_\n" + cen_tag + "\nx,y,z,+1\nx+1/2,y+1/2,z,-1\n"
-                       "loop_\n_atom_site_label\n_atom_site_type_symbol\n_atom_site_fract_x\n"
-                       "_atom_site_fract_y\n_atom_site_fract_z\nMn1 Mn 0.1 0 0\nO1 O 0 0.5 0.5\n"
-                       "loop_\n" + std::string(dot ? "_atom_site_moment.label" : "_atom_site_moment_label") +
-                       "\n" + mom + "x\n" + mom + "y\n" + mom + "z\nMn1 1.5 0 0\n";
+    std::string text =
+        "data_mag\n_cell_length_a 4\n_cell_length_b 5\n_cell_length_c 6\n_cell_angle_alpha 90\n"
+        "_cell_angle_beta 90\n_cell_angle_gamma 90\n"
+        "loop_\n" +
+        ops_tag +
+        "\nx,y,z,+1\n-x,-y,-z,-1\nx,-y,-z,+1\n-x,y,z,-1\n"
+        "loop_\n" +
+        cen_tag +
+        "\nx,y,z,+1\nx+1/2,y+1/2,z,-1\n"
+        "loop_\n_atom_site_label\n_atom_site_type_symbol\n_atom_site_fract_x\n"
+        "_atom_site_fract_y\n_atom_site_fract_z\nMn1 Mn 0.1 0 0\nO1 O 0 0.5 0.5\n"
+        "loop_\n" +
+        std::string(dot ? "_atom_site_moment.label" : "_atom_site_moment_label") + "\n" + mom + "x\n" + mom +
+        "y\n" + mom + "z\nMn1 1.5 0 0\n";
     std::string p = write("mag.mcif", text);
     sgv::Structure s = sgv::load_structure(p);
     // C 2/m 1 1 (12, unique axis a)
@@ -283,6 +282,73 @@ TEST_F(SiteCif, MagneticCifSpatialStructureAndMoments) {
       }
     EXPECT_EQ(with_moment, 4);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// spglib's type of the expanded cell, from the atoms alone (one type per element).
+int spglib_number(const sgv::Structure& s) {
+  double lattice[3][3];
+  for (int j = 0; j < 3; ++j) {
+    sgv::ga::Vec3 e{};
+    e[j] = 1;
+    sgv::ga::Vec3 c = sgv::cartesian(s.cell, e);
+    for (int i = 0; i < 3; ++i) lattice[i][j] = c[i];
+  }
+  std::vector<std::array<double, 3>> pos;
+  std::vector<int> types;
+  for (const auto& a : s.atoms) {
+    pos.push_back({a.fract[0], a.fract[1], a.fract[2]});
+    types.push_back(a.z);
+  }
+  SpglibDataset* ds = spg_get_dataset(lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(),
+                                      static_cast<int>(pos.size()), 1e-3);
+  int n = ds ? ds->spacegroup_number : 0;
+  if (ds) spg_free_dataset(ds);
+  return n;
+}
+
+using SettingCif = sgv_test::CifDir;
+
+// Settings outside the 530, given by their operation loop, with a cell larger than the listed one (AMCSD
+// keeps the cell of a related structure): "C -1" (P -1 in a C-centred cell), "F 1" (P 1 with F centring).
+// The type is identified through a standard setting, the file's own operations and cell are kept.
+TEST_F(SettingCif, CentredCellsOutsideTheListedSettings) {
+  const std::string head =
+      "data_c\n_cell_length_a 5.1\n_cell_length_b 8.9\n_cell_length_c 9.3\n_cell_angle_alpha 91\n"
+      "_cell_angle_beta 100\n_cell_angle_gamma 89.7\nloop_\n_space_group_symop_operation_xyz\n";
+  const std::string atoms =
+      "loop_\n_atom_site_label\n_atom_site_type_symbol\n_atom_site_fract_x\n_atom_site_fract_y\n"
+      "_atom_site_fract_z\nSi1 Si 0.11 0.23 0.37\nO1 O 0.61 0.07 0.82\n";
+  struct Case {
+    const char* name;
+    const char* ops;
+    int number;
+    size_t ops_count, atoms;
+  };
+  for (const Case& c : {Case{"C -1", "x,y,z\n-x,-y,-z\nx+1/2,y+1/2,z\n-x+1/2,-y+1/2,-z\n", 2, 4, 8},
+                        Case{"F 1", "x,y,z\nx,y+1/2,z+1/2\nx+1/2,y,z+1/2\nx+1/2,y+1/2,z\n", 1, 4, 8}}) {
+    SCOPED_TRACE(c.name);
+    sgv::Structure s = sgv::load_structure(write("c.cif", head + c.ops + atoms));
+    EXPECT_EQ(s.number, c.number);
+    EXPECT_EQ(spg_get_spacegroup_type(s.hall_number).number, c.number);
+    EXPECT_FALSE(s.transform.linear_is_identity());  // related to the listed setting by a basis change
+    EXPECT_EQ(s.ops.size(), c.ops_count);            // the file's own operations
+    EXPECT_EQ(s.group.operations.size(), c.ops_count);
+    EXPECT_EQ(s.atoms.size(), c.atoms);  // every site in general position: 4 images each
+    EXPECT_EQ(spglib_number(s), c.number);
+    EXPECT_DOUBLE_EQ(s.cell.a, 5.1);  // the file's cell
+  }
+  // AMCSD's Bi2O3 in "C -4 2 b" (PyXtal's copy, tests/data/cifs-wild): type 117 (P -4 b 2), 16 operations
+  // in the file's C cell, twice the listed cell
+  sgv::Structure bi = sgv::load_structure(std::string(SGV_TEST_DATA) + "/cifs-wild/pyxtal/C-42b.cif");
+  EXPECT_EQ(bi.number, 117);
+  EXPECT_EQ(bi.ops.size(), 16u);
+  EXPECT_EQ(bi.group.operations.size(), 16u);
+  EXPECT_EQ(spglib_number(bi), 117);
+  EXPECT_DOUBLE_EQ(bi.cell.a, 10.93);
 }
 
 }  // namespace

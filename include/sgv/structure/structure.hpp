@@ -36,8 +36,8 @@ struct Atom {
   int z = 0;
   ga::Vec3 fract{};  // in [0, 1)
   double occupancy = 1;
-  int site = 0;      // index into Structure::sites
-  int position = 0;  // distinct positions: sites sharing a position (mixed occupancy) share this index
+  int site = 0;       // index into Structure::sites
+  int position = 0;   // distinct positions: sites sharing a position (mixed occupancy) share this index
   ga::Vec3 moment{};  // the site's moment carried by the operation (magnetic CIFs; zero otherwise)
 };
 
