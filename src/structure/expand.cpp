@@ -79,13 +79,14 @@ int position_count(const Structure& s) {
 void expand_structure(Structure& s) {
   const std::vector<FractMap> maps = maps_of(s.group);
   const int order = static_cast<int>(maps.size());
+  const double length[3] = {s.cell.a, s.cell.b, s.cell.c};
   s.atoms.clear();
   for (size_t si = 0; si < s.sites.size(); ++si) {
     const AtomSite& site = s.sites[si];
     std::vector<Vec3> images{
         {wrap01(site.fract[0]), wrap01(site.fract[1]), wrap01(site.fract[2])}};  // listed first
-    // A moment is an axial vector, reversed by time reversal: m' = theta det(W) W m (magCIF, in the
-    // crystal-axis components, which W mixes only between axes of equal length).
+    // A moment is an axial vector, reversed by time reversal: m' = theta det(W) D W D^-1 m, D = diag(a, b,
+    // c): magCIF's components are along the unit vectors of the axes.
     std::vector<Vec3> moments{site.moment};
     for (size_t k = 0; k < maps.size(); ++k) {
       const FractMap& m = maps[k];
@@ -110,7 +111,9 @@ void expand_structure(Structure& s) {
                         : 1;
         Vec3 mm{};
         for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) mm[i] += theta * op.det() * op.rot[i][j] * site.moment[j];
+          for (int j = 0; j < 3; ++j)
+            if (op.rot[i][j])
+              mm[i] += theta * op.det() * op.rot[i][j] * length[i] / length[j] * site.moment[j];
         moments.push_back(mm);
       }
     }
