@@ -2,6 +2,7 @@
 #   cmake --build build --target sgv_derive_tables
 #   build/tools/sgv_derive_tables src/symmetry/settings_table.inc src/symmetry/generator_table.inc \
 #       src/symmetry/plane_group_table.inc
+#   build/tools/sgv_derive_tables --subperiodic tests/data/subperiodic src/symmetry/subperiodic_table.inc
 add_executable(sgv_derive_tables derive_tables.cpp)
 target_link_libraries(sgv_derive_tables PRIVATE PkgConfig::SPGLIB)
 target_include_directories(sgv_derive_tables PRIVATE ${GEMMI_INCLUDE_DIR})

@@ -2,6 +2,7 @@
 // spglib (settings, operations) and gemmi (change of basis per setting) hold it.
 //
 //   sgv_derive_tables settings_table.inc generator_table.inc plane_group_table.inc
+//   sgv_derive_tables --subperiodic tests/data/subperiodic subperiodic_table.inc
 //
 // 1. settings_table.inc: the 530 settings (spg_get_spacegroup_type(hall)) and, per setting, the change of
 //    basis from the type's reference setting (gemmi's basisop, verified against spglib's operations).
@@ -11,6 +12,8 @@
 //    invariant point the characteristic planes pass through and, per generator, its translator T_t.
 // 3. plane_group_table.inc: the same for the 17 plane groups, from the space group (in a setting whose
 //    operations all keep z) whose operations are the plane group's.
+// 4. subperiodic_table.inc (--subperiodic): the same for the 80 layer, 75 rod and 7 frieze groups, from an
+//    independent table of their operations (derive_subperiodic below).
 // Canonical choices (documented in docs/geometric-symbols.md): candidates are ordered by index size; the
 // first valid triple wins; the invariant point minimises the translators (fewest non-zero components, then
 // smallest), ties broken by the simplest point.
@@ -18,9 +21,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <gemmi/symmetry.hpp>
 #include <map>
 #include <numeric>
@@ -449,8 +454,10 @@ struct TypeRow {
   std::vector<IV> trans;
 };
 
+// `fixed`: coordinates of the invariant point held at 0 (the non-periodic directions of a subperiodic group,
+// where a translator component is exact and must stay 0).
 TypeRow derive_type(int number, int ref_hall, const std::string& geo, const std::vector<XOp>& ops,
-                    const M3& B, bool planar) {
+                    const M3& B, bool planar, std::array<bool, 3> fixed = {}) {
   TypeRow row;
   row.number = number;
   row.ref_hall = ref_hall;
@@ -471,9 +478,9 @@ TypeRow derive_type(int number, int ref_hall, const std::string& geo, const std:
       }
   // invariant point: on the 1/24 grid, minimising the translators, then the point itself
   int best = 1 << 30;
-  int zmax = planar ? 1 : D;
-  for (int x = 0; x < D; ++x)
-    for (int y = 0; y < D; ++y)
+  const int xmax = fixed[0] ? 1 : D, ymax = fixed[1] ? 1 : D, zmax = planar || fixed[2] ? 1 : D;
+  for (int x = 0; x < xmax; ++x)
+    for (int y = 0; y < ymax; ++y)
       for (int z = 0; z < zmax; ++z) {
         IV o{x, y, z};
         int cost = 0;
@@ -525,8 +532,9 @@ void write_vec(FILE* f, const Cand& c) {
   std::fprintf(f, "{'%c', %d, %d, %d}", c.kind, c.v[0], c.v[1], c.v[2]);
 }
 
-void write_row(FILE* f, const TypeRow& r, const char* label) {
-  std::fprintf(f, "    {%d, %d, \"%s\", {", r.number, r.ref_hall, r.d.geo.c_str());
+// {number, ref_hall, "geo", {vectors}, {point}, {translators}}: the fields of a TypeRow
+void write_type(FILE* f, const TypeRow& r) {
+  std::fprintf(f, "{%d, %d, \"%s\", {", r.number, r.ref_hall, r.d.geo.c_str());
   for (int i = 0; i < 3; ++i) {
     if (i) std::fprintf(f, ", ");
     write_vec(f, r.d.vec[i]);
@@ -536,12 +544,209 @@ void write_row(FILE* f, const TypeRow& r, const char* label) {
     IV t = i < r.trans.size() ? r.trans[i] : IV{0, 0, 0};
     std::fprintf(f, "%s{%d, %d, %d}", i ? ", " : "", t[0], t[1], t[2]);
   }
-  std::fprintf(f, "}},  // %s\n", label);
+  std::fprintf(f, "}}");
+}
+
+void write_row(FILE* f, const TypeRow& r, const char* label) {
+  std::fprintf(f, "    ");
+  write_type(f, r);
+  std::fprintf(f, ",  // %s\n", label);
+}
+
+// ---- subperiodic groups (ITE): the 80 layer, 75 rod and 7 frieze groups ----
+// Their operations come from an independent table (tests/data/subperiodic/crystalline/, Bilbao's general
+// positions as Crystalline.jl holds them), their symbols from its symbols.csv. Per group: the most generic
+// display cell of its lattice system in which every operation is an isometry, the space-group type spglib
+// identifies for the operations with the lattice completed, and the characteristic vectors, invariant point
+// and translators as for the space groups, the invariant point held at 0 along the non-periodic directions.
+struct SubKind {
+  const char* name;
+  char key;                      // 'L', 'R', 'F' in the table
+  std::array<bool, 3> periodic;  // layer a, b; rod c; frieze a (z is the frieze's fixed plane)
+  int count;
+  bool planar;
+  std::vector<std::array<double, 6>> cells;  // oblique, rectangular, square, hexagonal: first that fits
+};
+
+std::string read_text(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::string s;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) s.append(buf, n);
+  std::fclose(f);
+  return s;
+}
+
+// "𝑝4₂/mmc" (mathematical italic lattice letter, subscript digits) -> "p 4_2/m m c": one blank between the
+// symbol's positions, a screw's subscript as _n.
+std::string ite_symbol(std::string u) {
+  const std::pair<const char*, const char*> letters[] = {
+      {"\xF0\x9D\x91\x9D", "p"}, {"\xF0\x9D\x91\x90", "c"}, {"\xF0\x9D\x93\x85", "p"}};
+  for (const auto& [from, to] : letters)
+    for (std::size_t i; (i = u.find(from)) != std::string::npos;) u.replace(i, std::strlen(from), to);
+  for (char d = '0'; d <= '9'; ++d) {
+    const std::string sub = std::string("\xE2\x82") + char(0x80 + (d - '0'));
+    for (std::size_t i; (i = u.find(sub)) != std::string::npos;)
+      u.replace(i, sub.size(), std::string("_") + d);
+  }
+  std::string out(1, u[0]);
+  for (std::size_t i = 1; i < u.size();) {
+    std::string tok;
+    if (u[i] == '-' || std::isdigit(static_cast<unsigned char>(u[i]))) {
+      if (u[i] == '-') tok += u[i++];
+      tok += u[i++];
+      if (i + 1 < u.size() && u[i] == '_') tok += u.substr(i, 2), i += 2;
+      if (i + 1 < u.size() && u[i] == '/') tok += u.substr(i, 2), i += 2;
+    } else {
+      tok = u[i++];
+    }
+    out += " " + tok;
+  }
+  return out;
+}
+
+void derive_subperiodic(const std::string& dir, const char* out_path) {
+  const std::vector<SubKind> kinds = {
+      {"layer",
+       'L',
+       {true, true, false},
+       80,
+       false,
+       {{5.0, 5.8, 4, 90, 90, 76}, {4.6, 5.4, 4, 90, 90, 90}, {5, 5, 4, 90, 90, 90}, {5, 5, 4, 90, 90, 120}}},
+      {"rod",
+       'R',
+       {false, false, true},
+       75,
+       false,
+       {{5.0, 5.8, 4.2, 90, 90, 76},
+        {4.6, 5.4, 4.2, 90, 90, 90},
+        {5, 5, 4.2, 90, 90, 90},
+        {5, 5, 4.2, 90, 90, 120}}},
+      {"frieze", 'F', {true, false, false}, 7, true, {{5.0, 4.0, 1, 90, 90, 90}}}};
+  // symbols.csv: kind,number,symbol,space_group_type
+  std::map<std::pair<std::string, int>, std::string> symbols;
+  {
+    const std::string text = read_text(dir + "/crystalline/symbols.csv");
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+      std::size_t end = text.find('\n', pos);
+      if (end == std::string::npos) end = text.size();
+      const std::string line = text.substr(pos, end - pos);
+      pos = end + 1;
+      if (line.empty() || line[0] == '#') continue;
+      const std::size_t c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+      symbols[{line.substr(0, c1), std::stoi(line.substr(c1 + 1, c2 - c1 - 1))}] =
+          line.substr(c2 + 1, c3 - c2 - 1);
+    }
+  }
+  FILE* f = std::fopen(out_path, "w");
+  if (!f) throw std::runtime_error(std::string("cannot write ") + out_path);
+  std::fprintf(
+      f,
+      "// Generated by tools/derive_tables.cpp (--subperiodic) from the operations of\n"
+      "// tests/data/subperiodic/crystalline/ and spglib %d.%d.%d; do not edit. Per subperiodic group (ITE,\n"
+      "// standard setting): kind ('L' layer, 'R' rod, 'F' frieze), number, ITE short symbol, display cell\n"
+      "// (a, b, c, alpha, beta, gamma), and as in generator_table.inc the space-group type and Hall number\n"
+      "// spglib identifies for the operations with the lattice completed, the point-group geometric "
+      "symbol,\n"
+      "// characteristic vectors, invariant point (0 along the non-periodic directions) and translators.\n",
+      spg_get_major_version(), spg_get_minor_version(), spg_get_micro_version());
+  for (const SubKind& k : kinds)
+    for (int n = 1; n <= k.count; ++n) {
+      const std::string where = std::string(k.name) + " group " + std::to_string(n);
+      const std::string text = read_text(dir + "/crystalline/" + k.name + "/" + std::to_string(n) + ".csv");
+      std::set<XOp> set;
+      std::size_t pos = 0;
+      while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(pos, end - pos);
+        pos = end + 1;
+        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+        if (line.empty()) continue;
+        if (k.planar) line += ",z";  // the frieze's plane embedded as x,y,z with z fixed
+        const gemmi::Op g = gemmi::parse_triplet(line);
+        XOp o{};
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) o.r[a][b] = g.rot[a][b] / gemmi::Op::DEN;
+          if (!k.periodic[a] && g.tran[a] != 0)
+            throw std::runtime_error(where + ": translation along a non-periodic direction in " + line);
+          o.t[a] = mod24(g.tran[a]);
+        }
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            if (k.periodic[a] != k.periodic[b] && o.r[a][b] != 0)
+              throw std::runtime_error(where + ": " + line + " mixes periodic and non-periodic directions");
+        set.insert(o);
+      }
+      const std::vector<XOp> ops(set.begin(), set.end());
+      // the first display cell in which every W is an isometry (W^T G W = G)
+      M3 B{};
+      std::array<double, 6> cell{};
+      bool fits = false;
+      for (const auto& c : k.cells) {
+        B = basis_of(c[0], c[1], c[2], c[3], c[4], c[5]);
+        fits = true;
+        for (const XOp& o : ops)
+          for (int i = 0; i < 3 && fits; ++i)
+            for (int j = 0; j < 3 && fits; ++j) {
+              double wg = 0, g = 0;  // (B W)_i . (B W)_j against B_i . B_j
+              for (int r = 0; r < 3; ++r) {
+                double bwi = 0, bwj = 0;
+                for (int m = 0; m < 3; ++m) bwi += B[r][m] * o.r[m][i], bwj += B[r][m] * o.r[m][j];
+                wg += bwi * bwj;
+                g += B[r][i] * B[r][j];
+              }
+              fits = std::abs(wg - g) < 1e-9;
+            }
+        if (fits) {
+          cell = c;
+          break;
+        }
+      }
+      if (!fits) throw std::runtime_error(where + ": no display cell fits its operations");
+      std::vector<std::array<std::array<int, 3>, 3>> rot(ops.size());
+      std::vector<std::array<double, 3>> tr(ops.size());
+      for (std::size_t i = 0; i < ops.size(); ++i)
+        for (int a = 0; a < 3; ++a) {
+          rot[i][a] = ops[i].r[a];
+          tr[i][a] = ops[i].t[a] / double(D);
+        }
+      double lattice[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) lattice[a][b] = B[a][b];
+      const SpglibSpacegroupType t = spg_get_spacegroup_type_from_symmetry(
+          reinterpret_cast<int(*)[3][3]>(rot.data()), reinterpret_cast<double(*)[3]>(tr.data()),
+          static_cast<int>(ops.size()), lattice, 1e-5);
+      if (t.number == 0) throw std::runtime_error(where + ": spglib identifies no space group");
+      std::array<bool, 3> fixed{};
+      for (int a = 0; a < 3; ++a) fixed[a] = !k.periodic[a];
+      const TypeRow row =
+          derive_type(t.number, t.hall_number, geo_of(t.pointgroup_international), ops, B, k.planar, fixed);
+      std::string sym = symbols.at({k.name, n});
+      if (k.key == 'R' && n == 7) sym += "1";  // the source's "p2/c1": ITE's p 2/c 1 1
+      const std::string hm = ite_symbol(sym);
+      std::fprintf(f, "    {'%c', %d, \"%s\", {%g, %g, %g, %g, %g, %g}, ", k.key, n, hm.c_str(), cell[0],
+                   cell[1], cell[2], cell[3], cell[4], cell[5]);
+      write_type(f, row);
+      std::fprintf(f, "},  // %s\n", where.c_str());
+    }
+  std::fclose(f);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--subperiodic") {
+    try {
+      derive_subperiodic(argv[2], argv[3]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sgv_derive_tables: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
   if (argc != 4) {
     std::fprintf(stderr, "usage: %s settings_table.inc generator_table.inc plane_group_table.inc\n", argv[0]);
     return 2;

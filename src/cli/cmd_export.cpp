@@ -159,6 +159,9 @@ void run_export(const Opts& o, Streams io) {
     for (const auto& a : s.atoms) structure->atoms.push_back({a.element, a.label, a.fract, a.occupancy});
     cif_structure = std::make_unique<Structure>(std::move(s));
   } else {
+    if (is_subperiodic(spec->kind))
+      throw UserError("export of " + std::string(to_string(spec->kind)) +
+                      "s is not implemented yet (sgv info describes them)");
     g = make_group(*spec);
     so.kind = spec->kind;
     if (so.kind == GroupKind::Plane && o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "sgv/structure/structure_json.hpp"
+#include "sgv/symmetry/subperiodic_json.hpp"
 #include "sgv/symmetry/symmetry_json.hpp"
 
 namespace sgv::cli {
@@ -29,6 +30,12 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
     case GroupKind::Plane: {
       PlaneGroup pg = make_plane_group(spec.number);
       return json ? plane_group_json(pg).dump(2) + "\n" : plane_group_text(pg);
+    }
+    case GroupKind::Layer:
+    case GroupKind::Rod:
+    case GroupKind::Frieze: {
+      const SubperiodicGroup g = make_subperiodic_group(subperiodic_kind(spec.kind), spec.number);
+      return json ? subperiodic_group_json(g).dump(2) + "\n" : subperiodic_group_text(g);
     }
     case GroupKind::Space:
       break;

@@ -1,6 +1,7 @@
 // `sgv list [--json]`: the 530 settings with number, Hall number, Hermann-Mauguin, Hall and geometric
 // symbols.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 
 #include "commands.hpp"
 #include "sgv/symmetry/space_group.hpp"
+#include "sgv/symmetry/subperiodic_json.hpp"
 
 namespace sgv::cli {
 
@@ -47,8 +49,21 @@ void add_list_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand("list", "list all 530 space-group settings (ITA / spglib Hall numbers)");
   auto json = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print a JSON array of {number, hall_number, hm, hall, geometric_symbol}");
-  sub->callback([json, io, execute] {
-    if (execute) *io.out << list_text(*json);
+  auto kinds = std::make_shared<std::array<bool, 3>>();  // --layer, --rod, --frieze
+  auto* layer = sub->add_flag("--layer", (*kinds)[0], "list the 80 layer groups (ITE) instead");
+  auto* rod = sub->add_flag("--rod", (*kinds)[1], "list the 75 rod groups (ITE) instead")->excludes(layer);
+  sub->add_flag("--frieze", (*kinds)[2], "list the 7 frieze groups (ITE) instead")
+      ->excludes(layer)
+      ->excludes(rod);
+  sub->callback([json, kinds, io, execute] {
+    if (!execute) return;
+    const SubperiodicKind k[3] = {SubperiodicKind::Layer, SubperiodicKind::Rod, SubperiodicKind::Frieze};
+    for (int i = 0; i < 3; ++i)
+      if ((*kinds)[i]) {
+        *io.out << (*json ? subperiodic_list_json(k[i]).dump(2) + "\n" : subperiodic_list_text(k[i]));
+        return;
+      }
+    *io.out << list_text(*json);
   });
 }
 

@@ -35,10 +35,18 @@ struct GroupArgs {
   int hall = 0;
   CLI::Option *group_option = nullptr, *hall_option = nullptr, *point_option = nullptr,
               *plane_option = nullptr;
+  // --layer-group, --rod-group, --frieze-group (ITE)
+  std::string subperiodic[3];
+  CLI::Option* subperiodic_option[3] = {nullptr, nullptr, nullptr};
 };
 void add_group_options(CLI::App& sub, GroupArgs& args);
 // The group the options name, or none when the command reads `--cif` instead (`cif_given`). Throws UserError
 // unless exactly one of them is given, std::invalid_argument for a group that does not parse.
 std::optional<GroupSpec> group_spec_of(const GroupArgs& args, bool cif_given);
+// The subperiodic options (group_args_subperiodic.cpp): registered by add_group_options; how many are given;
+// the spec of the one given.
+void add_subperiodic_options(CLI::App& sub, GroupArgs& args);
+int subperiodic_given(const GroupArgs& args);
+GroupSpec subperiodic_spec(const GroupArgs& args);
 
 }  // namespace sgv::cli

@@ -161,6 +161,10 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
     if (op.rot == I) centring.push_back(op);
   const auto corners = box_corners(box);
   std::map<Key, Accumulator> found;
+  // the lattice translations worth trying along direction i: none but 0 off the lattice
+  auto lattice_range = [&](const std::vector<RVec3>& ts, int i) {
+    return box.periodic[i] ? int_range(ts, i) : std::pair<std::int64_t, std::int64_t>{0, 0};
+  };
 
   for (const Op& op : unique) {
     if (op.rot == I) continue;
@@ -199,7 +203,7 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
         for (int i = 0; i < 3; ++i) y[i] -= w[i];
         ts.push_back(y);
       }
-      auto r0 = int_range(ts, 0), r1 = int_range(ts, 1), r2 = int_range(ts, 2);
+      auto r0 = lattice_range(ts, 0), r1 = lattice_range(ts, 1), r2 = lattice_range(ts, 2);
       for (auto t0 = r0.first; t0 <= r0.second; ++t0)
         for (auto t1 = r1.first; t1 <= r1.second; ++t1)
           for (auto t2 = r2.first; t2 <= r2.second; ++t2) {
@@ -237,7 +241,8 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
       // m . row_i / 2 in [dmin - d0, dmax - d0]
       Rational m0 = (dmin - d0) * Rational(2 * row[ui]), m1 = (dmax - d0) * Rational(2 * row[ui]);
       if (m1 < m0) std::swap(m0, m1);
-      for (auto m = -((-m0).floor()); m <= m1.floor(); ++m) {
+      const auto m_lo = box.periodic[ui] ? -((-m0).floor()) : 0, m_hi = box.periodic[ui] ? m1.floor() : 0;
+      for (auto m = m_lo; m <= m_hi; ++m) {
         Rational d = d0 + Rational(m * row[ui], 2);
         auto poly = clip_plane(row, d, box);
         if (poly.empty()) continue;
@@ -283,7 +288,7 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
         ts.push_back(y);
       }
       int ia = (k + 1) % 3, ib = (k + 2) % 3;
-      auto ra = int_range(ts, ia), rb = int_range(ts, ib);
+      auto ra = lattice_range(ts, ia), rb = lattice_range(ts, ib);
       const Rational lambda = lattice_period(u, centring);
       int um = u[0] != 0 ? 0 : (u[1] != 0 ? 1 : 2);
       for (auto ta = ra.first; ta <= ra.second; ++ta)

@@ -11,10 +11,25 @@ std::string_view to_string(GroupKind kind) {
       return "plane group";
     case GroupKind::Point:
       return "point group";
+    case GroupKind::Layer:
+    case GroupKind::Rod:
+    case GroupKind::Frieze:
+      return to_string(subperiodic_kind(kind));
     case GroupKind::Space:
       break;
   }
   return "space group";
+}
+
+bool is_subperiodic(GroupKind kind) {
+  return kind == GroupKind::Layer || kind == GroupKind::Rod || kind == GroupKind::Frieze;
+}
+
+SubperiodicKind subperiodic_kind(GroupKind kind) {
+  if (kind == GroupKind::Layer) return SubperiodicKind::Layer;
+  if (kind == GroupKind::Rod) return SubperiodicKind::Rod;
+  if (kind == GroupKind::Frieze) return SubperiodicKind::Frieze;
+  throw std::invalid_argument(std::string(to_string(kind)) + " is not a subperiodic group");
 }
 
 GroupSpec space_group_spec(int hall_number) {
@@ -34,6 +49,13 @@ GroupSpec parse_group_spec(std::string_view text, GroupKind kind) {
       PointGroup pg = make_point_group(text);
       return {kind, pg.number, pg.hm};
     }
+    case GroupKind::Layer:
+    case GroupKind::Rod:
+    case GroupKind::Frieze: {
+      const SubperiodicKind k = subperiodic_kind(kind);
+      const int n = find_subperiodic_group(k, text);
+      return {kind, n, make_subperiodic_group(k, n).hm};
+    }
     case GroupKind::Space:
       break;
   }
@@ -46,6 +68,11 @@ SpaceGroup make_group(const GroupSpec& spec) {
       return plane_group_as_space_group(make_plane_group(spec.number));
     case GroupKind::Point:
       return point_group_as_space_group(make_point_group(spec.symbol));
+    case GroupKind::Layer:
+    case GroupKind::Rod:
+    case GroupKind::Frieze:
+      return subperiodic_group_as_space_group(
+          make_subperiodic_group(subperiodic_kind(spec.kind), spec.number));
     case GroupKind::Space:
       break;
   }

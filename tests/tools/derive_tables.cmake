@@ -13,6 +13,12 @@ foreach(_t settings_table generator_table plane_group_table)
   set_tests_properties(derive_tables_${_t}_committed PROPERTIES FIXTURES_REQUIRED derive_tables LABELS tools)
 endforeach()
 
+# The subperiodic groups' table, src/symmetry/subperiodic_table.inc, is what the same tool derives from the
+# independent table of their operations in tests/data/subperiodic/ (and spglib's identification).
+add_test(NAME derive_tables_subperiodic_table_committed
+         COMMAND sh -c "'$<TARGET_FILE:sgv_derive_tables>' --subperiodic '${PROJECT_SOURCE_DIR}/tests/data/subperiodic' '${_derive_dir}/subperiodic_table.inc' && '${CMAKE_COMMAND}' -E compare_files '${_derive_dir}/subperiodic_table.inc' '${PROJECT_SOURCE_DIR}/src/symmetry/subperiodic_table.inc'")
+set_tests_properties(derive_tables_subperiodic_table_committed PROPERTIES LABELS tools)
+
 # ITA's Wyckoff letters and representatives, src/symmetry/wyckoff_table.inc, are what tools/derive_wyckoff_table.py
 # derives from spglib's Wyckoff.csv (tests/data/wyckoff/).
 find_program(SGV_PYTHON3 python3)

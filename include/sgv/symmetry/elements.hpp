@@ -2,6 +2,7 @@
 // their geometric item, including the elements that appear only after adding lattice translations (W, w + t)
 // (the seed's "new planes of reflection", inversion centres at half-cell positions, diamond's d planes).
 #pragma once
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ using ga::ElementKind;
 struct Box {
   IVec3 lo{0, 0, 0};
   IVec3 hi{1, 1, 1};
+  // The lattice directions: a subperiodic group (layer, rod, frieze) has no lattice translations along the
+  // others, so no element is repeated along them.
+  std::array<bool, 3> periodic{true, true, true};
 };
 
 // One element: a plane with its mirror and/or glides; a line with its rotations (4+, 2, 4- on one 4-fold
