@@ -1,0 +1,105 @@
+// `sgv info --layer-group/--rod-group/--frieze-group` and `sgv list --layer/--rod/--frieze`, run as a user
+// would (in process, cli_support.hpp); the expected operations are ITE's as Bilbao lists them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "cli_support.hpp"
+
+namespace {
+
+using sgv::cli_test::run_sgv;
+using sgv::cli_test::SgvRun;
+
+nlohmann::json json_of(const std::string& args) {
+  SgvRun r = run_sgv(args);
+  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+std::set<std::string> xyz_of(const nlohmann::json& j) {
+  std::set<std::string> s;
+  for (const auto& o : j["operations"]) s.insert(o["xyz"].get<std::string>());
+  return s;
+}
+
+TEST(CliSubperiodic, LayerGroupP4mmmByNumberAndSymbol) {
+  const auto j = json_of("info --layer-group 'p 4/m m m' --json");
+  for (const char* f : {"number", "hm", "kind", "geometric_symbol", "generators", "operations", "elements"})
+    EXPECT_TRUE(j.contains(f)) << f;
+  EXPECT_EQ(j["number"], 61);
+  EXPECT_EQ(j["hm"], "p 4/m m m");
+  EXPECT_EQ(j["kind"], "layer group");
+  EXPECT_EQ(j["space_group_number"], 123);
+  EXPECT_EQ(j["operations"].size(), 16u);
+  for (const auto& o : j["operations"])
+    for (const char* f : {"xyz", "seitz", "ita", "type"}) ASSERT_TRUE(o.contains(f)) << f;
+  EXPECT_EQ(json_of("info --layer-group 61 --json")["hm"], "p 4/m m m");
+  // the elements of one cell lie in the layer or cross it: no inversion centre off z = 0
+  for (const auto& e : j["elements"])
+    if (e["kind"] == "inversion") {
+      EXPECT_EQ(e["location"]["point"][2], 0) << e["label"];
+    }
+}
+
+TEST(CliSubperiodic, RodGroupP63mcHasItsScrewAndNoTranslationAcrossTheRod) {
+  const auto j = json_of("info --rod-group 'p 6_3 m c' --json");
+  EXPECT_EQ(j["number"], 70);
+  EXPECT_EQ(j["kind"], "rod group");
+  // Bilbao's general position of rod group 70 (tests/data/subperiodic/crystalline/rod/70.csv)
+  const std::set<std::string> ite = {"x,y,z",        "-y,x-y,z",    "-x+y,-x,z",    "-x,-y,z+1/2",
+                                     "y,-x+y,z+1/2", "x-y,x,z+1/2", "-y,-x,z",      "-x+y,y,z",
+                                     "x,x-y,z",      "y,x,z+1/2",   "x-y,-y,z+1/2", "-x,-x+y,z+1/2"};
+  EXPECT_EQ(xyz_of(j), ite);
+  bool screw = false;
+  for (const auto& e : j["elements"]) screw = screw || e["symbol"] == "6_3";
+  EXPECT_TRUE(screw);
+}
+
+TEST(CliSubperiodic, FriezeGroupP1m1) {
+  const auto j = json_of("info --frieze-group 'p 1 m 1' --json");
+  EXPECT_EQ(j["number"], 3);
+  EXPECT_EQ(j["kind"], "frieze group");
+  EXPECT_EQ(xyz_of(j), (std::set<std::string>{"x,y,z", "-x,y,z"}));
+  SgvRun text = run_sgv("info --frieze-group 7");
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("frieze group 7 p 2 m g"), std::string::npos) << text.out;
+}
+
+TEST(CliSubperiodic, ListsEachKind) {
+  EXPECT_EQ(json_of("list --layer --json").size(), 80u);
+  EXPECT_EQ(json_of("list --rod --json").size(), 75u);
+  const auto f = json_of("list --frieze --json");
+  ASSERT_EQ(f.size(), 7u);
+  EXPECT_EQ(f[6]["hm"], "p 2 m g");
+  SgvRun text = run_sgv("list --rod");
+  EXPECT_EQ(text.status, 0);
+  EXPECT_NE(text.out.find("p 4_1 2 2"), std::string::npos) << text.out;
+  EXPECT_NE(run_sgv("list --layer --rod").status, 0);
+}
+
+TEST(CliSubperiodic, BadInputIsOneLineAndNonZero) {
+  for (const char* args : {"info --layer-group 81", "info --rod-group p4/n", "info --frieze-group p3",
+                           "info --layer-group 61 --rod-group 1", "info 227 --layer-group 1"}) {
+    SgvRun r = run_sgv(args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_TRUE(r.out.empty()) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+}
+
+// Not drawn yet: a one-line refusal and no file.
+TEST(CliSubperiodic, ExportIsRefusedWithoutWritingAFile) {
+  const auto out = std::filesystem::temp_directory_path() / "sgv_subperiodic_refused.glb";
+  std::filesystem::remove(out);
+  SgvRun r = run_sgv("export --layer-group 80 -o " + out.string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("layer group"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
