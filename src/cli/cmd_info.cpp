@@ -34,6 +34,9 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
     case GroupKind::Layer:
     case GroupKind::Rod:
     case GroupKind::Frieze: {
+      if (wyckoff)
+        throw UserError("Wyckoff positions of " + std::string(to_string(spec.kind)) +
+                        "s are not derived yet");
       const SubperiodicGroup g = make_subperiodic_group(subperiodic_kind(spec.kind), spec.number);
       return json ? subperiodic_group_json(g).dump(2) + "\n" : subperiodic_group_text(g);
     }

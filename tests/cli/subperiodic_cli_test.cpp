@@ -84,7 +84,8 @@ TEST(CliSubperiodic, ListsEachKind) {
 
 TEST(CliSubperiodic, BadInputIsOneLineAndNonZero) {
   for (const char* args : {"info --layer-group 81", "info --rod-group p4/n", "info --frieze-group p3",
-                           "info --layer-group 61 --rod-group 1", "info 227 --layer-group 1"}) {
+                           "info --layer-group 61 --rod-group 1", "info 227 --layer-group 1",
+                           "info --layer-group 80 --wyckoff"}) {
     SgvRun r = run_sgv(args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_TRUE(r.out.empty()) << args;
