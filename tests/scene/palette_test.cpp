@@ -91,7 +91,8 @@ TEST(Palette, SceneDrawsEveryElementInItsJmolColour) {
   scene::StructureInput in;
   for (int z = 1; z <= 118; ++z) {
     std::string symbol = element(z).symbol;
-    in.atoms.push_back({symbol, symbol + "1", {(z % 5) / 5.0, ((z / 5) % 5) / 5.0, (z / 25) / 5.0}});
+    in.atoms.push_back(
+        {symbol, symbol + "1", {(z % 5) / 5.0, ((z / 5) % 5) / 5.0, (z / 25) / 5.0}, 1.0, {}, 0, {}});
     in.copies.push_back({z - 1, {0, 0, 0}});
   }
   scene::SceneOptions o;
