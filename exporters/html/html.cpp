@@ -94,6 +94,44 @@ struct Header {
   std::string html;   // the page's heading block
 };
 
+// "F d -3 m" -> "Fd-3m": the short symbol as the International Tables print it.
+std::string compact(std::string_view hm) {
+  std::string out;
+  for (char c : hm)
+    if (c != ' ') out += c;
+  return out;
+}
+
+// The setting choice in words (ITA 2016 1.5.4): "origin choice 2", "hexagonal axes", "unique axis b, cell
+// choice 1"; empty for the only setting.
+std::string choice_text(const std::string& choice) {
+  if (choice.empty()) return {};
+  if (choice == "1" || choice == "2") return "origin choice " + choice;
+  if (choice == "H") return "hexagonal axes";
+  if (choice == "R") return "rhombohedral axes";
+  if (choice.size() <= 3 && (choice[0] == 'a' || choice[0] == 'b' || choice[0] == 'c') &&
+      choice.find_first_not_of("abc123", 1) == std::string::npos &&
+      choice.find_first_of("abc", 1) == std::string::npos)
+    return "unique axis " + choice.substr(0, 1) +
+           (choice.size() > 1 ? ", cell choice " + choice.substr(1) : "");
+  return "setting " + choice;
+}
+
+// "O2 Si" -> "O<sub>2</sub>Si" (escaped).
+std::string formula_html(const std::string& formula) {
+  std::string out;
+  bool in_sub = false;
+  for (char c : formula) {
+    bool digit = (c >= '0' && c <= '9') || (c == '.' && in_sub);
+    if (c == ' ') continue;
+    if (digit && !in_sub) out += "<sub>", in_sub = true;
+    if (!digit && in_sub) out += "</sub>", in_sub = false;
+    out += escape(std::string_view(&c, 1));
+  }
+  if (in_sub) out += "</sub>";
+  return out;
+}
+
 Header header(const nlohmann::json& json, const HtmlOptions& options) {
   nlohmann::json scene0 = nlohmann::json::object();
   if (json.contains("scenes") && json["scenes"].is_array() && !json["scenes"].empty())
@@ -102,23 +140,43 @@ Header header(const nlohmann::json& json, const HtmlOptions& options) {
   if (scene0.contains("extras") && scene0["extras"].is_object() && scene0["extras"].contains("sgv"))
     meta = scene0["extras"]["sgv"];
   const std::string number = text_of(meta, "number");
-  const std::string hm = text_of(meta, "hm");
+  const std::string hm = compact(text_of(meta, "hm"));
   const std::string geometric = text_of(meta, "geometric_symbol");
+  const std::string choice = choice_text(text_of(meta, "choice"));
+  nlohmann::json structure = nlohmann::json::object();
+  if (meta.contains("structure") && meta["structure"].is_object()) structure = meta["structure"];
+  const std::string formula = text_of(structure, "formula");
+  const std::string z = text_of(structure, "z");
+  const std::string source = text_of(structure, "source");
   std::string title = options.title;
   bool title_is_hm = false;
+  if (title.empty()) title = text_of(structure, "name");
   if (title.empty() && !hm.empty()) title = hm, title_is_hm = true;
   if (title.empty()) title = text_of(scene0, "name");
   if (title.empty()) title = "sgv scene";
 
+  // <title>: "Si O2 (O2Si, Z = 3) - P3_121 (No. 152) - COD 1526860", or "Fd-3m (No. 227), origin choice 2".
   Header h;
   h.title = title;
+  if (!formula.empty())
+    h.title += " (" + compact(formula) + (z.empty() || z == "0" ? "" : ", Z = " + z) + ")";
+  if (!title_is_hm && !hm.empty() && !structure.empty()) h.title += " - " + hm;
   if (!number.empty()) h.title += " (No. " + number + ")";
+  if (!choice.empty()) h.title += ", " + choice;
+  if (!source.empty()) h.title += " - " + source;
   if (!options.subtitle.empty()) h.title += " - " + options.subtitle;
+
   if (!number.empty()) h.html += "<span class=\"sgv-number\">No. " + escape(number) + "</span>";
   h.html += std::string("<h1") + (title_is_hm ? " class=\"sgv-sym\"" : "") + ">" + escape(title) + "</h1>";
+  if (!formula.empty()) {
+    h.html += "<span class=\"sgv-formula\">" + formula_html(formula) + "</span>";
+    if (!z.empty() && z != "0") h.html += "<span class=\"sgv-z\"><i>Z</i> = " + escape(z) + "</span>";
+  }
   if (!title_is_hm && !hm.empty()) h.html += "<span class=\"sgv-hm sgv-sym\">" + escape(hm) + "</span>";
+  if (!choice.empty()) h.html += "<span class=\"sgv-choice\">" + escape(choice) + "</span>";
   if (!geometric.empty())
     h.html += "<span class=\"sgv-geo\">geometric symbol <b>" + escape(geometric) + "</b></span>";
+  if (!source.empty()) h.html += "<span class=\"sgv-source\">" + escape(source) + "</span>";
   if (!options.subtitle.empty())
     h.html += "<span class=\"sgv-subtitle\">" + escape(options.subtitle) + "</span>";
   return h;

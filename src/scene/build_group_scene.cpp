@@ -531,6 +531,12 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
                                const BondOptions* bonds) {
   StructureInput in;
   in.name = s.name;
+  in.about.name = display_name(s);
+  in.about.formula = formula_of(s, &in.about.z);
+  in.about.source = s.about.database;
+  if (!s.about.doi.empty()) in.about.source += (in.about.source.empty() ? "doi:" : ", doi:") + s.about.doi;
+  in.about.block = s.block;
+  for (const auto& a : s.sites) in.about.sites.push_back({a.element, a.label, a.fract, a.occupancy});
   in.atoms.reserve(s.atoms.size());
   for (const auto& a : s.atoms) in.atoms.push_back({a.element, a.label, a.fract, a.occupancy});
   const IVec3 n{cells[0], cells[1], cells[2]};
@@ -644,13 +650,35 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
     if (key.rfind("atom ", 0) == 0) {
       std::string element = key.substr(5, key.find(' ', 5) - 5);
       const Material& m = scene.materials[idx];
-      legend.push_back({{"material", key},
-                        {"color", palette::element_style(element).srgb},
-                        {"alpha", m.base_color.a},
-                        {"meaning", "atoms of " + key.substr(5)}});
+      nlohmann::json entry = {{"material", key},
+                              {"color", palette::element_style(element).srgb},
+                              {"alpha", m.base_color.a},
+                              {"meaning", "atoms of " + key.substr(5)},
+                              {"element", element}};
+      if (structure) {  // atoms of this material in one cell
+        int count = 0;
+        for (const auto& a : structure->atoms)
+          count += "atom " + a.element + detail::occupancy_text(a.occupancy) == key;
+        entry["count"] = count;
+      }
+      legend.push_back(entry);
     }
   sgv["legend"] = legend;
   sgv["crystal_system"] = to_string(group.crystal_system);
+  sgv["choice"] = group.setting.choice;
+  if (structure) {
+    const StructureAbout& ab = structure->about;
+    nlohmann::json sites = nlohmann::json::array();
+    for (const auto& a : ab.sites)
+      sites.push_back(
+          {{"label", a.label}, {"element", a.element}, {"fract", a.fract}, {"occupancy", a.occupancy}});
+    sgv["structure"] = {{"name", ab.name.empty() ? structure->name : ab.name},
+                        {"formula", ab.formula},
+                        {"z", ab.z},
+                        {"source", ab.source},
+                        {"block", ab.block},
+                        {"sites", sites}};
+  }
   // The operations again, in animation order: Blender's importer keeps scene extras but drops animation
   // extras, and the add-on (tools/blender/sgv_blender.py) lists the operations from here.
   nlohmann::json operations = nlohmann::json::array();

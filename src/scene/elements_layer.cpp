@@ -30,6 +30,14 @@ std::string fmt(double x) {
   return buf;
 }
 
+// The element node's extras: its ITA symbol, location and operations (the page plays those when the element
+// is clicked), as xyz triplets with the translations the element carries (not wrapped).
+nlohmann::json element_extras(const SymmetryElement& e) {
+  nlohmann::json ops = nlohmann::json::array();
+  for (const auto& o : e.operations) ops.push_back(o.op.triplet());
+  return {{"symbol", e.symbol}, {"location", e.location.text}, {"operations", ops}};
+}
+
 Transform placed(const V3& p, const V3& up, double scale = 1.0) {
   Transform tr;
   tr.translation = p;
@@ -69,7 +77,7 @@ void add_plane(Context& ctx, const SymmetryElement& e) {
   std::string mat = e.kind == ElementKind::Mirror ? "mirror m" : "glide " + e.symbol;
   int mesh = ctx.mesh("plane " + e.label, [&] { return polygon_mesh("", ctx.material(mat), pts); });
   int node = ctx.add_node(e.label, ctx.layer(layer), {}, mesh);
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(e);
   // Glide vectors (seed Fig. 2 right: red vectors for the glide motion), one per glide on the plane.
   int k = 0;
   for (const auto& op : e.operations) {
@@ -110,7 +118,7 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
   if (roto && n != 3 && n != 4 && n != 6) return;
   if (!roto && n != 2 && n != 3 && n != 4 && n != 6) return;
   int node = ctx.add_node(e.label, ctx.layer(layer));
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(e);
   // The rod.
   int rod = ctx.mesh("rod " + mat, [&] { return cylinder_mesh("", ctx.material(mat), 10); });
   Transform tr = placed(p0, d);
@@ -189,7 +197,7 @@ void add_inversion(Context& ctx, const SymmetryElement& e) {
   double r = ctx.rod_radius * 3;
   tr.scale = {r, r, r};
   int node = ctx.add_node(e.label, ctx.layer(Layer::Inversions), tr, ball);
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(e);
 }
 
 // Does the element pass through the scene point c (point groups: only the elements through the invariant

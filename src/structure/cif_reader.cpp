@@ -244,6 +244,38 @@ std::vector<AtomSite> read_sites(cif::Block& b, const Source& src) {
   return sites;
 }
 
+// The tags a title names the structure with (StructureAbout).
+StructureAbout read_about(const cif::Block& b) {
+  auto value = [&](std::initializer_list<const char*> tags) {
+    for (const char* t : tags)
+      if (const std::string* v = b.find_value(t); v && !cif::is_null(*v)) return cif::as_string(*v);
+    return std::string();
+  };
+  StructureAbout a;
+  a.mineral_name = value({"_chemical_name_mineral", "_chemical_name.mineral"});
+  a.common_name = value({"_chemical_name_common", "_chemical_name.common"});
+  a.systematic_name = value({"_chemical_name_systematic", "_chemical_name.systematic"});
+  a.formula_sum = value({"_chemical_formula_sum", "_chemical_formula.sum"});
+  const std::string z = value({"_cell_formula_units_Z", "_cell.formula_units_Z"});
+  if (!z.empty() && std::all_of(z.begin(), z.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+      z.size() < 6)
+    a.z = std::stoi(z);
+  a.doi = value({"_journal_paper_doi", "_journal.paper_doi", "_citation_doi", "_citation.doi"});
+  // "_cod_database_code 1526860" -> "COD 1526860"; "_database_code_ICSD 56291" -> "ICSD 56291".
+  for (const cif::Item& item : b.items) {
+    if (item.type != cif::ItemType::Pair || cif::is_null(item.pair[1])) continue;
+    std::string tag = gemmi::to_lower(item.pair[0]), db;
+    if (tag == "_cod_database_code")
+      db = "COD";
+    else if (gemmi::starts_with(tag, "_database_code_"))
+      db = gemmi::to_upper(tag.substr(15));
+    else
+      continue;
+    a.database += (a.database.empty() ? "" : ", ") + db + " " + cif::as_string(item.pair[1]);
+  }
+  return a;
+}
+
 // The listed setting of a name as CIFs write it (find_hall_number: H-M with ":1"/":2"/":H"/":R", old
 // spellings such as "F d 3 m", Hall symbols); 0 when unknown.
 int hall_of_name(const std::string& name) {
@@ -378,6 +410,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
     if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v) && s.name.empty())
       s.name = cif::as_string(*v);
   if (s.name.empty()) s.name = s.formula.empty() ? s.block : s.formula;
+  s.about = read_about(*b);
 
   // Symmetry: the operation loop wins; names are checked against it.
   int ops_line = 0;

@@ -108,6 +108,32 @@ TEST(Html, HeaderFromTheSceneMetadata) {
   EXPECT_NE(page.find("geometric symbol <b>4\u03043\u0304</b>"), std::string::npos);
 }
 
+TEST(Html, HeaderNamesTheSettingChoice) {
+  auto j = group_json();
+  j["scenes"][0]["extras"]["sgv"]["hm"] = "F d -3 m";
+  j["scenes"][0]["extras"]["sgv"]["choice"] = "2";
+  const std::string page = to_html(make_glb(j));
+  EXPECT_NE(page.find("<title>Fd-3m (No. 227), origin choice 2</title>"), std::string::npos);
+  EXPECT_NE(page.find("<span class=\"sgv-choice\">origin choice 2</span>"), std::string::npos);
+  j["scenes"][0]["extras"]["sgv"]["choice"] = "H";
+  EXPECT_NE(to_html(make_glb(j)).find("<title>Fd-3m (No. 227), hexagonal axes</title>"), std::string::npos);
+}
+
+TEST(Html, HeaderNamesTheStructure) {
+  auto j = group_json();
+  j["scenes"][0]["extras"]["sgv"]["number"] = 152;
+  j["scenes"][0]["extras"]["sgv"]["hm"] = "P 3_1 2 1";
+  j["scenes"][0]["extras"]["sgv"]["structure"] = {
+      {"name", "Quartz"}, {"formula", "O2 Si"}, {"z", 3}, {"source", "COD 1526860"}};
+  const std::string page = to_html(make_glb(j));
+  EXPECT_NE(page.find("<title>Quartz (O2Si, Z = 3) - P3_121 (No. 152) - COD 1526860</title>"),
+            std::string::npos);
+  EXPECT_NE(page.find("<h1>Quartz</h1>"), std::string::npos);
+  EXPECT_NE(page.find("<span class=\"sgv-formula\">O<sub>2</sub>Si</span>"), std::string::npos);
+  EXPECT_NE(page.find("<i>Z</i> = 3"), std::string::npos);
+  EXPECT_NE(page.find("<span class=\"sgv-source\">COD 1526860</span>"), std::string::npos);
+}
+
 TEST(Html, OptionsOverrideTheTitle) {
   const std::string page = to_html(make_glb(group_json()), HtmlOptions{"Diamond", "C, a = 3.567 \u00c5"});
   EXPECT_NE(page.find("<title>Diamond (No. 227) - C, a = 3.567 \u00c5</title>"), std::string::npos);

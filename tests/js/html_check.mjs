@@ -10,27 +10,36 @@
 //     start and to the end through the page's test hook window.sgv); play advances the time; the scrubber seeks;
 //   - one toggle per top-level layer node, and hiding a layer changes the picture, showing it restores it;
 //   - the views along a, b, c and the ITA projection render.
+// With --reader, also what a reader does with the page (tests/js/reader_checks.mjs): title and formula (from
+// --cif FILE, read independently, and/or --expect-title TEXT), legend counts and toggles, tooltips on hover,
+// fragment links, copy link, PNG download, keyboard, dark theme, narrow layout.
 // Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
-// Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-draco] [--http] PAGE.html ...
+// Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-draco] [--http]
+//          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] PAGE.html ...
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
+import { checkReader, cifExpectations, ReaderCheckError } from './reader_checks.mjs';
 
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 
 const CHROMIUM = '/usr/bin/chromium';
 const args = process.argv.slice(2);
-const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectDraco: false, http: false, pages: [] };
+const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectDraco: false, http: false, reader: false, cif: null, title: null, pages: [] };
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === '--artifacts') opt.artifacts = args[++i];
   else if (a === '--expect-ops') opt.expectOps = Number(args[++i]);
   else if (a === '--expect-draco') opt.expectDraco = true;
   else if (a === '--http') opt.http = true;
+  else if (a === '--reader') opt.reader = true;
+  else if (a === '--reader-only') { opt.reader = true; opt.readerOnly = true; }
+  else if (a === '--cif') opt.cif = args[++i];
+  else if (a === '--expect-title') opt.title = args[++i];
   else if (a.startsWith('--')) { console.error(`html_check: unknown option ${a}`); process.exit(2); }
   else opt.pages.push(a);
 }
@@ -272,12 +281,19 @@ try {
     }
     for (const serverUrl of runs) {
       try {
-        const r = await checkPage(context, file, serverUrl);
-        console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
+        const r = opt.readerOnly ? null : await checkPage(context, file, serverUrl);
+        if (r) console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
           `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
+        if (opt.reader && !serverUrl) {
+          const dir = path.join(opt.artifacts, path.basename(file, '.html'));
+          const rr = await checkReader(context, pathToFileURL(path.resolve(file)).href, {
+            cif: opt.cif ? cifExpectations(opt.cif) : null, title: opt.title, dir, json: glbOfPage(fs.readFileSync(file, 'utf8')).json,
+          });
+          console.log(`ok   ${file} (reader): ${JSON.stringify(rr)}`);
+        }
       } catch (e) {
         status = 1;
-        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError ? e.message : e.stack}`);
+        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof ReaderCheckError ? e.message : e.stack}`);
       }
     }
     if (server) { server.close(); server = null; }

@@ -9,8 +9,12 @@
 //                             itself: the scene keys a highlight node's scale)
 //   top-level nodes           the layers (cell, atoms, mirrors, ...), one toggle each
 //
-// Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render), used by
-// tests/js/html_check.mjs to drive the page deterministically.
+// Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render, legend, hover,
+// link, png), used by tests/js/html_check.mjs to drive the page deterministically.
+//
+// Page modules (each its own file, given the page context `ctx` once the model is loaded): legend.js (legend
+// toggles), hover.js (tooltips, click an element to play it), link.js (state in the URL fragment), png.js
+// (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip lines.
 import {
   AmbientLight, AnimationMixer, Box3, Color, DirectionalLight, HemisphereLight, LoopOnce, LoopRepeat,
   Object3D, OrthographicCamera, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer,
@@ -18,6 +22,12 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { DRACOLoader } from 'three/examples/jsm/loaders/DRACOLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { setupHover } from './hover.js';
+import { setupKeys } from './keys.js';
+import { mountLegend } from './legend.js';
+import { setupLink } from './link.js';
+import { events, mountPanels } from './panels.js';
+import { setupPng } from './png.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -101,7 +111,10 @@ function legendEntries(sceneExtras, json) {
   if (Array.isArray(legend)) {
     for (const e of legend) {
       if (!e || typeof e !== 'object') continue;
-      entries.push({ label: e.meaning || e.label || e.name || e.material || '', color: e.color, alpha: e.alpha, symbol: e.symbol || '' });
+      entries.push({
+        label: e.meaning || e.label || e.name || e.material || '', color: e.color, alpha: e.alpha, symbol: e.symbol || '',
+        material: e.material, count: e.count, element: e.element,
+      });
     }
   } else if (legend && typeof legend === 'object') {
     for (const [k, v] of Object.entries(legend)) {
@@ -113,7 +126,7 @@ function legendEntries(sceneExtras, json) {
     for (const m of json.materials || []) {
       if (!m.name) continue;
       const f = (m.pbrMetallicRoughness && m.pbrMetallicRoughness.baseColorFactor) || [1, 1, 1, 1];
-      entries.push({ label: m.name, color: f, symbol: '' });
+      entries.push({ label: m.name, color: f, symbol: '', material: m.name });
     }
   }
   return entries;
@@ -124,12 +137,18 @@ function main() {
   const viewport = $('sgv-viewport');
   const canvas = $('sgv-canvas');
   const status = $('sgv-status');
-  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: false });
+  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true }); // alpha: transparent PNGs
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.outputColorSpace = SRGBColorSpace;
 
   const scene = new Scene();
-  scene.background = new Color(0xf6f7f9);
+  // The view's background follows the page's theme (style.css: --view-bg, dark with prefers-color-scheme).
+  const themeBackground = () => {
+    const c = getComputedStyle(document.documentElement).getPropertyValue('--view-bg').trim();
+    scene.background = new Color(c || '#f6f7f9');
+    needsRender = true;
+  };
+  const ev = events();
   // Plain lights (an environment map costs seconds of shader work in software WebGL): a sky/ground fill, a
   // soft ambient, a key light over the viewer's shoulder (it follows the camera) and a rim light.
   scene.add(new HemisphereLight(0xffffff, 0xb8bcc6, 1.6));
@@ -147,6 +166,8 @@ function main() {
   let camera = persp;
   let controls = null;
   let needsRender = true;
+  themeBackground();
+  if (window.matchMedia) window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', themeBackground);
   let halfHeight = 1; // of the orthographic frustum, set by fit()
   const center = new Vector3();
   let radius = 1;
@@ -168,7 +189,9 @@ function main() {
   new ResizeObserver(resize).observe(viewport);
 
   const mixer = new AnimationMixer(scene);
-  const state = { ready: false, ops: [], current: -1, action: null, playing: false, view: 'default', layers: {} };
+  const state = {
+    ready: false, ops: [], current: -1, action: null, playing: false, view: 'default', layers: {}, orbited: false,
+  };
   let basis = [new Vector3(1, 0, 0), new Vector3(0, 0, -1), new Vector3(0, 1, 0)];
 
   function setControls(up) {
@@ -179,7 +202,8 @@ function main() {
     controls.dampingFactor = 0.12;
     controls.target.copy(center);
     controls.update();
-    controls.addEventListener('change', () => { needsRender = true; });
+    controls.addEventListener('change', () => { needsRender = true; ev.emit('camera'); });
+    controls.addEventListener('start', () => { state.orbited = true; });
   }
 
   // Views: the default oblique view, along a, b, c (perspective) and the ITA projection along c
@@ -215,8 +239,10 @@ function main() {
     lightTarget.position.copy(center);
     setControls(up);
     state.view = name;
+    state.orbited = false;
     for (const el of document.querySelectorAll('[data-sgv-view]')) el.setAttribute('aria-pressed', String(el.dataset.sgvView === name));
     render();
+    ev.emit('view', name);
   }
 
   function render() { // now (the test hook relies on it), and again on the next frame
@@ -264,6 +290,7 @@ function main() {
     opTitle.append(ita, `  ·  ${op.xyz}`);
     updateTimeUi();
     render();
+    ev.emit('select', i);
   }
 
   function setTime(t) {
@@ -278,6 +305,7 @@ function main() {
     state.playing = false;
     updateTimeUi();
     render();
+    ev.emit('time', state.action.time);
   }
 
   function play() {
@@ -289,17 +317,19 @@ function main() {
     a.enabled = true;
     state.playing = true;
     updateTimeUi();
+    ev.emit('play');
   }
   function pause() {
     if (state.action) state.action.paused = true;
     state.playing = false;
     updateTimeUi();
+    ev.emit('pause');
   }
 
   playBtn.addEventListener('click', () => (state.playing ? pause() : play()));
   scrub.addEventListener('input', () => { if (state.action) setTime(Number(scrub.value)); });
   loopBox.addEventListener('change', () => { if (state.action) state.action.setLoop(loopBox.checked ? LoopRepeat : LoopOnce, Infinity); });
-  mixer.addEventListener('finished', () => { state.playing = false; updateTimeUi(); });
+  mixer.addEventListener('finished', () => { state.playing = false; updateTimeUi(); ev.emit('pause'); });
 
   // --- layers ---
   const layerNodes = {};
@@ -311,6 +341,7 @@ function main() {
     const box = document.querySelector(`[data-sgv-layer="${CSS.escape(name)}"] input`);
     if (box) box.checked = visible;
     render();
+    ev.emit('layer', name, visible);
   }
 
   for (const el of document.querySelectorAll('[data-sgv-view]')) el.addEventListener('click', () => view(el.dataset.sgvView));
@@ -354,21 +385,11 @@ function main() {
     }
     if (!tops.length) layerList.textContent = 'No layers.';
 
-    // Legend.
-    const legendEl = $('sgv-legend');
-    const entries = legendEntries(sceneExtras, json);
-    for (const e of entries) {
-      const li = document.createElement('li');
-      const sw = document.createElement('span');
-      sw.className = 'sgv-swatch';
-      sw.style.background = cssColor(e.color);
-      if (typeof e.alpha === 'number' && e.alpha < 1) sw.style.opacity = String(Math.max(e.alpha, 0.35) + 0.25);
-      const text = document.createElement('span');
-      text.textContent = e.symbol ? `${e.symbol}  ${e.label}` : e.label;
-      li.append(sw, text);
-      legendEl.append(li);
-    }
-    if (!entries.length) $('sgv-legend-box').hidden = true;
+    ctx.json = json;
+    ctx.sceneExtras = sceneExtras;
+    ctx.root = root;
+    ctx.basis = basis;
+    ctx.legendEntries = legendEntries(sceneExtras, json);
 
     // Operations: one animation each, in the file's order.
     const opList = $('sgv-ops');
@@ -415,6 +436,17 @@ function main() {
     box.getCenter(center);
     radius = Math.max(box.getSize(new Vector3()).length() / 2, 1e-3);
     view('default');
+
+    // The page modules.
+    modules.legend = mountLegend(ctx, $('sgv-legend'));
+    if (!ctx.legendEntries.length) $('sgv-legend-box').hidden = true;
+    modules.hover = setupHover(ctx);
+    modules.link = setupLink(ctx);
+    setupPng(ctx);
+    setupKeys(ctx);
+    mountPanels(ctx, document.querySelector('.sgv-side'));
+    if (location.hash) modules.link.restore(location.hash);
+
     status.hidden = true;
     state.ready = true;
     document.body.dataset.sgvReady = 'true';
@@ -435,6 +467,16 @@ function main() {
     if (dirty) { needsRender = false; renderer.render(scene, camera); }
   });
 
+  const modules = {};
+  // The page context the modules share (hover.js, link.js, png.js, keys.js, legend.js, panels.js).
+  const ctx = {
+    state, scene, renderer, canvas, viewport, typeset, typesetOp, cssColor,
+    get camera() { return camera; },
+    get controls() { return controls; },
+    on: ev.on, emit: ev.emit,
+    select: (key, opts) => select(key, opts), setTime, play, pause, setLayer, view, render,
+  };
+
   window.sgv = {
     get ready() { return state.ready; },
     get ops() { return state.ops.map((o) => ({ name: o.name, xyz: o.xyz, ita: o.ita, duration: o.clip.duration })); },
@@ -442,6 +484,10 @@ function main() {
     get current() { return state.current; },
     get currentView() { return state.view; },
     select: (key, opts) => select(key, opts), setTime, play, pause, setLayer, view, render,
+    get legend() { return modules.legend; },
+    get hover() { return modules.hover; },
+    get link() { return modules.link; },
+    ctx,
   };
 }
 

@@ -53,8 +53,18 @@ struct StructureAtom {
 // One drawn copy of a cell atom (index into StructureInput::atoms): the atom's fract plus a lattice offset,
 // named "label [i,j,k]" (16 bytes each: the compact form for millions of atoms).
 using AtomCopy = AtomOffset;
+// What the title and the page's tooltips say of a structure (scenes[0].extras.sgv.structure).
+struct StructureAbout {
+  std::string name;                  // display_name: mineral, common or systematic name, else the data block
+  std::string formula;               // formula_of: _chemical_formula_sum, else the cell's Hill formula
+  int z = 0;                         // formula units per cell (0: unknown)
+  std::string source;                // database codes and DOI, e.g. "COD 1526860, doi:10.1180/..."
+  std::string block;                 // the data block
+  std::vector<StructureAtom> sites;  // the asymmetric unit, as listed
+};
 struct StructureInput {
   std::string name;
+  StructureAbout about;
   std::vector<StructureAtom> atoms;       // the full contents of one cell (Structure::atoms)
   std::vector<AtomCopy> copies;           // the drawn atoms; empty: not laid out yet (estimate_scene_nodes
                                           // assumes every atom repeated at all (n1+1)(n2+1)(n3+1) offsets)

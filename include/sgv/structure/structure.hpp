@@ -50,6 +50,18 @@ struct SettingTransform {
 // 0.
 SettingTransform setting_transform(const IMat3& P_num, const IVec3& p_num, int den);
 
+// What a CIF says about the structure for a title (CIF core dictionary): its names, formula, Z and where it
+// comes from. Empty strings and z = 0 when the file does not say.
+struct StructureAbout {
+  std::string mineral_name;     // _chemical_name_mineral
+  std::string common_name;      // _chemical_name_common
+  std::string systematic_name;  // _chemical_name_systematic
+  std::string formula_sum;      // _chemical_formula_sum as written, e.g. "O2 Si"
+  int z = 0;                    // _cell_formula_units_Z
+  std::string database;         // database codes, e.g. "COD 1526860" (_cod_database_code, _database_code_*)
+  std::string doi;              // _journal_paper_doi or _citation_doi
+};
+
 struct Structure {
   std::string path;     // the file read
   std::string block;    // data block name (without "data_")
@@ -71,6 +83,7 @@ struct Structure {
   std::vector<AtomSite> sites;        // the asymmetric unit, as listed
   std::vector<Atom> atoms;            // the full contents of one cell, special positions once
   std::vector<std::string> warnings;  // one line each, e.g. a name that contradicts the operation loop
+  StructureAbout about;
 };
 
 // Reads a small-molecule CIF (gemmi), identifies the setting and expands the cell. `block`: the data block
@@ -94,5 +107,16 @@ ga::Vec3 cartesian(const Cell& cell, const ga::Vec3& fract);
 double occupancy_sum(const Structure& s);
 // Number of distinct atom positions in one cell.
 int position_count(const Structure& s);
+
+// The structure's name for a title: the mineral name, else the common, else the systematic name, else the
+// data block's name.
+std::string display_name(const Structure& s);
+// The cell's contents in Hill order (C, H, then the other elements alphabetically; without C, all
+// alphabetically), as CIFs write _chemical_formula_sum ("O2 Si"), per formula unit: divided by Z (`z` when
+// > 0, else the greatest common divisor of the element counts, which `z_found` then receives).
+std::string hill_formula(const Structure& s, int z = 0, int* z_found = nullptr);
+// _chemical_formula_sum and _cell_formula_units_Z when the file gives them, else the Hill formula computed
+// from the cell and its Z.
+std::string formula_of(const Structure& s, int* z);
 
 }  // namespace sgv
