@@ -1,6 +1,9 @@
 // Screenshots of sgv pages in headless Chromium (software WebGL), for the gallery's thumbnails and README's
-// pictures. Each job: PAGE.html OUT.png, optionally showing an operation part-way through its animation.
-// Usage: node samples/screenshot.mjs [--size WxH] [--canvas] [--op XYZ|INDEX] [--at FRACTION] [--view V] PAGE OUT ...
+// pictures. Each job: PAGE.html OUT.png, optionally showing an operation part-way through its animation, or
+// the page opened at a link fragment (--hash 'op=...&t=...&view=c', docs/embedding.md), in the dark theme
+// (--dark), with the pointer over a fractional point (--hover X,Y,Z: the tooltip).
+// Usage: node samples/screenshot.mjs [--size WxH] [--canvas] [--op XYZ|INDEX] [--at FRACTION] [--view V]
+//          [--hash FRAGMENT] [--dark] [--hover X,Y,Z] [--full] PAGE OUT ...
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -10,7 +13,7 @@ import { pathToFileURL } from 'node:url';
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 const args = process.argv.slice(2);
-const o = { width: 1200, height: 720, canvas: false, op: null, at: 0.5, view: null, jobs: [] };
+const o = { width: 1200, height: 720, canvas: false, op: null, at: 0.5, view: null, hash: '', dark: false, hover: null, full: false, jobs: [] };
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === '--size') [o.width, o.height] = args[++i].split('x').map(Number);
@@ -18,6 +21,10 @@ for (let i = 0; i < args.length; i++) {
   else if (a === '--op') o.op = args[++i];
   else if (a === '--at') o.at = Number(args[++i]);
   else if (a === '--view') o.view = args[++i];
+  else if (a === '--hash') o.hash = args[++i].replace(/^#/, '');
+  else if (a === '--dark') o.dark = true;
+  else if (a === '--full') o.full = true;
+  else if (a === '--hover') o.hover = args[++i].split(',').map(Number);
   else o.jobs.push(a);
 }
 if (!o.jobs.length || o.jobs.length % 2) {
@@ -36,11 +43,12 @@ try {
     const [file, out] = [o.jobs[j], o.jobs[j + 1]];
     const page = await context.newPage();
     try {
-      await page.goto(pathToFileURL(path.resolve(file)).href);
+      if (o.dark) await page.emulateMedia({ colorScheme: 'dark' });
+      await page.goto(pathToFileURL(path.resolve(file)).href + (o.hash ? `#${o.hash}` : ''));
       await page.waitForFunction(() => window.sgv && window.sgv.ready, null, { timeout: 180000 });
       if (o.view) await page.evaluate((v) => window.sgv.view(v), o.view);
       const ops = await page.evaluate(() => window.sgv.ops);
-      if (ops.length) {
+      if (ops.length && !o.hash) {
         // The chosen operation, or the first that is not the identity.
         let key = o.op === null ? ops.findIndex((x) => x.xyz.replace(/\s/g, '') !== 'x,y,z') : (/^\d+$/.test(o.op) ? Number(o.op) : o.op);
         if (key === -1) key = 0;
@@ -48,9 +56,14 @@ try {
         await page.evaluate((f) => window.sgv.setTime(window.sgv.ops[window.sgv.current].duration * f), o.at);
         await page.$eval(`[data-sgv-op][aria-pressed="true"]`, (el) => el.scrollIntoView({ block: 'nearest' }));
       }
+      if (o.hover) {
+        const [x, y] = await page.evaluate((f) => window.sgv.hover.screenOf(f), o.hover);
+        await page.mouse.move(x, y);
+        await page.waitForTimeout(300);
+      }
       fs.mkdirSync(path.dirname(path.resolve(out)), { recursive: true });
       if (o.canvas) await page.locator('#sgv-canvas').screenshot({ path: out });
-      else await page.screenshot({ path: out });
+      else await page.screenshot({ path: out, fullPage: o.full });
       console.log(`screenshot: ${out}`);
     } catch (e) {
       status = 1;

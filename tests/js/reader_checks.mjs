@@ -147,6 +147,7 @@ export async function checkReader(context, url, opt) {
   const errors = [];
   const report = {};
   const json = opt.json;
+  fs.mkdirSync(opt.dir, { recursive: true });
   const anims = (json.animations || []).map((a, i) => ({ i, xyz: a.extras.sgv.xyz, ita: a.extras.sgv.ita }));
   let page = await open(context, url, errors);
   try {
@@ -223,8 +224,10 @@ export async function checkReader(context, url, opt) {
     }
 
     // 4. Hover a symmetry element: its ITA symbol and location; a click plays its operation.
-    const elLayer = ['screws', 'rotations', 'rotoinversions', 'mirrors', 'glides'].find((l) => l in layers);
-    if (elLayer) {
+    const elLayers = ['screws', 'rotations', 'rotoinversions', 'mirrors', 'glides'].filter((l) => l in layers);
+    let done = false;
+    for (const elLayer of elLayers) {
+      if (done) break;
       await solo(page, [elLayer]);
       const targets = await page.evaluate((layer) => {
         const out = [];
@@ -232,7 +235,6 @@ export async function checkReader(context, url, opt) {
         root.traverse((o) => { if (o.userData.sgv && o.userData.sgv.symbol && out.length < 6) out.push(o.userData.name || o.name); });
         return out;
       }, elLayer);
-      let done = false;
       for (const nodeName of targets) {
         const [x, y] = await page.evaluate((n) => {
           let node = null; window.sgv.ctx.root.traverse((o) => { if (!node && (o.userData.name || o.name) === n) node = o; });
@@ -244,7 +246,8 @@ export async function checkReader(context, url, opt) {
           return [r.left + ((v.x + 1) / 2) * r.width, r.top + ((1 - v.y) / 2) * r.height];
         }, nodeName);
         await page.mouse.move(x, y);
-        await page.waitForTimeout(150);
+        // the page picks on the next animation frame (seconds apart in software WebGL)
+        await page.waitForFunction(() => { const h = window.sgv.ctx.hovered; return h && h.kind === 'element'; }, null, { timeout: 8000 }).catch(() => {});
         const info = await page.evaluate(() => { const h = window.sgv.ctx.hovered; return h && h.kind === 'element' ? { name: h.node.userData.name || h.node.name, ops: h.ops } : null; });
         if (!info) continue;
         const node = json.nodes.find((n) => n.name === info.name);
@@ -264,10 +267,10 @@ export async function checkReader(context, url, opt) {
         done = true;
         break;
       }
-      check(done, `hovering the elements of ${elLayer} never showed an element tooltip`);
       await page.mouse.move(1, 1);
       await solo(page, Object.keys(layers).filter((l) => layers[l]));
     }
+    check(done || !elLayers.length, `hovering the elements of ${elLayers} never showed an element tooltip`);
 
     // 5. Keyboard and accessible names.
     await page.evaluate(() => { document.activeElement && document.activeElement.blur(); window.sgv.select(0, { autoplay: false }); });

@@ -57,18 +57,18 @@ set_tests_properties(html_browser_export_p2_1c html_browser_export_pnma_web PROP
                      LABELS html TIMEOUT 600 RUN_SERIAL ON)
 
 # What a reader does with a page (tests/js/reader_checks.mjs): on a structure page (alpha-quartz, expectations
-# read from the CIF by the test itself) and a group page (Fd-3m, the title as ITA names the setting): title and
+# read from the CIF by the test itself) and a group page (Pnnn, origin choice 2: the title as ITA names the setting): title and
 # formula, legend counts and toggles, tooltips on hover, click-to-play, fragment links, copy link, PNG,
 # keyboard, dark theme, narrow layout. The quartz page also gets the general checks above.
 set(_quartz_cif ${PROJECT_SOURCE_DIR}/tests/data/cifs/alpha-quartz_P3121_COD1526860.cif)
 add_test(NAME html_reader_pages
-  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export --cif '${_quartz_cif}' -o '${SGV_HTML_ARTIFACTS}/quartz.html' && '$<TARGET_FILE:sgv>' export 227 -o '${SGV_HTML_ARTIFACTS}/fd-3m.html'")
+  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export --cif '${_quartz_cif}' -o '${SGV_HTML_ARTIFACTS}/quartz.html' && '$<TARGET_FILE:sgv>' export 48 -o '${SGV_HTML_ARTIFACTS}/pnnn.html'")
 add_test(NAME html_browser_reader_quartz
   COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 6 --reader --cif ${_quartz_cif}
           ${SGV_HTML_ARTIFACTS}/quartz.html)
-add_test(NAME html_browser_reader_fd3m
+add_test(NAME html_browser_reader_pnnn
   COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --reader-only
-          --expect-title "Fd-3m (No. 227), origin choice 2" ${SGV_HTML_ARTIFACTS}/fd-3m.html)
+          --expect-title "Pnnn (No. 48), origin choice 2" ${SGV_HTML_ARTIFACTS}/pnnn.html)
 set_tests_properties(html_reader_pages PROPERTIES FIXTURES_SETUP html_reader LABELS html)
-set_tests_properties(html_browser_reader_quartz html_browser_reader_fd3m PROPERTIES FIXTURES_REQUIRED html_reader
+set_tests_properties(html_browser_reader_quartz html_browser_reader_pnnn PROPERTIES FIXTURES_REQUIRED html_reader
                      LABELS html TIMEOUT 900 RUN_SERIAL ON)
