@@ -1,5 +1,7 @@
 // Keyboard: space plays or pauses, left/right arrows step to the previous/next operation (and play it), the
 // digits 1-9 toggle the layers in the order of the layer list. Ignored while typing in a field.
+import { revealOp } from './link.js';
+
 export function setupKeys(ctx) {
   document.addEventListener('keydown', (ev) => {
     if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
@@ -16,8 +18,7 @@ export function setupKeys(ctx) {
       const step = ev.key === 'ArrowRight' ? 1 : -1;
       const i = s.current < 0 ? (step > 0 ? 0 : s.ops.length - 1) : (s.current + step + s.ops.length) % s.ops.length;
       ctx.select(i);
-      const btn = document.querySelector(`[data-sgv-op][data-index="${i}"]`);
-      if (btn) btn.scrollIntoView({ block: 'nearest' });
+      revealOp(i);
     } else if (/^[1-9]$/.test(ev.key)) {
       const names = [...document.querySelectorAll('[data-sgv-layer]')].map((e) => e.dataset.sgvLayer);
       const name = names[Number(ev.key) - 1];

@@ -10,6 +10,17 @@ const VIEW_IN = { '3d': 'default', default: 'default', a: 'a', b: 'b', c: 'c', i
 // encodeURIComponent, keeping the characters of a triplet readable (",", "/", "+": no '+'-as-space here).
 const enc = (s) => encodeURIComponent(s).replace(/%2C/g, ',').replace(/%2F/g, '/').replace(/%2B/g, '+');
 
+// Scrolls the operation list (not the page) to show operation i's button.
+export function revealOp(i) {
+  const btn = document.querySelector(`[data-sgv-op][data-index="${i}"]`);
+  const list = btn && btn.parentElement;
+  if (!list || list.scrollHeight <= list.clientHeight) return;
+  const top = btn.offsetTop - list.offsetTop;
+  if (top < list.scrollTop || top + btn.offsetHeight > list.scrollTop + list.clientHeight) {
+    list.scrollTop = top - (list.clientHeight - btn.offsetHeight) / 2;
+  }
+}
+
 export function parseFragment(hash) {
   const out = {};
   for (const part of hash.replace(/^#/, '').split('&')) {
@@ -88,8 +99,7 @@ export function setupLink(ctx) {
         const t = f.t !== undefined ? Math.min(1, Math.max(0, Number(f.t) || 0)) : null;
         ctx.select(i, { autoplay: t === null });
         if (t !== null) ctx.setTime(t * ctx.state.ops[i].clip.duration);
-        const btn = document.querySelector(`[data-sgv-op][data-index="${i}"]`);
-        if (btn) btn.scrollIntoView({ block: 'nearest' });
+        revealOp(i);
       } else {
         console.warn(`sgv: the link names no operation of this scene: ${f.op}`);
       }

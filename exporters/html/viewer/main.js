@@ -224,10 +224,14 @@ function main() {
     // Keep `up` perpendicular to the viewing direction (oblique cells).
     up.addScaledVector(dir, -up.dot(dir)).normalize();
     camera = useOrtho ? ortho : persp;
-    const dist = radius / Math.sin((persp.fov * Math.PI) / 360) * 1.05;
+    // Fit the cell's sphere in the narrower of the two fields of view (portrait screens: the horizontal one).
+    const aspect = Math.max(1e-3, viewport.clientWidth / Math.max(1, viewport.clientHeight));
+    const vfov = (persp.fov * Math.PI) / 180;
+    const fov = Math.min(vfov, 2 * Math.atan(Math.tan(vfov / 2) * aspect));
+    const dist = radius / Math.sin(fov / 2) * 1.05;
     camera.position.copy(center).addScaledVector(dir, useOrtho ? radius * 4 : dist);
     camera.zoom = 1;
-    halfHeight = radius * 1.05;
+    halfHeight = (radius * 1.05) / Math.min(1, aspect);
     persp.near = Math.max(dist / 100, 0.001);
     persp.far = dist * 10 + radius * 10;
     ortho.near = -radius * 20; ortho.far = radius * 20;
