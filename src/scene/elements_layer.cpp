@@ -31,11 +31,15 @@ std::string fmt(double x) {
 }
 
 // The element node's extras: its ITA symbol, location and operations (the page plays those when the element
-// is clicked), as xyz triplets with the translations the element carries (not wrapped).
+// is clicked), as xyz triplets with the translations the element carries (not wrapped), and their ITA
+// symbols ("4+(0,0,1/4) 1/4,0,z"), for tooltips.
 nlohmann::json element_extras(const SymmetryElement& e) {
-  nlohmann::json ops = nlohmann::json::array();
-  for (const auto& o : e.operations) ops.push_back(o.op.triplet());
-  return {{"symbol", e.symbol}, {"location", e.location.text}, {"operations", ops}};
+  nlohmann::json ops = nlohmann::json::array(), ita = nlohmann::json::array();
+  for (const auto& o : e.operations) {
+    ops.push_back(o.op.triplet());
+    ita.push_back(o.ita);
+  }
+  return {{"symbol", e.symbol}, {"location", e.location.text}, {"operations", ops}, {"ita", ita}};
 }
 
 Transform placed(const V3& p, const V3& up, double scale = 1.0) {

@@ -263,6 +263,7 @@ export async function checkReader(context, url, opt) {
         const cur = await page.evaluate(() => window.sgv.current);
         check(keys.has(opKey(anims[cur].xyz)), `clicking ${info.name} chose ${anims[cur].xyz}, not one of its operations`);
         for (const xyz of node.extras.sgv.operations) check(tip.includes(xyz), `the tooltip of ${info.name} does not list its operation ${xyz}: "${tip}"`);
+        for (const ita of node.extras.sgv.ita) check(bare(tip).includes(bare(ita)), `the tooltip of ${info.name} does not give its ITA symbol ${ita}: "${tip}"`);
         report.element = { node: info.name, played: anims[cur].xyz };
         done = true;
         break;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "sgv/scene/build.hpp"
@@ -114,3 +115,38 @@ TEST(SceneStructure, UnknownElementAndMissingLayoutAreRefused) {
 }
 
 }  // namespace
+
+// The page's title and legend read scenes[0].extras.sgv: alpha-quartz names itself as its CIF does, and the
+// legend counts the atoms of each element in one cell as ITA's multiplicities give them (P3_121: O on 6c, the
+// general position; Si on 3a).
+TEST(SceneStructure, MetadataNamesTheStructureAndCountsTheAtoms) {
+  Structure c = load_structure(std::string(SGV_TEST_DATA) + "/cifs/alpha-quartz_P3121_COD1526860.cif");
+  scene::SceneOptions o;
+  o.layers = {scene::Layer::Atoms, scene::Layer::Screws};
+  scene::StructureInput in = scene::structure_input(c, o.cells, nullptr);
+  scene::Scene s = scene::build_group_scene(c.group, o, &in);
+  const auto& st = s.extras["sgv"]["structure"];
+  EXPECT_EQ(st["name"], "Si O2");  // _chemical_name_systematic: the file has no mineral or common name
+  EXPECT_EQ(st["formula"], "O2 Si");
+  EXPECT_EQ(st["z"], 3);
+  EXPECT_EQ(st["source"], "COD 1526860");
+  ASSERT_EQ(st["sites"].size(), 2u);
+  EXPECT_EQ(st["sites"][0]["label"], "O1");
+  EXPECT_DOUBLE_EQ(st["sites"][0]["fract"][0].get<double>(), 0.413);
+  std::map<std::string, int> count;
+  for (const auto& e : s.extras["sgv"]["legend"])
+    if (e.contains("count")) count[e["element"]] = e["count"];
+  EXPECT_EQ(count, (std::map<std::string, int>{{"O", 6}, {"Si", 3}}));
+  EXPECT_EQ(s.extras["sgv"]["choice"], "");
+  // Every screw axis names its operations and their ITA symbols; the 3_1 axis at 0,0,z among them.
+  bool screw31 = false;
+  for (const auto& n : s.nodes)
+    if (n.extras.contains("sgv") && n.extras["sgv"].contains("symbol")) {
+      const auto& ops = n.extras["sgv"]["operations"];
+      EXPECT_FALSE(ops.empty()) << n.name;
+      ASSERT_EQ(n.extras["sgv"]["ita"].size(), ops.size()) << n.name;
+      for (std::size_t k = 0; k < ops.size(); ++k)  // ITA's general position of P3_121, operation (2)
+        screw31 = screw31 || (ops[k] == "-y,x-y,z+1/3" && n.extras["sgv"]["ita"][k] == "3+(0,0,1/3) 0,0,z");
+    }
+  EXPECT_TRUE(screw31);
+}

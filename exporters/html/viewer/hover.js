@@ -5,7 +5,7 @@
 //              position through scenes[0].extras.sgv basis and origin), occupancy, and the fields of the
 //              site with that label in scenes[0].extras.sgv.structure.sites (Wyckoff letter, site symmetry...)
 //   elements   ITA symbol and location (extras.sgv.symbol, .location) and the operations of the element
-//              (extras.sgv.operations, xyz): clicking the element plays them, one per click.
+//              (extras.sgv.ita and .operations, xyz): clicking the element plays them, one per click.
 // Other modules add lines through registerTooltip (panels.js).
 import { Matrix4, Raycaster, Vector2, Vector3 } from 'three';
 import { tooltipDescribers } from './panels.js';
@@ -128,7 +128,10 @@ export function setupHover(ctx) {
       info.ops = [...new Set((Array.isArray(x.operations) ? x.operations : []).map((xyz) => opsByKey.get(opKey(xyz)))
         .filter((i) => i !== undefined))];
       info.lines.push({ strong: `${x.symbol}  ${x.location}`, sym: x.symbol });
-      for (const xyz of Array.isArray(x.operations) ? x.operations : []) info.lines.push(xyz);
+      const itas = Array.isArray(x.ita) ? x.ita : [];
+      (Array.isArray(x.operations) ? x.operations : []).forEach((xyz, k) => {
+        info.lines.push(itas[k] ? { sym: true, text: itas[k], after: `   ${xyz}` } : xyz);
+      });
       // The page animates one operation per coset (the group's list): a click plays that one, equal to the
       // element's modulo a lattice translation.
       if (info.ops.length) info.lines.push({ muted: `click to play ${info.ops.map((i) => ctx.state.ops[i].xyz).join(' / ')}` });
@@ -153,6 +156,7 @@ export function setupHover(ctx) {
       const div = document.createElement('div');
       if (typeof l === 'string') div.textContent = l;
       else if (l.strong !== undefined) { div.className = 'sgv-tip-head'; div.append(l.sym ? ctx.typesetOp(l.strong) : l.strong); }
+      else if (l.text !== undefined) { div.append(ctx.typesetOp(l.text), l.after || ''); }
       else if (l.muted !== undefined) { div.className = 'sgv-tip-muted'; div.textContent = l.muted; }
       tip.append(div);
     }
