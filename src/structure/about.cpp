@@ -1,9 +1,11 @@
 // A structure's name and formula for titles (StructureAbout, structure.hpp).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 #include "sgv/structure/structure.hpp"
 
@@ -52,9 +54,36 @@ std::string hill_formula(const Structure& s, int z, int* z_found) {
   return out;
 }
 
+// Z from the file's formula when it does not state Z: the one whole number n with cell count = n x formula
+// count for every element (0 when there is none, e.g. a formula that is not the cell's).
+int z_from_formula(const Structure& s, const std::string& formula) {
+  std::map<std::string, double> cell, unit;
+  for (const auto& a : s.atoms) cell[a.element] += a.occupancy;
+  std::istringstream in(formula);
+  for (std::string tok; in >> tok;) {
+    std::size_t k = 0;
+    while (k < tok.size() && std::isalpha(static_cast<unsigned char>(tok[k]))) ++k;
+    if (k == 0) return 0;
+    char* end = nullptr;
+    double n = k < tok.size() ? std::strtod(tok.c_str() + k, &end) : 1;
+    if (k < tok.size() && (*end != '\0' || !(n > 0))) return 0;
+    unit[tok.substr(0, k)] += n;
+  }
+  if (unit.empty() || unit.size() != cell.size()) return 0;
+  double z = 0;
+  for (const auto& [el, n] : unit) {
+    auto it = cell.find(el);
+    if (it == cell.end()) return 0;
+    double r = it->second / n;
+    if (z == 0) z = r;
+    if (std::fabs(r - z) > 1e-3 * z) return 0;
+  }
+  return std::fabs(z - std::round(z)) < 1e-3 && z >= 1 ? int(std::lround(z)) : 0;
+}
+
 std::string formula_of(const Structure& s, int* z) {
   if (!s.about.formula_sum.empty()) {
-    if (z) *z = s.about.z;
+    if (z) *z = s.about.z > 0 ? s.about.z : z_from_formula(s, s.about.formula_sum);
     return s.about.formula_sum;
   }
   return hill_formula(s, s.about.z, z);

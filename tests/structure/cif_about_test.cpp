@@ -48,6 +48,18 @@ TEST(CifAbout, MineralNameFirst) {
   EXPECT_EQ(s.about.database, "COD 9000779");
 }
 
+// Files that state the formula but not Z: Z from the cell (ITA / the structure papers: diamond Z = 8 in
+// Fd-3m, spinel MgAl2O4 Z = 8).
+TEST(CifAbout, ZFromTheFormulaWhenTheFileDoesNotSayIt) {
+  for (const char* f : {"diamond_COD9008564.cif", "spinel_MgAl2O4_origin2_COD9002741.cif"}) {
+    const Structure s = load_structure(cif(f));
+    ASSERT_EQ(s.about.z, 0) << f;
+    int z = 0;
+    formula_of(s, &z);
+    EXPECT_EQ(z, 8) << f;
+  }
+}
+
 TEST(CifAbout, NameFallsBackToTheBlock) {
   const Structure s = read_structure(
       "data_my_block\n_cell_length_a 4\n_cell_length_b 4\n_cell_length_c 4\n_cell_angle_alpha 90\n"

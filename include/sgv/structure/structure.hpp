@@ -115,8 +115,9 @@ std::string display_name(const Structure& s);
 // alphabetically), as CIFs write _chemical_formula_sum ("O2 Si"), per formula unit: divided by Z (`z` when
 // > 0, else the greatest common divisor of the element counts, which `z_found` then receives).
 std::string hill_formula(const Structure& s, int z = 0, int* z_found = nullptr);
-// _chemical_formula_sum and _cell_formula_units_Z when the file gives them, else the Hill formula computed
-// from the cell and its Z.
+// _chemical_formula_sum and _cell_formula_units_Z when the file gives them (without Z: the cell's contents
+// over the formula when that is one whole number, else 0), else the Hill formula computed from the cell and
+// its Z.
 std::string formula_of(const Structure& s, int* z);
 
 }  // namespace sgv
