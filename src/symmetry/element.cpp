@@ -1,6 +1,7 @@
 // Analysis of one operation (W, w): ITA 2016 1.2.2.4 / ITA 11.2, ../shared/reference/ita-interpretation.md.
 #include "sgv/symmetry/element.hpp"
 
+#include <array>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
@@ -340,20 +341,30 @@ OpInfo analyze_op(const Op& op, std::span<const Op> centring) {
     loc.text = pl.text;
     info.glide = glide_letter(pl, info.intrinsic);
     if (info.glide != 'm' && !centring.empty()) {
-      bool mirror = false, other = false;
-      RVec3 minus_g{-info.intrinsic[0], -info.intrinsic[1], -info.intrinsic[2]};
+      // ITA 2016 Table 2.1.2.2, e: the plane carries two glide reflections with perpendicular glide vectors
+      // b0/2 and b1/2 of its conventional lattice (b0, b1: pl.basis), and no mirror. The glides
+      // of the plane are w_g + t for the lattice vectors t in it, centring included: a centring vector c
+      // with an integer row . c lies in the plane after a conventional translation (I centring and the
+      // diagonal planes of Nos. 107, 108, 121, 139, 140, 217, 229).
+      int unit = 0;
+      while (std::abs(rs[unit]) != 1) ++unit;
+      const std::array<RVec3, 2> halves{
+          RVec3{Rational(pl.basis[0][0], 2), Rational(pl.basis[0][1], 2), Rational(pl.basis[0][2], 2)},
+          RVec3{Rational(pl.basis[1][0], 2), Rational(pl.basis[1][1], 2), Rational(pl.basis[1][2], 2)}};
+      bool mirror = false;
+      std::array<bool, 2> seen{};
       for (const Op& c : centring) {
         if (c.rot != I) continue;
         RVec3 cv = to_rvec(c.tran);
-        if (!dot(rs, cv).is_zero()) continue;  // not in the plane
+        Rational off = dot(rs, cv);
+        if (!off.is_integer()) continue;  // moves the plane by a non-lattice amount
+        cv[unit] -= off * Rational(rs[unit]);
         RVec3 g2;
         for (int i = 0; i < 3; ++i) g2[i] = info.intrinsic[i] + cv[i];
-        if (congruent(g2, RVec3{}))
-          mirror = true;
-        else if (!congruent(g2, info.intrinsic) && !congruent(g2, minus_g))
-          other = true;
+        if (congruent(g2, RVec3{})) mirror = true;
+        for (int h = 0; h < 2; ++h) seen[h] = seen[h] || congruent(g2, halves[h]);
       }
-      info.double_glide = other && !mirror;
+      info.double_glide = !mirror && seen[0] && seen[1];
     }
   } else if (det == 1) {  // rotations and screw rotations: a line
     loc.kind = LocationKind::Line;

@@ -328,5 +328,35 @@ TEST(ElementsEnumeration, AllSettingsAnalyseAndEnumerate) {
   }
 }
 
+// ITA 2016 Table 2.1.2.2: e is a plane with the two perpendicular glides b0/2 and b1/2 of its lattice. In I4mm
+// (107) the diagonal planes x+1/2,-x,z and x-1/2,x,z, equivalent under the 4-fold, both carry c (0,0,1/2) and
+// (1/2,-1/2,0) (the I centring moved into the plane by a lattice vector): both e. In F-43c (219) the diagonal
+// planes carry c and (1/2,1/2,1/2), not perpendicular halves: c. In R3m (160, hexagonal axes) the glides
+// between the mirrors are g, in R3c (161) the planes 2x,x,z carry a c glide: c; no rhombohedral plane is e.
+TEST(ElementsEnumeration, DoubleGlidePlanesFollowIta2016) {
+  auto letters = [](int number) {
+    std::map<std::string, std::string> m;  // location text -> symbol
+    for (const auto& e : enumerate_elements(spglib_op_list(standard_hall_number(number))))
+      if (e.kind == ElementKind::Glide || e.kind == ElementKind::Mirror) m[e.location.text] = e.symbol;
+    return m;
+  };
+  auto i4mm = letters(107);
+  EXPECT_EQ(i4mm["x+1/2,-x,z"], "e");
+  EXPECT_EQ(i4mm["x-1/2,x,z"], "e");
+  EXPECT_EQ(i4mm["x,x,z"], "m");
+  for (int number : {108, 121, 139, 140, 217, 229}) {
+    int e = 0;
+    for (const auto& [text, symbol] : letters(number)) e += symbol == "e";
+    EXPECT_GT(e, 0) << number;
+  }
+  auto f43c = letters(219);
+  EXPECT_EQ(f43c["x,x,z"], "c");
+  EXPECT_EQ(f43c["x+1/2,-x,z"], "c");
+  for (int number : {160, 161, 166, 167})
+    for (const auto& [text, symbol] : letters(number)) EXPECT_NE(symbol, "e") << number << " " << text;
+  EXPECT_EQ(letters(161)["2x,x,z"], "c");
+  EXPECT_EQ(letters(225)["x,y,1/4"], "e");  // Fm-3m: a and b glides, unchanged
+}
+
 }  // namespace
 }  // namespace sgv
