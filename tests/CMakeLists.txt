@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(TinyGLTF REQUIRED)  # TinyGLTF::TinyGLTF (shared; no TINYGLTF_IMPLEMENTATION): the exporters' tests only
 include(GoogleTest)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)  # an independent XML parser: the SVG tests
 
 # One GoogleTest binary per stage folder: tests/<stage>/*.cpp -> sgv_test_<stage>, linked to its stage's library
 # (which brings the stages before it). Adding a test file needs no edit here.
@@ -18,11 +19,12 @@ foreach(stage ga symmetry structure scene exporters cli)
     add_executable(sgv_test_${stage} ${_t})
     target_link_libraries(sgv_test_${stage} PRIVATE ${_lib_${stage}} GTest::gtest GTest::gtest_main
                           nlohmann_json::nlohmann_json)
-    if(stage MATCHES "^(symmetry|structure|scene|cli)$")
+    if(stage MATCHES "^(symmetry|structure|scene|exporters|cli)$")
       target_link_libraries(sgv_test_${stage} PRIVATE PkgConfig::SPGLIB)  # the independent reference data
     endif()
     if(stage STREQUAL exporters)
-      target_link_libraries(sgv_test_${stage} PRIVATE TinyGLTF::TinyGLTF)  # an independent glTF reader
+      target_link_libraries(sgv_test_${stage} PRIVATE TinyGLTF::TinyGLTF  # an independent glTF reader
+                            PkgConfig::LIBXML2)
     endif()
     target_compile_definitions(sgv_test_${stage} PRIVATE
       SGV_TEST_DATA="${SGV_TEST_DATA}" SGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

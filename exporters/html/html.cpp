@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "common/markup.hpp"
 #include "html/assets.hpp"
 
 namespace sgv::exporters {
@@ -54,31 +55,7 @@ std::string base64(std::span<const std::uint8_t> bytes) {  // RFC 4648, with pad
   return out;
 }
 
-std::string escape(std::string_view text) {  // for element content and attribute values
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using common::escape;
 
 // A string or number field of an object as text; empty if absent.
 std::string text_of(const nlohmann::json& obj, const char* key) {

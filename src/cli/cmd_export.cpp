@@ -13,8 +13,11 @@
 #include "gltf/gltf_exporter.hpp"
 #include "html/html.hpp"
 #include "sgv/scene/build.hpp"
+#include "sgv/scene/diagram.hpp"
 #include "sgv/structure/bonds.hpp"
+#include "sgv/structure/periodic_table.hpp"
 #include "sgv/structure/structure.hpp"
+#include "svg/svg.hpp"
 #include "usd/usd.hpp"
 
 namespace sgv::cli {
@@ -67,6 +70,7 @@ Writer writer_for(const std::string& path) {
     if (ext == f.extension) return f.write;
     known += (known.empty() ? "" : ", ") + std::string(f.extension);
   }
+  known += ", .svg";
   throw UserError("unknown output extension '" + ext + "' for '" + path + "' (known: " + known + ")");
 }
 
@@ -119,14 +123,44 @@ struct Opts {
   GroupArgs group;
   std::string cif, out, cells, layers, profile = "default", animate = "general";
   std::string block;
+  std::string along;  // .svg: projection direction a, b or c
   bool draco = false, instancing = false, quantize = false, one_cell = false, no_bonds = false;
   double bond_factor = 1.15;
   double seconds = 2.0;
 };
 
+// .svg: ITA's symmetry-element and general-position diagrams of one cell (scene/diagram.hpp,
+// docs/diagrams.md); with --cif the structure's group in the file's setting and its atoms on the
+// general-position side.
+void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Streams io) {
+  char along = o.along.empty() ? 'c' : o.along[0];
+  if (o.along.size() > 1 || (along != 'a' && along != 'b' && along != 'c'))
+    throw UserError("--along must be a, b or c (got '" + o.along + "')");
+  if (!o.block.empty() && o.cif.empty()) throw UserError("--block needs --cif FILE");
+  check_directory(o.out);
+  scene::DiagramInput in;
+  if (!o.cif.empty()) {
+    Structure s = load_structure(o.cif, o.block);
+    for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
+    SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
+    in = scene::diagram_input(g);
+    in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
+    for (const auto& a : s.atoms)
+      in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+  } else {
+    GroupKind kind = spec->kind;
+    if (kind != GroupKind::Space)
+      throw UserError("an .svg diagram needs a space group (ITA's diagrams of one cell)");
+    in = scene::diagram_input(make_group(*spec));
+  }
+  exporters::write_svg(scene::build_diagram(in, along), o.out);
+}
+
 void run_export(const Opts& o, Streams io) {
   // 1. Everything that can be checked without work: the group first, as `sgv info` reads it.
   const std::optional<GroupSpec> spec = group_spec_of(o.group, !o.cif.empty());
+  if (exporters::extension_of(o.out) == ".svg") return run_diagram_export(o, spec, io);
+  if (!o.along.empty()) throw UserError("--along is for .svg diagrams");
   Writer write = writer_for(o.out);
   check_directory(o.out);
   scene::SceneOptions so;
@@ -185,12 +219,15 @@ void run_export(const Opts& o, Streams io) {
 
 void add_export_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand(
-      "export", "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html)");
+      "export",
+      "export a group or a structure as an animated scene (.glb, .gltf, .usda, .usdz, .html) or as ITA's "
+      "diagrams (.svg)");
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
   sub->add_option("-o,--output", o->out,
-                  "output file: .glb, .gltf (+ .bin), .usda, .usdz or .html (a self-contained page)")
+                  "output file: .glb, .gltf (+ .bin), .usda, .usdz, .html (a self-contained page) or .svg "
+                  "(ITA's symmetry-element and general-position diagrams)")
       ->required();
   sub->add_option("--cells", o->cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
   sub->add_option("--layers", o->layers,
@@ -209,6 +246,7 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   sub->add_flag("--quantize", o->quantize, "KHR_mesh_quantization");
   sub->add_option("--animate", o->animate, "general (a copy of the general element) or structure");
   sub->add_option("--seconds", o->seconds, "seconds per operation (default 2)");
+  sub->add_option("--along", o->along, ".svg: the projection direction a, b or c (default c)");
   sub->callback([o, io, execute] {
     if (execute) run_export(*o, io);
   });

@@ -328,11 +328,12 @@ TEST(ElementsEnumeration, AllSettingsAnalyseAndEnumerate) {
   }
 }
 
-// ITA 2016 Table 2.1.2.2: e is a plane with the two perpendicular glides b0/2 and b1/2 of its lattice. In I4mm
-// (107) the diagonal planes x+1/2,-x,z and x-1/2,x,z, equivalent under the 4-fold, both carry c (0,0,1/2) and
-// (1/2,-1/2,0) (the I centring moved into the plane by a lattice vector): both e. In F-43c (219) the diagonal
-// planes carry c and (1/2,1/2,1/2), not perpendicular halves: c. In R3m (160, hexagonal axes) the glides
-// between the mirrors are g, in R3c (161) the planes 2x,x,z carry a c glide: c; no rhombohedral plane is e.
+// ITA 2016 Table 2.1.2.2: e is a plane with the two perpendicular glides b0/2 and b1/2 of its lattice. In
+// I4mm (107) the diagonal planes x+1/2,-x,z and x-1/2,x,z, equivalent under the 4-fold, both carry c
+// (0,0,1/2) and (1/2,-1/2,0) (the I centring moved into the plane by a lattice vector): both e. In F-43c
+// (219) the diagonal planes carry c and (1/2,1/2,1/2), not perpendicular halves: c. In R3m (160, hexagonal
+// axes) the glides between the mirrors are g, in R3c (161) the planes 2x,x,z carry a c glide: c; no
+// rhombohedral plane is e.
 TEST(ElementsEnumeration, DoubleGlidePlanesFollowIta2016) {
   auto letters = [](int number) {
     std::map<std::string, std::string> m;  // location text -> symbol
