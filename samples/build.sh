@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the sample gallery into samples/gallery/ (ignored by git): five structures of the seed and of
 # tests/data/cifs/ and six bare space groups, each as .glb, .usdz and .html, plus the web profile's .glb,
-# thumbnails, the <model-viewer> example (embed/) and an index.html.
+# ITA's diagrams (.svg, docs/diagrams.md), thumbnails, the <model-viewer> example (embed/) and an index.html.
 #   bash samples/build.sh                  # uses build/sgv (build it first: bash scripts/build.sh)
 #   SGV=/path/to/sgv bash samples/build.sh --no-thumbs
 # Formats that `sgv export` does not write yet are skipped, and the skip is reported (and listed in the index).
@@ -60,6 +60,7 @@ for s in "${samples[@]}"; do
   export_one "$name.html" $what
   export_one "$name.usdz" $what
   export_one "$name-web.glb" $what --profile web
+  export_one "$name.svg" $what
 done
 
 # The <model-viewer> example, with model-viewer and the Draco decoder beside it (docs/embedding.md).
@@ -110,7 +111,7 @@ EOF
       echo "<div class=\"noimg\"></div>"
     fi
     echo "<h2>$title</h2><ul>"
-    for f in "$name.html" "$name.glb" "$name-web.glb" "$name.usdz"; do
+    for f in "$name.html" "$name.glb" "$name-web.glb" "$name.usdz" "$name.svg"; do
       [ -f "$out/$f" ] && echo "<li><a href=\"$f\">${f#"$name"}</a> <small>$(size "$out/$f")</small></li>"
     done
     [ -f "$out/$name-web.glb" ] && echo "<li><a href=\"embed/index.html?model=../$name-web.glb\">model-viewer</a></li>"

@@ -157,11 +157,13 @@ std::string num(double x) {
   return b;
 }
 
-// ITA prints one height for elements at h and h + 1/2 (and none for 0): the heights in [0, 1/2).
+// ITA prints one height for elements at h and h + 1/2, and none for 0: the non-zero heights in [0, 1/2).
 std::string height_label(std::vector<Rational> heights) {
   std::set<Rational> low;
-  for (const Rational& h : heights) low.insert(h >= Rational(1, 2) ? h - Rational(1, 2) : h);
-  if (low.size() == 1 && low.begin()->is_zero()) return "";
+  for (const Rational& h : heights) {
+    Rational l = h >= Rational(1, 2) ? h - Rational(1, 2) : h;
+    if (!l.is_zero()) low.insert(l);
+  }
   std::vector<std::string> s;
   for (const Rational& h : low) s.push_back(h.str());
   return join(s, ",");
@@ -279,7 +281,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
       Rational low = h >= Rational(1, 2) ? h - Rational(1, 2) : h;
       if (parallel_drawn.insert({e.symbol, low}).second) {
         const double s = 0.07 * kDiagramCell;
-        Point2 q = add(f.origin, {-0.1 * kDiagramCell - parallel_count * 1.8 * s, -0.1 * kDiagramCell});
+        Point2 q = add(f.origin, {0.1 * kDiagramCell + parallel_count * 2.2 * s, -0.1 * kDiagramCell});
         ++parallel_count;
         it.shapes.push_back(
             polyline({add(q, {s, 0}), q, add(q, {0, s})}, e.symbol == "m" ? Paint::Mirror : Paint::Thin));

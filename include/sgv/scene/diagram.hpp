@@ -86,8 +86,9 @@ struct DiagramInput {
   std::vector<DiagramAtom> atoms;
 };
 
-// The generic point of the general-position diagram (ITA draws one near the origin, z > 0).
-constexpr std::array<double, 3> kGeneralPoint{0.11, 0.06, 0.17};
+// The generic point of the general-position diagram: near the origin, z > 0, its images apart in every
+// group (x, y, z differ by at least 0.12; y and x - y too, for the hexagonal mirrors).
+constexpr std::array<double, 3> kGeneralPoint{0.18, 0.06, 0.3};
 
 // 'a', 'b' or 'c': the projection direction; the drawing plane's downward axis is the next one cyclically
 // (along c: a down, b right, as ITA draws it; along a: b down, c right; along b: c down, a right).
