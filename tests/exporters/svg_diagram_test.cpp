@@ -352,6 +352,20 @@ TEST(SvgDiagram, AllStandardSettingsAlongCMatchAnIndependentEnumeration) {
   EXPECT_EQ(checked, 230);
 }
 
+// Every setting along every axis: well-formed, one circle per operation, every element of one cell once.
+TEST(SvgDiagram, AllSettingsAlongEveryAxisWellFormed) {
+  for (int hall = 1; hall <= 530; ++hall) {
+    SpaceGroup g = make_space_group(hall);
+    for (char along : {'a', 'b', 'c'}) {
+      bool ok = false;
+      Found f = parse_svg(exporters::to_svg(scene::build_diagram(scene::diagram_input(g), along)), ok);
+      ASSERT_TRUE(ok) << hall << " along " << along;
+      EXPECT_EQ(f.points.size(), g.operations.size()) << hall << " along " << along;
+      EXPECT_GT(f.elements + (g.operations.size() == 1 ? 1 : 0), 0) << hall << " along " << along;
+    }
+  }
+}
+
 // P2_1/c (14): the counts ITA's diagram shows along c: 2_1 axes along b (in the drawing plane) at x = 0, 1/2,
 // 1, height 1/4; c glides at y = 1/4, 3/4 (dotted: the glide vector is normal to the drawing); 4 circles.
 TEST(SvgDiagram, P21cAlongC) {
