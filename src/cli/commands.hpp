@@ -21,11 +21,21 @@ struct Streams {
 void add_list_command(CLI::App& app, Streams io, bool execute = true);
 void add_info_command(CLI::App& app, Streams io, bool execute = true);
 void add_export_command(CLI::App& app, Streams io, bool execute = true);
+void add_batch_command(CLI::App& app, Streams io, bool execute = true);
 
 // Thrown for bad input: run() prints "sgv: <what>" and returns 1.
 struct UserError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Thrown by a command that ran to its end but reports an outcome by its exit status (`sgv batch`: some
+// inputs refused, or interrupted): run() returns `status` and prints nothing more.
+struct ExitStatus {
+  int status;
+};
+
+// The first line of a message, at most 400 characters, so that no multi-line text reaches stderr.
+std::string first_line(const char* what);
 
 // The group options of every command that takes a group (GROUP, --hall, --point-group, --plane-group),
 // registered and read in one place so that `info` and `export` accept the same arguments and refuse the same

@@ -17,15 +17,14 @@
 
 namespace sgv::cli {
 
-namespace {
-
-// The first line of a message, so that no multi-line text (CLI11's help) reaches stderr.
 std::string first_line(const char* what) {
   std::string msg = what ? what : "";
   if (auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
   if (msg.size() > 400) msg = msg.substr(0, 400) + "...";
   return msg;
 }
+
+namespace {
 
 // A Hall symbol of a centrosymmetric group starts with '-' ("-F 4vw 2vw 3"), which CLI11 reads as the short
 // option -F. An argument "-X..." where -X is no option of sgv or its subcommands and X is a lattice letter of
@@ -71,6 +70,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
     add_list_command(app, io, execute);
     add_info_command(app, io, execute);
     add_export_command(app, io, execute);
+    add_batch_command(app, io, execute);
     try {
       app.parse(arguments_for_cli11(app, argc, argv));
     } catch (const CLI::CallForHelp& e) {
@@ -82,6 +82,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
     } catch (const CLI::ParseError& e) {
       return fail(first_line(e.what()) + " (see sgv --help)", 2);
     }
+  } catch (const ExitStatus& e) {
+    out.flush();
+    return e.status;
   } catch (const std::bad_alloc&) {
     err << "sgv: out of memory\n" << std::flush;  // no allocation on this path
     return 1;

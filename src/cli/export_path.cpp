@@ -1,0 +1,154 @@
+// The export path shared by `sgv export` and `sgv batch`: option checks, the structure's scene, and the
+// dispatch table output extension -> writer (add a format there).
+#include "export_path.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "common/output_file.hpp"
+#include "gltf/gltf_exporter.hpp"
+#include "html/html.hpp"
+#include "sgv/structure/bonds.hpp"
+#include "usd/usd.hpp"
+
+namespace sgv::cli {
+
+namespace {
+
+exporters::GltfOptions gltf_options(const SceneArgs& w) {
+  exporters::GltfOptions o = exporters::gltf_profile(w.profile);
+  o.draco = o.draco || w.draco;
+  o.instancing = o.instancing || w.instancing;
+  o.quantize = o.quantize || w.quantize;
+  return o;
+}
+
+// One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html,
+// docs/embedding.md).
+void write_html_file(const scene::Scene& s, const std::string& path, const SceneArgs& w) {
+  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w))));
+}
+
+void write_gltf_file(const scene::Scene& s, const std::string& path, const SceneArgs& w) {
+  exporters::write_gltf(s, path, gltf_options(w));
+}
+
+void write_usd_file(const scene::Scene& s, const std::string& path, const SceneArgs&) {
+  exporters::write_usd(s, path);
+}
+
+struct Format {
+  const char* extension;
+  SceneWriter write;
+};
+// The dispatch table: output extension -> writer.
+const Format kFormats[] = {
+    {".glb", write_gltf_file}, {".gltf", write_gltf_file}, {".html", write_html_file},
+    {".usda", write_usd_file}, {".usdz", write_usd_file},
+};
+
+int parse_count(const std::string& text, const std::string& whole) {
+  size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw UserError("--cells '" + whole + "': expected N or n1,n2,n3 (whole numbers)");
+  if (v < 1) throw UserError("--cells '" + whole + "': every count must be at least 1");
+  if (v > scene::kMaxCellsPerAxis)
+    throw UserError("--cells '" + whole + "' is too large: at most " +
+                    std::to_string(scene::kMaxCellsPerAxis) + " cells per direction");
+  return int(v);
+}
+
+std::array<int, 3> parse_cells(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t pos = 0;
+  while (true) {
+    size_t c = text.find(',', pos);
+    parts.push_back(text.substr(pos, c == std::string::npos ? std::string::npos : c - pos));
+    if (c == std::string::npos) break;
+    pos = c + 1;
+  }
+  if (parts.size() == 1) {
+    int n = parse_count(parts[0], text);
+    return {n, n, n};
+  }
+  if (parts.size() != 3) throw UserError("--cells '" + text + "': expected N or n1,n2,n3");
+  return {parse_count(parts[0], text), parse_count(parts[1], text), parse_count(parts[2], text)};
+}
+
+}  // namespace
+
+SceneWriter writer_for(const std::string& path) {
+  std::string ext = exporters::extension_of(path);
+  std::string known;
+  for (const auto& f : kFormats) {
+    if (ext == f.extension) return f.write;
+    known += (known.empty() ? "" : ", ") + std::string(f.extension);
+  }
+  throw UserError("unknown output extension '" + ext + "' for '" + path + "' (known: " + known + ")");
+}
+
+void add_scene_options(CLI::App& sub, SceneArgs& o, bool with_block) {
+  sub.add_option("--cells", o.cells, "N or n1,n2,n3 cells (default 1; plane groups 2,2,1)");
+  sub.add_option("--layers", o.layers,
+                 "comma list of cell,atoms,bonds,motif,cluster,vectors,mirrors,glides,rotations,screws,"
+                 "inversions,rotoinversions (default all)");
+  if (with_block)
+    sub.add_option("--block", o.block, "with --cif: the data block to read (default: the first with atoms)");
+  sub.add_flag("--no-bonds", o.no_bonds, "with --cif: draw no bonds");
+  sub.add_option("--bond-factor", o.bond_factor,
+                 "with --cif: bonded when d <= factor * (r_a + r_b), covalent radii (default 1.15)");
+  sub.add_flag("--elements-one-cell", o.one_cell, "symmetry elements of one cell only, atoms fill the block");
+  sub.add_option("--profile", o.profile, "default (opens everywhere) or web (draco + instancing + quantize)");
+  sub.add_flag("--draco", o.draco, "KHR_draco_mesh_compression");
+  sub.add_flag("--instancing", o.instancing, "EXT_mesh_gpu_instancing");
+  sub.add_flag("--quantize", o.quantize, "KHR_mesh_quantization");
+  sub.add_option("--animate", o.animate, "general (a copy of the general element) or structure");
+  sub.add_option("--seconds", o.seconds, "seconds per operation (default 2)");
+}
+
+scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
+  scene::SceneOptions so;
+  if (!o.cells.empty()) so.cells = parse_cells(o.cells);
+  if (!o.layers.empty()) so.layers = scene::parse_layers(o.layers);
+  if (!(o.seconds > 0) || o.seconds > 3600) throw UserError("--seconds must be in (0, 3600]");
+  so.seconds_per_operation = o.seconds;
+  so.elements_in_one_cell = o.one_cell;
+  if (o.animate == "structure")
+    so.animate = scene::AnimateWhat::Structure;
+  else if (o.animate != "general")
+    throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
+  if (o.profile != "default" && o.profile != "web")
+    throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
+  if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
+  if (!o.block.empty() && !have_cif) throw UserError("--block needs --cif FILE");
+  if (so.animate == scene::AnimateWhat::Structure && !have_cif)
+    throw UserError("--animate structure needs --cif FILE");
+  return so;
+}
+
+scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& so, const SceneArgs& o) {
+  const Structure cif = std::move(s);
+  const SpaceGroup g = cif.group.operations.empty() ? make_space_group(cif.hall_number, cif.cell) : cif.group;
+  scene::StructureInput structure;
+  structure.name = cif.name;
+  for (const auto& a : cif.atoms) structure.atoms.push_back({a.element, a.label, a.fract, a.occupancy});
+  scene::check_scene_options(g, so, &structure);  // refuses a block too large, before any layout
+  // The structure stage lays the atoms out in the block (boundary repeats as crystallographers draw cells)
+  // and finds the bonds from covalent radii; the scene draws them.
+  bool draw_bonds = std::find(so.layers.begin(), so.layers.end(), scene::Layer::Bonds) != so.layers.end();
+  BondOptions bo;
+  bo.factor = o.bond_factor;
+  // bonds are searched for only when drawn
+  structure = scene::structure_input(cif, so.cells, !o.no_bonds && draw_bonds ? &bo : nullptr);
+  return scene::build_group_scene(g, so, &structure);
+}
+
+}  // namespace sgv::cli

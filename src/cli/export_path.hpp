@@ -1,0 +1,38 @@
+// The path from a structure (or a group) to scene files that `sgv export` and `sgv batch` share: the scene
+// options as the user gives them, checked before any work, the scene built from a structure, and the writer
+// chosen by the output's extension.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "sgv/scene/build.hpp"
+#include "sgv/structure/structure.hpp"
+
+namespace sgv::cli {
+
+// The options of the scene and of the file writers (docs/scene.md, docs/gltf.md).
+struct SceneArgs {
+  std::string cells, layers, profile = "default", animate = "general";
+  std::string block;  // `sgv export --cif FILE --block NAME`; `sgv batch` has no --block
+  bool draco = false, instancing = false, quantize = false, one_cell = false, no_bonds = false;
+  double bond_factor = 1.15;
+  double seconds = 2.0;
+};
+
+// Registers the options on `sub`; --block only when `with_block`.
+void add_scene_options(CLI::App& sub, SceneArgs& args, bool with_block);
+
+// The scene options the arguments name, checked (the first bad one throws UserError); `have_cif`: the scene
+// draws a structure (--block and --animate structure need one).
+scene::SceneOptions checked_scene_options(const SceneArgs& args, bool have_cif);
+
+// The file writer for an output path by its extension (.glb, .gltf, .html, .usda, .usdz); throws UserError
+// naming the known ones.
+using SceneWriter = void (*)(const scene::Scene&, const std::string& path, const SceneArgs&);
+SceneWriter writer_for(const std::string& path);
+
+// The scene of a CIF structure: its group in the file's cell, the atoms laid out in the block and the bonds
+// (when drawn). Takes the structure so that it is freed before the scene is written.
+scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, const SceneArgs& args);
+
+}  // namespace sgv::cli
