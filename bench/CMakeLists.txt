@@ -8,3 +8,8 @@ target_link_libraries(sgv-bench PRIVATE sgv_cli sgv_scene sgv_exporters benchmar
 target_include_directories(sgv-bench PRIVATE ${GEMMI_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sgv-bench PRIVATE SGV_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 set_target_properties(sgv-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# bench/batch.sh's peer: gemmi's own read of the CIFs `sgv batch` converts (one process for all files).
+add_executable(sgv-gemmi-read gemmi_read/gemmi_read.cpp)
+target_include_directories(sgv-gemmi-read PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+set_target_properties(sgv-gemmi-read PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

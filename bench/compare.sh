@@ -94,6 +94,12 @@ for n in 5 11 23 50; do
   prev_atoms=$atoms; prev_ms=$best
 done
 
+batch_rows=""
+if [ -x ./build/sgv-gemmi-read ]; then
+  echo "Whole directories: sgv batch vs one process per file vs gemmi's read (bench/batch.sh) ..." >&2
+  batch_rows=$(COPIES=${COPIES:-200} bash bench/batch.sh --rows)
+fi
+
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 echo "Machine: $(nproc) cores, ${cpu}; load average at start ${load_start}, at end $(load); $(date -u '+%Y-%m-%d %H:%M UTC')"
 echo
@@ -106,5 +112,5 @@ cat <<EOT
 | export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |
 | export of all 230 groups, one process for all (scene + GLB in memory) | $(fig AllGroupsGlb_ms 0) ms, slowest No. $(fig AllGroupsGlb_slowest_group 0) $(fig AllGroupsGlb_slowest_ms 1) ms | |
 | Fd-3m web profile (Draco, instancing, quantization) | $((web_bytes / 1024)) KiB in ${web_ms} ms | gltf-transform draco of the default file: $((gt_bytes / 1024)) KiB in ${gt_ms} ms |
-${super_rows}
+${super_rows}${batch_rows}
 EOT
