@@ -13,3 +13,5 @@ set_target_properties(sgv-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 add_executable(sgv-gemmi-read gemmi_read/gemmi_read.cpp)
 target_include_directories(sgv-gemmi-read PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 set_target_properties(sgv-gemmi-read PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Debian's gemmi-dev ships without the bundled stb_sprintf.h: gemmi's number formatting through snprintf.
+target_compile_definitions(sgv-gemmi-read PRIVATE USE_STD_SNPRINTF)

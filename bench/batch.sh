@@ -22,7 +22,15 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 load_start=$(load)
-ms_since() { echo $(( (${EPOCHREALTIME/./} - $1) / 1000 )); }
+# measure CMD...: sets real_ms and cpu_ms (user + sys of the command and the children it waited for)
+measure() {
+  /usr/bin/time -f "%e %U %S" -o "$tmp/time.txt" "$@"
+  read -r real user sys < "$tmp/time.txt"
+  real_ms=$(echo "$real * 1000 / 1" | bc); cpu_ms=$(echo "($user + $sys) * 1000 / 1" | bc)
+  [ "$real_ms" -lt 1 ] && real_ms=1
+  [ "$cpu_ms" -lt 1 ] && cpu_ms=1
+  return 0
+}
 rate() { echo "scale=1; $1 * 1000 / $2" | bc; }
 
 for k in $(seq "$COPIES"); do
@@ -33,26 +41,26 @@ find "$tmp/in" -name '*.cif' | sort > "$tmp/list.txt"
 n=$(wc -l < "$tmp/list.txt")
 
 echo "batch.sh: $n files; gemmi read ..." >&2
-t0=${EPOCHREALTIME/./}; "$GEMMI" "@$tmp/list.txt" > "$tmp/gemmi.txt"; gemmi_ms=$(ms_since "$t0")
+measure "$GEMMI" "@$tmp/list.txt" > "$tmp/gemmi.txt"; gemmi_ms=$real_ms; gemmi_cpu=$cpu_ms
 
-declare -A batch_ms
+declare -A batch_ms batch_cpu
 for j in $JOBS; do
   echo "batch.sh: sgv batch -j$j ..." >&2
   rm -rf "$tmp/out-j$j"
-  t0=${EPOCHREALTIME/./}
-  "$SGV" batch "@$tmp/list.txt" -o "$tmp/out-j$j" -j "$j" > "$tmp/summary-j$j.txt" 2>/dev/null
-  batch_ms[$j]=$(ms_since "$t0")
+  measure "$SGV" batch "@$tmp/list.txt" -o "$tmp/out-j$j" -j "$j" > "$tmp/summary-j$j.txt" 2>/dev/null
+  batch_ms[$j]=$real_ms; batch_cpu[$j]=$cpu_ms
 done
 
 echo "batch.sh: one sgv export process per file ..." >&2
 mkdir -p "$tmp/out-each"
+cat > "$tmp/each.sh" <<EOS
 k=0
-t0=${EPOCHREALTIME/./}
 while read -r f; do
-  k=$((k + 1))
-  "$SGV" export --cif "$f" -o "$tmp/out-each/$k.glb" 2>/dev/null
+  k=\$((k + 1))
+  "$SGV" export --cif "\$f" -o "$tmp/out-each/\$k.glb" 2>/dev/null
 done < "$tmp/list.txt"
-each_ms=$(ms_since "$t0")
+EOS
+measure bash "$tmp/each.sh"; each_ms=$real_ms; each_cpu=$cpu_ms
 
 each_rate=$(rate "$n" "$each_ms")
 $rows_only || {
@@ -62,8 +70,8 @@ $rows_only || {
   echo "| figure | sgv | peer, same run |"
   echo "|---|---|---|"
 }
-echo "| one \`sgv export\` process per file, ${n} COD CIFs (${COPIES} copies of tests/data/cifs), .glb | ${each_rate} files/s (${each_ms} ms) | gemmi read (parse + small structure + cell sites, one process): $(rate "$n" "$gemmi_ms") files/s (${gemmi_ms} ms) |"
+echo "| one \`sgv export\` process per file, ${n} COD CIFs (${COPIES} copies of tests/data/cifs), .glb | ${each_rate} files/s (${each_ms} ms wall, ${each_cpu} ms CPU) | gemmi read (parse + small structure + cell sites, one process): $(rate "$n" "$gemmi_ms") files/s (${gemmi_ms} ms wall, ${gemmi_cpu} ms CPU) |"
 for j in $JOBS; do
   r=$(rate "$n" "${batch_ms[$j]}")
-  echo "| \`sgv batch -j$j\`, the same files, .glb | ${r} files/s (${batch_ms[$j]} ms), $(echo "scale=1; ${each_ms} / ${batch_ms[$j]}" | bc)x one process per file | |"
+  echo "| \`sgv batch -j$j\`, the same files, .glb | ${r} files/s (${batch_ms[$j]} ms wall, ${batch_cpu[$j]} ms CPU): $(echo "scale=1; ${each_ms} / ${batch_ms[$j]}" | bc)x one process per file in wall time, $(echo "scale=1; ${each_cpu} / ${batch_cpu[$j]}" | bc)x in CPU time | |"
 done

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
       gemmi::cif::Document doc = gemmi::cif::read_file(f);
       bool found = false;
       for (const gemmi::cif::Block& b : doc.blocks) {
-        if (!b.find_values("_atom_site_fract_x").ok()) continue;
+        if (!b.has_tag("_atom_site_fract_x")) continue;
         gemmi::SmallStructure s = gemmi::make_small_structure_from_block(b);
         atoms += long(s.get_all_unit_cell_sites().size());
         found = true;

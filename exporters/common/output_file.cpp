@@ -15,6 +15,8 @@ namespace sgv::exporters {
 
 namespace {
 
+bool g_fsync_each_file = true;
+
 std::string temp_path_for(const std::string& path) {
   std::filesystem::path p(path);
   std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
@@ -54,7 +56,7 @@ std::string write_temp(const std::string& path, const std::vector<std::span<cons
       iov[next].iov_len -= left;
     }
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((g_fsync_each_file && ::fsync(fd) != 0) || ::close(fd) != 0) {
     int err = errno;
     ::unlink(tmp.c_str());
     throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
@@ -63,6 +65,10 @@ std::string write_temp(const std::string& path, const std::vector<std::span<cons
 }
 
 }  // namespace
+
+void set_fsync_each_file(bool on) {
+  g_fsync_each_file = on;
+}
 
 void write_files_atomically(const std::vector<OutputFile>& files) {
   // rename(2) onto a directory fails only after earlier files were renamed: refuse before touching any.

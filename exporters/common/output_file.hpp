@@ -22,6 +22,11 @@ struct OutputFile {
 };
 void write_files_atomically(const std::vector<OutputFile>& files);
 
+// Whether each file is fsync'ed before its rename (the default). Without, a crash of the process still leaves
+// the old file or the whole new one (rename(2) is atomic), but a power loss may not: `sgv batch` turns it off
+// in its workers and syncs the output directory's file system once at the end (syncfs(2)).
+void set_fsync_each_file(bool on);
+
 // Lower-case extension with the dot, e.g. ".glb"; empty if none.
 std::string extension_of(const std::string& path);
 

@@ -277,6 +277,7 @@ Json convert(const Work& w, size_t i, int result_fd) {
   ::signal(SIGINT, SIG_IGN);  // the batch process decides when to stop (after the input being converted)
   ::signal(SIGTERM, SIG_IGN);
   ::signal(SIGPIPE, SIG_DFL);
+  exporters::set_fsync_each_file(false);  // the batch process syncs the file system once, at the end
   const char* crash_on = std::getenv("SGV_BATCH_CRASH_ON");
   std::string buf;
   char chunk[256];
@@ -685,7 +686,7 @@ int Batch::run() {
       if (fds[k].revents) read_from(*by_fd[k]);
     progress(false);
   }
-  ::fsync(manifest_fd_);
+  ::syncfs(manifest_fd_);  // the workers' outputs (written without fsync each) and the manifest
   ::close(manifest_fd_);
   if (tty_)
     *io_.err << "\r\x1b[K" << std::flush;
