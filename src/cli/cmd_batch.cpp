@@ -530,7 +530,10 @@ void Batch::dispatch(Worker& w) {
   w.outputs.clear();
   w.started = Clock::now();
   if (!write_all(w.job_fd, std::to_string(w.item) + "\n")) {
-    ::close(w.job_fd);  // it died: reap() reports the input when its result pipe closes
+    // It died between two inputs: the input goes back to the queue, reap() starts another worker.
+    --next_;
+    w.item = -1;
+    ::close(w.job_fd);
     w.job_fd = -1;
   }
 }
