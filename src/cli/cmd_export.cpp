@@ -44,6 +44,9 @@ void run_export(const Opts& o, Streams io) {
     for (const auto& w : st.warnings) *io.err << "sgv: warning: " + w + "\n";
     s = structure_scene(std::move(st), so, o.scene);
   } else {
+    if (is_subperiodic(spec->kind))
+      throw UserError("export of " + std::string(to_string(spec->kind)) +
+                      "s is not implemented yet (sgv info describes them)");
     SpaceGroup g = make_group(*spec);
     so.kind = spec->kind;
     if (so.kind == GroupKind::Plane && o.scene.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
