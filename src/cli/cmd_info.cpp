@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "sgv/structure/structure_json.hpp"
+#include "sgv/symmetry/magnetic_json.hpp"
 #include "sgv/symmetry/symmetry_json.hpp"
 
 namespace sgv::cli {
@@ -29,6 +30,10 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
     case GroupKind::Plane: {
       PlaneGroup pg = make_plane_group(spec.number);
       return json ? plane_group_json(pg).dump(2) + "\n" : plane_group_text(pg);
+    }
+    case GroupKind::Magnetic: {
+      MagneticSpaceGroup mg = make_magnetic_space_group(spec.number);
+      return json ? magnetic_group_json(mg).dump(2) + "\n" : magnetic_group_text(mg);
     }
     case GroupKind::Space:
       break;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "sgv/symmetry/magnetic_json.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::cli {
@@ -45,10 +46,11 @@ std::string list_text(bool json) {
 
 void add_list_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand("list", "list all 530 space-group settings (ITA / spglib Hall numbers)");
-  auto json = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false), magnetic = std::make_shared<bool>(false);
   sub->add_flag("--json", *json, "print a JSON array of {number, hall_number, hm, hall, geometric_symbol}");
-  sub->callback([json, io, execute] {
-    if (execute) *io.out << list_text(*json);
+  sub->add_flag("--magnetic", *magnetic, "list the 1651 magnetic space-group types (UNI, BNS, OG) instead");
+  sub->callback([json, magnetic, io, execute] {
+    if (execute) *io.out << (*magnetic ? magnetic_list(*json) : list_text(*json));
   });
 }
 

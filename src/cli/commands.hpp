@@ -31,10 +31,10 @@ struct UserError : std::runtime_error {
 // registered and read in one place so that `info` and `export` accept the same arguments and refuse the same
 // ones alike.
 struct GroupArgs {
-  std::string group, point_group, plane_group;
+  std::string group, point_group, plane_group, magnetic;
   int hall = 0;
   CLI::Option *group_option = nullptr, *hall_option = nullptr, *point_option = nullptr,
-              *plane_option = nullptr;
+              *plane_option = nullptr, *magnetic_option = nullptr;
 };
 void add_group_options(CLI::App& sub, GroupArgs& args);
 // The group the options name, or none when the command reads `--cif` instead (`cif_given`). Throws UserError

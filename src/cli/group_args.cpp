@@ -11,19 +11,25 @@ void add_group_options(CLI::App& sub, GroupArgs& a) {
   a.point_option = sub.add_option("--point-group", a.point_group,
                                   "a crystallographic point group: m-3m, 4/mmm, -42m, 43 (geometric), ...");
   a.plane_option = sub.add_option("--plane-group", a.plane_group, "a plane group: 1-17, p2mg, p6mm, ...");
+  a.magnetic_option = sub.add_option("--magnetic", a.magnetic,
+                                     "a magnetic space group: UNI number 1-1651, BNS number (62.448), OG "
+                                     "number (62.8.509) or BNS symbol (Pn'ma')");
 }
 
 std::optional<GroupSpec> group_spec_of(const GroupArgs& a, bool cif_given) {
   const int given = int(a.group_option->count() > 0) + int(a.hall_option->count() > 0) +
-                    int(a.point_option->count() > 0) + int(a.plane_option->count() > 0);
+                    int(a.point_option->count() > 0) + int(a.plane_option->count() > 0) +
+                    int(a.magnetic_option->count() > 0);
   if (given + int(cif_given) > 1)
-    throw UserError("give only one of GROUP, --hall N, --point-group HM, --plane-group N, --cif FILE");
+    throw UserError(
+        "give only one of GROUP, --hall N, --point-group HM, --plane-group N, --magnetic U, --cif FILE");
   if (given + int(cif_given) == 0)
-    throw UserError("give a GROUP, --hall N, --point-group HM, --plane-group N or --cif FILE");
+    throw UserError("give a GROUP, --hall N, --point-group HM, --plane-group N, --magnetic U or --cif FILE");
   if (cif_given) return std::nullopt;
   if (a.hall_option->count()) return space_group_spec(a.hall);
   if (a.point_option->count()) return parse_group_spec(a.point_group, GroupKind::Point);
   if (a.plane_option->count()) return parse_group_spec(a.plane_group, GroupKind::Plane);
+  if (a.magnetic_option->count()) return parse_group_spec(a.magnetic, GroupKind::Magnetic);
   return parse_group_spec(a.group, GroupKind::Space);
 }
 

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "sgv/symmetry/magnetic_group.hpp"
+
 namespace sgv {
 
 std::string_view to_string(GroupKind kind) {
@@ -11,6 +13,8 @@ std::string_view to_string(GroupKind kind) {
       return "plane group";
     case GroupKind::Point:
       return "point group";
+    case GroupKind::Magnetic:
+      return "magnetic space group";
     case GroupKind::Space:
       break;
   }
@@ -34,6 +38,10 @@ GroupSpec parse_group_spec(std::string_view text, GroupKind kind) {
       PointGroup pg = make_point_group(text);
       return {kind, pg.number, pg.hm};
     }
+    case GroupKind::Magnetic: {
+      const int uni = find_magnetic_group(text);
+      return {kind, uni, all_magnetic_types()[uni - 1].bns_symbol};
+    }
     case GroupKind::Space:
       break;
   }
@@ -46,6 +54,8 @@ SpaceGroup make_group(const GroupSpec& spec) {
       return plane_group_as_space_group(make_plane_group(spec.number));
     case GroupKind::Point:
       return point_group_as_space_group(make_point_group(spec.symbol));
+    case GroupKind::Magnetic:
+      return magnetic_as_space_group(make_magnetic_space_group(spec.number));
     case GroupKind::Space:
       break;
   }

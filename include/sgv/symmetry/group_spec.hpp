@@ -12,12 +12,14 @@
 
 namespace sgv {
 
-enum class GroupKind { Space, Plane, Point };
-std::string_view to_string(GroupKind);  // "space group", "plane group", "point group"
+enum class GroupKind { Space, Plane, Point, Magnetic };
+// "space group", "plane group", "point group", "magnetic space group"
+std::string_view to_string(GroupKind);
 
 struct GroupSpec {
   GroupKind kind = GroupKind::Space;
-  int number = 0;      // Space: the Hall number 1-530; Plane: 1-17; Point: the class 1-32 in ITA order
+  int number = 0;      // Space: the Hall number 1-530; Plane: 1-17; Point: the class 1-32 in ITA order;
+                       // Magnetic: the UNI number 1-1651 (magnetic_group.hpp)
   std::string symbol;  // Space: the setting's HM symbol; Plane: "p2mg"; Point: the HM symbol in the
                        // orientation asked for ("-4m2" and "-42m" are one class, drawn differently)
 };
@@ -26,6 +28,7 @@ struct GroupSpec {
 //   Space: find_hall_number ("227", "227:1", "Fd-3m", "F d -3 m", a Hall symbol, a geometric symbol).
 //   Plane: find_plane_group ("17", "p6mm", "p6m").
 //   Point: make_point_group ("m-3m", "-4m2", "43", "geo:4").
+//   Magnetic: find_magnetic_group ("548", "62.450", "59.9.486", "P_anma").
 // Throws std::invalid_argument with a one-line message naming the text.
 GroupSpec parse_group_spec(std::string_view text, GroupKind kind = GroupKind::Space);
 // A space-group setting by Hall number; throws std::invalid_argument outside 1-530.
@@ -33,7 +36,8 @@ GroupSpec space_group_spec(int hall_number);
 
 // The group of a spec as one SpaceGroup value, so that one scene builder draws every kind (with the spec's
 // kind in SceneOptions): a point group through point_group_as_space_group, a plane group through
-// plane_group_as_space_group.
+// plane_group_as_space_group, a magnetic group through magnetic_as_space_group (its operations without
+// their time reversal).
 SpaceGroup make_group(const GroupSpec& spec);
 
 // A point group about the centre of its reference cell (fractional 1/2,1/2,1/2, the invariant point;
