@@ -162,6 +162,8 @@ void run_export(const Opts& o, Streams io) {
     g = make_group(*spec);
     so.kind = spec->kind;
     if (so.kind == GroupKind::Plane && o.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells
+    if (so.kind == GroupKind::Magnetic)
+      so.magnetic = scene::magnetic_marks(make_magnetic_space_group(spec->number));
   }
   scene::check_scene_options(g, so, structure.get());  // refuses a block too large, before any layout
   if (cif_structure) {

@@ -135,8 +135,10 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     Motion m = motion_of(group.operations[k], ctx.crystal_to_scene, ctx.origin);
     std::string xyz = op.triplet();
     OpInfo info = analyze_op(op, group.centring);
-    std::string ita = info.ita;
-    std::string seitz = info.seitz;
+    const int time_reversal =
+        ctx.options.magnetic && ctx.options.magnetic->primed.count(op.wrapped()) ? -1 : 1;
+    std::string ita = primed_ita(info.ita, time_reversal);
+    std::string seitz = primed_seitz(info.seitz, time_reversal);
     std::string name = ita;
     if (!used.insert(name).second) {
       name = ita + " [" + xyz + "]";
@@ -212,6 +214,7 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     if (hl >= 0) anim.channels.push_back(step_visible(hl, duration));
     anim.extras["sgv"] = {
         {"xyz", xyz}, {"ita", ita}, {"seitz", seitz}, {"moving_nodes", moving}, {"proper", op.is_proper()}};
+    if (ctx.options.magnetic) anim.extras["sgv"]["primed"] = time_reversal < 0;
     ctx.scene.animations.push_back(std::move(anim));
   }
 }

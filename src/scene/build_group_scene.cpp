@@ -545,6 +545,25 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   return in;
 }
 
+MagneticMarks magnetic_marks(const MagneticSpaceGroup& g) {
+  MagneticMarks m;
+  m.grey = g.grey();
+  std::set<Op> unprimed;
+  for (const MagneticOperation& o : g.operations)
+    if (o.time_reversal > 0) unprimed.insert(o.operation.op);
+  for (const MagneticOperation& o : g.operations)
+    if (o.time_reversal < 0 && !unprimed.count(o.operation.op)) m.primed.insert(o.operation.op);
+  m.info = {{"uni_number", g.info.uni_number},
+            {"bns_number", g.info.bns_number},
+            {"bns_symbol", g.info.bns_symbol},
+            {"og_number", g.info.og_number},
+            {"og_symbol", g.info.og_symbol},
+            {"type", g.info.type},
+            {"grey", m.grey}};
+  if (m.grey) m.info["note"] = "grey group: every operation also occurs combined with time reversal 1'";
+  return m;
+}
+
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         const StructureInput* structure) {
   check_scene_options(group, options, structure);
@@ -658,7 +677,9 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
     const nlohmann::json& e = a.extras["sgv"];
     operations.push_back(
         {{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
+    if (e.contains("primed")) operations.back()["primed"] = e["primed"];
   }
+  if (options.magnetic) sgv["magnetic"] = options.magnetic->info;
   sgv["operations"] = operations;
   scene.extras["sgv"] = sgv;
   return scene;

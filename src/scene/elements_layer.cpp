@@ -54,6 +54,19 @@ double lattice_fraction(const IVec3& u, const std::vector<Op>& centring) {
   return best;
 }
 
+// An element node's extras: its symbol and location; in a magnetic group `primed` (its first operation
+// occurs only with time reversal) and the symbol primed ("m'", "2_1'").
+nlohmann::json element_extras(const Context& ctx, const SymmetryElement& e) {
+  nlohmann::json j = {{"symbol", e.symbol}, {"location", e.location.text}};
+  if (ctx.options.magnetic) {
+    const bool primed =
+        !e.operations.empty() && ctx.options.magnetic->primed.count(e.operations[0].op.wrapped()) > 0;
+    j["primed"] = primed;
+    if (primed) j["symbol"] = e.symbol + "'";
+  }
+  return j;
+}
+
 void add_plane(Context& ctx, const SymmetryElement& e) {
   Layer layer = e.kind == ElementKind::Mirror ? Layer::Mirrors : Layer::Glides;
   if (!ctx.has_layer(layer)) return;
@@ -69,7 +82,7 @@ void add_plane(Context& ctx, const SymmetryElement& e) {
   std::string mat = e.kind == ElementKind::Mirror ? "mirror m" : "glide " + e.symbol;
   int mesh = ctx.mesh("plane " + e.label, [&] { return polygon_mesh("", ctx.material(mat), pts); });
   int node = ctx.add_node(e.label, ctx.layer(layer), {}, mesh);
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
   // Glide vectors (seed Fig. 2 right: red vectors for the glide motion), one per glide on the plane.
   int k = 0;
   for (const auto& op : e.operations) {
@@ -110,7 +123,7 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
   if (roto && n != 3 && n != 4 && n != 6) return;
   if (!roto && n != 2 && n != 3 && n != 4 && n != 6) return;
   int node = ctx.add_node(e.label, ctx.layer(layer));
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
   // The rod.
   int rod = ctx.mesh("rod " + mat, [&] { return cylinder_mesh("", ctx.material(mat), 10); });
   Transform tr = placed(p0, d);
@@ -189,7 +202,7 @@ void add_inversion(Context& ctx, const SymmetryElement& e) {
   double r = ctx.rod_radius * 3;
   tr.scale = {r, r, r};
   int node = ctx.add_node(e.label, ctx.layer(Layer::Inversions), tr, ball);
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
 }
 
 // Does the element pass through the scene point c (point groups: only the elements through the invariant

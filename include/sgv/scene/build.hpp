@@ -9,6 +9,8 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "sgv/scene/scene.hpp"
 #include "sgv/structure/bonds.hpp"
 #include "sgv/symmetry/group_spec.hpp"
+#include "sgv/symmetry/magnetic_group.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::scene {
@@ -71,6 +74,15 @@ enum class AnimateWhat { General, Structure };
 // the metadata ("space group", "plane group", "point group").
 using sgv::GroupKind;
 
+// A magnetic group's time reversal for the scene of its family group (docs/magnetic.md): element nodes and
+// animations of primed operations carry `primed` and primed symbols; a grey group says so once.
+struct MagneticMarks {
+  std::set<Op> primed;  // the wrapped operations that occur only combined with time reversal
+  bool grey = false;    // type II: every operation occurs with both signs (primed stays empty)
+  nlohmann::json info;  // scenes[0].extras.sgv.magnetic: uni_number, bns_number, bns_symbol, og_number, type
+};
+MagneticMarks magnetic_marks(const MagneticSpaceGroup& g);
+
 struct SceneOptions {
   std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
   std::vector<Layer> layers = all_layers();
@@ -78,6 +90,7 @@ struct SceneOptions {
   bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
   AnimateWhat animate = AnimateWhat::General;
   GroupKind kind = GroupKind::Space;
+  std::optional<MagneticMarks> magnetic;  // set for a magnetic group
   // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into
   // the cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free() const { return kind == GroupKind::Point; }
