@@ -75,7 +75,7 @@ TEST(MagneticScene, PrimedOperationsAndElementsAsSpglibSignsThem) {
       EXPECT_EQ(n.extras["sgv"]["symbol"].get<std::string>().back() == '\'', primed) << n.name;
       primed_elements += primed;
     }
-    EXPECT_EQ(primed_elements > 0, t.type == 3 || t.type == 4);
+    EXPECT_EQ(primed_elements > 0, (t.type == 3 || t.type == 4) && uni != 3);  // P_S1: no element at all
     if (uni != 2 && uni != 3) {
       EXPECT_GT(elements, primed_elements);
     }
