@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -23,6 +24,17 @@ using geom::V3;
 using namespace geom;  // vector operators on std::array
 
 namespace {
+
+// "#RRGGBB" at 45 %: the darker shade of a primed element.
+std::string primed_srgb(std::string_view srgb) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out = "#";
+  for (int i = 0; i < 3; ++i) {
+    const unsigned v = unsigned(std::stoul(std::string(srgb.substr(1 + 2 * i, 2)), nullptr, 16)) * 45 / 100;
+    out += hex[v >> 4], out += hex[v & 15];
+  }
+  return out;
+}
 
 constexpr std::array<std::string_view, kLayerCount> kLayerNames{
     "cell",    "atoms",  "bonds",     "motif",  "cluster",    "vectors",
@@ -145,10 +157,13 @@ std::string Context::unique_name(const std::string& base) {
 int Context::material(const std::string& key) {
   auto it = materials.find(key);
   if (it != materials.end()) return it->second;
-  const auto& e = palette::entry(key);
+  const bool primed =
+      key.size() > std::strlen(kPrimedSuffix) &&
+      key.compare(key.size() - std::strlen(kPrimedSuffix), std::string::npos, kPrimedSuffix) == 0;
+  const auto& e = palette::entry(primed ? key.substr(0, key.size() - std::strlen(kPrimedSuffix)) : key);
   Material m;
-  m.name = std::string(e.key);
-  m.base_color = palette::linear_color(e.srgb, e.alpha);
+  m.name = key;
+  m.base_color = palette::linear_color(primed ? primed_srgb(e.srgb) : std::string(e.srgb), e.alpha);
   m.roughness = 0.45f;
   if (e.alpha < 1.0f) {
     m.blend = true;
@@ -668,6 +683,12 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         {"alpha", m.base_color.a},
                         {"meaning", "atoms of " + key.substr(5)}});
     }
+  for (const auto* e = palette::begin(); e != palette::end(); ++e)  // a magnetic group's primed elements
+    if (ctx.materials.count(std::string(e->key) + detail::kPrimedSuffix))
+      legend.push_back({{"material", std::string(e->key) + detail::kPrimedSuffix},
+                        {"color", primed_srgb(e->srgb)},
+                        {"alpha", e->alpha},
+                        {"meaning", std::string(e->meaning) + ", primed (combined with time reversal)"}});
   sgv["legend"] = legend;
   sgv["crystal_system"] = to_string(group.crystal_system);
   // The operations again, in animation order: Blender's importer keeps scene extras but drops animation

@@ -15,6 +15,10 @@ using namespace geom;  // vector operators on std::array
 
 constexpr std::size_t kMaxName = 63;  // Blender cuts names at 63 characters
 
+// The material key of a primed element (a magnetic group's operation with time reversal): the palette key
+// with this suffix, drawn in a darker shade of the palette colour and listed in the legend as primed.
+inline constexpr const char* kPrimedSuffix = " primed";
+
 struct Context {
   Scene& scene;
   const SceneOptions& options;

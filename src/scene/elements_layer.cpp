@@ -56,15 +56,21 @@ double lattice_fraction(const IVec3& u, const std::vector<Op>& centring) {
 
 // An element node's extras: its symbol and location; in a magnetic group `primed` (its first operation
 // occurs only with time reversal) and the symbol primed ("m'", "2_1'").
+bool is_primed(const Context& ctx, const SymmetryElement& e) {
+  return ctx.options.magnetic && !e.operations.empty() &&
+         ctx.options.magnetic->primed.count(e.operations[0].op.wrapped()) > 0;
+}
 nlohmann::json element_extras(const Context& ctx, const SymmetryElement& e) {
   nlohmann::json j = {{"symbol", e.symbol}, {"location", e.location.text}};
   if (ctx.options.magnetic) {
-    const bool primed =
-        !e.operations.empty() && ctx.options.magnetic->primed.count(e.operations[0].op.wrapped()) > 0;
-    j["primed"] = primed;
-    if (primed) j["symbol"] = e.symbol + "'";
+    j["primed"] = is_primed(ctx, e);
+    if (is_primed(ctx, e)) j["symbol"] = e.symbol + "'";
   }
   return j;
+}
+// A primed element's material: its palette colour in a darker shade (Context::material, docs/magnetic.md).
+std::string primed(const Context& ctx, const SymmetryElement& e, const std::string& material) {
+  return is_primed(ctx, e) ? material + kPrimedSuffix : material;
 }
 
 void add_plane(Context& ctx, const SymmetryElement& e) {
@@ -79,7 +85,7 @@ void add_plane(Context& ctx, const SymmetryElement& e) {
   }
   if (pts.size() < 3) return;
   c = (1.0 / pts.size()) * c;
-  std::string mat = e.kind == ElementKind::Mirror ? "mirror m" : "glide " + e.symbol;
+  std::string mat = primed(ctx, e, e.kind == ElementKind::Mirror ? "mirror m" : "glide " + e.symbol);
   int mesh = ctx.mesh("plane " + e.label, [&] { return polygon_mesh("", ctx.material(mat), pts); });
   int node = ctx.add_node(e.label, ctx.layer(layer), {}, mesh);
   ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
@@ -120,6 +126,7 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
                                                             : hand < 0 ? "screw left"
                                                                        : "screw neutral")
                                                          : "axis " + std::to_string(n));
+  mat = primed(ctx, e, mat);
   if (roto && n != 3 && n != 4 && n != 6) return;
   if (!roto && n != 2 && n != 3 && n != 4 && n != 6) return;
   int node = ctx.add_node(e.label, ctx.layer(layer));
@@ -166,7 +173,7 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
   V3 mid = 0.5 * (p0 + p1);
   if (e.kind == ElementKind::Rotation) {
     // The rotation angle 360/n as a coloured arc around the axis.
-    int arc = ctx.mesh("arc " + std::to_string(n), [&] {
+    int arc = ctx.mesh("arc " + std::to_string(n) + (is_primed(ctx, e) ? kPrimedSuffix : ""), [&] {
       return arc_mesh("", ctx.material(mat), ctx.rod_radius * 7, 2 * kPi / n, ctx.rod_radius * 0.6);
     });
     ctx.add_node(e.label + " arc", node, placed(mid, d), arc);
@@ -175,7 +182,8 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
     double period = lattice_fraction(e.operations.front().axis, centring) *
                     geom::norm(geom::mul(ctx.M, to_v3(to_rvec(e.operations.front().axis))));
     double pitch = std::max(1, std::min(j, n - j)) * period;
-    std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + (hand < 0 ? " left" : " right");
+    std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + (hand < 0 ? " left" : " right") +
+                       (is_primed(ctx, e) ? kPrimedSuffix : "");
     int helix = ctx.mesh(hkey, [&] {
       return helix_mesh("", ctx.material(mat), ctx.rod_radius * 4, pitch, len, hand < 0 ? -1 : 1,
                         ctx.rod_radius * 0.5);
@@ -195,8 +203,8 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
 
 void add_inversion(Context& ctx, const SymmetryElement& e) {
   if (!ctx.has_layer(Layer::Inversions) || e.clip.empty()) return;
-  int ball =
-      ctx.mesh("sphere inversion", [&] { return sphere_mesh("", ctx.material("inversion"), 1.0, 12); });
+  const std::string mat = primed(ctx, e, "inversion");
+  int ball = ctx.mesh("sphere " + mat, [&] { return sphere_mesh("", ctx.material(mat), 1.0, 12); });
   Transform tr;
   tr.translation = ctx.to_scene(to_v3(e.clip[0]));
   double r = ctx.rod_radius * 3;

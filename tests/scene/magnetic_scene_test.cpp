@@ -76,6 +76,17 @@ TEST(MagneticScene, PrimedOperationsAndElementsAsSpglibSignsThem) {
       primed_elements += primed;
     }
     EXPECT_EQ(primed_elements > 0, (t.type == 3 || t.type == 4) && uni != 3);  // P_S1: no element at all
+    // primed elements are drawn in their own materials, listed in the legend
+    int primed_legend = 0;
+    for (const auto& l : s.extras.at("sgv").at("legend"))
+      if (l.at("material").get<std::string>().ends_with(" primed")) {
+        ++primed_legend;
+        EXPECT_NE(l.at("meaning").get<std::string>().find("time reversal"), std::string::npos);
+      }
+    int primed_materials = 0;
+    for (const auto& mat : s.materials) primed_materials += mat.name.ends_with(" primed");
+    EXPECT_EQ(primed_legend, primed_materials);
+    EXPECT_EQ(primed_materials > 0, primed_elements > 0);
     if (uni != 2 && uni != 3) {
       EXPECT_GT(elements, primed_elements);
     }
@@ -86,6 +97,7 @@ TEST(MagneticScene, OtherScenesCarryNoTimeReversal) {
   const scene::Scene s = scene::build_group_scene(make_space_group(standard_hall_number(62)), {});
   EXPECT_FALSE(s.extras.at("sgv").contains("magnetic"));
   for (const auto& a : s.animations) EXPECT_FALSE(a.extras.at("sgv").contains("primed"));
+  for (const auto& mat : s.materials) EXPECT_FALSE(mat.name.ends_with(" primed")) << mat.name;
   for (const auto& n : s.nodes)
     if (n.extras.contains("sgv")) {
       EXPECT_FALSE(n.extras["sgv"].contains("primed")) << n.name;
