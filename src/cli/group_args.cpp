@@ -14,22 +14,27 @@ void add_group_options(CLI::App& sub, GroupArgs& a) {
   a.magnetic_option = sub.add_option("--magnetic", a.magnetic,
                                      "a magnetic space group: UNI number 1-1651, BNS number (62.448), OG "
                                      "number (62.8.509) or BNS symbol (Pn'ma')");
+  add_subperiodic_options(sub, a);
 }
 
 std::optional<GroupSpec> group_spec_of(const GroupArgs& a, bool cif_given) {
   const int given = int(a.group_option->count() > 0) + int(a.hall_option->count() > 0) +
                     int(a.point_option->count() > 0) + int(a.plane_option->count() > 0) +
-                    int(a.magnetic_option->count() > 0);
+                    int(a.magnetic_option->count() > 0) + subperiodic_given(a);
   if (given + int(cif_given) > 1)
     throw UserError(
-        "give only one of GROUP, --hall N, --point-group HM, --plane-group N, --magnetic U, --cif FILE");
+        "give only one of GROUP, --hall N, --point-group HM, --plane-group N, --layer-group N, --rod-group "
+        "N, --frieze-group N, --magnetic U, --cif FILE");
   if (given + int(cif_given) == 0)
-    throw UserError("give a GROUP, --hall N, --point-group HM, --plane-group N, --magnetic U or --cif FILE");
+    throw UserError(
+        "give a GROUP, --hall N, --point-group HM, --plane-group N, --layer-group N, --rod-group N, "
+        "--frieze-group N, --magnetic U or --cif FILE");
   if (cif_given) return std::nullopt;
   if (a.hall_option->count()) return space_group_spec(a.hall);
   if (a.point_option->count()) return parse_group_spec(a.point_group, GroupKind::Point);
   if (a.plane_option->count()) return parse_group_spec(a.plane_group, GroupKind::Plane);
   if (a.magnetic_option->count()) return parse_group_spec(a.magnetic, GroupKind::Magnetic);
+  if (subperiodic_given(a)) return subperiodic_spec(a);
   return parse_group_spec(a.group, GroupKind::Space);
 }
 
