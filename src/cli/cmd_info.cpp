@@ -35,30 +35,30 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
     case GroupKind::Magnetic: {
       MagneticSpaceGroup mg = make_magnetic_space_group(spec.number);
       return json ? magnetic_group_json(mg).dump(2) + "\n" : magnetic_group_text(mg);
-      case GroupKind::Layer:
-      case GroupKind::Rod:
-      case GroupKind::Frieze: {
-        if (wyckoff)
-          throw UserError("Wyckoff positions of " + std::string(to_string(spec.kind)) +
-                          "s are not derived yet");
-        const SubperiodicGroup g = make_subperiodic_group(subperiodic_kind(spec.kind), spec.number);
-        return json ? subperiodic_group_json(g).dump(2) + "\n" : subperiodic_group_text(g);
-      }
-      case GroupKind::Space:
-        break;
     }
-      SpaceGroup g = make_space_group(spec.number);
-      return json ? space_group_json(g).dump(2) + "\n"
-                  : space_group_text(g) + (wyckoff ? wyckoff_text(g) : "");
+    case GroupKind::Layer:
+    case GroupKind::Rod:
+    case GroupKind::Frieze: {
+      if (wyckoff)
+        throw UserError("Wyckoff positions of " + std::string(to_string(spec.kind)) +
+                        "s are not derived yet");
+      const SubperiodicGroup g = make_subperiodic_group(subperiodic_kind(spec.kind), spec.number);
+      return json ? subperiodic_group_json(g).dump(2) + "\n" : subperiodic_group_text(g);
+    }
+    case GroupKind::Space:
+      break;
   }
+  SpaceGroup g = make_space_group(spec.number);
+  return json ? space_group_json(g).dump(2) + "\n" : space_group_text(g) + (wyckoff ? wyckoff_text(g) : "");
+}
 
-  // `sgv info --cif FILE [--block NAME] [--json]`: the structure's setting and the atoms of one cell;
-  // warnings (e.g. a name that contradicts the operation loop) go to stderr, one line each.
-  std::string describe_cif(const Opts& o, Streams io) {
-    Structure s = load_structure(o.cif, o.block);
-    for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
-    return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
-  }
+// `sgv info --cif FILE [--block NAME] [--json]`: the structure's setting and the atoms of one cell; warnings
+// (e.g. a name that contradicts the operation loop) go to stderr, one line each.
+std::string describe_cif(const Opts& o, Streams io) {
+  Structure s = load_structure(o.cif, o.block);
+  for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
+  return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
+}
 
 }  // namespace
 
