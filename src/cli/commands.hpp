@@ -41,10 +41,10 @@ std::string first_line(const char* what);
 // registered and read in one place so that `info` and `export` accept the same arguments and refuse the same
 // ones alike.
 struct GroupArgs {
-  std::string group, point_group, plane_group;
+  std::string group, point_group, plane_group, magnetic;
   int hall = 0;
   CLI::Option *group_option = nullptr, *hall_option = nullptr, *point_option = nullptr,
-              *plane_option = nullptr;
+              *plane_option = nullptr, *magnetic_option = nullptr;
   // --layer-group, --rod-group, --frieze-group (ITE)
   std::string subperiodic[3];
   CLI::Option* subperiodic_option[3] = {nullptr, nullptr, nullptr};

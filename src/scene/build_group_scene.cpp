@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -23,6 +24,17 @@ using geom::V3;
 using namespace geom;  // vector operators on std::array
 
 namespace {
+
+// "#RRGGBB" at 45 %: the darker shade of a primed element.
+std::string primed_srgb(std::string_view srgb) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out = "#";
+  for (int i = 0; i < 3; ++i) {
+    const unsigned v = unsigned(std::stoul(std::string(srgb.substr(1 + 2 * i, 2)), nullptr, 16)) * 45 / 100;
+    out += hex[v >> 4], out += hex[v & 15];
+  }
+  return out;
+}
 
 constexpr std::array<std::string_view, kLayerCount> kLayerNames{
     "cell",    "atoms",  "bonds",     "motif",  "cluster",    "vectors",
@@ -145,10 +157,13 @@ std::string Context::unique_name(const std::string& base) {
 int Context::material(const std::string& key) {
   auto it = materials.find(key);
   if (it != materials.end()) return it->second;
-  const auto& e = palette::entry(key);
+  const bool primed =
+      key.size() > std::strlen(kPrimedSuffix) &&
+      key.compare(key.size() - std::strlen(kPrimedSuffix), std::string::npos, kPrimedSuffix) == 0;
+  const auto& e = palette::entry(primed ? key.substr(0, key.size() - std::strlen(kPrimedSuffix)) : key);
   Material m;
-  m.name = std::string(e.key);
-  m.base_color = palette::linear_color(e.srgb, e.alpha);
+  m.name = key;
+  m.base_color = palette::linear_color(primed ? primed_srgb(e.srgb) : std::string(e.srgb), e.alpha);
   m.roughness = 0.45f;
   if (e.alpha < 1.0f) {
     m.blend = true;
@@ -551,6 +566,25 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   return in;
 }
 
+MagneticMarks magnetic_marks(const MagneticSpaceGroup& g) {
+  MagneticMarks m;
+  m.grey = g.grey();
+  std::set<Op> unprimed;
+  for (const MagneticOperation& o : g.operations)
+    if (o.time_reversal > 0) unprimed.insert(o.operation.op);
+  for (const MagneticOperation& o : g.operations)
+    if (o.time_reversal < 0 && !unprimed.count(o.operation.op)) m.primed.insert(o.operation.op);
+  m.info = {{"uni_number", g.info.uni_number},
+            {"bns_number", g.info.bns_number},
+            {"bns_symbol", g.info.bns_symbol},
+            {"og_number", g.info.og_number},
+            {"og_symbol", g.info.og_symbol},
+            {"type", g.info.type},
+            {"grey", m.grey}};
+  if (m.grey) m.info["note"] = "grey group: every operation also occurs combined with time reversal 1'";
+  return m;
+}
+
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         const StructureInput* structure) {
   check_scene_options(group, options, structure);
@@ -663,6 +697,12 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
       }
       legend.push_back(entry);
     }
+  for (const auto* e = palette::begin(); e != palette::end(); ++e)  // a magnetic group's primed elements
+    if (ctx.materials.count(std::string(e->key) + detail::kPrimedSuffix))
+      legend.push_back({{"material", std::string(e->key) + detail::kPrimedSuffix},
+                        {"color", primed_srgb(e->srgb)},
+                        {"alpha", e->alpha},
+                        {"meaning", std::string(e->meaning) + ", primed (combined with time reversal)"}});
   sgv["legend"] = legend;
   sgv["crystal_system"] = to_string(group.crystal_system);
   sgv["choice"] = group.setting.choice;
@@ -686,7 +726,9 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
     const nlohmann::json& e = a.extras["sgv"];
     operations.push_back(
         {{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
+    if (e.contains("primed")) operations.back()["primed"] = e["primed"];
   }
+  if (options.magnetic) sgv["magnetic"] = options.magnetic->info;
   sgv["operations"] = operations;
   scene.extras["sgv"] = sgv;
   return scene;
