@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -24,6 +25,17 @@ using geom::V3;
 using namespace geom;  // vector operators on std::array
 
 namespace {
+
+// "#RRGGBB" at 45 %: the darker shade of a primed element.
+std::string primed_srgb(std::string_view srgb) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out = "#";
+  for (int i = 0; i < 3; ++i) {
+    const unsigned v = unsigned(std::stoul(std::string(srgb.substr(1 + 2 * i, 2)), nullptr, 16)) * 45 / 100;
+    out += hex[v >> 4], out += hex[v & 15];
+  }
+  return out;
+}
 
 constexpr std::array<std::string_view, kLayerCount> kLayerNames{
     "cell",   "atoms",     "bonds",  "motif",      "cluster",        "vectors", "mirrors",
@@ -158,10 +170,13 @@ std::string Context::unique_name(const std::string& base) {
 int Context::material(const std::string& key) {
   auto it = materials.find(key);
   if (it != materials.end()) return it->second;
-  const auto& e = palette::entry(key);
+  const bool primed =
+      key.size() > std::strlen(kPrimedSuffix) &&
+      key.compare(key.size() - std::strlen(kPrimedSuffix), std::string::npos, kPrimedSuffix) == 0;
+  const auto& e = palette::entry(primed ? key.substr(0, key.size() - std::strlen(kPrimedSuffix)) : key);
   Material m;
-  m.name = std::string(e.key);
-  m.base_color = palette::linear_color(e.srgb, e.alpha);
+  m.name = key;
+  m.base_color = palette::linear_color(primed ? primed_srgb(e.srgb) : std::string(e.srgb), e.alpha);
   m.roughness = 0.45f;
   if (e.alpha < 1.0f) {
     m.blend = true;
@@ -559,6 +574,13 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
                                const BondOptions* bonds) {
   StructureInput in;
   in.name = s.name;
+  in.about.name = display_name(s);
+  in.about.formula = formula_of(s, &in.about.z);
+  in.about.source = s.about.database;
+  if (!s.about.doi.empty()) in.about.source += (in.about.source.empty() ? "doi:" : ", doi:") + s.about.doi;
+  in.about.block = s.block;
+  for (const auto& a : s.sites)
+    in.about.sites.push_back({a.element, a.label, a.fract, a.occupancy, {}, 0, {}});
   in.atoms.reserve(s.atoms.size());
   const std::vector<AtomWyckoff> wyckoff = atom_wyckoff_positions(s);
   for (std::size_t i = 0; i < s.atoms.size(); ++i) {
@@ -576,6 +598,25 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   for (const auto& d : shown) in.copies.push_back({d.atom, d.offset});
   for (const Bond& b : find_bonds(s, shown, *bonds)) in.bonds.push_back({b.a, b.b});
   return in;
+}
+
+MagneticMarks magnetic_marks(const MagneticSpaceGroup& g) {
+  MagneticMarks m;
+  m.grey = g.grey();
+  std::set<Op> unprimed;
+  for (const MagneticOperation& o : g.operations)
+    if (o.time_reversal > 0) unprimed.insert(o.operation.op);
+  for (const MagneticOperation& o : g.operations)
+    if (o.time_reversal < 0 && !unprimed.count(o.operation.op)) m.primed.insert(o.operation.op);
+  m.info = {{"uni_number", g.info.uni_number},
+            {"bns_number", g.info.bns_number},
+            {"bns_symbol", g.info.bns_symbol},
+            {"og_number", g.info.og_number},
+            {"og_symbol", g.info.og_symbol},
+            {"type", g.info.type},
+            {"grey", m.grey}};
+  if (m.grey) m.info["note"] = "grey group: every operation also occurs combined with time reversal 1'";
+  return m;
 }
 
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
@@ -681,14 +722,42 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
     if (key.rfind("atom ", 0) == 0) {
       std::string element = key.substr(5, key.find(' ', 5) - 5);
       const Material& m = scene.materials[idx];
-      legend.push_back({{"material", key},
-                        {"color", palette::element_style(element).srgb},
-                        {"alpha", m.base_color.a},
-                        {"meaning", "atoms of " + key.substr(5)}});
+      nlohmann::json entry = {{"material", key},
+                              {"color", palette::element_style(element).srgb},
+                              {"alpha", m.base_color.a},
+                              {"meaning", "atoms of " + key.substr(5)},
+                              {"element", element}};
+      if (structure) {  // atoms of this material in one cell
+        int count = 0;
+        for (const auto& a : structure->atoms)
+          count += "atom " + a.element + detail::occupancy_text(a.occupancy) == key;
+        entry["count"] = count;
+      }
+      legend.push_back(entry);
     }
+  for (const auto* e = palette::begin(); e != palette::end(); ++e)  // a magnetic group's primed elements
+    if (ctx.materials.count(std::string(e->key) + detail::kPrimedSuffix))
+      legend.push_back({{"material", std::string(e->key) + detail::kPrimedSuffix},
+                        {"color", primed_srgb(e->srgb)},
+                        {"alpha", e->alpha},
+                        {"meaning", std::string(e->meaning) + ", primed (combined with time reversal)"}});
   sgv["legend"] = legend;
   if (ctx.has_layer(Layer::Wyckoff)) sgv["wyckoff"] = wyckoff;
   sgv["crystal_system"] = to_string(group.crystal_system);
+  sgv["choice"] = group.setting.choice;
+  if (structure) {
+    const StructureAbout& ab = structure->about;
+    nlohmann::json sites = nlohmann::json::array();
+    for (const auto& a : ab.sites)
+      sites.push_back(
+          {{"label", a.label}, {"element", a.element}, {"fract", a.fract}, {"occupancy", a.occupancy}});
+    sgv["structure"] = {{"name", ab.name.empty() ? structure->name : ab.name},
+                        {"formula", ab.formula},
+                        {"z", ab.z},
+                        {"source", ab.source},
+                        {"block", ab.block},
+                        {"sites", sites}};
+  }
   // The operations again, in animation order: Blender's importer keeps scene extras but drops animation
   // extras, and the add-on (tools/blender/sgv_blender.py) lists the operations from here.
   nlohmann::json operations = nlohmann::json::array();
@@ -697,7 +766,9 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
     if (!e.contains("xyz")) continue;  // the Wyckoff collapses: listed in `wyckoff`
     operations.push_back(
         {{"animation", a.name}, {"xyz", e["xyz"]}, {"ita", e["ita"]}, {"seitz", e["seitz"]}});
+    if (e.contains("primed")) operations.back()["primed"] = e["primed"];
   }
+  if (options.magnetic) sgv["magnetic"] = options.magnetic->info;
   sgv["operations"] = operations;
   scene.extras["sgv"] = sgv;
   return scene;

@@ -54,6 +54,33 @@ double lattice_fraction(const IVec3& u, const std::vector<Op>& centring) {
   return best;
 }
 
+// In a magnetic group an element is primed when its first operation occurs only with time reversal.
+bool is_primed(const Context& ctx, const SymmetryElement& e) {
+  return ctx.options.magnetic && !e.operations.empty() &&
+         ctx.options.magnetic->primed.count(e.operations[0].op.wrapped()) > 0;
+}
+// The element node's extras: its ITA symbol, location and operations (the page plays those when the element
+// is clicked), as xyz triplets with the translations the element carries (not wrapped), and their ITA
+// symbols ("4+(0,0,1/4) 1/4,0,z"), for tooltips; in a magnetic group `primed` and the symbol primed ("m'",
+// "2_1'").
+nlohmann::json element_extras(const Context& ctx, const SymmetryElement& e) {
+  nlohmann::json ops = nlohmann::json::array(), ita = nlohmann::json::array();
+  for (const auto& o : e.operations) {
+    ops.push_back(o.op.triplet());
+    ita.push_back(o.ita);
+  }
+  nlohmann::json j = {{"symbol", e.symbol}, {"location", e.location.text}, {"operations", ops}, {"ita", ita}};
+  if (ctx.options.magnetic) {
+    j["primed"] = is_primed(ctx, e);
+    if (is_primed(ctx, e)) j["symbol"] = e.symbol + "'";
+  }
+  return j;
+}
+// A primed element's material: its palette colour in a darker shade (Context::material, docs/magnetic.md).
+std::string primed(const Context& ctx, const SymmetryElement& e, const std::string& material) {
+  return is_primed(ctx, e) ? material + kPrimedSuffix : material;
+}
+
 void add_plane(Context& ctx, const SymmetryElement& e) {
   Layer layer = e.kind == ElementKind::Mirror ? Layer::Mirrors : Layer::Glides;
   if (!ctx.has_layer(layer)) return;
@@ -66,10 +93,10 @@ void add_plane(Context& ctx, const SymmetryElement& e) {
   }
   if (pts.size() < 3) return;
   c = (1.0 / pts.size()) * c;
-  std::string mat = e.kind == ElementKind::Mirror ? "mirror m" : "glide " + e.symbol;
+  std::string mat = primed(ctx, e, e.kind == ElementKind::Mirror ? "mirror m" : "glide " + e.symbol);
   int mesh = ctx.mesh("plane " + e.label, [&] { return polygon_mesh("", ctx.material(mat), pts); });
   int node = ctx.add_node(e.label, ctx.layer(layer), {}, mesh);
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
   // Glide vectors (seed Fig. 2 right: red vectors for the glide motion), one per glide on the plane.
   int k = 0;
   for (const auto& op : e.operations) {
@@ -107,10 +134,11 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
                                                             : hand < 0 ? "screw left"
                                                                        : "screw neutral")
                                                          : "axis " + std::to_string(n));
+  mat = primed(ctx, e, mat);
   if (roto && n != 3 && n != 4 && n != 6) return;
   if (!roto && n != 2 && n != 3 && n != 4 && n != 6) return;
   int node = ctx.add_node(e.label, ctx.layer(layer));
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
   // The rod.
   int rod = ctx.mesh("rod " + mat, [&] { return cylinder_mesh("", ctx.material(mat), 10); });
   Transform tr = placed(p0, d);
@@ -153,7 +181,7 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
   V3 mid = 0.5 * (p0 + p1);
   if (e.kind == ElementKind::Rotation) {
     // The rotation angle 360/n as a coloured arc around the axis.
-    int arc = ctx.mesh("arc " + std::to_string(n), [&] {
+    int arc = ctx.mesh("arc " + std::to_string(n) + (is_primed(ctx, e) ? kPrimedSuffix : ""), [&] {
       return arc_mesh("", ctx.material(mat), ctx.rod_radius * 7, 2 * kPi / n, ctx.rod_radius * 0.6);
     });
     ctx.add_node(e.label + " arc", node, placed(mid, d), arc);
@@ -162,7 +190,8 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
     double period = lattice_fraction(e.operations.front().axis, centring) *
                     geom::norm(geom::mul(ctx.M, to_v3(to_rvec(e.operations.front().axis))));
     double pitch = std::max(1, std::min(j, n - j)) * period;
-    std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + (hand < 0 ? " left" : " right");
+    std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + (hand < 0 ? " left" : " right") +
+                       (is_primed(ctx, e) ? kPrimedSuffix : "");
     int helix = ctx.mesh(hkey, [&] {
       return helix_mesh("", ctx.material(mat), ctx.rod_radius * 4, pitch, len, hand < 0 ? -1 : 1,
                         ctx.rod_radius * 0.5);
@@ -182,14 +211,14 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
 
 void add_inversion(Context& ctx, const SymmetryElement& e) {
   if (!ctx.has_layer(Layer::Inversions) || e.clip.empty()) return;
-  int ball =
-      ctx.mesh("sphere inversion", [&] { return sphere_mesh("", ctx.material("inversion"), 1.0, 12); });
+  const std::string mat = primed(ctx, e, "inversion");
+  int ball = ctx.mesh("sphere " + mat, [&] { return sphere_mesh("", ctx.material(mat), 1.0, 12); });
   Transform tr;
   tr.translation = ctx.to_scene(to_v3(e.clip[0]));
   double r = ctx.rod_radius * 3;
   tr.scale = {r, r, r};
   int node = ctx.add_node(e.label, ctx.layer(Layer::Inversions), tr, ball);
-  ctx.scene.nodes[node].extras["sgv"] = {{"symbol", e.symbol}, {"location", e.location.text}};
+  ctx.scene.nodes[node].extras["sgv"] = element_extras(ctx, e);
 }
 
 // Does the element pass through the scene point c (point groups: only the elements through the invariant

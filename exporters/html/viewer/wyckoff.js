@@ -1,13 +1,16 @@
-// The page's Wyckoff table (docs/wyckoff.md): for a scene exported with the wyckoff layer, one row per special
-// position (letter, multiplicity, ITA's oriented site symmetry, its first coordinates). A click shows only that
-// position's loci in the wyckoff layer and plays its collapse, the animation named like the position's node
-// ("wyckoff 8a"), in which the general element's orbit moves onto the position. For a CIF, the atoms' positions
-// (the atom nodes' extras.sgv.sites) are listed under the table, and atomSite() names the position of an atom
-// object for hover or selection.
+// The page's Wyckoff table (docs/wyckoff.md), a side panel (panels.js): for a scene exported with the wyckoff
+// layer, one row per special position (letter, multiplicity, ITA's oriented site symmetry, its first
+// coordinates). A click shows only that position's loci in the wyckoff layer and plays its collapse, the
+// animation named like the position's node ("wyckoff 8a"), in which the general element's orbit moves onto the
+// position. For a CIF, the atoms' positions (the atom nodes' extras.sgv.sites) are listed under the table, and
+// the atom tooltips gain a line "Wyckoff 4e, site symmetry 1" (registerTooltip).
 //
 // What it reads: scenes[0].extras.sgv.wyckoff ({letter, multiplicity, site_symmetry, coordinates, animation}),
 // animations with extras.sgv.kind "wyckoff", the wyckoff layer's children (one node per position, named like
 // its animation) and the atom nodes' extras.sgv.sites ({label: {wyckoff, multiplicity, site_symmetry}}).
+// What it uses of the page context: json, clips, layerNodes, typeset, render, playClip, on('select'); it sets
+// ctx.wyckoff (positions, sites, select, showAll, atomSite) for the test hook.
+import { registerPanel, registerTooltip } from './panels.js';
 
 const nameOf = (o) => (o.userData && o.userData.name) || o.name;
 
@@ -29,13 +32,14 @@ function atomSites(root) {
   return out;
 }
 
-export function setupWyckoff({ json, gltf, sceneExtras, layerNodes, render, typeset, play, after }) {
-  const list = Array.isArray(sceneExtras.wyckoff) ? sceneExtras.wyckoff : [];
+function mountWyckoff(ctx, body) {
+  const { json, layerNodes, render, typeset } = ctx;
+  const list = Array.isArray(ctx.sceneExtras.wyckoff) ? ctx.sceneExtras.wyckoff : [];
   const layer = layerNodes.wyckoff || null;
   const clips = {};
   (json.animations || []).forEach((a, i) => {
     const x = (a.extras && a.extras.sgv) || {};
-    if (x.kind === 'wyckoff') clips[a.name] = gltf.animations[i];
+    if (x.kind === 'wyckoff') clips[a.name] = ctx.clips[i];
   });
   const nodes = {};
   if (layer) for (const o of layer.children) nodes[nameOf(o)] = o;
@@ -44,17 +48,15 @@ export function setupWyckoff({ json, gltf, sceneExtras, layerNodes, render, type
     coordinates: w.coordinates || [], name: w.animation, clip: clips[w.animation] || null,
   }));
   const sites = atomSites(layerNodes.atoms);
-  if (!positions.length && !sites.length) return null;
+  if (!positions.length && !sites.length) return false;
 
-  const panel = document.createElement('section');
-  panel.className = 'sgv-panel sgv-wyckoff-panel';
-  const h = document.createElement('h2');
-  h.textContent = 'Wyckoff positions ';
+  const panel = body;
+  panel.classList.add('sgv-wyckoff-panel');
+  const h = body.parentNode.querySelector('h2');
   const count = document.createElement('span');
   count.className = 'sgv-count';
   count.textContent = String(positions.length);
-  h.append(count);
-  panel.append(h);
+  h.append(' ', count);
   const rows = [];
   if (positions.length) {
     const table = document.createElement('table');
@@ -94,7 +96,6 @@ export function setupWyckoff({ json, gltf, sceneExtras, layerNodes, render, type
     }
     panel.append(ul);
   }
-  if (after && after.parentNode) after.parentNode.insertBefore(panel, after.nextSibling);
 
   function showOnly(name) {
     for (const [n, o] of Object.entries(nodes)) o.visible = name === null || n === name;
@@ -115,7 +116,7 @@ export function setupWyckoff({ json, gltf, sceneExtras, layerNodes, render, type
     showOnly(p.name);
     const title = document.createDocumentFragment();
     title.append(`Wyckoff ${p.multiplicity}${p.letter}  \u00b7  `, typeset(p.site_symmetry), `  \u00b7  ${p.coordinates[0] || ''}`);
-    play(p.clip, title);
+    ctx.playClip(p.clip, title);
     rows.forEach((r, k) => r.setAttribute('aria-pressed', String(k === i)));
     render();
   }
@@ -130,7 +131,8 @@ export function setupWyckoff({ json, gltf, sceneExtras, layerNodes, render, type
     }
     return null;
   }
-  return {
+  ctx.on('select', showAll); // an operation chosen: every position's loci again
+  ctx.wyckoff = {
     positions: positions.map((p) => ({
       letter: p.letter, multiplicity: p.multiplicity, site_symmetry: p.site_symmetry, name: p.name,
       coordinates: p.coordinates, duration: p.clip ? p.clip.duration : 0,
@@ -140,4 +142,17 @@ export function setupWyckoff({ json, gltf, sceneExtras, layerNodes, render, type
     showAll,
     atomSite,
   };
+  return true;
 }
+
+registerPanel({ id: 'wyckoff', title: 'Wyckoff positions', order: 10, mount: mountWyckoff });
+
+// An atom's Wyckoff position from its node's extras.sgv.sites, unless hover.js already said it (the structure's
+// sites carry no letter).
+registerTooltip((info) => {
+  if (info.kind !== 'atom' || (info.site && info.site.wyckoff) || info.extras.wyckoff) return null;
+  const sites = info.extras.sites;
+  const s = sites && typeof sites === 'object' ? sites[info.label] : null;
+  if (!s || !s.wyckoff) return null;
+  return [`Wyckoff ${s.multiplicity || ''}${s.wyckoff}${s.site_symmetry ? `, site symmetry ${s.site_symmetry}` : ''}`];
+});

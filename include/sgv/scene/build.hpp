@@ -9,6 +9,8 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "sgv/scene/scene.hpp"
 #include "sgv/structure/bonds.hpp"
 #include "sgv/symmetry/group_spec.hpp"
+#include "sgv/symmetry/magnetic_group.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
 namespace sgv::scene {
@@ -61,8 +64,18 @@ struct StructureAtom {
 // One drawn copy of a cell atom (index into StructureInput::atoms): the atom's fract plus a lattice offset,
 // named "label [i,j,k]" (16 bytes each: the compact form for millions of atoms).
 using AtomCopy = AtomOffset;
+// What the title and the page's tooltips say of a structure (scenes[0].extras.sgv.structure).
+struct StructureAbout {
+  std::string name;                  // display_name: mineral, common or systematic name, else the data block
+  std::string formula;               // formula_of: _chemical_formula_sum, else the cell's Hill formula
+  int z = 0;                         // formula units per cell (0: unknown)
+  std::string source;                // database codes and DOI, e.g. "COD 1526860, doi:10.1180/..."
+  std::string block;                 // the data block
+  std::vector<StructureAtom> sites;  // the asymmetric unit, as listed
+};
 struct StructureInput {
   std::string name;
+  StructureAbout about;
   std::vector<StructureAtom> atoms;       // the full contents of one cell (Structure::atoms)
   std::vector<AtomCopy> copies;           // the drawn atoms; empty: not laid out yet (estimate_scene_nodes
                                           // assumes every atom repeated at all (n1+1)(n2+1)(n3+1) offsets)
@@ -79,6 +92,15 @@ enum class AnimateWhat { General, Structure };
 // the metadata ("space group", "plane group", "point group").
 using sgv::GroupKind;
 
+// A magnetic group's time reversal for the scene of its family group (docs/magnetic.md): element nodes and
+// animations of primed operations carry `primed` and primed symbols; a grey group says so once.
+struct MagneticMarks {
+  std::set<Op> primed;  // the wrapped operations that occur only combined with time reversal
+  bool grey = false;    // type II: every operation occurs with both signs (primed stays empty)
+  nlohmann::json info;  // scenes[0].extras.sgv.magnetic: uni_number, bns_number, bns_symbol, og_number, type
+};
+MagneticMarks magnetic_marks(const MagneticSpaceGroup& g);
+
 struct SceneOptions {
   std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
   std::vector<Layer> layers = default_layers();
@@ -86,6 +108,7 @@ struct SceneOptions {
   bool elements_in_one_cell = false;  // symmetry elements of cell (0,0,0) only, atoms fill the block
   AnimateWhat animate = AnimateWhat::General;
   GroupKind kind = GroupKind::Space;
+  std::optional<MagneticMarks> magnetic;  // set for a magnetic group
   // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into
   // the cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free() const { return kind == GroupKind::Point; }
