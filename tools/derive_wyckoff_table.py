@@ -51,4 +51,5 @@ def main(path):
             print('{%d, \'%s\', {%s}, {%d,%d,%d}},' % (h, letter, flat, *t))
 
 
-main(sys.argv[1])
+if __name__ == '__main__':
+    main(sys.argv[1])

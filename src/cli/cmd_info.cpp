@@ -34,11 +34,11 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
     case GroupKind::Layer:
     case GroupKind::Rod:
     case GroupKind::Frieze: {
-      if (wyckoff)
-        throw UserError("Wyckoff positions of " + std::string(to_string(spec.kind)) +
-                        "s are not derived yet");
+      if (wyckoff && spec.kind == GroupKind::Frieze)
+        throw UserError("Wyckoff positions of the frieze groups are not tabulated (no ITE table here)");
       const SubperiodicGroup g = make_subperiodic_group(subperiodic_kind(spec.kind), spec.number);
-      return json ? subperiodic_group_json(g).dump(2) + "\n" : subperiodic_group_text(g);
+      if (json) return subperiodic_group_json(g).dump(2) + "\n";
+      return subperiodic_group_text(g) + (wyckoff ? wyckoff_text(wyckoff_positions(g), g.centring) : "");
     }
     case GroupKind::Space:
       break;

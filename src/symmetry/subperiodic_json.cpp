@@ -8,6 +8,7 @@
 #include "sgv/ga/euclidean.hpp"
 #include "sgv/symmetry/element.hpp"
 #include "sgv/symmetry/symmetry_json.hpp"
+#include "sgv/symmetry/wyckoff.hpp"
 
 namespace sgv {
 
@@ -60,6 +61,7 @@ nlohmann::json subperiodic_group_json(const SubperiodicGroup& g) {
   for (const SymmetryElement& e : enumerate_elements(ops_of(g), subperiodic_box(g)))
     els.push_back(element_json(e));
   j["elements"] = els;
+  if (g.kind != SubperiodicKind::Frieze) j["wyckoff"] = wyckoff_json(wyckoff_positions(g));
   return j;
 }
 

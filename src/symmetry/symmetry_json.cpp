@@ -129,13 +129,16 @@ json wyckoff_json(const std::vector<WyckoffPosition>& positions) {
 }
 
 std::string wyckoff_text(const SpaceGroup& g) {
-  std::vector<WyckoffPosition> positions = wyckoff_positions(g);
-  std::size_t blocks = g.centring.empty() ? 1 : g.centring.size();
+  return wyckoff_text(wyckoff_positions(g), g.centring);
+}
+
+std::string wyckoff_text(const std::vector<WyckoffPosition>& positions, const std::vector<Op>& centring) {
+  std::size_t blocks = centring.empty() ? 1 : centring.size();
   std::string s = "Wyckoff positions (multiplicity, letter, site symmetry, coordinates):\n";
   if (blocks > 1) {
     std::string line = "                    ";
     std::vector<Op> vectors;  // the translations alone, in the order of the coordinate blocks
-    for (const Op& c : g.centring) vectors.push_back(Op{IMat3{}, c.wrapped().tran});
+    for (const Op& c : centring) vectors.push_back(Op{IMat3{}, c.wrapped().tran});
     std::sort(vectors.begin(), vectors.end());
     for (const Op& c : vectors) line += " (" + coordinate_text(c) + ")+";
     s += line + "\n";

@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "sgv/symmetry/element.hpp"
+#include "sgv/symmetry/subperiodic_group.hpp"
 
 namespace sgv {
 
@@ -36,6 +37,23 @@ struct TableRow {
 const TableRow kTable[] = {
 #include "wyckoff_table.inc"
 };
+
+struct SubperiodicRow {
+  char kind;  // 'L' layer, 'R' rod
+  short number;
+  char letter;
+  signed char w[9];
+  signed char t[3];
+};
+
+const SubperiodicRow kSubperiodicTable[] = {
+#include "subperiodic_wyckoff_table.inc"
+};
+
+// The lattice directions: all three for a space group; a layer, rod or frieze group has no translation along
+// the others, so there a fixed point's coordinate and a site operation's lattice shift are exactly 0.
+using Periodic = std::array<bool, 3>;
+constexpr Periodic kSpace{true, true, true};
 
 IVec3 mat_vec(const IMat3& m, const IVec3& v) {
   IVec3 r{};
@@ -184,7 +202,7 @@ std::vector<IVec3> spanning(const Flat& f) {
 }
 
 // The operations of G (translations adjusted by a lattice vector) that fix every point of the flat.
-std::vector<Op> stabiliser(const Flat& f, const std::vector<Op>& ops) {
+std::vector<Op> stabiliser(const Flat& f, const std::vector<Op>& ops, const Periodic& periodic) {
   std::vector<Op> s;
   std::vector<IVec3> span = spanning(f);
   for (const Op& g : ops) {
@@ -195,7 +213,7 @@ std::vector<Op> stabiliser(const Flat& f, const std::vector<Op>& ops) {
     Op site = g;
     for (int i = 0; i < 3 && fixes; ++i) {
       Rational t = dot(m[i], f.p) - Rational::from24(g.tran[i]);  // M p - w: the lattice shift needed
-      if (!t.is_integer()) fixes = false;
+      if (!t.is_integer() || (!periodic[i] && t != Rational(0))) fixes = false;
       site.tran[i] += static_cast<int>(t.num) * kDen;
     }
     if (fixes) s.push_back(site);
@@ -207,7 +225,7 @@ std::vector<Op> stabiliser(const Flat& f, const std::vector<Op>& ops) {
 // The fixed flats of (W, w + t) for all lattice vectors t, one per class modulo the lattice among those
 // meeting the unit cube (which is all of them): with M = I - W the fixed points solve M x = w + t, and for x
 // in [0,1]^3 each t_i lies between the sums of the negative and of the positive entries of row i of M.
-void fixed_flats(const Op& g, std::vector<Flat>& out) {
+void fixed_flats(const Op& g, const Periodic& periodic, std::vector<Flat>& out) {
   if (g.rot == kIdentity) return;
   int n = g.rotation_order();
   IMat3 s{}, t{}, pw = kIdentity;  // S = sum W^k (projector onto the fixed space, times n), T = sum k W^k
@@ -235,7 +253,8 @@ void fixed_flats(const Op& g, std::vector<Flat>& out) {
   int lo[3], hi[3];
   for (int i = 0; i < 3; ++i) {
     lo[i] = hi[i] = 0;
-    for (int j = 0; j < 3; ++j) (m[i][j] < 0 ? lo[i] : hi[i]) += m[i][j];
+    if (periodic[i])
+      for (int j = 0; j < 3; ++j) (m[i][j] < 0 ? lo[i] : hi[i]) += m[i][j];
   }
   for (int a = lo[0]; a <= hi[0]; ++a)
     for (int b = lo[1]; b <= hi[1]; ++b)
@@ -251,8 +270,10 @@ void fixed_flats(const Op& g, std::vector<Flat>& out) {
 }
 
 // Points of the line f fixed by some operation that does not fix the whole line: s in [0, 1) with
-// M (p + s u) - w integral.
-void points_on_line(const Flat& f, const std::vector<Op>& ops, std::vector<Flat>& out) {
+// M (p + s u) - w a lattice vector (integral, and 0 along the non-periodic directions, where p and w are 0:
+// a line along those meets them only at s = 0).
+void points_on_line(const Flat& f, const std::vector<Op>& ops, const Periodic& periodic,
+                    std::vector<Flat>& out) {
   for (const Op& g : ops) {
     IMat3 m = i_minus(g.rot);
     IVec3 a = mat_vec(m, f.dir);
@@ -266,7 +287,10 @@ void points_on_line(const Flat& f, const std::vector<Op>& ops, std::vector<Flat>
       Rational s = (b[j] + Rational(k)) / Rational(a[j]);
       if (s < Rational(0) || !(s < Rational(1))) continue;
       bool ok = true;
-      for (int i = 0; i < 3 && ok; ++i) ok = (s * Rational(a[i]) - b[i]).is_integer();
+      for (int i = 0; i < 3 && ok; ++i) {
+        const Rational shift = s * Rational(a[i]) - b[i];
+        ok = periodic[i] ? shift.is_integer() : shift == Rational(0);
+      }
       if (!ok) continue;
       Flat pt;
       for (int i = 0; i < 3; ++i) pt.p[i] = f.p[i] + s * Rational(f.dir[i]);
@@ -413,9 +437,9 @@ struct Derived {
   int multiplicity = 0;
 };
 
-std::vector<Derived> derive(const std::vector<Op>& ops) {
+std::vector<Derived> derive(const std::vector<Op>& ops, const Periodic& periodic) {
   std::vector<Flat> flats{Flat{{}, 3, {}}};
-  for (const Op& g : ops) fixed_flats(g, flats);
+  for (const Op& g : ops) fixed_flats(g, periodic, flats);
   std::vector<Derived> out;
   std::set<FlatKey> done;
   auto add = [&](const Flat& f) {  // true for the first flat of a new orbit
@@ -424,7 +448,7 @@ std::vector<Derived> derive(const std::vector<Op>& ops) {
     d.flat = f;
     for (const Op& g : ops) d.orbit.insert(key_of(image(g, f)));
     done.insert(d.orbit.begin(), d.orbit.end());
-    d.multiplicity = static_cast<int>(ops.size() / stabiliser(f, ops).size());
+    d.multiplicity = static_cast<int>(ops.size() / stabiliser(f, ops, periodic).size());
     out.push_back(std::move(d));
     return true;
   };
@@ -433,7 +457,7 @@ std::vector<Derived> derive(const std::vector<Op>& ops) {
     // point onto the orbit's first line.
     if (!add(f) || f.dim != 1) continue;
     std::vector<Flat> points;
-    points_on_line(f, ops, points);
+    points_on_line(f, ops, periodic, points);
     for (const Flat& p : points) add(p);
   }
   std::stable_sort(out.begin(), out.end(), [](const Derived& a, const Derived& b) {
@@ -488,24 +512,39 @@ std::string coordinate_text(const Op& map) {
   return out;
 }
 
-std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vector<Op>& ops) {
-  std::vector<Derived> derived = derive(ops);
+namespace {
+
+// A letter and ITA's (ITE's) representative coordinates, as the tables hold them.
+struct Representative {
+  char letter;
+  Op map;
+};
+
+template <class Row>
+Representative representative_of(const Row& row) {
+  Representative r{row.letter, {}};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.map.rot[i][j] = row.w[3 * i + j];
+    r.map.tran[i] = row.t[i];
+  }
+  return r;
+}
+
+// The positions of the group `ops` (lattice directions `periodic`), one per table letter: the derived orbits
+// matched one to one to the table's representatives by their keys. `sets` are the symmetry directions of the
+// site symbols, `st` gives their crystal system; `group` names the group in errors.
+std::vector<WyckoffPosition> assemble(const std::vector<Op>& ops, const Periodic& periodic, const Setting& st,
+                                      const std::vector<std::vector<IVec3>>& sets,
+                                      const std::vector<Representative>& table, const std::string& group) {
+  std::vector<Derived> derived = derive(ops, periodic);
   std::vector<Op> centring;
   for (const Op& o : ops)
     if (o.rot == kIdentity) centring.push_back(o.wrapped());
   std::sort(centring.begin(), centring.end());
   std::vector<bool> used(derived.size(), false);
-  const Setting& st = all_settings().at(hall_number - 1);
-  const auto sets = symmetry_directions(st, ops);
   std::vector<WyckoffPosition> out;
-  const TableRow* row = std::lower_bound(std::begin(kTable), std::end(kTable), hall_number,
-                                         [](const TableRow& r, int h) { return r.hall < h; });
-  for (; row != std::end(kTable) && row->hall == hall_number; ++row) {
-    Op rep;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) rep.rot[i][j] = row->w[3 * i + j];
-      rep.tran[i] = row->t[i];
-    }
+  for (const Representative& row : table) {
+    const Op& rep = row.map;
     Flat f;
     IVec3 line{}, normal{};
     f.dim = rank_of_columns(rep.rot, line, normal);
@@ -514,20 +553,20 @@ std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vecto
     FlatKey key = key_of(f);
     std::size_t k = 0;
     while (k < derived.size() && !derived[k].orbit.count(key)) ++k;
-    std::string name =
-        "Wyckoff position " + std::string(1, row->letter) + " of Hall " + std::to_string(hall_number);
+    std::string name = "Wyckoff position " + std::string(1, row.letter) + " of " + group;
     if (k == derived.size() || used[k])
-      throw std::logic_error(name + ": ITA's representative " + coordinate_text(rep) +
+      throw std::logic_error(name + ": the table's representative " + coordinate_text(rep) +
                              " matches no derived position");
     used[k] = true;
     WyckoffPosition wp;
-    wp.letter = std::string(1, row->letter);
+    wp.letter = std::string(1, row.letter);
     wp.multiplicity = derived[k].multiplicity;
     wp.dimension = derived[k].flat.dim;
-    wp.site_ops = stabiliser(f, ops);
+    wp.site_ops = stabiliser(f, ops, periodic);
     wp.site_symmetry = site_symbol(st, sets, wp.site_ops);  // oriented: for this representative
     // The points: images of the representative under G, one per class modulo the lattice and the centring,
-    // then each class's centring translates.
+    // then each class's centring translates. (Along a non-periodic direction every constant is 0, so
+    // wrapping changes only the lattice directions.)
     std::vector<Op> reps;
     std::set<Op> seen;
     auto class_key = [&](const Op& m) {
@@ -550,10 +589,44 @@ std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vecto
   }
   for (std::size_t k = 0; k < derived.size(); ++k)
     if (!used[k])
-      throw std::logic_error("Hall " + std::to_string(hall_number) + ": the derived position " +
-                             format_rvec(derived[k].flat.p) + " (" + std::to_string(derived[k].flat.dim) +
-                             " parameters)" + " has no letter in ITA's table");
+      throw std::logic_error(group + ": the derived position " + format_rvec(derived[k].flat.p) + " (" +
+                             std::to_string(derived[k].flat.dim) + " parameters)" +
+                             " has no letter in the table");
   return out;
+}
+
+}  // namespace
+
+std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vector<Op>& ops) {
+  std::vector<Representative> table;
+  const TableRow* row = std::lower_bound(std::begin(kTable), std::end(kTable), hall_number,
+                                         [](const TableRow& r, int h) { return r.hall < h; });
+  for (; row != std::end(kTable) && row->hall == hall_number; ++row) table.push_back(representative_of(*row));
+  const Setting& st = all_settings().at(hall_number - 1);
+  return assemble(ops, kSpace, st, symmetry_directions(st, ops), table,
+                  "Hall " + std::to_string(hall_number));
+}
+
+std::vector<WyckoffPosition> wyckoff_positions(const SubperiodicGroup& g) {
+  if (g.kind == SubperiodicKind::Frieze)
+    throw std::invalid_argument("Wyckoff positions of the frieze groups are not tabulated (no ITE table)");
+  const char kind = g.kind == SubperiodicKind::Layer ? 'L' : 'R';
+  std::vector<Representative> table;
+  for (const SubperiodicRow& row : kSubperiodicTable)
+    if (row.kind == kind && row.number == g.number) table.push_back(representative_of(row));
+  std::vector<Op> ops;
+  for (const Operation& o : g.operations) ops.push_back(o.op);
+  // The site symbols are oriented as for the space-group type of the same crystal system, along the positions
+  // of ITE's symbol: where that has three (p 2 1 1, p 1 1 2/m), the three axes, as in the orthorhombic
+  // groups.
+  Setting st;
+  st.number = g.space_group_number;
+  st.hm = g.hm;
+  auto sets = symmetry_directions(st, ops);
+  if (crystal_system_of(st.number) == CrystalSystem::Monoclinic)
+    sets = {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+  return assemble(ops, g.periodic, st, sets, table,
+                  std::string(to_string(g.kind)) + " " + std::to_string(g.number));
 }
 
 std::vector<WyckoffPosition> wyckoff_positions(const SpaceGroup& g) {

@@ -85,12 +85,30 @@ TEST(CliSubperiodic, ListsEachKind) {
 TEST(CliSubperiodic, BadInputIsOneLineAndNonZero) {
   for (const char* args : {"info --layer-group 81", "info --rod-group p4/n", "info --frieze-group p3",
                            "info --layer-group 61 --rod-group 1", "info 227 --layer-group 1",
-                           "info --layer-group 80 --wyckoff"}) {
+                           "info --frieze-group 7 --wyckoff"}) {
     SgvRun r = run_sgv(args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_TRUE(r.out.empty()) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
+}
+
+// Wyckoff positions of a layer and a rod group (the full check against PyXtal is in tests/symmetry):
+// graphene's p 6/m m m has the carbon site 2b -6m2 at 1/3,2/3,0 (ITE; 2c in P6/mmm, whose 2b 0,0,1/2 the
+// layer lacks).
+TEST(CliSubperiodic, WyckoffPositions) {
+  const auto j = json_of("info --layer-group 'p 6/m m m' --json");
+  ASSERT_TRUE(j.contains("wyckoff"));
+  EXPECT_EQ(j["wyckoff"][0]["site_symmetry"], "6/mmm");
+  EXPECT_EQ(j["wyckoff"][1]["letter"], "b");
+  EXPECT_EQ(j["wyckoff"][1]["multiplicity"], 2);
+  EXPECT_EQ(j["wyckoff"][1]["site_symmetry"], "-6m2");
+  EXPECT_EQ(j["wyckoff"][1]["coordinates"][0], "1/3,2/3,0");
+  EXPECT_EQ(j["wyckoff"].back()["multiplicity"], 24);
+  SgvRun text = run_sgv("info --rod-group 'p 4_1 2 2' --wyckoff");
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("4 a  .2.      (x,0,0)"), std::string::npos) << text.out;
+  EXPECT_FALSE(json_of("info --frieze-group 1 --json").contains("wyckoff"));
 }
 
 // Not drawn yet: a one-line refusal and no file.

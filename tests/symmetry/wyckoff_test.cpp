@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -263,6 +264,100 @@ TEST(Wyckoff, JsonField) {
   EXPECT_EQ(w[8].at("site_symmetry"), "1");
   EXPECT_EQ(w[8].at("coordinates")[0], "x,y,z");
   EXPECT_NE(wyckoff_text(make_space_group(525)).find("   8 a  -43m     (0,0,0)"), std::string::npos);
+}
+
+// PyXtal's layer.csv / rod.csv (tests/data/subperiodic/pyxtal/, MIT): per group
+// N,"[['x,y,z',...],['1/2,1/2,z'],
+// ...]", the general position first, then the special positions from the last letter to a, each with all its
+// coordinate triplets (not reduced).
+std::map<int, std::vector<std::vector<std::string>>> read_pyxtal(const std::string& kind) {
+  std::ifstream in(SGV_SOURCE_DIR "/tests/data/subperiodic/pyxtal/" + kind + ".csv");
+  EXPECT_TRUE(in) << kind;
+  std::map<int, std::vector<std::vector<std::string>>> out;
+  for (std::string line; std::getline(in, line);) {
+    const auto open = line.find("[[");
+    if (open == std::string::npos) continue;
+    auto& positions = out[std::stoi(line.substr(0, line.find(',')))];
+    int depth = 0;
+    for (std::size_t i = open; i < line.size(); ++i) {
+      if (line[i] == '[' && ++depth == 2) positions.emplace_back();
+      if (line[i] == ']') --depth;
+      if (line[i] == '\'') {
+        const auto e = line.find('\'', i + 1);
+        positions.back().push_back(line.substr(i + 1, e - i - 1));
+        i = e;
+      }
+    }
+  }
+  return out;
+}
+
+// Every layer and rod group's Wyckoff positions against PyXtal's table: the same number of positions, per
+// letter the same multiplicity and first coordinate (ITE's representative), and the same set of points as
+// exact affine maps of x, y, z, modulo the lattice along the periodic directions and exactly along the
+// others; the site group has |G| / multiplicity operations, each fixing the representative's every point.
+TEST(SubperiodicWyckoff, LayerAndRodGroupsEqualPyXtal) {
+  struct Kind {
+    SubperiodicKind kind;
+    const char* name;
+    int positions;
+  };
+  int total = 0;
+  for (const Kind& k : {Kind{SubperiodicKind::Layer, "layer", 0}, Kind{SubperiodicKind::Rod, "rod", 0}}) {
+    const auto table = read_pyxtal(k.name);
+    ASSERT_EQ(static_cast<int>(table.size()), subperiodic_count(k.kind));
+    int positions = 0, points = 0;
+    for (const auto& [number, expected] : table) {
+      const SubperiodicGroup g = make_subperiodic_group(k.kind, number);
+      SCOPED_TRACE(std::string(k.name) + " group " + std::to_string(number));
+      auto lattice_class = [&](Op m) {  // wrapped along the periodic directions only
+        for (int i = 0; i < 3; ++i)
+          if (g.periodic[i]) m.tran[i] = modulo24(m.tran[i]);
+        return m;
+      };
+      std::vector<WyckoffPosition> wp;
+      try {
+        wp = wyckoff_positions(g);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << e.what();
+        continue;
+      }
+      ASSERT_EQ(wp.size(), expected.size());
+      for (std::size_t n = 0; n < wp.size(); ++n) {
+        const auto& theirs_list = expected[expected.size() - 1 - n];  // a is listed last
+        const WyckoffPosition& w = wp[n];
+        SCOPED_TRACE("letter " + w.letter);
+        EXPECT_EQ(w.letter, std::string(1, static_cast<char>('a' + n)));
+        EXPECT_EQ(w.multiplicity, static_cast<int>(theirs_list.size()));
+        EXPECT_EQ(w.coordinates.front(), lattice_class(parse_map(theirs_list.front())));
+        std::set<Op> mine, theirs;
+        for (const Op& m : w.coordinates) mine.insert(m);
+        for (const std::string& t : theirs_list) theirs.insert(lattice_class(parse_map(t)));
+        EXPECT_EQ(mine.size(), w.coordinates.size()) << "repeated points";
+        EXPECT_EQ(theirs.size(), theirs_list.size()) << "repeated points in the table";
+        EXPECT_EQ(mine, theirs);
+        EXPECT_EQ(w.site_ops.size() * w.multiplicity, g.operations.size());
+        for (const Op& s : w.site_ops)
+          EXPECT_EQ(s * w.coordinates.front(), w.coordinates.front()) << s.triplet();
+        ++positions;
+        points += static_cast<int>(theirs_list.size());
+      }
+    }
+    std::cout << k.name << " groups: " << positions << " Wyckoff positions, " << points
+              << " points equal PyXtal's\n";
+    total += positions;
+  }
+  EXPECT_EQ(total, 808);  // the rows of PyXtal's two tables
+}
+
+TEST(SubperiodicWyckoff, JsonAndText) {
+  const SubperiodicGroup g = make_subperiodic_group(SubperiodicKind::Layer, 61);  // p 4/m m m
+  const auto positions = wyckoff_positions(g);
+  EXPECT_EQ(positions.front().site_symmetry, "4/mmm");
+  EXPECT_EQ(positions.back().multiplicity, 16);
+  const auto j = wyckoff_json(positions);
+  EXPECT_EQ(j.front()["coordinates"].front(), "0,0,0");
+  EXPECT_THROW(wyckoff_positions(make_subperiodic_group(SubperiodicKind::Frieze, 1)), std::invalid_argument);
 }
 
 }  // namespace

@@ -28,3 +28,9 @@ endif()
 add_test(NAME derive_tables_wyckoff_committed
          COMMAND sh -c "'${SGV_PYTHON3}' '${PROJECT_SOURCE_DIR}/tools/derive_wyckoff_table.py' '${PROJECT_SOURCE_DIR}/tests/data/wyckoff/Wyckoff.csv' > '${_derive_dir}/wyckoff_table.inc' && '${CMAKE_COMMAND}' -E compare_files '${_derive_dir}/wyckoff_table.inc' '${PROJECT_SOURCE_DIR}/src/symmetry/wyckoff_table.inc'")
 set_tests_properties(derive_tables_wyckoff_committed PROPERTIES LABELS tools)
+
+# ITE's Wyckoff letters and representatives of the layer and rod groups, src/symmetry/subperiodic_wyckoff_table.inc,
+# are what tools/derive_subperiodic_wyckoff_table.py derives from PyXtal's tables (tests/data/subperiodic/pyxtal/).
+add_test(NAME derive_tables_subperiodic_wyckoff_committed
+         COMMAND sh -c "'${SGV_PYTHON3}' '${PROJECT_SOURCE_DIR}/tools/derive_subperiodic_wyckoff_table.py' '${PROJECT_SOURCE_DIR}/tests/data/subperiodic/pyxtal' > '${_derive_dir}/subperiodic_wyckoff_table.inc' && '${CMAKE_COMMAND}' -E compare_files '${_derive_dir}/subperiodic_wyckoff_table.inc' '${PROJECT_SOURCE_DIR}/src/symmetry/subperiodic_wyckoff_table.inc'")
+set_tests_properties(derive_tables_subperiodic_wyckoff_committed PROPERTIES LABELS tools)

@@ -27,6 +27,8 @@ nlohmann::json space_group_json(const SpaceGroup& g, const Box& box = {});
 nlohmann::json wyckoff_json(const std::vector<WyckoffPosition>& positions);
 // `sgv info GROUP --wyckoff`: ITA's table (general position first, the centring vectors once, one block).
 std::string wyckoff_text(const SpaceGroup& g);
+// The same for positions and the centring translations of their coordinate blocks (a layer group's).
+std::string wyckoff_text(const std::vector<WyckoffPosition>& positions, const std::vector<Op>& centring);
 // A readable summary for `sgv info GROUP` without --json.
 std::string space_group_text(const SpaceGroup& g, const Box& box = {});
 

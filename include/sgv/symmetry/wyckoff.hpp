@@ -10,6 +10,7 @@
 
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
+#include "sgv/symmetry/subperiodic_group.hpp"
 
 namespace sgv {
 
@@ -34,6 +35,10 @@ struct WyckoffPosition {
 // positions and ITA's letters do not correspond one to one (they do for all 530 settings: tests/symmetry).
 std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vector<Op>& ops);
 std::vector<WyckoffPosition> wyckoff_positions(const SpaceGroup& g);
+// The layer and rod groups (ITE's letters from src/symmetry/subperiodic_wyckoff_table.inc): fixed points,
+// site operations and orbits taken modulo the lattice of the periodic directions only, exact along the
+// others. Throws std::invalid_argument for a frieze group (no ITE table here).
+std::vector<WyckoffPosition> wyckoff_positions(const SubperiodicGroup& g);
 
 // The Wyckoff position of a point given in decimal fractional coordinates (a CIF atom, in the setting of
 // `positions`): the first position, from a, one of whose points lies within `tol` (periodic, per axis) of an
