@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sgv/ga/conformal.hpp"
+#include "sgv/structure/periodic_table.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
@@ -19,6 +20,13 @@ struct AtomSite {
   ga::Vec3 fract{};         // fractional coordinates as in the file (standard uncertainties dropped)
   double occupancy = 1;     // _atom_site_occupancy (1 when absent)
   int line = 0;             // line of the row in the file (0 when unknown)
+  // A mixed site written as one type symbol ("0.75Si + 0.25Al"): the components as written; `element` is
+  // the majority one (the first of equals). Empty for a site of one element.
+  std::vector<MixtureComponent> mixture;
+  // Magnetic CIFs: the moment in Bohr magnetons along the unit vectors of a, b, c
+  // (_atom_site_moment.crystalaxis_x/y/z).
+  bool has_moment = false;
+  ga::Vec3 moment{};
 };
 
 // One atom of the full cell.
@@ -28,8 +36,9 @@ struct Atom {
   int z = 0;
   ga::Vec3 fract{};  // in [0, 1)
   double occupancy = 1;
-  int site = 0;      // index into Structure::sites
-  int position = 0;  // distinct positions: sites sharing a position (mixed occupancy) share this index
+  int site = 0;       // index into Structure::sites
+  int position = 0;   // distinct positions: sites sharing a position (mixed occupancy) share this index
+  ga::Vec3 moment{};  // the site's moment carried by the operation (magnetic CIFs; zero otherwise)
 };
 
 // The file's setting relative to a listed one (coordinates, ITA 1.5.1.2): x_listed = P x_file + p, exact as
@@ -50,6 +59,18 @@ struct SettingTransform {
 // 0.
 SettingTransform setting_transform(const IMat3& P_num, const IVec3& p_num, int den);
 
+// What a CIF says about the structure for a title (CIF core dictionary): its names, formula, Z and where it
+// comes from. Empty strings and z = 0 when the file does not say.
+struct StructureAbout {
+  std::string mineral_name;     // _chemical_name_mineral
+  std::string common_name;      // _chemical_name_common
+  std::string systematic_name;  // _chemical_name_systematic
+  std::string formula_sum;      // _chemical_formula_sum as written, e.g. "O2 Si"
+  int z = 0;                    // _cell_formula_units_Z
+  std::string database;         // database codes, e.g. "COD 1526860" (_cod_database_code, _database_code_*)
+  std::string doi;              // _journal_paper_doi or _citation_doi
+};
+
 struct Structure {
   std::string path;     // the file read
   std::string block;    // data block name (without "data_")
@@ -63,6 +84,8 @@ struct Structure {
   SettingTransform transform;  // identity: exactly that setting
   std::string symmetry_from;   // "operation loop", "Hall symbol", "H-M symbol" or "number"
   std::vector<Op> ops;  // the file's own operations (wrapped), or the setting's when the file has no loop
+  // Magnetic CIFs: the time reversal (+1 or -1) of each entry of `ops`; empty for a non-magnetic file.
+  std::vector<int> time_reversal;
 
   // The versor group in the file's cell and setting (make_space_group, conjugated when the origin or basis
   // differs): the operations the cell is expanded with. Empty until the symmetry stage provides it.
@@ -71,6 +94,7 @@ struct Structure {
   std::vector<AtomSite> sites;        // the asymmetric unit, as listed
   std::vector<Atom> atoms;            // the full contents of one cell, special positions once
   std::vector<std::string> warnings;  // one line each, e.g. a name that contradicts the operation loop
+  StructureAbout about;
 };
 
 // Reads a small-molecule CIF (gemmi), identifies the setting and expands the cell. `block`: the data block
@@ -94,5 +118,17 @@ ga::Vec3 cartesian(const Cell& cell, const ga::Vec3& fract);
 double occupancy_sum(const Structure& s);
 // Number of distinct atom positions in one cell.
 int position_count(const Structure& s);
+
+// The structure's name for a title: the mineral name, else the common, else the systematic name, else the
+// data block's name.
+std::string display_name(const Structure& s);
+// The cell's contents in Hill order (C, H, then the other elements alphabetically; without C, all
+// alphabetically), as CIFs write _chemical_formula_sum ("O2 Si"), per formula unit: divided by Z (`z` when
+// > 0, else the greatest common divisor of the element counts, which `z_found` then receives).
+std::string hill_formula(const Structure& s, int z = 0, int* z_found = nullptr);
+// _chemical_formula_sum and _cell_formula_units_Z when the file gives them (without Z: the cell's contents
+// over the formula when that is one whole number, else 0), else the Hill formula computed from the cell and
+// its Z.
+std::string formula_of(const Structure& s, int* z);
 
 }  // namespace sgv
