@@ -4,6 +4,7 @@
 // (SGV_BINARY) through the shell, for what only a process shows: exit statuses, signals, what reaches the
 // file descriptors.
 #pragma once
+#include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/wait.h>
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -114,6 +116,13 @@ inline SgvRun run_sgv_argv(const std::vector<std::string>& args) {
 // sgv ARGS in this process, ARGS as shell text (split by shell_words).
 inline SgvRun run_sgv(const std::string& args) {
   return run_sgv_argv(shell_words(args));
+}
+
+// The JSON that `sgv ARGS` prints (in process); the run must succeed.
+inline nlohmann::json json_of(const std::string& args) {
+  SgvRun r = run_sgv(args);
+  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+  return nlohmann::json::parse(r.out);
 }
 
 // SGV_BINARY ARGS through the shell (ARGS is shell text), stdin from /dev/null; stdout and stderr go through

@@ -13,11 +13,7 @@ namespace {
 using sgv::cli_test::run_sgv;
 using sgv::cli_test::SgvRun;
 
-nlohmann::json json_of(const std::string& args) {
-  SgvRun r = run_sgv(args);
-  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
-  return nlohmann::json::parse(r.out);
-}
+using sgv::cli_test::json_of;
 
 TEST(CliInfo, Fd3mHas192OperationsAndTheFields) {
   auto j = json_of("info 227 --json");

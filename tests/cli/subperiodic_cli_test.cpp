@@ -15,11 +15,7 @@ namespace {
 using sgv::cli_test::run_sgv;
 using sgv::cli_test::SgvRun;
 
-nlohmann::json json_of(const std::string& args) {
-  SgvRun r = run_sgv(args);
-  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
-  return nlohmann::json::parse(r.out);
-}
+using sgv::cli_test::json_of;
 
 std::set<std::string> xyz_of(const nlohmann::json& j) {
   std::set<std::string> s;
