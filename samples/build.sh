@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the sample gallery into samples/gallery/ (ignored by git): five structures of the seed and of
-# tests/data/cifs/ and six bare space groups, each as .glb, .usdz and .html, plus the web profile's .glb,
+# tests/data/cifs/, six bare space groups and ten subperiodic groups (graphene's and MoS2's layer
+# groups, a 4_1 rod, the seven friezes), each as .glb, .usdz and .html, plus the web profile's .glb,
 # ITA's diagrams (.svg, docs/diagrams.md), thumbnails, the <model-viewer> example (embed/) and an index.html.
 #   bash samples/build.sh                  # uses build/sgv (build it first: bash scripts/build.sh)
 #   SGV=/path/to/sgv bash samples/build.sh --no-thumbs
@@ -31,6 +32,16 @@ samples=(
   "fd-3m|Fd<span style=\"text-decoration:overline\">3</span>m (227)|227"
   "ia-3d|Ia<span style=\"text-decoration:overline\">3</span>d (230)|230"
   "p6_3mmc|P6<sub>3</sub>/mmc (194)|194"
+  "graphene-p6mmm|Graphene: layer group p6/mmm (80)|--layer-group 80 --cells 4,4"
+  "mos2-p-6m2|MoS<sub>2</sub>: layer group p<span style=\"text-decoration:overline\">6</span>m2 (78)|--layer-group 78 --cells 4,4"
+  "rod-p4_1|Rod group p4<sub>1</sub> (24)|--rod-group 24 --cells 6"
+  "frieze-p1|Frieze group p1 (1)|--frieze-group 1 --cells 6"
+  "frieze-p2|Frieze group p2 (2)|--frieze-group 2 --cells 6"
+  "frieze-p1m1|Frieze group p1m1 (3)|--frieze-group 3 --cells 6"
+  "frieze-p11m|Frieze group p11m (4)|--frieze-group 4 --cells 6"
+  "frieze-p11g|Frieze group p11g (5)|--frieze-group 5 --cells 6"
+  "frieze-p2mm|Frieze group p2mm (6)|--frieze-group 6 --cells 6"
+  "frieze-p2mg|Frieze group p2mg (7)|--frieze-group 7 --cells 6"
 )
 
 skipped=()
@@ -60,7 +71,10 @@ for s in "${samples[@]}"; do
   export_one "$name.html" $what
   export_one "$name.usdz" $what
   export_one "$name-web.glb" $what --profile web
-  export_one "$name.svg" $what
+  case "$what" in
+    --rod-group*) ;;  # a rod has no .svg diagram (docs/subperiodic.md)
+    *) export_one "$name.svg" ${what%% --cells*} ;;
+  esac
 done
 
 # The <model-viewer> example, with model-viewer and the Draco decoder beside it (docs/embedding.md).

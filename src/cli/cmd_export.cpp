@@ -55,9 +55,22 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
       in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
   } else {
     GroupKind kind = spec->kind;
-    if (kind != GroupKind::Space)
-      throw UserError("an .svg diagram needs a space group (ITA's diagrams of one cell)");
+    if (kind == GroupKind::Rod)
+      throw UserError(
+          "an .svg diagram is drawn for space, layer and frieze groups (a rod group's projection "
+          "along c is its point group's stereogram: sgv export --point-group)");
+    if (kind != GroupKind::Space && kind != GroupKind::Layer && kind != GroupKind::Frieze)
+      throw UserError(
+          "an .svg diagram needs a space, layer or frieze group (ITA's and ITE's diagrams of one cell)");
+    if (kind != GroupKind::Space && along != 'c')
+      throw UserError("a " + std::string(to_string(kind)) + "'s .svg diagram is drawn along c only");
     in = scene::diagram_input(make_group(*spec));
+    if (kind != GroupKind::Space) {  // one cell of the lattice, the whole extent across it (scene_box)
+      scene::SceneOptions one;
+      one.kind = kind;
+      in.box = scene::scene_box(one);
+      in.title = std::string(to_string(kind)) + " " + in.title;
+    }
   }
   exporters::write_svg(scene::build_diagram(in, along), o.out);
 }
@@ -69,7 +82,9 @@ void run_export(const Opts& o, Streams io) {
   if (!o.along.empty()) throw UserError("--along is for .svg diagrams");
   SceneWriter write = writer_for(o.out);
   check_directory(o.out);
-  scene::SceneOptions so = checked_scene_options(o.scene, !o.cif.empty());
+  scene::SceneOptions so = !o.cif.empty()               ? checked_scene_options(o.scene, true)
+                           : is_subperiodic(spec->kind) ? checked_scene_options(o.scene, spec->kind)
+                                                        : checked_scene_options(o.scene, false);
 
   // 2. The group (or structure) and its scene.
   scene::Scene s;
@@ -78,9 +93,6 @@ void run_export(const Opts& o, Streams io) {
     for (const auto& w : st.warnings) *io.err << "sgv: warning: " + w + "\n";
     s = structure_scene(std::move(st), so, o.scene);
   } else {
-    if (is_subperiodic(spec->kind))
-      throw UserError("export of " + std::string(to_string(spec->kind)) +
-                      "s is not implemented yet (sgv info describes them)");
     SpaceGroup g = make_group(*spec);
     so.kind = spec->kind;
     if (so.kind == GroupKind::Plane && o.scene.cells.empty()) so.cells = {2, 2, 1};  // a slab of cells

@@ -116,6 +116,46 @@ void add_scene_options(CLI::App& sub, SceneArgs& o, bool with_block) {
   sub.add_option("--seconds", o.seconds, "seconds per operation (default 2)");
 }
 
+scene::SceneOptions checked_scene_options(const SceneArgs& o, GroupKind kind) {
+  if (!is_subperiodic(kind)) {
+    scene::SceneOptions so = checked_scene_options(o, false);
+    so.kind = kind;
+    return so;
+  }
+  SceneArgs rest = o;
+  rest.cells.clear();
+  scene::SceneOptions so = checked_scene_options(rest, false);
+  so.kind = kind;
+  const std::string name(to_string(kind));
+  if (kind == GroupKind::Layer) {
+    so.cells = {3, 3, 1};
+    if (!o.cells.empty()) {
+      const std::size_t comma = o.cells.find(',');
+      if (comma != std::string::npos && o.cells.find(',', comma + 1) != std::string::npos)
+        throw UserError("--cells '" + o.cells + "': a " + name +
+                        " is periodic along a and b only: give n1,n2 or N (e.g. --cells 4,4)");
+      const int n1 = parse_count(o.cells.substr(0, comma), o.cells);
+      const int n2 = comma == std::string::npos ? n1 : parse_count(o.cells.substr(comma + 1), o.cells);
+      so.cells = {n1, n2, 1};
+    }
+  } else {
+    const int axis = kind == GroupKind::Rod ? 2 : 0;
+    int n = 4;
+    if (!o.cells.empty()) {
+      if (o.cells.find(',') != std::string::npos)
+        throw UserError("--cells '" + o.cells + "': a " + name + " is periodic along " +
+                        "ac"[axis == 0 ? 0 : 1] + " only: give one count (e.g. --cells 6)");
+      n = parse_count(o.cells, o.cells);
+    }
+    so.cells = {1, 1, 1};
+    so.cells[axis] = n;
+  }
+  if (std::find(so.layers.begin(), so.layers.end(), scene::Layer::Wyckoff) != so.layers.end())
+    throw UserError("the wyckoff layer is drawn for space groups only (sgv info lists a " + name +
+                    "'s Wyckoff positions)");
+  return so;
+}
+
 scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   scene::SceneOptions so;
   if (!o.cells.empty()) so.cells = parse_cells(o.cells);

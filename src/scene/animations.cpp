@@ -53,9 +53,11 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
   Layer l = layer_of(m);
   if (!ctx.has_layer(l)) return -1;
   int parent = ctx.layer(l);
-  std::array<int, 3> n = ctx.options.cells;
+  const Box& box = ctx.box;
   if (m.kind == ElementKind::Mirror || m.kind == ElementKind::Glide) {
-    auto poly = clip_plane(ctx.M, ctx.origin, n, m.point, m.axis);
+    auto poly = clip_plane(ctx.M, ctx.origin, box.lo, box.hi, m.point, m.axis);
+    if (ctx.rod_extent > 0)
+      poly = clip_to_cylinder(ctx.to_scene(V3{0, 0, 0}), ctx.rod_axis(), ctx.rod_extent, poly);
     if (poly.empty()) return -1;
     std::string key = "highlight plane";
     // Polygons are unique per plane; share them between operations on the same plane.
@@ -70,7 +72,11 @@ int add_highlight(Context& ctx, const Motion& m, const std::string& name) {
   }
   V3 p0, p1;
   bool line = m.kind != ElementKind::Inversion;
-  if (line && !clip_line(ctx.Minv, ctx.origin, n, m.point, m.axis, p0, p1)) return -1;  // misses the box
+  if (line && !clip_line(ctx.Minv, ctx.origin, box.lo, box.hi, m.point, m.axis, p0, p1))
+    return -1;  // misses the box
+  if (line && ctx.rod_extent > 0 &&
+      !clip_to_cylinder(ctx.to_scene(V3{0, 0, 0}), ctx.rod_axis(), ctx.rod_extent, p0, p1))
+    return -1;
   int node = ctx.add_node("highlight " + name, parent, hidden());
   if (line) {
     {

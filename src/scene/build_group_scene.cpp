@@ -97,6 +97,30 @@ std::vector<Layer> parse_layers(std::string_view list) {
   return out;
 }
 
+std::array<bool, 3> periodic_directions(GroupKind kind) {
+  switch (kind) {
+    case GroupKind::Layer:
+      return {true, true, false};
+    case GroupKind::Rod:
+      return {false, false, true};
+    case GroupKind::Frieze:
+      return {true, false, false};
+    default:
+      return {true, true, true};
+  }
+}
+
+Box scene_box(const SceneOptions& o) {
+  Box b;
+  b.periodic = periodic_directions(o.kind);
+  for (int i = 0; i < 3; ++i) {
+    b.hi[i] = o.cells[i];
+    // the slab, cylinder or band about the layer, rod or frieze (a frieze keeps z in [0, 1])
+    if (!b.periodic[i] && !(o.kind == GroupKind::Frieze && i == 2)) b.lo[i] = -1;
+  }
+  return b;
+}
+
 std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o, const StructureInput* s) {
   auto has = [&](Layer l) { return std::find(o.layers.begin(), o.layers.end(), l) != o.layers.end(); };
   std::size_t n1 = std::size_t(std::max(o.cells[0], 0)), n2 = std::size_t(std::max(o.cells[1], 0)),
@@ -139,6 +163,13 @@ void check_scene_options(const SpaceGroup& group, const SceneOptions& o, const S
       throw std::invalid_argument("--cells " + std::to_string(n) + " is too large: at most " +
                                   std::to_string(kMaxCellsPerAxis) + " cells per direction");
   }
+  const std::array<bool, 3> periodic = periodic_directions(o.kind);
+  static const char* axis_names[3] = {"a", "b", "c"};
+  for (int i = 0; i < 3; ++i)
+    if (!periodic[i] && o.cells[i] != 1)
+      throw std::invalid_argument(
+          std::string("a ") + std::string(to_string(o.kind)) + " is not periodic along " + axis_names[i] +
+          ": its cell count there must be 1 (got " + std::to_string(o.cells[i]) + ")");
   if (!(o.seconds_per_operation > 0) || o.seconds_per_operation > 3600)
     throw std::invalid_argument("--seconds must be in (0, 3600] (got " +
                                 std::to_string(o.seconds_per_operation) + ")");
@@ -362,11 +393,16 @@ void add_cell(Context& ctx, const SpaceGroup& group) {
   int cyl = ctx.mesh("rod cell edge", [&] { return cylinder_mesh("", ctx.material("cell edge"), 8); });
   const std::array<int, 3> n{n1, n2, n3};
   const char* axis_names[3] = {"a", "b", "c"};
+  // A subperiodic group's lattice spans only its periodic directions: its cell edges lie in the layer's
+  // plane z = 0, on the rod's axis, on the frieze's line (the extent across is drawn by add_extent).
+  const std::array<bool, 3>& periodic = ctx.box.periodic;
+  auto last = [&](int d) { return periodic[d] ? n[d] : 0; };
   for (int axis = 0; axis < 3; ++axis) {
+    if (!periodic[axis]) continue;
     int u = (axis + 1) % 3, v = (axis + 2) % 3;
     int node = ctx.add_node(std::string("cell edges along ") + axis_names[axis], root, {}, cyl);
-    for (int i = 0; i <= n[u]; ++i)
-      for (int j = 0; j <= n[v]; ++j) {
+    for (int i = 0; i <= last(u); ++i)
+      for (int j = 0; j <= last(v); ++j) {
         V3 f{};
         f[u] = i;
         f[v] = j;
@@ -384,9 +420,9 @@ void add_cell(Context& ctx, const SpaceGroup& group) {
   std::vector<std::string> inames;
   for (const Op& c : group.centring) {
     V3 t{double(c.tran[0]) / kDen, double(c.tran[1]) / kDen, double(c.tran[2]) / kDen};
-    for (int i = -1; i <= n1; ++i)
-      for (int j = -1; j <= n2; ++j)
-        for (int k = -1; k <= n3; ++k) {
+    for (int i = periodic[0] ? -1 : 0; i <= last(0); ++i)
+      for (int j = periodic[1] ? -1 : 0; j <= last(1); ++j)
+        for (int k = periodic[2] ? -1 : 0; k <= last(2); ++k) {
           V3 f{wrap01(t[0]) + i, wrap01(t[1]) + j, wrap01(t[2]) + k};
           bool inside = true;
           for (int d = 0; d < 3; ++d) inside = inside && f[d] > -kEps && f[d] < n[d] + kEps;
@@ -395,6 +431,31 @@ void add_cell(Context& ctx, const SpaceGroup& group) {
           tr.scale = {r, r, r};
           ctx.scene.nodes[node].instances.push_back(tr);
         }
+  }
+}
+
+// The extent across a subperiodic group's lattice, translucent (material "slab"): a layer's slab over the
+// drawn cells, a rod's cylinder (the largest in the drawn prism), a frieze's band in the plane z = 0.
+void add_extent(Context& ctx) {
+  const Box& b = ctx.box;
+  const int root = ctx.layer(Layer::Cell);
+  auto corner = [&](int x, int y, int z) { return ctx.to_scene(V3{double(x), double(y), double(z)}); };
+  if (ctx.options.kind == GroupKind::Layer) {
+    std::vector<Vec3d> base{corner(b.lo[0], b.lo[1], b.lo[2]), corner(b.hi[0], b.lo[1], b.lo[2]),
+                            corner(b.hi[0], b.hi[1], b.lo[2]), corner(b.lo[0], b.hi[1], b.lo[2])};
+    const V3 h = corner(b.lo[0], b.lo[1], b.hi[2]) - corner(b.lo[0], b.lo[1], b.lo[2]);
+    int mesh = ctx.mesh("slab", [&] { return prism_mesh("", ctx.material("slab"), base, h); });
+    ctx.add_node("slab", root, {}, mesh);
+  } else if (ctx.options.kind == GroupKind::Rod) {
+    int mesh = ctx.mesh("cylinder slab", [&] { return cylinder_mesh("", ctx.material("slab"), 48); });
+    Transform tr = rod_between(corner(0, 0, b.lo[2]), corner(0, 0, b.hi[2]), ctx.rod_extent);
+    tr.scale[0] = tr.scale[2] = ctx.rod_extent;
+    ctx.add_node("cylinder", root, tr, mesh);
+  } else if (ctx.options.kind == GroupKind::Frieze) {
+    std::vector<Vec3d> band{corner(b.lo[0], b.lo[1], 0), corner(b.hi[0], b.lo[1], 0),
+                            corner(b.hi[0], b.hi[1], 0), corner(b.lo[0], b.hi[1], 0)};
+    int mesh = ctx.mesh("band", [&] { return polygon_mesh("", ctx.material("slab"), band); });
+    ctx.add_node("band", root, {}, mesh);
   }
 }
 
@@ -419,10 +480,13 @@ void add_motif_orbit(Context& ctx, const SpaceGroup& group, int motif_proper, in
       for (int j = 0; j < 3; ++j) img[i] += op.rot[i][j] * kMotifFract[j];
     }
     IVec3 base{};
-    for (int i = 0; i < 3; ++i) base[i] = -int(std::floor(img[i] + 1e-9)) * kDen;
+    const std::array<bool, 3>& periodic = ctx.box.periodic;  // no lattice translation across a layer or rod
+    for (int i = 0; i < 3; ++i)
+      if (periodic[i]) base[i] = -int(std::floor(img[i] + 1e-9)) * kDen;
     if (ctx.options.lattice_free()) base = {0, 0, 0};
-    int m1 = ctx.options.lattice_free() ? 1 : n1, m2 = ctx.options.lattice_free() ? 1 : n2,
-        m3 = ctx.options.lattice_free() ? 1 : n3;
+    int m1 = ctx.options.lattice_free() || !periodic[0] ? 1 : n1,
+        m2 = ctx.options.lattice_free() || !periodic[1] ? 1 : n2,
+        m3 = ctx.options.lattice_free() || !periodic[2] ? 1 : n3;
     for (int i = 0; i < m1; ++i)
       for (int j = 0; j < m2; ++j)
         for (int k = 0; k < m3; ++k) {
@@ -631,7 +695,10 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   ctx.M = geom::mul(kCrystalToScene, group.basis);
   ctx.Minv = geom::inverse(ctx.M);
   auto [n1, n2, n3] = options.cells;
-  ctx.origin = -geom::mul(ctx.M, V3{n1 / 2.0, n2 / 2.0, n3 / 2.0});
+  ctx.box = scene_box(options);
+  ctx.origin =
+      -geom::mul(ctx.M, V3{(ctx.box.lo[0] + ctx.box.hi[0]) / 2.0, (ctx.box.lo[1] + ctx.box.hi[1]) / 2.0,
+                           (ctx.box.lo[2] + ctx.box.hi[2]) / 2.0});
   double la = geom::norm(geom::column(ctx.M, 0)), lb = geom::norm(geom::column(ctx.M, 1)),
          lc = geom::norm(geom::column(ctx.M, 2));
   double volume = std::fabs(geom::det(ctx.M));
@@ -652,8 +719,14 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   V3 centre = ctx.to_scene(V3{group.invariant_point[0], group.invariant_point[1], group.invariant_point[2]});
   if (options.lattice_free())  // next to the invariant point, off every plane and axis through it
     motif_start.t = centre + (0.28 * std::min({la, lb, lc})) * geom::normalized(V3{0.53, 0.31, 0.79});
+  ctx.motif_foot = motif_start.t;
 
+  if (options.kind == GroupKind::Rod) {  // the inscribed radius of the prism [-1, 1]^2 about the c axis
+    const V3 a = geom::column(ctx.M, 0), b = geom::column(ctx.M, 1);
+    ctx.rod_extent = geom::norm(geom::cross(a, b)) / std::max(geom::norm(a), geom::norm(b));
+  }
   if (ctx.has_layer(Layer::Cell)) add_cell(ctx, group);
+  if (ctx.has_layer(Layer::Cell) && is_subperiodic(options.kind)) add_extent(ctx);
   if (ctx.has_layer(Layer::Motif)) add_motif_orbit(ctx, group, motif_proper, motif_improper, motif_start);
   if (ctx.has_layer(Layer::Cluster)) add_cluster(ctx, group, motif_proper, motif_improper, centre);
   if (ctx.has_layer(Layer::Vectors)) add_vectors(ctx, group, centre);
@@ -699,6 +772,11 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   sgv["cell"] = {{"a", group.cell.a},         {"b", group.cell.b},       {"c", group.cell.c},
                  {"alpha", group.cell.alpha}, {"beta", group.cell.beta}, {"gamma", group.cell.gamma}};
   sgv["cells"] = {n1, n2, n3};
+  if (is_subperiodic(options.kind)) {  // the lattice directions and the drawn box (fractional)
+    sgv["periodic"] = ctx.box.periodic;
+    sgv["box"] = {{"lo", ctx.box.lo}, {"hi", ctx.box.hi}};
+    if (options.kind == GroupKind::Rod) sgv["cylinder_radius"] = ctx.rod_extent;
+  }
   sgv["units"] = "angstrom";
   sgv["up"] =
       "+Y is the crystal's c direction (Cartesian z); scene = (x, z, -y) of the crystal's Cartesian frame";

@@ -26,6 +26,9 @@ struct Context {
   geom::M3 Minv{};
   geom::V3 origin{};            // scene position of fractional 0,0,0
   geom::M3 crystal_to_scene{};  // the group's Cartesian frame -> scene (proper rotation)
+  Box box;                      // the drawn box (scene_box)
+  double rod_extent = 0;        // a rod group: the radius of its cylinder about the c axis (0 otherwise)
+  geom::V3 motif_foot{};        // scene position of the general element (the identity's copy)
   double motif_size = 0.5;
   double rod_radius = 0.05;
   std::unordered_set<std::string> names;
@@ -44,6 +47,8 @@ struct Context {
   int layer(Layer l) const { return layer_nodes.at(l); }
 
   geom::V3 to_scene(const geom::V3& fract) const { return geom::mul(M, fract) + origin; }
+  // A rod group: the cylinder's axis (the c axis through fractional 0,0,0) as a unit scene direction.
+  geom::V3 rod_axis() const { return geom::normalized(geom::column(M, 2)); }
   // The operation x -> W x + w (fractional) as an isometry of scene space.
   geom::Affine to_scene(const Op& op) const;
 };

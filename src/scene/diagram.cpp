@@ -426,7 +426,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
     for (int i = 0; i < 3; ++i) {
       double v = op.tran[i] / double(kDen);
       for (int j = 0; j < 3; ++j) v += op.rot[i][j] * kGeneralPoint[j];
-      x[i] = wrap(v);
+      x[i] = in.box.periodic[i] ? wrap(v) : v;
     }
     bool dup = false;
     for (const auto& im : images) {
@@ -519,7 +519,7 @@ Diagram build_diagram(const DiagramInput& in, char along) {
   d.data.push_back(
       {"general-point", num(kGeneralPoint[0]) + "," + num(kGeneralPoint[1]) + "," + num(kGeneralPoint[2])});
 
-  std::vector<SymmetryElement> els = enumerate_elements(in.ops, Box{});
+  std::vector<SymmetryElement> els = enumerate_elements(in.ops, in.box);
   for (int panel = 0; panel < 2; ++panel) {
     Frame pf = f;
     pf.origin = {panel * pw + kMargin - xmin, top + kMargin - ymin};

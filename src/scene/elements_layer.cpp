@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "context.hpp"
+#include "motion.hpp"
 #include "sgv/scene/meshes.hpp"
 #include "sgv/symmetry/elements.hpp"
 
@@ -81,13 +82,20 @@ std::string primed(const Context& ctx, const SymmetryElement& e, const std::stri
   return is_primed(ctx, e) ? material + kPrimedSuffix : material;
 }
 
+// A rod group's elements are cut to its cylinder (the prism's corners are outside the drawing).
+std::vector<V3> rod_clipped(const Context& ctx, const std::vector<V3>& polygon) {
+  if (ctx.rod_extent <= 0) return polygon;
+  return clip_to_cylinder(ctx.to_scene(V3{0, 0, 0}), ctx.rod_axis(), ctx.rod_extent, polygon);
+}
+
 void add_plane(Context& ctx, const SymmetryElement& e) {
   Layer layer = e.kind == ElementKind::Mirror ? Layer::Mirrors : Layer::Glides;
   if (!ctx.has_layer(layer)) return;
+  std::vector<V3> corners;
+  for (const auto& r : e.clip) corners.push_back(ctx.to_scene(to_v3(r)));
   std::vector<Vec3d> pts;
   V3 c{0, 0, 0};
-  for (const auto& r : e.clip) {
-    V3 p = ctx.to_scene(to_v3(r));
+  for (const V3& p : rod_clipped(ctx, corners)) {
     pts.push_back(p);
     c = c + p;
   }
@@ -117,6 +125,9 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
       roto ? Layer::Rotoinversions : (e.kind == ElementKind::Screw ? Layer::Screws : Layer::Rotations);
   if (!ctx.has_layer(layer) || e.clip.size() < 2) return;
   V3 p0 = ctx.to_scene(to_v3(e.clip[0])), p1 = ctx.to_scene(to_v3(e.clip[1]));
+  if (ctx.rod_extent > 0 &&
+      !clip_to_cylinder(ctx.to_scene(V3{0, 0, 0}), ctx.rod_axis(), ctx.rod_extent, p0, p1))
+    return;
   V3 d = p1 - p0;
   double len = geom::norm(d);
   if (len < 1e-9) return;
@@ -187,16 +198,32 @@ void add_axis(Context& ctx, const SymmetryElement& e, const std::vector<Op>& cen
     ctx.add_node(e.label + " arc", node, placed(mid, d), arc);
   }
   if (e.kind == ElementKind::Screw && n > 0) {
-    double period = lattice_fraction(e.operations.front().axis, centring) *
-                    geom::norm(geom::mul(ctx.M, to_v3(to_rvec(e.operations.front().axis))));
+    const IVec3& u = e.operations.front().axis;  // an integer lattice direction (not in 24ths)
+    double period = lattice_fraction(u, centring) *
+                    geom::norm(geom::mul(ctx.M, V3{double(u[0]), double(u[1]), double(u[2])}));
     double pitch = std::max(1, std::min(j, n - j)) * period;
-    std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + (hand < 0 ? " left" : " right") +
-                       (is_primed(ctx, e) ? kPrimedSuffix : "");
-    int helix = ctx.mesh(hkey, [&] {
-      return helix_mesh("", ctx.material(mat), ctx.rod_radius * 4, pitch, len, hand < 0 ? -1 : 1,
-                        ctx.rod_radius * 0.5);
-    });
-    ctx.add_node(e.label + " helix", node, placed(p0, d), helix);
+    // A rod group's screw axis is the rod's: its helix is the one its powers move the general element on,
+    // through the element's foot (radius its distance from the axis, phased to pass through it).
+    double radius = ctx.rod_radius * 4, tube = ctx.rod_radius * 0.5;
+    Transform tr = placed(p0, d);
+    if (ctx.rod_extent > 0) {
+      const V3 u = geom::normalized(d), w = ctx.motif_foot - p0;
+      const V3 across = w - geom::dot(w, u) * u;
+      radius = geom::norm(across);
+      tube = ctx.rod_radius * 1.2;
+      const M3 frame = geom::frame_y_to(u);
+      const V3 local = geom::mul(geom::transpose(frame), w);  // the foot in the helix's frame
+      const double turn = hand < 0 ? -1 : 1;
+      const double delta = std::atan2(-local[2], local[0]) - turn * 2 * kPi * local[1] / pitch;
+      const M3 spin{
+          {{std::cos(delta), 0, std::sin(delta)}, {0, 1, 0}, {-std::sin(delta), 0, std::cos(delta)}}};
+      tr.rotation = geom::quat_from_matrix(geom::mul(frame, spin));
+    }
+    std::string hkey = "helix " + fmt(pitch) + " " + fmt(len) + " " + fmt(radius) +
+                       (hand < 0 ? " left" : " right") + (is_primed(ctx, e) ? kPrimedSuffix : "");
+    int helix = ctx.mesh(
+        hkey, [&] { return helix_mesh("", ctx.material(mat), radius, pitch, len, hand < 0 ? -1 : 1, tube); });
+    ctx.add_node(e.label + " helix", node, tr, helix);
   }
   if (roto && !e.location.text.empty()) {
     V3 ip = ctx.to_scene(to_v3(e.location.point));
@@ -248,9 +275,10 @@ void add_elements(Context& ctx, const SpaceGroup& group, const V3& centre) {
   if (!any) return;
   std::vector<Op> ops;
   for (const auto& o : group.operations) ops.push_back(o.op);
-  Box box;
-  if (!ctx.options.elements_in_one_cell)
-    box.hi = {ctx.options.cells[0], ctx.options.cells[1], ctx.options.cells[2]};
+  Box box = ctx.box;  // one cell: the first along the periodic directions, the whole extent across
+  if (ctx.options.elements_in_one_cell)
+    for (int i = 0; i < 3; ++i)
+      if (box.periodic[i]) box.hi[i] = box.lo[i] + 1;
   for (const auto& e : enumerate_elements(ops, box)) {
     if (ctx.options.lattice_free() && !passes_through(ctx, e, centre)) continue;
     switch (e.kind) {

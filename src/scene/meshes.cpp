@@ -241,6 +241,18 @@ Mesh polygon_mesh(const std::string& name, int material, const std::vector<Vec3d
   return b.finish(name, material);
 }
 
+Mesh prism_mesh(const std::string& name, int material, const std::vector<Vec3d>& base, const Vec3d& height) {
+  if (base.size() < 3) throw std::invalid_argument("prism needs at least three points");
+  Builder b;
+  const int n = int(base.size());
+  for (const auto& p : base) b.add(p);
+  for (const auto& p : base) b.add({p[0] + height[0], p[1] + height[1], p[2] + height[2]});
+  // consistently wound; outwards when `height` is along the base's right-hand normal
+  for (int k = 1; k + 1 < n; ++k) b.tri(0, k + 1, k), b.tri(n, n + k, n + k + 1);
+  for (int k = 0; k < n; ++k) b.quad(k, (k + 1) % n, n + (k + 1) % n, n + k);
+  return b.finish(name, material);
+}
+
 SymbolShape symbol_shape_for_order(int order) {
   switch (order) {
     case 2:

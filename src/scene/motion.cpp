@@ -38,16 +38,16 @@ Motion motion_of(const Operation& operation, const M3& P, const V3& origin) {
   return m;
 }
 
-bool clip_line(const M3& Minv, const V3& origin, const std::array<int, 3>& n, const V3& point, const V3& dir,
-               V3& p0, V3& p1) {
+bool clip_line(const M3& Minv, const V3& origin, const std::array<int, 3>& lo_box,
+               const std::array<int, 3>& hi_box, const V3& point, const V3& dir, V3& p0, V3& p1) {
   V3 f = geom::mul(Minv, point - origin), d = geom::mul(Minv, dir);
   double lo = -1e300, hi = 1e300;
   for (int i = 0; i < 3; ++i) {
     if (std::fabs(d[i]) < 1e-12) {
-      if (f[i] < -1e-6 || f[i] > n[i] + 1e-6) return false;
+      if (f[i] < lo_box[i] - 1e-6 || f[i] > hi_box[i] + 1e-6) return false;
       continue;
     }
-    double a = (0 - f[i]) / d[i], b = (n[i] - f[i]) / d[i];
+    double a = (lo_box[i] - f[i]) / d[i], b = (hi_box[i] - f[i]) / d[i];
     if (a > b) std::swap(a, b);
     lo = std::max(lo, a);
     hi = std::min(hi, b);
@@ -58,12 +58,13 @@ bool clip_line(const M3& Minv, const V3& origin, const std::array<int, 3>& n, co
   return true;
 }
 
-std::vector<V3> clip_plane(const M3& M, const V3& origin, const std::array<int, 3>& n, const V3& point,
-                           const V3& normal) {
+std::vector<V3> clip_plane(const M3& M, const V3& origin, const std::array<int, 3>& lo,
+                           const std::array<int, 3>& hi, const V3& point, const V3& normal) {
   // Intersect the plane with the 12 edges of the box, then order the points around their centroid.
   std::vector<V3> pts;
   auto corner = [&](int i, int j, int k) {
-    return geom::mul(M, V3{double(i * n[0]), double(j * n[1]), double(k * n[2])}) + origin;
+    return geom::mul(M, V3{double(i ? hi[0] : lo[0]), double(j ? hi[1] : lo[1]), double(k ? hi[2] : lo[2])}) +
+           origin;
   };
   auto side = [&](const V3& p) { return geom::dot(normal, p - point); };
   const int edges[12][6] = {{0, 0, 0, 1, 0, 0}, {0, 1, 0, 1, 1, 0}, {0, 0, 1, 1, 0, 1}, {0, 1, 1, 1, 1, 1},
@@ -94,6 +95,64 @@ std::vector<V3> clip_plane(const M3& M, const V3& origin, const std::array<int, 
            std::atan2(geom::dot(q - c, v), geom::dot(q - c, u));
   });
   return uniq;
+}
+
+bool clip_to_cylinder(const V3& centre, const V3& axis, double r, V3& p0, V3& p1) {
+  // |perp(p0 + t (p1 - p0) - centre)|^2 <= r^2 for t in [0, 1]: a quadratic in t
+  auto perp = [&](const V3& v) { return v - geom::dot(v, axis) * axis; };
+  const V3 q = perp(p0 - centre), d = perp(p1 - p0);
+  const double a = geom::dot(d, d), b = 2 * geom::dot(q, d), c = geom::dot(q, q) - r * r;
+  double lo = 0, hi = 1;
+  if (a < 1e-18) {
+    if (c > 1e-9) return false;
+  } else {
+    const double disc = b * b - 4 * a * c;
+    if (disc <= 0) return false;
+    lo = std::max(lo, (-b - std::sqrt(disc)) / (2 * a));
+    hi = std::min(hi, (-b + std::sqrt(disc)) / (2 * a));
+  }
+  if (hi - lo < 1e-9) return false;
+  const V3 a0 = p0, e = p1 - p0;
+  p0 = a0 + lo * e;
+  p1 = a0 + hi * e;
+  return true;
+}
+
+std::vector<V3> clip_to_cylinder(const V3& centre, const V3& axis, double r, const std::vector<V3>& polygon) {
+  if (polygon.size() < 3) return polygon;
+  const V3 n = geom::normalized(geom::cross(polygon[1] - polygon[0], polygon[2] - polygon[0]));
+  const double across = std::fabs(geom::dot(n, axis));
+  if (across > 1 - 1e-9) {  // across the axis: the disc where the plane meets the cylinder
+    const V3 foot = centre + geom::dot(polygon[0] - centre, axis) * axis;
+    V3 u = geom::normalized(polygon[0] - foot);
+    if (geom::norm(polygon[0] - foot) < 1e-9) u = geom::normalized(polygon[1] - foot);
+    const V3 v = geom::cross(axis, u);
+    std::vector<V3> disc;
+    for (int k = 0; k < 48; ++k) {
+      const double t = 2 * 3.14159265358979323846 * k / 48;
+      disc.push_back(foot + (r * std::cos(t)) * u + (r * std::sin(t)) * v);
+    }
+    return disc;
+  }
+  if (across > 1e-9) return polygon;  // inclined: no rod group has one
+  // along the axis: the strip |s| <= w, s the coordinate across the axis in the plane
+  const V3 u = geom::normalized(geom::cross(n, axis));
+  const double dist = geom::dot(polygon[0] - centre, n);
+  if (r * r - dist * dist <= 0) return {};
+  const double w = std::sqrt(r * r - dist * dist);
+  std::vector<V3> out = polygon;
+  for (double sign : {1.0, -1.0}) {  // Sutherland-Hodgman against sign * s <= w
+    std::vector<V3> in = std::move(out);
+    out.clear();
+    auto f = [&](const V3& p) { return sign * geom::dot(p - centre, u) - w; };
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const V3 &a = in[i], &b = in[(i + 1) % in.size()];
+      const double fa = f(a), fb = f(b);
+      if (fa <= 0) out.push_back(a);
+      if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) out.push_back(a + (fa / (fa - fb)) * (b - a));
+    }
+  }
+  return out.size() < 3 ? std::vector<V3>{} : out;
 }
 
 }  // namespace sgv::scene::detail

@@ -23,13 +23,21 @@ struct Motion {
 // improper one).
 Motion motion_of(const Operation& operation, const geom::M3& crystal_to_scene, const geom::V3& origin);
 
-// Clipping against the box [0, n1] x [0, n2] x [0, n3] in fractional coordinates (M: fractional -> scene).
-// A line through `point` along `dir` (scene): returns false if it misses the box.
-bool clip_line(const geom::M3& Minv, const geom::V3& origin, const std::array<int, 3>& n,
-               const geom::V3& point, const geom::V3& dir, geom::V3& p0, geom::V3& p1);
+// Clipping against the box [lo1, hi1] x [lo2, hi2] x [lo3, hi3] in fractional coordinates (M: fractional ->
+// scene). A line through `point` along `dir` (scene): returns false if it misses the box.
+bool clip_line(const geom::M3& Minv, const geom::V3& origin, const std::array<int, 3>& lo,
+               const std::array<int, 3>& hi, const geom::V3& point, const geom::V3& dir, geom::V3& p0,
+               geom::V3& p1);
 // The plane through `point` with normal `normal` (scene): the convex polygon in which it cuts the box (scene
 // coordinates, in order), empty if it misses.
-std::vector<geom::V3> clip_plane(const geom::M3& M, const geom::V3& origin, const std::array<int, 3>& n,
-                                 const geom::V3& point, const geom::V3& normal);
+std::vector<geom::V3> clip_plane(const geom::M3& M, const geom::V3& origin, const std::array<int, 3>& lo,
+                                 const std::array<int, 3>& hi, const geom::V3& point, const geom::V3& normal);
+
+// A rod group's cylinder of radius `r` about the line through `centre` along `axis` (unit, scene): the part
+// of the segment p0-p1 inside it (false if none), and of a convex plane polygon: a plane across the axis
+// becomes the disc (a 48-gon), a plane along the axis the strip within the cylinder (others are kept).
+bool clip_to_cylinder(const geom::V3& centre, const geom::V3& axis, double r, geom::V3& p0, geom::V3& p1);
+std::vector<geom::V3> clip_to_cylinder(const geom::V3& centre, const geom::V3& axis, double r,
+                                       const std::vector<geom::V3>& polygon);
 
 }  // namespace sgv::scene::detail

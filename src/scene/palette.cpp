@@ -10,7 +10,7 @@ namespace {
 
 // Symmetry elements: Jmol `draw spacegroup` colours (ita-graphics.md) where it names one; the rest chosen to
 // stay apart from those. The motif's two colours carry the handedness (proper vs improper copies).
-constexpr std::array<Entry, 59> kEntries{{
+constexpr std::array<Entry, 60> kEntries{{
     {"cell edge", "#505050", 1.0f, "cell edges"},
     {"lattice point", "#FFD700", 1.0f, "lattice points (centring translations in gold, as Jmol)"},
     {"motif proper", "#1F9E89", 1.0f, "general element, copies by proper operations (det +1)"},
@@ -44,6 +44,8 @@ constexpr std::array<Entry, 59> kEntries{{
     {"highlight plane", "#FFFF40", 0.5f, "the plane of the operation whose animation plays"},
     {"bond", "#A0A0A0", 1.0f, "bonds"},
     {"point", "#FFFFFF", 1.0f, "invariant point of the point-group cluster"},
+    {"slab", "#8CA0B4", 0.12f,
+     "the non-periodic extent: a layer group's slab, a rod group's cylinder, a frieze's band"},
     // Wyckoff positions by letter (ITA's alpha, Pmmm's 27th, is "A"): hues a golden angle apart, so that
     // neighbouring letters differ; planes use the colour at alpha 0.25.
     {"wyckoff a", "#F24830", 1.0f, "Wyckoff position a: points, lines or planes (faint) in the cell"},

@@ -175,7 +175,7 @@ void add_loci(Context& ctx, const WyckoffPosition& wp, int node, const std::stri
     double r = ctx.rod_radius * 1.4;
     translates([&](const Op& c, const V3& f) {
       V3 p0, p1, dir = geom::mul(ctx.M, directions_of(c).front());
-      if (!clip_line(ctx.Minv, ctx.origin, n, ctx.to_scene(f), dir, p0, p1)) return;
+      if (!clip_line(ctx.Minv, ctx.origin, {0, 0, 0}, n, ctx.to_scene(f), dir, p0, p1)) return;
       if (geom::norm(p1 - p0) < 1e-6) return;
       if (p1 < p0) std::swap(p0, p1);
       if (!seen.insert(key_of({p0, p1})).second) return;
@@ -191,7 +191,7 @@ void add_loci(Context& ctx, const WyckoffPosition& wp, int node, const std::stri
     translates([&](const Op& c, const V3& f) {
       auto d = directions_of(c);
       V3 normal = geom::normalized(geom::cross(geom::mul(ctx.M, d[0]), geom::mul(ctx.M, d[1])));
-      auto poly = clip_plane(ctx.M, ctx.origin, n, ctx.to_scene(f), normal);
+      auto poly = clip_plane(ctx.M, ctx.origin, {0, 0, 0}, n, ctx.to_scene(f), normal);
       if (poly.size() < 3) return;
       std::vector<V3> sorted = poly;
       std::sort(sorted.begin(), sorted.end());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -107,14 +108,57 @@ TEST(CliSubperiodic, WyckoffPositions) {
   EXPECT_FALSE(json_of("info --frieze-group 1 --json").contains("wyckoff"));
 }
 
-// Not drawn yet: a one-line refusal and no file.
-TEST(CliSubperiodic, ExportIsRefusedWithoutWritingAFile) {
-  const auto out = std::filesystem::temp_directory_path() / "sgv_subperiodic_refused.glb";
-  std::filesystem::remove(out);
-  SgvRun r = run_sgv("export --layer-group 80 -o " + out.string());
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("layer group"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(out));
+// `sgv export` of a subperiodic group: the scene's kind, number and cells, and its counts along the
+// lattice only; bad cell counts, the wyckoff layer and a rod's .svg are refused in one line without a file.
+TEST(CliSubperiodic, ExportWritesEachKind) {
+  const auto dir = std::filesystem::temp_directory_path() / "sgv_subperiodic_export";
+  std::filesystem::create_directories(dir);
+  struct Case {
+    const char* args;
+    const char* kind;
+    int number;
+    std::array<int, 3> cells;
+  };
+  for (const Case& c : {Case{"--layer-group 80 --cells 4,4", "layer group", 80, {4, 4, 1}},
+                        Case{"--layer-group 'p -6 m 2'", "layer group", 78, {3, 3, 1}},
+                        Case{"--rod-group 'p 4_1' --cells 6", "rod group", 24, {1, 1, 6}},
+                        Case{"--frieze-group 7", "frieze group", 7, {4, 1, 1}}}) {
+    const auto out = dir / "x.gltf";
+    std::filesystem::remove(out);
+    SgvRun r = run_sgv(std::string("export ") + c.args + " -o " + out.string());
+    ASSERT_EQ(r.status, 0) << c.args << ": " << r.err;
+    const auto gltf = nlohmann::json::parse(sgv::cli_test::slurp(out));
+    const auto& sgv = gltf["scenes"][0]["extras"]["sgv"];
+    EXPECT_EQ(sgv["kind"], c.kind) << c.args;
+    EXPECT_EQ(sgv["number"], c.number) << c.args;
+    EXPECT_EQ(sgv["cells"], nlohmann::json(c.cells)) << c.args;
+  }
+  const auto svg = dir / "x.svg";
+  for (const char* args : {"--layer-group 80", "--frieze-group 5"}) {
+    std::filesystem::remove(svg);
+    SgvRun r = run_sgv(std::string("export ") + args + " -o " + svg.string());
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_TRUE(std::filesystem::exists(svg)) << args;
+  }
+}
+
+TEST(CliSubperiodic, BadExportIsOneLineWithoutAFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "sgv_subperiodic_refused";
+  std::filesystem::create_directories(dir);
+  for (const char* args :
+       {"--rod-group 24 --cells 4,4,4 -o X.glb", "--rod-group 24 --cells 2,2 -o X.glb",
+        "--layer-group 80 --cells 4,4,4 -o X.glb", "--frieze-group 1 --cells 3,1 -o X.usda",
+        "--layer-group 80 --cells 0,4 -o X.glb", "--layer-group 80 --layers +wyckoff -o X.glb",
+        "--rod-group 24 -o X.svg", "--layer-group 80 --along a -o X.svg"}) {
+    std::string a = args;
+    const auto out = dir / ("x" + a.substr(a.rfind('.')));
+    std::filesystem::remove(out);
+    a.replace(a.find("X."), 1, (dir / "x").string());
+    SgvRun r = run_sgv("export " + a);
+    EXPECT_NE(r.status, 0) << a;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << a << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << a;
+  }
 }
 
 }  // namespace

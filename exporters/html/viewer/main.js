@@ -29,6 +29,7 @@ import { mountLegend } from './legend.js';
 import { setupLink } from './link.js';
 import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
+import { subperiodicFit } from './subperiodic.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
 
 const $ = (id) => document.getElementById(id);
@@ -173,7 +174,8 @@ function main() {
   if (window.matchMedia) window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', themeBackground);
   let halfHeight = 1; // of the orthographic frustum, set by fit()
   const center = new Vector3();
-  let radius = 1;
+  let sphereRadius = 1;
+  let fit = null; // subperiodic scenes: the views fit the slab or rod (subperiodic.js)
 
   function resize() {
     const w = Math.max(1, viewport.clientWidth);
@@ -221,11 +223,12 @@ function main() {
       case 'itc': dir = c.clone(); up = a.clone().negate(); useOrtho = true; break;
       default:
         name = 'default';
-        dir = a.clone().multiplyScalar(1.0).addScaledVector(b, 0.38).addScaledVector(c, 0.42).normalize();
+        dir = (fit && fit.defaultDir(a, b, c)) || a.clone().multiplyScalar(1.0).addScaledVector(b, 0.38).addScaledVector(c, 0.42).normalize();
         up = c.clone();
     }
     // Keep `up` perpendicular to the viewing direction (oblique cells).
     up.addScaledVector(dir, -up.dot(dir)).normalize();
+    const radius = fit ? fit.radius(dir, up) : sphereRadius; // a slab or rod: its outline (subperiodic.js)
     camera = useOrtho ? ortho : persp;
     // Fit the cell's sphere in the narrower of the two fields of view (portrait screens: the horizontal one).
     const aspect = Math.max(1e-3, viewport.clientWidth / Math.max(1, viewport.clientHeight));
@@ -461,7 +464,8 @@ function main() {
     if (box.isEmpty()) box.setFromObject(root);
     if (box.isEmpty()) box.set(new Vector3(-1, -1, -1), new Vector3(1, 1, 1));
     box.getCenter(center);
-    radius = Math.max(box.getSize(new Vector3()).length() / 2, 1e-3);
+    sphereRadius = Math.max(box.getSize(new Vector3()).length() / 2, 1e-3);
+    fit = subperiodicFit(sceneExtras, box);
     view('default');
 
     // The page modules.

@@ -17,6 +17,7 @@
 
 #include "sgv/scene/scene.hpp"
 #include "sgv/structure/bonds.hpp"
+#include "sgv/symmetry/elements.hpp"
 #include "sgv/symmetry/group_spec.hpp"
 #include "sgv/symmetry/magnetic_group.hpp"
 #include "sgv/symmetry/space_group.hpp"
@@ -113,6 +114,15 @@ struct SceneOptions {
   // the cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free() const { return kind == GroupKind::Point; }
 };
+
+// The lattice directions of a kind (ITE's standard settings): all three but a layer's c, a rod's a and b, a
+// frieze's b and c.
+std::array<bool, 3> periodic_directions(GroupKind kind);
+// The drawn box, fractional and closed: the cells along the periodic directions; along the others a layer's
+// slab z in [-1, 1], a rod's prism x, y in [-1, 1] (the cylinder of radius |a| drawn in it), a frieze's band
+// y in [-1, 1] (z in [0, 1], the slab of a plane group). The group's elements are clipped to it and repeated
+// only along the periodic directions (Box::periodic); the non-periodic counts in options.cells must be 1.
+Box scene_box(const SceneOptions& options);
 
 // Upper bound of the scene's size (nodes), for refusing a block of cells before allocating anything.
 constexpr std::size_t kMaxSceneNodes = 2'000'000;

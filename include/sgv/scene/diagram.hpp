@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sgv/symmetry/elements.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
@@ -84,6 +85,9 @@ struct DiagramInput {
   Cell cell;            // the drawing's metric (angles and length ratios of the projected cell)
   int hall_number = 0;
   std::vector<DiagramAtom> atoms;
+  // The elements listed (one cell); a layer group's box spans z in [-1, 1] and is periodic along a and b
+  // only, and the general position is reduced into the cell only along the periodic directions.
+  Box box;
 };
 
 // The generic point of the general-position diagram: near the origin, z > 0, its images apart in every

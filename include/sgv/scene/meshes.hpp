@@ -29,6 +29,8 @@ Mesh helix_mesh(const std::string& name, int material, double radius, double pit
                 double r);
 // A flat convex polygon (3D points in order), single-sided geometry for a double-sided material.
 Mesh polygon_mesh(const std::string& name, int material, const std::vector<Vec3d>& points);
+// The prism over a convex polygon (points in order) extruded by `height`: a layer group's slab.
+Mesh prism_mesh(const std::string& name, int material, const std::vector<Vec3d>& base, const Vec3d& height);
 
 // ITA end symbols (ITA 2016 tables 2.1.2.2-2.1.2.7) as thin plates in the XZ plane, centred, normal +Y:
 // order 2 lens, 3 triangle, 4 square, 6 hexagon. `wings` != 0 adds screw hooks whose sense (+1/-1) follows

@@ -1,0 +1,38 @@
+# Subperiodic groups through `sgv export` (docs/subperiodic.md): a spread of layer groups (graphene's
+# p 6/m m m No. 80, MoS2's p -6 m 2 No. 78), rod groups (a 4_1 rod, No. 24) and all seven friezes, as .glb
+# for the Khronos validator and Blender 3.4, as .usda/.usdz for tinyusdz, and three pages in Chromium.
+set(SGV_SUBPERIODIC ${PROJECT_BINARY_DIR}/test-subperiodic)
+set(_sub_export bash ${SGV_EXPORT_GROUPS} $<TARGET_FILE:sgv>)
+set(_sub_groups L1 L11 L48 L64 L72 L78 L80 R1 R10 R24 R42 R75 F1 F2 F3 F4 F5 F6 F7)
+add_test(NAME subperiodic_write_glb COMMAND ${_sub_export} ${SGV_SUBPERIODIC}/glb glb -- ${_sub_groups})
+add_test(NAME subperiodic_write_usd
+         COMMAND sh -c "bash '${SGV_EXPORT_GROUPS}' '$<TARGET_FILE:sgv>' '${SGV_SUBPERIODIC}/usda' usda -- ${_sub_groups} && bash '${SGV_EXPORT_GROUPS}' '$<TARGET_FILE:sgv>' '${SGV_SUBPERIODIC}/usdz' usdz -- L80 R24 F7")
+add_test(NAME subperiodic_write_html COMMAND ${_sub_export} ${SGV_SUBPERIODIC}/html html -- L80 R24 F7)
+set_tests_properties(subperiodic_write_glb PROPERTIES FIXTURES_SETUP subperiodic_glb LABELS tools)
+set_tests_properties(subperiodic_write_usd PROPERTIES FIXTURES_SETUP subperiodic_usd LABELS tools)
+set_tests_properties(subperiodic_write_html PROPERTIES FIXTURES_SETUP subperiodic_html LABELS html)
+
+add_test(NAME subperiodic_validator COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_SUBPERIODIC}/glb)
+add_test(NAME subperiodic_blender
+         COMMAND ${SGV_BLENDER} -b --factory-startup -noaudio
+                 --python ${PROJECT_SOURCE_DIR}/tests/tools/blender_import.py -- --max-checks 12
+                 ${SGV_SUBPERIODIC}/glb/L78.glb ${SGV_SUBPERIODIC}/glb/L80.glb ${SGV_SUBPERIODIC}/glb/R24.glb
+                 ${SGV_SUBPERIODIC}/glb/R75.glb ${SGV_SUBPERIODIC}/glb/F7.glb)
+set_tests_properties(subperiodic_validator subperiodic_blender PROPERTIES FIXTURES_REQUIRED subperiodic_glb
+                     LABELS tools TIMEOUT 900 ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
+add_test(NAME subperiodic_tinyusdz
+         COMMAND ${SGV_NODE} ${PROJECT_SOURCE_DIR}/tests/js/usd_parse.mjs --min-meshes 5 ${SGV_SUBPERIODIC}/usda
+                 ${SGV_SUBPERIODIC}/usdz)
+set_tests_properties(subperiodic_tinyusdz PROPERTIES FIXTURES_REQUIRED subperiodic_usd LABELS tools TIMEOUT 600)
+
+# p 6/m m m has 24 operations, p 4_1 and p 2 m g 4 each.
+foreach(page L80:24 R24:4 F7:4)
+  string(REPLACE ":" ";" _p ${page})
+  list(GET _p 0 _g)
+  list(GET _p 1 _ops)
+  add_test(NAME html_browser_subperiodic_${_g}
+           COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops ${_ops}
+                   ${SGV_SUBPERIODIC}/html/${_g}.html)
+  set_tests_properties(html_browser_subperiodic_${_g} PROPERTIES FIXTURES_REQUIRED subperiodic_html LABELS html
+                       TIMEOUT 900 RUN_SERIAL ON)
+endforeach()
