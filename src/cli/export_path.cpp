@@ -128,7 +128,7 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, GroupKind kind) {
   so.kind = kind;
   const std::string name(to_string(kind));
   if (kind == GroupKind::Layer) {
-    so.cells = {3, 3, 1};
+    so.cells = {2, 2, 1};
     if (!o.cells.empty()) {
       const std::size_t comma = o.cells.find(',');
       if (comma != std::string::npos && o.cells.find(',', comma + 1) != std::string::npos)

@@ -26,7 +26,7 @@ void add_scene_options(CLI::App& sub, SceneArgs& args, bool with_block);
 // draws a structure (--block and --animate structure need one).
 scene::SceneOptions checked_scene_options(const SceneArgs& args, bool have_cif);
 // The same for a group of `kind` (options.kind set): a layer group's --cells counts only a and b ("4,4" or
-// "4", default 3,3), a rod group's and a frieze group's one count (default 4), every other count is 1.
+// "4", default 2,2 as for plane groups), a rod or frieze group's one count (default 4); the others are 1.
 scene::SceneOptions checked_scene_options(const SceneArgs& args, GroupKind kind);
 
 // The file writer for an output path by its extension (.glb, .gltf, .html, .usda, .usdz); throws UserError

@@ -705,6 +705,13 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   double order = std::max<double>(group.operations.size(), 1);
   ctx.rod_radius = 0.008 * (la + lb + lc) / 3;
   ctx.motif_size = std::min(0.18 * std::min({la, lb, lc}), 0.9 * std::cbrt(volume / order));
+  // A layer's or frieze's c only sets the scale of its slab or band: the size follows the plane's a and b.
+  if (options.kind == GroupKind::Layer)
+    ctx.motif_size = std::min(0.18 * std::min(la, lb), 0.9 * std::cbrt(volume / order));
+  if (options.kind == GroupKind::Frieze) {
+    const double area = geom::norm(geom::cross(geom::column(ctx.M, 0), geom::column(ctx.M, 1)));
+    ctx.motif_size = std::min(0.18 * std::min(la, lb), 0.9 * std::sqrt(area / order));
+  }
 
   for (Layer l : all_layers())
     if (std::find(options.layers.begin(), options.layers.end(), l) != options.layers.end())

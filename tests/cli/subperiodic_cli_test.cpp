@@ -120,7 +120,7 @@ TEST(CliSubperiodic, ExportWritesEachKind) {
     std::array<int, 3> cells;
   };
   for (const Case& c : {Case{"--layer-group 80 --cells 4,4", "layer group", 80, {4, 4, 1}},
-                        Case{"--layer-group 'p -6 m 2'", "layer group", 78, {3, 3, 1}},
+                        Case{"--layer-group 'p -6 m 2'", "layer group", 78, {2, 2, 1}},
                         Case{"--rod-group 'p 4_1' --cells 6", "rod group", 24, {1, 1, 6}},
                         Case{"--frieze-group 7", "frieze group", 7, {4, 1, 1}}}) {
     const auto out = dir / "x.gltf";
