@@ -178,7 +178,9 @@ void check_group(const Kind& k, int n) {
           EXPECT_GE(f[d], lo - tol) << node.name;
           EXPECT_LE(f[d], 1 + tol) << node.name;
         }
-        if (k.kind == GroupKind::Rod) EXPECT_LE(off_axis(sgv, f), cylinder + 0.2) << node.name;
+        if (k.kind == GroupKind::Rod) {
+          EXPECT_LE(off_axis(sgv, f), cylinder + 0.2) << node.name;
+        }
       }
     }
   }
