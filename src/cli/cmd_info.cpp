@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "sgv/structure/layer.hpp"
 #include "sgv/structure/structure_json.hpp"
 #include "sgv/symmetry/magnetic_json.hpp"
 #include "sgv/symmetry/subperiodic_json.hpp"
@@ -17,7 +18,7 @@ namespace {
 struct Opts {
   GroupArgs group;
   std::string cif, block;
-  bool json = false, wyckoff = false;
+  bool json = false, wyckoff = false, layer = false;
 };
 
 // The description of one group: the point and plane groups as themselves (their own JSON), not as the
@@ -39,8 +40,6 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
     case GroupKind::Layer:
     case GroupKind::Rod:
     case GroupKind::Frieze: {
-      if (wyckoff && spec.kind == GroupKind::Frieze)
-        throw UserError("Wyckoff positions of the frieze groups are not tabulated (no ITE table here)");
       const SubperiodicGroup g = make_subperiodic_group(subperiodic_kind(spec.kind), spec.number);
       if (json) return subperiodic_group_json(g).dump(2) + "\n";
       return subperiodic_group_text(g) + (wyckoff ? wyckoff_text(wyckoff_positions(g), g.centring) : "");
@@ -54,10 +53,25 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
 
 // `sgv info --cif FILE [--block NAME] [--json]`: the structure's setting and the atoms of one cell; warnings
 // (e.g. a name that contradicts the operation loop) go to stderr, one line each.
+// With --layer also its layer group (a slab with vacuum along c: sgv/structure/layer.hpp), `layer` in the
+// JSON; a structure that is no slab is refused.
 std::string describe_cif(const Opts& o, Streams io) {
   Structure s = load_structure(o.cif, o.block);
+  if (!o.layer) {
+    for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
+    return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
+  }
+  LayerIdentification l;
+  try {
+    l = identify_layer_group(s);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(o.cif + ": " + e.what());
+  }
   for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
-  return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
+  if (!o.json) return structure_text(s) + layer_text(l);
+  nlohmann::json j = structure_json(s);
+  j["layer"] = layer_json(l);
+  return j.dump(2) + "\n";
 }
 
 }  // namespace
@@ -71,9 +85,12 @@ void add_info_command(CLI::App& app, Streams io, bool execute) {
   sub->add_option("--block", o->block, "the CIF data block (default: the first with atoms)");
   sub->add_flag("--json", o->json, "print JSON");
   sub->add_flag("--wyckoff", o->wyckoff, "with the text output: the Wyckoff positions (ITA's table)");
+  sub->add_flag("--layer", o->layer,
+                "with --cif: the layer group (ITE) of a slab with vacuum along c, e.g. a monolayer");
   sub->callback([o, io, execute] {
     if (!execute) return;
     if (!o->block.empty() && o->cif.empty()) throw UserError("--block needs --cif FILE");
+    if (o->layer && o->cif.empty()) throw UserError("--layer needs --cif FILE");
     std::optional<GroupSpec> spec = group_spec_of(o->group, !o->cif.empty());
     *io.out << (spec ? describe(*spec, o->json, o->wyckoff) : describe_cif(*o, io));
   });

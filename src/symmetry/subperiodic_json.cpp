@@ -61,7 +61,7 @@ nlohmann::json subperiodic_group_json(const SubperiodicGroup& g) {
   for (const SymmetryElement& e : enumerate_elements(ops_of(g), subperiodic_box(g)))
     els.push_back(element_json(e));
   j["elements"] = els;
-  if (g.kind != SubperiodicKind::Frieze) j["wyckoff"] = wyckoff_json(wyckoff_positions(g));
+  j["wyckoff"] = wyckoff_json(wyckoff_positions(g));
   return j;
 }
 

@@ -39,7 +39,7 @@ const TableRow kTable[] = {
 };
 
 struct SubperiodicRow {
-  char kind;  // 'L' layer, 'R' rod
+  char kind;  // 'L' layer, 'R' rod, 'F' frieze
   short number;
   char letter;
   signed char w[9];
@@ -608,25 +608,44 @@ std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vecto
 }
 
 std::vector<WyckoffPosition> wyckoff_positions(const SubperiodicGroup& g) {
-  if (g.kind == SubperiodicKind::Frieze)
-    throw std::invalid_argument("Wyckoff positions of the frieze groups are not tabulated (no ITE table)");
-  const char kind = g.kind == SubperiodicKind::Layer ? 'L' : 'R';
+  const bool frieze = g.kind == SubperiodicKind::Frieze;
+  const char kind = g.kind == SubperiodicKind::Layer ? 'L' : (g.kind == SubperiodicKind::Rod ? 'R' : 'F');
   std::vector<Representative> table;
   for (const SubperiodicRow& row : kSubperiodicTable)
     if (row.kind == kind && row.number == g.number) table.push_back(representative_of(row));
+  // A frieze group's operations fix z (x,y,z with z fixed), so in space every fixed flat contains the z
+  // direction: the table's points in z = 0 are matched as lines along z and put back into z = 0 below.
+  if (frieze)
+    for (Representative& r : table) r.map.rot[2][2] = 1;
   std::vector<Op> ops;
   for (const Operation& o : g.operations) ops.push_back(o.op);
-  // The site symbols are oriented as for the space-group type of the same crystal system, along the positions
-  // of ITE's symbol: where that has three (p 2 1 1, p 1 1 2/m), the three axes, as in the orthorhombic
-  // groups.
+  // The site symbols are oriented as for the space-group type of the same crystal system. A monoclinic
+  // layer or rod group's symbol is the single one of its unique axis, as in ITE's tables (p 2/m 1 1: 2/m, 2,
+  // m; p 1 1 2/m: the same), the axis fixed by the 2-fold rotation or normal to the mirror. A frieze's symbol
+  // has the rotation point (z) first, then x and y (p 2 m g: 2.., .m.).
   Setting st;
   st.number = g.space_group_number;
   st.hm = g.hm;
   auto sets = symmetry_directions(st, ops);
   if (crystal_system_of(st.number) == CrystalSystem::Monoclinic)
-    sets = {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
-  return assemble(ops, g.periodic, st, sets, table,
-                  std::string(to_string(g.kind)) + " " + std::to_string(g.number));
+    for (const Op& o : ops) {
+      IMat3 r = o.rot;  // the 2-fold rotation, or the mirror times -1
+      if (o.det() < 0)
+        for (auto& row : r)
+          for (int& v : row) v = -v;
+      if (r == kIdentity) continue;
+      for (int k = 0; k < 3; ++k)
+        if (r[k][k] == 1) sets = {{{k == 0, k == 1, k == 2}}};
+    }
+  if (frieze) sets = {{{0, 0, 1}}, {{1, 0, 0}}, {{0, 1, 0}}};
+  auto out = assemble(ops, g.periodic, st, sets, table,
+                      std::string(to_string(g.kind)) + " " + std::to_string(g.number));
+  if (frieze)
+    for (WyckoffPosition& wp : out) {
+      wp.dimension -= 1;
+      for (Op& m : wp.coordinates) m.rot[2][2] = 0;
+    }
+  return out;
 }
 
 std::vector<WyckoffPosition> wyckoff_positions(const SpaceGroup& g) {

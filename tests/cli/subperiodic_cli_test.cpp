@@ -79,9 +79,9 @@ TEST(CliSubperiodic, ListsEachKind) {
 }
 
 TEST(CliSubperiodic, BadInputIsOneLineAndNonZero) {
-  for (const char* args : {"info --layer-group 81", "info --rod-group p4/n", "info --frieze-group p3",
-                           "info --layer-group 61 --rod-group 1", "info 227 --layer-group 1",
-                           "info --frieze-group 7 --wyckoff"}) {
+  for (const char* args :
+       {"info --layer-group 81", "info --rod-group p4/n", "info --frieze-group p3",
+        "info --layer-group 61 --rod-group 1", "info 227 --layer-group 1", "info --layer-group 80 --layer"}) {
     SgvRun r = run_sgv(args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_TRUE(r.out.empty()) << args;
@@ -104,7 +104,24 @@ TEST(CliSubperiodic, WyckoffPositions) {
   SgvRun text = run_sgv("info --rod-group 'p 4_1 2 2' --wyckoff");
   EXPECT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("4 a  .2.      (x,0,0)"), std::string::npos) << text.out;
-  EXPECT_FALSE(json_of("info --frieze-group 1 --json").contains("wyckoff"));
+}
+
+// The frieze groups' positions (checked point by point against their layer groups' in tests/symmetry): p 2 m
+// g has 2a on the 2-fold points 0,0 and 1/2,0, 2b on the mirror at x = 1/4, the general position 4c; the
+// coordinates lie in z = 0.
+TEST(CliSubperiodic, FriezeWyckoffPositions) {
+  const auto j = json_of("info --frieze-group 'p 2 m g' --json");
+  ASSERT_TRUE(j.contains("wyckoff"));
+  const auto& w = j["wyckoff"];
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_EQ(w[0]["multiplicity"], 2);
+  EXPECT_EQ(w[0]["coordinates"], (nlohmann::json{"0,0,0", "1/2,0,0"}));
+  EXPECT_EQ(w[1]["coordinates"][0], "1/4,y,0");
+  EXPECT_EQ(w[2]["letter"], "c");
+  EXPECT_EQ(w[2]["multiplicity"], 4);
+  SgvRun text = run_sgv("info --frieze-group 3 --wyckoff");
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("(1/2,y,0)"), std::string::npos) << text.out;
 }
 
 // Not drawn yet: a one-line refusal and no file.

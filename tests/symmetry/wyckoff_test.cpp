@@ -291,6 +291,105 @@ TEST(SubperiodicWyckoff, LayerAndRodGroupsEqualPyXtal) {
   EXPECT_EQ(total, 808);  // the rows of PyXtal's two tables
 }
 
+// The frieze groups, which no open table lists, through the layer groups (PyXtal's table above): a frieze
+// group with the lattice completed by (0,1) is the layer group `layer` (x and y exchanged where `swap`),
+// which is checked on the operations first; the frieze's positions are then the layer group's that have a
+// point at y = 0 or with y free, in the layer group's letter order relettered from a, every point equal (z =
+// 0, exact along y, modulo the x lattice), the site group of order |G| / multiplicity.
+TEST(SubperiodicWyckoff, FriezeGroupsEqualTheirLayerGroups) {
+  struct Correspondence {
+    int layer;
+    bool swap;
+  };
+  const Correspondence layer_of[8] = {{},         {1, false}, {3, false},  {11, false},
+                                      {11, true}, {12, true}, {23, false}, {24, false}};
+  auto swap_xy = [](const Op& m) {
+    const int p[3] = {1, 0, 2};
+    Op r;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) r.rot[i][j] = m.rot[p[i]][p[j]];
+      r.tran[i] = m.tran[p[i]];
+    }
+    return r;
+  };
+  auto in_plane = [](Op m) {  // z = 0, x modulo the lattice
+    m.rot[2] = {0, 0, 0};
+    m.tran[0] = modulo24(m.tran[0]);
+    return m;
+  };
+  const auto table = read_pyxtal("layer");
+  int positions = 0, points = 0;
+  for (int n = 1; n <= 7; ++n) {
+    const SubperiodicGroup g = make_subperiodic_group(SubperiodicKind::Frieze, n);
+    const Correspondence c = layer_of[n];
+    SCOPED_TRACE("frieze group " + std::to_string(n) + " " + g.hm);
+    std::set<Op> frieze_ops, layer_ops;
+    for (const Operation& o : g.operations) frieze_ops.insert((c.swap ? swap_xy(o.op) : o.op).wrapped());
+    for (const Operation& o : make_subperiodic_group(SubperiodicKind::Layer, c.layer).operations)
+      layer_ops.insert(o.op.wrapped());
+    ASSERT_EQ(frieze_ops, layer_ops);
+    std::vector<std::set<Op>> expected;
+    const auto& layer_positions = table.at(c.layer);
+    for (auto it = layer_positions.rbegin(); it != layer_positions.rend(); ++it) {  // a first
+      std::set<Op> on_line;
+      for (const std::string& t : *it) {
+        const Op m = c.swap ? swap_xy(parse_map(t)) : parse_map(t);
+        if (m.rot[1] != IVec3{0, 0, 0} || m.tran[1] == 0) on_line.insert(in_plane(m));
+      }
+      if (on_line.empty()) continue;
+      EXPECT_EQ(on_line.size(), it->size()) << "a layer position partly on the frieze's line";
+      expected.push_back(on_line);
+    }
+    const auto wp = wyckoff_positions(g);
+    ASSERT_EQ(wp.size(), expected.size());
+    for (std::size_t k = 0; k < wp.size(); ++k) {
+      const WyckoffPosition& w = wp[k];
+      SCOPED_TRACE("letter " + w.letter);
+      EXPECT_EQ(w.letter, std::string(1, static_cast<char>('a' + k)));
+      EXPECT_EQ(w.multiplicity, static_cast<int>(expected[k].size()));
+      const std::set<Op> mine(w.coordinates.begin(), w.coordinates.end());
+      EXPECT_EQ(mine.size(), w.coordinates.size());
+      EXPECT_EQ(mine, expected[k]);
+      EXPECT_EQ(w.site_ops.size() * w.multiplicity, g.operations.size());
+      for (const Op& m : w.coordinates) EXPECT_EQ(m.rot[2], (IVec3{0, 0, 0})) << "z is not a parameter";
+      ++positions;
+      points += w.multiplicity;
+    }
+  }
+  std::cout << "frieze groups: " << positions << " Wyckoff positions, " << points
+            << " points equal their layer groups' in PyXtal's table\n";
+  EXPECT_EQ(positions, 19);
+}
+
+// The site-symmetry symbols of a few groups as ITE prints them (it.iucr.org, Vol. E, ch. 4.1 layer groups
+// sgtable4o1o014, 015, 017, 018, 073, 074 and ch. 3.1 rod group sgtable3o1o011; transcribed by hand, as no
+// open machine-readable table has them): the monoclinic groups with the single symbol of the unique axis,
+// the hexagonal ones with the positions of the space groups' symbols.
+TEST(SubperiodicWyckoff, SiteSymbolsAsITEPrintsThem) {
+  struct Case {
+    SubperiodicKind kind;
+    int number;
+    std::vector<std::string> symbols;  // letter a first
+  };
+  const Case cases[] = {
+      {SubperiodicKind::Layer, 14, {"2/m", "2/m", "2/m", "2/m", "2", "2", "m", "m", "1"}},      // p 2/m 1 1
+      {SubperiodicKind::Layer, 15, {"-1", "-1", "m", "1"}},                                     // p 2_1/m 1 1
+      {SubperiodicKind::Layer, 17, {"-1", "-1", "1"}},                                          // p 2_1/b 1 1
+      {SubperiodicKind::Layer, 18, {"2/m", "2/m", "-1", "2", "m", "1"}},                        // c 2/m 1 1
+      {SubperiodicKind::Layer, 73, {"6..", "3..", "2..", "1"}},                                 // p 6
+      {SubperiodicKind::Layer, 74, {"-6..", "-6..", "-6..", "3..", "3..", "3..", "m..", "1"}},  // p -6
+      {SubperiodicKind::Rod, 11, {"2/m", "2/m", "2", "m", "m", "1"}},                           // p 1 1 2/m
+  };
+  for (const Case& c : cases) {
+    const SubperiodicGroup g = make_subperiodic_group(c.kind, c.number);
+    SCOPED_TRACE(std::string(to_string(c.kind)) + " " + std::to_string(c.number) + " " + g.hm);
+    const auto wp = wyckoff_positions(g);
+    std::vector<std::string> mine;
+    for (const auto& w : wp) mine.push_back(w.site_symmetry);
+    EXPECT_EQ(mine, c.symbols);
+  }
+}
+
 TEST(SubperiodicWyckoff, JsonAndText) {
   const SubperiodicGroup g = make_subperiodic_group(SubperiodicKind::Layer, 61);  // p 4/m m m
   const auto positions = wyckoff_positions(g);
@@ -298,7 +397,11 @@ TEST(SubperiodicWyckoff, JsonAndText) {
   EXPECT_EQ(positions.back().multiplicity, 16);
   const auto j = wyckoff_json(positions);
   EXPECT_EQ(j.front()["coordinates"].front(), "0,0,0");
-  EXPECT_THROW(wyckoff_positions(make_subperiodic_group(SubperiodicKind::Frieze, 1)), std::invalid_argument);
+  // p 1 as a frieze group: the general position alone, in the plane z = 0
+  const auto p1 = wyckoff_positions(make_subperiodic_group(SubperiodicKind::Frieze, 1));
+  ASSERT_EQ(p1.size(), 1u);
+  EXPECT_EQ(coordinate_text(p1.front().coordinates.front()), "x,y,0");
+  EXPECT_EQ(p1.front().dimension, 2);
 }
 
 }  // namespace

@@ -35,9 +35,10 @@ struct WyckoffPosition {
 // positions and ITA's letters do not correspond one to one (they do for all 530 settings: tests/symmetry).
 std::vector<WyckoffPosition> wyckoff_positions(int hall_number, const std::vector<Op>& ops);
 std::vector<WyckoffPosition> wyckoff_positions(const SpaceGroup& g);
-// The layer and rod groups (ITE's letters from src/symmetry/subperiodic_wyckoff_table.inc): fixed points,
-// site operations and orbits taken modulo the lattice of the periodic directions only, exact along the
-// others. Throws std::invalid_argument for a frieze group (no ITE table here).
+// The layer, rod and frieze groups (letters from src/symmetry/subperiodic_wyckoff_table.inc: ITE's for layer
+// and rod groups, a frieze's from its layer group, docs/subperiodic.md): fixed points, site operations and
+// orbits taken modulo the lattice of the periodic directions only, exact along the others. A frieze's
+// coordinates lie in z = 0 (z not a parameter).
 std::vector<WyckoffPosition> wyckoff_positions(const SubperiodicGroup& g);
 
 // The Wyckoff position of a point given in decimal fractional coordinates (a CIF atom, in the setting of
