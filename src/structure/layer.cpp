@@ -100,6 +100,26 @@ std::vector<Op> slab_operations(const Structure& s, const Slab& slab, double sym
     o[i] = std::abs(o[i] - std::round(o[i])) < 1e-9 ? 0.0 : o[i] - std::floor(o[i]);
   }
   origin = {o[0], o[1], slab.z_centre};
+  // spglib lists the operations whose matrices are integral in the file's basis: a cell whose axes hide
+  // some (graphene's orthohexagonal cell, where the 3-fold rotations are not integral) gives a subgroup.
+  std::set<IMat3> point_ops, file_point_ops;
+  for (const Op& o : setting_ops(ds->hall_number)) point_ops.insert(o.rot);
+  for (int k = 0; k < ds->n_operations; ++k) {
+    IMat3 r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = ds->rotations[k][i][j];
+    file_point_ops.insert(r);
+  }
+  if (file_point_ops.size() < point_ops.size()) {
+    const std::string msg =
+        "layer group: the cell's axes show only " + std::to_string(file_point_ops.size()) + " of the " +
+        std::to_string(point_ops.size()) + " point operations of space group " +
+        std::to_string(ds->spacegroup_number) +
+        " as integer matrices (give a cell whose a, b are lattice vectors along its symmetry " +
+        "directions, e.g. hexagonal axes rather than an orthohexagonal cell)";
+    spg_free_dataset(ds);
+    throw std::invalid_argument(msg);
+  }
   std::vector<Op> ops;
   const double tol = symprec / std::min({s.cell.a, s.cell.b, s.cell.c}) + 1e-6;
   for (int k = 0; k < ds->n_operations; ++k) {
@@ -127,8 +147,8 @@ std::vector<Op> slab_operations(const Structure& s, const Slab& slab, double sym
 }
 
 // Candidate in-plane basis changes: entries in {-2..2} / d (d = 1, 2), |det| 1/2, 1 or 2 (a primitive cell
-// against a c-centred layer group, an orthohexagonal cell against a hexagonal one); c kept, or reversed
-// with a reflection of the plane so that det P > 0. Identity first, then the smallest entries.
+// against a c-centred layer group, a centred cell against a primitive one); c kept, or reversed with a
+// reflection of the plane so that det P > 0. Identity first, then the smallest entries.
 std::vector<SettingTransform> candidate_bases() {
   struct C {
     int sum;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -87,6 +88,56 @@ TEST(LayerGroup, MonolayersFromTheirDatabases) {
       const WyckoffPosition& w = wyckoff_position_of(positions, listed, {y[0], y[1], y[2]}, 1e-4);
       EXPECT_EQ(w.multiplicity, c.multiplicity.at(a.element)) << a.label << " on " << w.letter;
     }
+  }
+}
+
+// Graphene in other cells than the database's: shifted by an arbitrary vector in the plane (a P 1 file need
+// not have its origin on a symmetry element) it is p 6/m m m with the carbons on 2b; in the orthohexagonal
+// cell (a, a sqrt 3), whose axes make the 3-fold rotations non-integral, it is refused (not identified as
+// the subgroup the axes show).
+TEST(LayerGroup, GrapheneInOtherCells) {
+  auto cif = [](double b, double gamma, const std::vector<std::array<double, 3>>& atoms) {
+    std::string t =
+        "data_g\n_cell_length_a 2.465\n_cell_length_b " + std::to_string(b) +
+        "\n_cell_length_c 20\n_cell_angle_alpha 90\n_cell_angle_beta 90\n_cell_angle_gamma " +
+        std::to_string(gamma) +
+        "\n_space_group_name_H-M_alt 'P 1'\nloop_\n_space_group_symop_operation_xyz\nx,y,z\nloop_\n"
+        "_atom_site_label\n_atom_site_type_symbol\n_atom_site_fract_x\n_atom_site_fract_y\n"
+        "_atom_site_fract_z\n";
+    int n = 0;
+    for (const auto& x : atoms)
+      t += "C" + std::to_string(++n) + " C " + std::to_string(x[0]) + " " + std::to_string(x[1]) + " " +
+           std::to_string(x[2]) + "\n";
+    return read_structure(t, "graphene.cif");
+  };
+  const double dx = 0.1234, dy = 0.0567, z = 0.3;
+  const Structure shifted =
+      cif(2.465, 120, {{1.0 / 3 + dx, 2.0 / 3 + dy, z}, {2.0 / 3 + dx, 1.0 / 3 + dy, z}});
+  const Structure ortho = cif(2.465 * std::sqrt(3.0), 90,
+                              {{0, 1.0 / 3, z}, {0.5, 1.0 / 6, z}, {0.5, 5.0 / 6, z}, {0, 2.0 / 3, z}});
+  {
+    const Structure* s = &shifted;
+    const LayerIdentification l = identify_layer_group(*s);
+    EXPECT_EQ(l.number, 80);
+    EXPECT_EQ(l.space_group_number, 191);
+    const SubperiodicGroup g = make_subperiodic_group(SubperiodicKind::Layer, 80);
+    std::vector<Op> listed;
+    for (const Operation& o : g.operations) listed.push_back(o.op);
+    const auto positions = wyckoff_positions(g);
+    const ga::Mat3 P = l.transform.P();
+    const ga::Vec3 p = l.transform.p();
+    for (const Atom& a : s->atoms) {
+      ga::Vec3 x = a.fract, y{};
+      for (int i = 0; i < 3; ++i) x[i] -= l.origin[i];
+      for (int i = 0; i < 3; ++i) y[i] = P[i][0] * x[0] + P[i][1] * x[1] + P[i][2] * x[2] + p[i];
+      EXPECT_EQ(wyckoff_position_of(positions, listed, {y[0], y[1], y[2]}, 1e-4).letter, "b") << a.label;
+    }
+  }
+  try {
+    identify_layer_group(ortho);
+    ADD_FAILURE() << "the orthohexagonal cell is accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("only 8 of the 24 point operations"), std::string::npos) << e.what();
   }
 }
 
