@@ -10,7 +10,6 @@
 #include "common/output_file.hpp"
 #include "export_path.hpp"
 #include "sgv/scene/diagram.hpp"
-#include "sgv/structure/layer.hpp"
 #include "sgv/structure/periodic_table.hpp"
 #include "svg/svg.hpp"
 
@@ -32,8 +31,7 @@ void check_directory(const std::string& path) {
 struct Opts {
   GroupArgs group;
   std::string cif, out;
-  std::string along;   // .svg: projection direction a, b or c
-  bool layer = false;  // with --cif: the structure as its layer group (sgv/structure/layer.hpp)
+  std::string along;  // .svg: projection direction a, b or c
   SceneArgs scene;
 };
 
@@ -69,7 +67,6 @@ void run_export(const Opts& o, Streams io) {
   const std::optional<GroupSpec> spec = group_spec_of(o.group, !o.cif.empty());
   if (exporters::extension_of(o.out) == ".svg") return run_diagram_export(o, spec, io);
   if (!o.along.empty()) throw UserError("--along is for .svg diagrams");
-  if (o.layer && o.cif.empty()) throw UserError("--layer needs --cif FILE");
   SceneWriter write = writer_for(o.out);
   check_directory(o.out);
   scene::SceneOptions so = checked_scene_options(o.scene, !o.cif.empty());
@@ -78,15 +75,6 @@ void run_export(const Opts& o, Streams io) {
   scene::Scene s;
   if (!o.cif.empty()) {
     Structure st = load_structure(o.cif, o.scene.block);
-    if (o.layer) {
-      try {
-        identify_layer_group(st);
-      } catch (const std::invalid_argument& e) {
-        throw UserError(o.cif + ": " + e.what());
-      }
-      throw UserError("export of a structure as its layer group is not implemented yet (sgv info --cif " +
-                      o.cif + " --layer identifies it)");
-    }
     for (const auto& w : st.warnings) *io.err << "sgv: warning: " + w + "\n";
     s = structure_scene(std::move(st), so, o.scene);
   } else {
@@ -121,8 +109,6 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
       ->required();
   add_scene_options(*sub, o->scene, true);
   sub->add_option("--along", o->along, ".svg: the projection direction a, b or c (default c)");
-  sub->add_flag("--layer", o->layer,
-                "with --cif: the structure as its layer group (ITE), a slab with vacuum along c");
   sub->callback([o, io, execute] {
     if (execute) run_export(*o, io);
   });

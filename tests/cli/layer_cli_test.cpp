@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <string>
 
 #include "cli_support.hpp"
@@ -57,19 +56,6 @@ TEST(CliLayer, BadInputIsOneLine) {
   EXPECT_NE(run_sgv("info --cif " + std::string(SGV_TEST_DATA) + "/cifs/graphite-2H_COD1200017.cif --layer")
                 .err.find("not a slab"),
             std::string::npos);
-}
-
-// Until the layer groups are drawn: a one-line refusal and no file, also for what is not a slab.
-TEST(CliLayer, ExportIsRefusedWithoutWritingAFile) {
-  const auto out = std::filesystem::temp_directory_path() / "sgv_layer_refused.glb";
-  std::filesystem::remove(out);
-  for (const std::string& file : {kLayers + "standata/MoS2-2dm-3150.cif",
-                                  std::string(SGV_TEST_DATA) + "/cifs/graphite-2H_COD1200017.cif"}) {
-    SgvRun r = run_sgv("export --cif " + file + " --layer -o " + out.string());
-    EXPECT_NE(r.status, 0) << file;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(out)) << file;
-  }
 }
 
 }  // namespace
