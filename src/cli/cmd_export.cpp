@@ -30,7 +30,7 @@ void check_directory(const std::string& path) {
 
 struct Opts {
   GroupArgs group;
-  std::string cif, out;
+  std::string cif, mcif, out;
   std::string along;  // .svg: projection direction a, b or c
   SceneArgs scene;
 };
@@ -47,6 +47,7 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
   scene::DiagramInput in;
   if (!o.cif.empty()) {
     Structure s = load_structure(o.cif, o.scene.block);
+    if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
     SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
     in = scene::diagram_input(g);
@@ -75,6 +76,7 @@ void run_export(const Opts& o, Streams io) {
   scene::Scene s;
   if (!o.cif.empty()) {
     Structure st = load_structure(o.cif, o.scene.block);
+    if (!o.mcif.empty()) require_magnetic(o.cif, st.is_magnetic());
     for (const auto& w : st.warnings) *io.err << "sgv: warning: " + w + "\n";
     s = structure_scene(std::move(st), so, o.scene);
   } else {
@@ -103,6 +105,7 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
+  sub->add_option("--mcif", o->mcif, "the same for a magnetic CIF (the file must have magnetic operations)");
   sub->add_option("-o,--output", o->out,
                   "output file: .glb, .gltf (+ .bin), .usda, .usdz, .html (a self-contained page) or .svg "
                   "(ITA's symmetry-element and general-position diagrams)")
@@ -110,7 +113,9 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   add_scene_options(*sub, o->scene, true);
   sub->add_option("--along", o->along, ".svg: the projection direction a, b or c (default c)");
   sub->callback([o, io, execute] {
-    if (execute) run_export(*o, io);
+    if (!execute) return;
+    take_mcif(o->cif, o->mcif);
+    run_export(*o, io);
   });
 }
 

@@ -16,7 +16,7 @@ namespace {
 
 struct Opts {
   GroupArgs group;
-  std::string cif, block;
+  std::string cif, mcif, block;
   bool json = false, wyckoff = false;
 };
 
@@ -56,6 +56,7 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
 // (e.g. a name that contradicts the operation loop) go to stderr, one line each.
 std::string describe_cif(const Opts& o, Streams io) {
   Structure s = load_structure(o.cif, o.block);
+  if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
   for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
   return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
 }
@@ -68,11 +69,15 @@ void add_info_command(CLI::App& app, Streams io, bool execute) {
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "describe the structure in a CIF file instead of a group");
+  sub->add_option("--mcif", o->mcif,
+                  "describe the magnetic structure in a magnetic CIF (as --cif; the file must have magnetic "
+                  "operations)");
   sub->add_option("--block", o->block, "the CIF data block (default: the first with atoms)");
   sub->add_flag("--json", o->json, "print JSON");
   sub->add_flag("--wyckoff", o->wyckoff, "with the text output: the Wyckoff positions (ITA's table)");
   sub->callback([o, io, execute] {
     if (!execute) return;
+    take_mcif(o->cif, o->mcif);
     if (!o->block.empty() && o->cif.empty()) throw UserError("--block needs --cif FILE");
     std::optional<GroupSpec> spec = group_spec_of(o->group, !o->cif.empty());
     *io.out << (spec ? describe(*spec, o->json, o->wyckoff) : describe_cif(*o, io));

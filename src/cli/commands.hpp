@@ -34,6 +34,12 @@ struct ExitStatus {
   int status;
 };
 
+// `--mcif FILE` (info, export): the same as --cif FILE, and the file must be a magnetic CIF. Moves the name
+// into `cif`; throws UserError when both are given.
+void take_mcif(std::string& cif, const std::string& mcif);
+// Throws UserError unless the structure has magnetic operations (for --mcif).
+void require_magnetic(const std::string& path, bool has_magnetic_operations);
+
 // The first line of a message, at most 400 characters, so that no multi-line text reaches stderr.
 std::string first_line(const char* what);
 

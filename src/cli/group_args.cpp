@@ -38,4 +38,15 @@ std::optional<GroupSpec> group_spec_of(const GroupArgs& a, bool cif_given) {
   return parse_group_spec(a.group, GroupKind::Space);
 }
 
+void take_mcif(std::string& cif, const std::string& mcif) {
+  if (mcif.empty()) return;
+  if (!cif.empty()) throw UserError("--cif and --mcif both name a file: give one");
+  cif = mcif;
+}
+
+void require_magnetic(const std::string& path, bool has_magnetic_operations) {
+  if (!has_magnetic_operations)
+    throw UserError(path + ": not a magnetic CIF (no _space_group_symop_magn_operation.xyz loop); read it with --cif");
+}
+
 }  // namespace sgv::cli

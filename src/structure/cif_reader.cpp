@@ -516,7 +516,8 @@ bool read_operations(cif::Block& b, const Source& src, std::initializer_list<con
 
 // Magnetic moments (_atom_site_moment.label with .crystalaxis_x/y/z, or the same with "_" for "."), in
 // Bohr magnetons along the unit vectors of a, b, c, onto the sites of the same label; the number read.
-int read_moments(cif::Block& b, const Source& src, std::vector<AtomSite>& sites) {
+int read_moments(cif::Block& b, const Source& src, std::vector<AtomSite>& sites,
+                 std::vector<std::string>& warnings) {
   int n = 0;
   for (const char* prefix : {"_atom_site_moment.", "_atom_site_moment_"}) {
     cif::Table t = b.find(prefix, {"label", "crystalaxis_x", "crystalaxis_y", "crystalaxis_z"});
@@ -526,7 +527,12 @@ int read_moments(cif::Block& b, const Source& src, std::vector<AtomSite>& sites)
       std::string label = row.str(0);
       auto site =
           std::find_if(sites.begin(), sites.end(), [&](const AtomSite& a) { return a.label == label; });
-      if (site == sites.end()) continue;  // a moment of a site left out, or of none
+      if (site == sites.end()) {  // a moment of a site left out, or of none
+        const int line = row_line(src, t.loop_item ? t.loop_item->line_number : 0, 0, label);
+        warnings.push_back(src.at(line) + "a moment for '" + shorten(label) +
+                           "', which is not in the atom-site loop; ignored");
+        continue;
+      }
       for (int i = 0; i < 3; ++i)
         site->moment[i] =
             row.has2(i + 1)
@@ -538,6 +544,27 @@ int read_moments(cif::Block& b, const Source& src, std::vector<AtomSite>& sites)
     break;
   }
   return n;
+}
+
+// What a magnetic CIF declares about its group: _space_group_magn.number_BNS (magCIF), the older
+// _space_group.magn_number_BNS (MAGNDATA before 2016), and the names and OG number alike.
+void read_declared_magnetic_group(const cif::Block& b, MagneticGroupId& id) {
+  auto value = [&](std::initializer_list<const char*> tags) {
+    for (const char* t : tags)
+      if (const std::string* v = b.find_value(t); v && !cif::is_null(*v)) {
+        std::string text = cif::as_string(*v);
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.erase(0, 1);
+        return text;
+      }
+    return std::string();
+  };
+  id.declared_bns_number = value(
+      {"_space_group_magn.number_BNS", "_space_group.magn_number_BNS", "_space_group_magn_number_BNS"});
+  id.declared_bns_symbol =
+      value({"_space_group_magn.name_BNS", "_space_group.magn_name_BNS", "_space_group_magn_name_BNS"});
+  id.declared_og_number =
+      value({"_space_group_magn.number_OG", "_space_group.magn_number_OG", "_space_group_magn_number_OG"});
 }
 
 // A type of two origin choices named without the choice and without an operation loop: both are expanded,
@@ -633,7 +660,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
   s.warnings = duplicate_warnings;
   s.cell = read_cell(*b, src, s.warnings);
   s.sites = read_sites(*b, src, s.warnings);
-  const int moments = read_moments(*b, src, s.sites);
+  const int moments = read_moments(*b, src, s.sites, s.warnings);
   for (const char* tag : {"_chemical_formula_sum", "_chemical_formula.sum"})
     if (const std::string* v = b->find_value(tag); v && !cif::is_null(*v)) s.formula = cif::as_string(*v);
   for (const char* tag : {"_chemical_name_mineral", "_chemical_name_systematic", "_chemical_name_common"})
@@ -649,6 +676,13 @@ Structure read_structure(const std::string& text, const std::string& name, const
   int ops_line = 0;
   std::vector<int> time_reversal;
   bool magnetic = false;
+  // Incommensurate magnetic structures (superspace groups, magCIF's _ssg_ tags): no cell repeats them.
+  for (const char* tag : {"_space_group_symop_magn_ssg_operation.algebraic",
+                          "_space_group_symop.magn_ssg_operation_algebraic"})
+    if (cif::Column col = b->find_values(tag); col.item())
+      throw std::invalid_argument(src.at(col.item()->line_number) +
+                                  "an incommensurate magnetic structure (superspace operations " + tag +
+                                  "): not supported, no cell repeats it");
   if (!read_operations(*b, src,
                        {"_space_group_symop_operation_xyz", "_symmetry_equiv_pos_as_xyz",
                         "_space_group_symop.operation_xyz"},
@@ -745,6 +779,20 @@ Structure read_structure(const std::string& text, const std::string& name, const
     s.transform = m.transform;
     s.symmetry_from = "operation loop";
     if (magnetic) {
+      try {
+        s.magnetic = identify_magnetic_group(s.ops, time_reversal, s.cell);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(src.at(ops_line) + e.what());
+      }
+      read_declared_magnetic_group(*b, s.magnetic);
+      const MagneticGroupId& id = s.magnetic;
+      if (!id.uni_number)
+        s.warnings.push_back(src.at(ops_line) + "the magnetic operations (type " + std::to_string(id.type) +
+                             ") match none of the 1651 BNS types");
+      else if (!id.declared_bns_number.empty() && id.declared_bns_number != id.bns_number)
+        s.warnings.push_back(src.at(ops_line) + "BNS number " + id.declared_bns_number +
+                             " contradicts the operations (BNS " + id.bns_number + " " + id.bns_symbol +
+                             "); the operations win");
       // the time reversal of each operation, modulo lattice translations (the first where a grey group
       // lists both)
       std::map<Op, int> reversal;

@@ -100,6 +100,64 @@ SettingTransform exact_transform(const double (&P)[3][3], const double (&p)[3]) 
   return setting_transform(pn, tn, den);
 }
 
+// spglib standardises two general orbits of the group (spg_get_dataset gives x_s = P x + p, the default
+// setting of the type); the result is checked by conjugating the listed operations back.
+SettingMatch spglib_setting(const std::vector<Op>& s, const Cell& cell) {
+  const auto& db = database();
+  const Vec3 seeds[2] = {{0.1123, 0.2347, 0.3571}, {0.6311, 0.0937, 0.8219}};
+  std::vector<std::array<double, 3>> pos;
+  std::vector<int> types;
+  for (int k = 0; k < 2; ++k) {
+    std::vector<Vec3> orbit;
+    for (const auto& o : s) {
+      Vec3 x{};
+      for (int i = 0; i < 3; ++i) {
+        x[i] = o.tran[i] / double(kDen);
+        for (int j = 0; j < 3; ++j) x[i] += o.rot[i][j] * seeds[k][j];
+        x[i] -= std::floor(x[i]);
+      }
+      bool dup = false;
+      for (const auto& y : orbit) dup = dup || fract_distance(x, y) < 1e-6;
+      if (!dup) orbit.push_back(x);
+    }
+    for (const auto& x : orbit) {
+      pos.push_back({x[0], x[1], x[2]});
+      types.push_back(k + 1);
+    }
+  }
+  double lattice[3][3];
+  for (int j = 0; j < 3; ++j) {
+    Vec3 e{};
+    e[j] = 1;
+    Vec3 c = cartesian(cell, e);
+    for (int i = 0; i < 3; ++i) lattice[i][j] = c[i];
+  }
+  SpglibDataset* ds = spg_get_dataset(lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(),
+                                      static_cast<int>(pos.size()), 1e-5);
+  if (!ds) throw std::invalid_argument("the symmetry operations match none of the 530 space-group settings");
+  SettingMatch m;
+  m.hall_number = ds->hall_number;
+  m.number = ds->spacegroup_number;
+  double P[3][3], p[3];
+  for (int i = 0; i < 3; ++i) {
+    p[i] = ds->origin_shift[i];
+    for (int j = 0; j < 3; ++j) P[i][j] = ds->transformation_matrix[i][j];
+  }
+  spg_free_dataset(ds);
+  bool ok = false;
+  try {
+    m.transform = exact_transform(P, p);
+    ok = transform_ops(db[m.hall_number - 1], m.transform) == s;
+  } catch (const std::invalid_argument&) {
+    ok = false;
+  }
+  if (!ok)
+    throw std::invalid_argument(
+        "the symmetry operations match none of the 530 space-group settings (spglib finds " +
+        std::to_string(m.number) + " but the operations differ)");
+  return m;
+}
+
 }  // namespace
 
 bool SettingTransform::linear_is_identity() const {
@@ -274,60 +332,32 @@ SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell) {
           }
         }
   }
-  // 3. a general basis change: spglib standardises two general orbits of the group (spg_get_dataset gives
-  // x_s = P x + p); the result is checked by conjugating the listed operations back.
-  const Vec3 seeds[2] = {{0.1123, 0.2347, 0.3571}, {0.6311, 0.0937, 0.8219}};
-  std::vector<std::array<double, 3>> pos;
-  std::vector<int> types;
-  for (int k = 0; k < 2; ++k) {
-    std::vector<Vec3> orbit;
-    for (const auto& o : s) {
-      Vec3 x{};
-      for (int i = 0; i < 3; ++i) {
-        x[i] = o.tran[i] / double(kDen);
-        for (int j = 0; j < 3; ++j) x[i] += o.rot[i][j] * seeds[k][j];
-        x[i] -= std::floor(x[i]);
-      }
-      bool dup = false;
-      for (const auto& y : orbit) dup = dup || fract_distance(x, y) < 1e-6;
-      if (!dup) orbit.push_back(x);
-    }
-    for (const auto& x : orbit) {
-      pos.push_back({x[0], x[1], x[2]});
-      types.push_back(k + 1);
-    }
-  }
-  double lattice[3][3];
-  for (int j = 0; j < 3; ++j) {
-    Vec3 e{};
-    e[j] = 1;
-    Vec3 c = cartesian(cell, e);
-    for (int i = 0; i < 3; ++i) lattice[i][j] = c[i];
-  }
-  SpglibDataset* ds = spg_get_dataset(lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(),
-                                      static_cast<int>(pos.size()), 1e-5);
-  if (!ds) throw std::invalid_argument("the symmetry operations match none of the 530 space-group settings");
-  SettingMatch m;
-  m.hall_number = ds->hall_number;
-  m.number = ds->spacegroup_number;
-  double P[3][3], p[3];
-  for (int i = 0; i < 3; ++i) {
-    p[i] = ds->origin_shift[i];
-    for (int j = 0; j < 3; ++j) P[i][j] = ds->transformation_matrix[i][j];
-  }
-  spg_free_dataset(ds);
-  bool ok = false;
-  try {
-    m.transform = exact_transform(P, p);
-    ok = transform_ops(db[m.hall_number - 1], m.transform) == s;
-  } catch (const std::invalid_argument&) {
-    ok = false;
-  }
-  if (!ok)
-    throw std::invalid_argument(
-        "the symmetry operations match none of the 530 space-group settings (spglib finds " +
-        std::to_string(m.number) + " but the operations differ)");
-  return m;
+  // 3. a general basis change (spglib)
+  return spglib_setting(s, cell);
+}
+
+SettingMatch standard_setting(const std::vector<Op>& ops, const Cell& cell) {
+  const std::vector<Op> s = op_set(ops);
+  // the metric averaged over the linear parts, G' = sum W^T G W / |G|: CIF cells fit their operations only
+  // to their decimals, and spglib's tolerance is tight
+  const ga::Mat3 B = cell_basis(cell);
+  double G[3][3] = {}, Gs[3][3] = {};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) G[i][j] += B[k][i] * B[k][j];
+  for (const Op& o : s)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) Gs[i][j] += o.rot[k][i] * G[k][l] * o.rot[l][j] / double(s.size());
+  Cell c;
+  c.a = std::sqrt(Gs[0][0]);
+  c.b = std::sqrt(Gs[1][1]);
+  c.c = std::sqrt(Gs[2][2]);
+  c.alpha = std::acos(Gs[1][2] / (c.b * c.c)) * 180 / M_PI;
+  c.beta = std::acos(Gs[0][2] / (c.a * c.c)) * 180 / M_PI;
+  c.gamma = std::acos(Gs[0][1] / (c.a * c.b)) * 180 / M_PI;
+  return spglib_setting(s, c);
 }
 
 }  // namespace sgv

@@ -34,6 +34,15 @@ nlohmann::json mixture_json(const AtomSite& site) {
   return m;
 }
 
+// A moment given along the unit vectors of a, b, c (magCIF's crystal-axis components) in the Cartesian frame
+// of cell_basis (a along x, b in the xy plane), in Bohr magnetons.
+ga::Vec3 cartesian_moment(const Cell& cell, const ga::Vec3& m) {
+  const double length[3] = {cell.a, cell.b, cell.c};
+  ga::Vec3 scaled{};
+  for (int i = 0; i < 3; ++i) scaled[i] = m[i] / length[i];
+  return cartesian(cell, scaled);
+}
+
 }  // namespace
 
 std::vector<AtomWyckoff> atom_wyckoff_positions(const Structure& s) {
@@ -72,6 +81,24 @@ nlohmann::json structure_json(const Structure& s) {
   json ops = json::array();
   for (const auto& op : s.ops) ops.push_back(op.triplet());
   j["file_operations"] = ops;
+  if (s.is_magnetic()) {
+    // the magnetic group the operations form with their time reversal (magnetic_group.hpp)
+    const MagneticGroupId& m = s.magnetic;
+    j["time_reversal"] = s.time_reversal;  // of each of file_operations
+    j["magnetic_type"] = m.type;
+    j["uni_number"] = m.uni_number ? json(m.uni_number) : json(nullptr);
+    j["bns_number"] = m.uni_number ? json(m.bns_number) : json(nullptr);
+    j["bns_symbol"] = m.uni_number ? json(m.bns_symbol) : json(nullptr);
+    j["og_number"] = m.uni_number ? json(m.og_number) : json(nullptr);
+    j["og_symbol"] = m.uni_number ? json(m.og_symbol) : json(nullptr);
+    json P = json::array();
+    for (const auto& row : m.to_bns.P()) P.push_back({row[0], row[1], row[2]});
+    const ga::Vec3 p = m.to_bns.p();
+    j["bns_transform"] = {{"P", P}, {"p", {p[0], p[1], p[2]}}};  // x_BNS = P x_file + p
+    j["declared_bns_number"] = m.declared_bns_number;
+    j["declared_bns_symbol"] = m.declared_bns_symbol;
+    j["declared_og_number"] = m.declared_og_number;
+  }
   json group_ops = json::array();  // the versor group's, in the file's setting
   for (const auto& o : s.group.operations) group_ops.push_back(o.op.triplet());
   j["operations"] = group_ops;
@@ -102,7 +129,11 @@ nlohmann::json structure_json(const Structure& s) {
                      {"site_symmetry", wyckoff[i]->site_symmetry}});
     const AtomSite& site = s.sites.at(a.site);
     if (!site.mixture.empty()) atoms.back()["mixture"] = mixture_json(site);
-    if (site.has_moment) atoms.back()["moment"] = {a.moment[0], a.moment[1], a.moment[2]};  // crystal axes
+    if (site.has_moment) {
+      atoms.back()["moment"] = {a.moment[0], a.moment[1], a.moment[2]};  // crystal axes
+      const ga::Vec3 mc = cartesian_moment(s.cell, a.moment);
+      atoms.back()["moment_cartesian"] = {mc[0], mc[1], mc[2]};  // Bohr magnetons, cell_basis frame
+    }
   }
   j["atoms"] = atoms;
   j["warnings"] = s.warnings;
@@ -129,6 +160,16 @@ std::string structure_text(const Structure& s) {
       out += q(t.P_num[i][0]) + " " + q(t.P_num[i][1]) + " " + q(t.P_num[i][2]) + (i < 2 ? "; " : "], p = (");
     out += q(t.p_num[0]) + ", " + q(t.p_num[1]) + ", " + q(t.p_num[2]) + ")\n";
   }
+  if (s.is_magnetic()) {
+    const MagneticGroupId& m = s.magnetic;
+    if (m.uni_number)
+      out += "magnetic group: BNS " + m.bns_number + " " + m.bns_symbol + " (OG " + m.og_number + " " +
+             m.og_symbol + ", UNI " + std::to_string(m.uni_number) + ", type " + std::to_string(m.type) + ")";
+    else
+      out += "magnetic group: type " + std::to_string(m.type) + ", none of the 1651 BNS types";
+    if (!m.declared_bns_number.empty()) out += "; the file declares BNS " + m.declared_bns_number;
+    out += "\n";
+  }
   std::snprintf(buf, sizeof buf,
                 "%zu operations, %zu sites, %zu atoms in the cell (%d positions, occupancy sum %g)\n",
                 s.ops.size(), s.sites.size(), s.atoms.size(), position_count(s), occupancy_sum(s));
@@ -141,6 +182,11 @@ std::string structure_text(const Structure& s) {
                   a.element.c_str(), a.fract[0], a.fract[1], a.fract[2], a.occupancy,
                   wyckoff[i]->multiplicity, wyckoff[i]->letter.c_str(), wyckoff[i]->site_symmetry.c_str());
     out += buf;
+    if (s.sites.at(a.site).has_moment) {
+      std::snprintf(buf, sizeof buf, "         moment %8.4f %8.4f %8.4f mu_B (crystal axes)\n", a.moment[0],
+                    a.moment[1], a.moment[2]);
+      out += buf;
+    }
   }
   return out;
 }

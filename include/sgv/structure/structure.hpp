@@ -71,6 +71,19 @@ struct StructureAbout {
   std::string doi;              // _journal_paper_doi or _citation_doi
 };
 
+// Magnetic CIFs: the magnetic space-group type of the operations with their time reversal, matched against
+// the 1651 BNS types (magnetic_group.hpp), and what the file declares. uni_number 0: not magnetic, or no
+// type matched (a warning says so).
+struct MagneticGroupId {
+  int uni_number = 0;                 // 1..1651 (spglib's numbering)
+  std::string bns_number, og_number;  // "62.448", "62.8.509"
+  std::string bns_symbol, og_symbol;  // ISO-MAG spelling: "Pn'ma'"
+  int type = 0;                       // 1..4 (Litvin), from the operations even when no type matched
+  SettingTransform to_bns;            // x_BNS = P x_file + p: the file's cell to the type's BNS setting
+  // _space_group_magn.number_BNS, .name_BNS, .number_OG as written ("" when absent)
+  std::string declared_bns_number, declared_bns_symbol, declared_og_number;
+};
+
 struct Structure {
   std::string path;     // the file read
   std::string block;    // data block name (without "data_")
@@ -86,6 +99,8 @@ struct Structure {
   std::vector<Op> ops;  // the file's own operations (wrapped), or the setting's when the file has no loop
   // Magnetic CIFs: the time reversal (+1 or -1) of each entry of `ops`; empty for a non-magnetic file.
   std::vector<int> time_reversal;
+  MagneticGroupId magnetic;  // uni_number 0 for a non-magnetic file
+  bool is_magnetic() const { return !time_reversal.empty(); }
 
   // The versor group in the file's cell and setting (make_space_group, conjugated when the origin or basis
   // differs): the operations the cell is expanded with. Empty until the symmetry stage provides it.
