@@ -46,7 +46,8 @@ void take_mcif(std::string& cif, const std::string& mcif) {
 
 void require_magnetic(const std::string& path, bool has_magnetic_operations) {
   if (!has_magnetic_operations)
-    throw UserError(path + ": not a magnetic CIF (no _space_group_symop_magn_operation.xyz loop); read it with --cif");
+    throw UserError(
+        path + ": not a magnetic CIF (no _space_group_symop_magn_operation.xyz loop); read it with --cif");
 }
 
 }  // namespace sgv::cli

@@ -443,23 +443,7 @@ SpaceGroup group_in_cell(Structure& s) {
   try {
     return versor_group(s.hall_number, s.cell, s.transform);
   } catch (const std::invalid_argument& e) {
-    ga::Mat3 B = cell_basis(s.cell), G{}, avg{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) G[i][j] += B[k][i] * B[k][j];
-    for (const auto& op : s.ops)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          for (int k = 0; k < 3; ++k)
-            for (int l = 0; l < 3; ++l)
-              avg[i][j] += op.rot[k][i] * G[k][l] * op.rot[l][j] / double(s.ops.size());
-    Cell c;
-    c.a = std::sqrt(avg[0][0]);
-    c.b = std::sqrt(avg[1][1]);
-    c.c = std::sqrt(avg[2][2]);
-    c.alpha = std::acos(avg[1][2] / (c.b * c.c)) * 180 / M_PI;
-    c.beta = std::acos(avg[0][2] / (c.a * c.c)) * 180 / M_PI;
-    c.gamma = std::acos(avg[0][1] / (c.a * c.b)) * 180 / M_PI;
+    const Cell c = symmetrised_cell(s.ops, s.cell);
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "the versor group is built in the symmetrised cell %.6g %.6g %.6g %.6g %.6g %.6g", c.a, c.b,
@@ -559,8 +543,8 @@ void read_declared_magnetic_group(const cif::Block& b, MagneticGroupId& id) {
       }
     return std::string();
   };
-  id.declared_bns_number = value(
-      {"_space_group_magn.number_BNS", "_space_group.magn_number_BNS", "_space_group_magn_number_BNS"});
+  id.declared_bns_number =
+      value({"_space_group_magn.number_BNS", "_space_group.magn_number_BNS", "_space_group_magn_number_BNS"});
   id.declared_bns_symbol =
       value({"_space_group_magn.name_BNS", "_space_group.magn_name_BNS", "_space_group_magn_name_BNS"});
   id.declared_og_number =
@@ -677,8 +661,8 @@ Structure read_structure(const std::string& text, const std::string& name, const
   std::vector<int> time_reversal;
   bool magnetic = false;
   // Incommensurate magnetic structures (superspace groups, magCIF's _ssg_ tags): no cell repeats them.
-  for (const char* tag : {"_space_group_symop_magn_ssg_operation.algebraic",
-                          "_space_group_symop.magn_ssg_operation_algebraic"})
+  for (const char* tag :
+       {"_space_group_symop_magn_ssg_operation.algebraic", "_space_group_symop.magn_ssg_operation_algebraic"})
     if (cif::Column col = b->find_values(tag); col.item())
       throw std::invalid_argument(src.at(col.item()->line_number) +
                                   "an incommensurate magnetic structure (superspace operations " + tag +

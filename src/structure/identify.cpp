@@ -336,28 +336,31 @@ SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell) {
   return spglib_setting(s, cell);
 }
 
-SettingMatch standard_setting(const std::vector<Op>& ops, const Cell& cell) {
-  const std::vector<Op> s = op_set(ops);
-  // the metric averaged over the linear parts, G' = sum W^T G W / |G|: CIF cells fit their operations only
-  // to their decimals, and spglib's tolerance is tight
+Cell symmetrised_cell(const std::vector<Op>& ops, const Cell& cell) {
   const ga::Mat3 B = cell_basis(cell);
-  double G[3][3] = {}, Gs[3][3] = {};
+  double G[3][3] = {}, avg[3][3] = {};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) G[i][j] += B[k][i] * B[k][j];
-  for (const Op& o : s)
+  for (const Op& o : ops)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) Gs[i][j] += o.rot[k][i] * G[k][l] * o.rot[l][j] / double(s.size());
+          for (int l = 0; l < 3; ++l) avg[i][j] += o.rot[k][i] * G[k][l] * o.rot[l][j] / double(ops.size());
   Cell c;
-  c.a = std::sqrt(Gs[0][0]);
-  c.b = std::sqrt(Gs[1][1]);
-  c.c = std::sqrt(Gs[2][2]);
-  c.alpha = std::acos(Gs[1][2] / (c.b * c.c)) * 180 / M_PI;
-  c.beta = std::acos(Gs[0][2] / (c.a * c.c)) * 180 / M_PI;
-  c.gamma = std::acos(Gs[0][1] / (c.a * c.b)) * 180 / M_PI;
-  return spglib_setting(s, c);
+  c.a = std::sqrt(avg[0][0]);
+  c.b = std::sqrt(avg[1][1]);
+  c.c = std::sqrt(avg[2][2]);
+  c.alpha = std::acos(avg[1][2] / (c.b * c.c)) * 180 / M_PI;
+  c.beta = std::acos(avg[0][2] / (c.a * c.c)) * 180 / M_PI;
+  c.gamma = std::acos(avg[0][1] / (c.a * c.b)) * 180 / M_PI;
+  return c;
+}
+
+SettingMatch standard_setting(const std::vector<Op>& ops, const Cell& cell) {
+  // CIF cells fit their operations only to their decimals, and spglib's tolerance is tight
+  const std::vector<Op> s = op_set(ops);
+  return spglib_setting(s, symmetrised_cell(s, cell));
 }
 
 }  // namespace sgv

@@ -23,7 +23,8 @@ MagneticSet magnetic_set(const std::vector<Op>& ops, const std::vector<int>& tim
 }
 
 I64 det3(const I64 (&m)[3][3]) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
@@ -124,7 +125,10 @@ std::vector<SettingTransform> normaliser(int hall_number) {
   }
   // the triclinic normalisers: every unimodular A; origins at 0 (P 1, where a shift changes no operation) or
   // at the inversion centres (P -1)
-  const int step = number == 1 ? kDen : number == 2 ? kDen / 2 : number >= 143 && number <= 194 ? 1 : kDen / 8;
+  const int step = number == 1                      ? kDen
+                   : number == 2                    ? kDen / 2
+                   : number >= 143 && number <= 194 ? 1
+                                                    : kDen / 8;
   const std::set<Op> group(F.begin(), F.end());
   std::vector<SettingTransform> out;
   for (const IMat3& A : linear)
@@ -181,8 +185,8 @@ MagneticGroupId identify_magnetic_group(const std::vector<Op>& ops, const std::v
       if (!m.count({ab, ta * tb}))
         throw std::invalid_argument(
             "the time reversals do not multiply as the operations do: " + a.triplet() + (ta < 0 ? "'" : "") +
-            " times " + b.triplet() + (tb < 0 ? "'" : "") + " gives " + ab.triplet() + (ta * tb < 0 ? "'" : "") +
-            ", which is not listed");
+            " times " + b.triplet() + (tb < 0 ? "'" : "") + " gives " + ab.triplet() +
+            (ta * tb < 0 ? "'" : "") + ", which is not listed");
     }
   MagneticGroupId id;
   id.type = 1;

@@ -2,8 +2,8 @@
 // test suites, SOURCES.md): every file is read by sgv and checked against data sgv does not produce:
 //   - atoms and moments: an expansion written here, with gemmi's CIF parser and triplet parser and the file's
 //     own operations and centrings, positions merged within 1e-3, each moment carried as an axial vector in
-//     Cartesian coordinates (m' = theta det(R) R m, R the Cartesian rotation), gives the same atoms at the same
-//     places with the same moments;
+//     Cartesian coordinates (m' = theta det(R) R m, R the Cartesian rotation), gives the same atoms at the
+//     same places with the same moments;
 //   - the magnetic group: sgv's BNS number equals the file's declared one (when it declares one), and sgv's
 //     UNI number equals spglib's identification of the file's operations with their time reversal
 //     (spg_get_magnetic_spacegroup_type_from_symmetry) and of sgv's expanded cell with its moments
@@ -26,19 +26,13 @@ extern "C" {
 #include <spglib.h>
 }
 
+#include "cif_text.hpp"
 #include "sgv/structure/structure.hpp"
 #include "sgv/structure/structure_json.hpp"
 
 namespace {
 
 namespace cif = gemmi::cif;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct MagOp {
   gemmi::Op op;
@@ -90,8 +84,17 @@ double fract_distance(const gemmi::Fractional& a, const gemmi::Fractional& b) {
 
 Reference reference(const std::string& path) {
   Reference r;
-  cif::Document doc = cif::read_string(slurp(path));
-  cif::Block& b = doc.blocks.at(0);
+  cif::Document doc = cif::read_string(sgv_test::read(path));
+  cif::Block* first = nullptr;  // the first block with atoms (TbTe's file starts with global_)
+  for (cif::Block& blk : doc.blocks)
+    if (!first && blk.find_value("_atom_site_fract_x") == nullptr &&
+        blk.find_values("_atom_site_fract_x").item())
+      first = &blk;
+  if (!first) {
+    ADD_FAILURE() << "no block with atom sites";
+    return r;
+  }
+  cif::Block& b = *first;
   auto num = [&](const std::string& name) {  // _cell_length_a or _cell.length_a
     for (const std::string& tag : {"_cell_" + name, "_cell." + name})
       if (const std::string* v = b.find_value(tag)) return cif::as_number(*v);
@@ -100,12 +103,12 @@ Reference reference(const std::string& path) {
   };
   r.cell.set(num("length_a"), num("length_b"), num("length_c"), num("angle_alpha"), num("angle_beta"),
              num("angle_gamma"));
-  std::vector<MagOp> ops = magnetic_loop(
-      b, {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
-          "_space_group_symop_magn_operation_xyz"});
-  std::vector<MagOp> centrings = magnetic_loop(
-      b, {"_space_group_symop_magn_centering.xyz", "_space_group_symop.magn_centering_xyz",
-          "_space_group_symop_magn_centering_xyz"});
+  std::vector<MagOp> ops =
+      magnetic_loop(b, {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
+                        "_space_group_symop_magn_operation_xyz"});
+  std::vector<MagOp> centrings =
+      magnetic_loop(b, {"_space_group_symop_magn_centering.xyz", "_space_group_symop.magn_centering_xyz",
+                        "_space_group_symop_magn_centering_xyz"});
   if (centrings.empty()) centrings.push_back({gemmi::Op::identity(), 1});
   for (const MagOp& c : centrings)
     for (const MagOp& o : ops) r.ops.push_back({c.op * o.op, c.theta * o.theta});
@@ -240,7 +243,12 @@ const std::map<std::string, std::string> kRefused = {
 
 // Files whose moments have more symmetry than their operations: spglib's dataset of the cell finds another
 // type (the file's operations are still identified as declared).
-const std::map<std::string, std::string> kMoreSymmetricMoments = {};
+const std::map<std::string, std::string> kMoreSymmetricMoments = {
+    {"FeMn_full1.mcif",
+     "FullProf output listing only x,y,z,+1 (P 1): spglib finds BNS 227.129 of the moments"},
+    {"FeMn_full2.mcif",
+     "FullProf output listing only x,y,z,+1 (P 1): spglib finds BNS 141.552 of the moments"},
+};
 
 TEST(McifCorpus, ExpansionMomentsAndGroupAgreeWithIndependentReadings) {
   const std::vector<std::string> files = corpus();
@@ -287,8 +295,8 @@ TEST(McifCorpus, ExpansionMomentsAndGroupAgreeWithIndependentReadings) {
       sgv::ga::Vec3 m{};
       if (j["atoms"][k].contains("moment_cartesian"))
         for (int i = 0; i < 3; ++i) m[i] = j["atoms"][k]["moment_cartesian"][i].get<double>();
-      const double d = std::max({std::abs(m[0] - it->moment.x), std::abs(m[1] - it->moment.y),
-                                 std::abs(m[2] - it->moment.z)});
+      const double d = std::max(
+          {std::abs(m[0] - it->moment.x), std::abs(m[1] - it->moment.y), std::abs(m[2] - it->moment.z)});
       if (d > 1e-6) {
         ADD_FAILURE() << a.label << " at " << f.x << " " << f.y << " " << f.z << ": moment " << m[0] << " "
                       << m[1] << " " << m[2] << ", reference " << it->moment.x << " " << it->moment.y << " "
@@ -304,20 +312,23 @@ TEST(McifCorpus, ExpansionMomentsAndGroupAgreeWithIndependentReadings) {
       declared += s.magnetic.bns_number == r.declared_bns;
     }
     const int uni_ops = spglib_uni_of_operations(r, s);
-    EXPECT_EQ(s.magnetic.uni_number, uni_ops) << "spglib: BNS " << spg_get_magnetic_spacegroup_type(uni_ops).bns_number;
+    EXPECT_EQ(s.magnetic.uni_number, uni_ops)
+        << "spglib: BNS " << spg_get_magnetic_spacegroup_type(uni_ops).bns_number;
     by_operations += s.magnetic.uni_number == uni_ops;
     const int uni_cell = spglib_uni_of_cell(s);
     if (kMoreSymmetricMoments.count(name)) {
       EXPECT_NE(uni_cell, s.magnetic.uni_number) << "listed as more symmetric, but spglib agrees";
     } else {
       EXPECT_EQ(s.magnetic.uni_number, uni_cell)
-          << "spglib's dataset: BNS " << (uni_cell ? spg_get_magnetic_spacegroup_type(uni_cell).bns_number : "none");
+          << "spglib's dataset: BNS "
+          << (uni_cell ? spg_get_magnetic_spacegroup_type(uni_cell).bns_number : "none");
       by_cell += s.magnetic.uni_number == uni_cell;
     }
   }
-  std::printf("mcif corpus: %zu files, %d refused as listed; %d expanded as the reference, %d equal their "
-              "declared BNS number, %d equal spglib on the operations, %d equal spglib's dataset of the cell\n",
-              files.size(), refused, expanded, declared, by_operations, by_cell);
+  std::printf(
+      "mcif corpus: %zu files, %d refused as listed; %d expanded as the reference, %d equal their "
+      "declared BNS number, %d equal spglib on the operations, %d equal spglib's dataset of the cell\n",
+      files.size(), refused, expanded, declared, by_operations, by_cell);
 }
 
 }  // namespace

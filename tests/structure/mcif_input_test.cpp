@@ -1,5 +1,5 @@
-// Magnetic CIFs written by hand: the spellings of the operation, centring and moment loops; the magnetic group
-// identified (checked against spglib's magnetic database); bad input refused or warned in one line.
+// Magnetic CIFs written by hand: the spellings of the operation, centring and moment loops; the magnetic
+// group identified (checked against spglib's magnetic database); bad input refused or warned in one line.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -36,8 +36,9 @@ sgv::Structure read(const std::string& text) {
 const char* kP2mPrimed = "x,y,z,+1\n-x,y,-z,+1\n-x,-y,-z,-1\nx,-y,z,-1\n";
 
 TEST(McifInput, SpellingsOfOperationsAndMoments) {
-  for (const char* ops_tag : {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
-                              "_space_group_symop_magn_operation_xyz"})
+  for (const char* ops_tag :
+       {"_space_group_symop_magn_operation.xyz", "_space_group_symop.magn_operation_xyz",
+        "_space_group_symop_magn_operation_xyz"})
     for (const char* prefix : {"_atom_site_moment.", "_atom_site_moment_"}) {
       SCOPED_TRACE(std::string(ops_tag) + " " + prefix);
       const sgv::Structure s = read(mcif(ops_tag, kP2mPrimed, prefix, "Mn1 1 2 3\n"));
@@ -56,8 +57,8 @@ TEST(McifInput, SpellingsOfOperationsAndMoments) {
 }
 
 TEST(McifInput, MomentOfAMissingSiteIsWarnedInOneLine) {
-  const std::string text =
-      mcif("_space_group_symop_magn_operation.xyz", kP2mPrimed, "_atom_site_moment.", "Mn1 1 0 0\nFe9 0 0 1\n");
+  const std::string text = mcif("_space_group_symop_magn_operation.xyz", kP2mPrimed, "_atom_site_moment.",
+                                "Mn1 1 0 0\nFe9 0 0 1\n");
   const sgv::Structure s = read(text);
   bool found = false;
   for (const std::string& w : s.warnings)
@@ -97,8 +98,9 @@ TEST(McifInput, SignsThatDoNotMultiplyAreRefused) {
 }
 
 TEST(McifInput, DeclaredBnsNumberThatContradictsTheOperationsIsWarned) {
-  const sgv::Structure s = read(mcif("_space_group_symop_magn_operation.xyz", kP2mPrimed, "_atom_site_moment.",
-                                     "Mn1 1 0 0\n", "_space_group_magn.number_BNS 10.42\n"));
+  const sgv::Structure s =
+      read(mcif("_space_group_symop_magn_operation.xyz", kP2mPrimed, "_atom_site_moment.", "Mn1 1 0 0\n",
+                "_space_group_magn.number_BNS 10.42\n"));
   EXPECT_EQ(s.magnetic.declared_bns_number, "10.42");
   bool found = false;
   for (const std::string& w : s.warnings)
@@ -109,10 +111,10 @@ TEST(McifInput, DeclaredBnsNumberThatContradictsTheOperationsIsWarned) {
 
 TEST(McifInput, GreyGroupAndAntiTranslation) {
   // P 2/m 1' (type II): every operation with and without time reversal
-  const sgv::Structure grey =
-      read(mcif("_space_group_symop_magn_operation.xyz",
-                "x,y,z,+1\n-x,y,-z,+1\n-x,-y,-z,+1\nx,-y,z,+1\nx,y,z,-1\n-x,y,-z,-1\n-x,-y,-z,-1\nx,-y,z,-1\n",
-                "_atom_site_moment.", "Mn1 0 0 0\n"));
+  const sgv::Structure grey = read(
+      mcif("_space_group_symop_magn_operation.xyz",
+           "x,y,z,+1\n-x,y,-z,+1\n-x,-y,-z,+1\nx,-y,z,+1\nx,y,z,-1\n-x,y,-z,-1\n-x,-y,-z,-1\nx,-y,z,-1\n",
+           "_atom_site_moment.", "Mn1 0 0 0\n"));
   ASSERT_NE(grey.magnetic.uni_number, 0);
   EXPECT_EQ(grey.magnetic.type, 2);
   EXPECT_EQ(spg_get_magnetic_spacegroup_type(grey.magnetic.uni_number).type, 2);

@@ -39,17 +39,20 @@ struct SettingMatch {
 // The setting of a group given by its operations (a closed set, see check_group) in a cell. Throws
 // std::invalid_argument when nothing matches.
 SettingMatch identify_setting(const std::vector<Op>& ops, const Cell& cell);
+// The cell with its metric averaged over the operations' linear parts, G' = sum W^T G W / |G|: the nearest
+// cell with the point group's symmetry.
+Cell symmetrised_cell(const std::vector<Op>& ops, const Cell& cell);
 // The default setting of the group's type (spglib's choice: the first listed setting of the type) and the
 // transform into it, by spglib's standardisation of a general orbit in the cell with its metric averaged over
 // the operations; the same listed setting for every group of one type whatever the file's setting. Throws
 // std::invalid_argument when nothing matches.
 SettingMatch standard_setting(const std::vector<Op>& ops, const Cell& cell);
 
-// The magnetic space-group type of operations with their time reversal (+1 or -1 each, as a magnetic CIF lists
-// them, centrings included, lattice translations implied): the type I-IV and the number of the family group
-// (types I-III) or of the unprimed subgroup (type IV) select the candidates among the 1651 BNS types; each is
-// related to the operations by the default settings of the spatial groups (standard_setting) and an element
-// of the normaliser of that setting (linear parts with entries -1, 0, 1; origins in 1/8, 1/24 for the
+// The magnetic space-group type of operations with their time reversal (+1 or -1 each, as a magnetic CIF
+// lists them, centrings included, lattice translations implied): the type I-IV and the number of the family
+// group (types I-III) or of the unprimed subgroup (type IV) select the candidates among the 1651 BNS types;
+// each is related to the operations by the default settings of the spatial groups (standard_setting) and an
+// element of the normaliser of that setting (linear parts with entries -1, 0, 1; origins in 1/8, 1/24 for the
 // hexagonal family). uni_number 0 when none matches. Throws std::invalid_argument when the signs do not
 // multiply as the operations do.
 MagneticGroupId identify_magnetic_group(const std::vector<Op>& ops, const std::vector<int>& time_reversal,
