@@ -17,7 +17,7 @@ namespace {
 
 struct Opts {
   GroupArgs group;
-  std::string cif, block;
+  std::string cif, mcif, block;
   bool json = false, wyckoff = false, layer = false;
 };
 
@@ -57,6 +57,7 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
 // JSON; a structure that is no slab is refused.
 std::string describe_cif(const Opts& o, Streams io) {
   Structure s = load_structure(o.cif, o.block);
+  if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
   if (!o.layer) {
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
     return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
@@ -82,6 +83,9 @@ void add_info_command(CLI::App& app, Streams io, bool execute) {
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "describe the structure in a CIF file instead of a group");
+  sub->add_option("--mcif", o->mcif,
+                  "describe the magnetic structure in a magnetic CIF (as --cif; the file must have magnetic "
+                  "operations)");
   sub->add_option("--block", o->block, "the CIF data block (default: the first with atoms)");
   sub->add_flag("--json", o->json, "print JSON");
   sub->add_flag("--wyckoff", o->wyckoff, "with the text output: the Wyckoff positions (ITA's table)");
@@ -89,6 +93,7 @@ void add_info_command(CLI::App& app, Streams io, bool execute) {
                 "with --cif: the layer group (ITE) of a slab with vacuum along c, e.g. a monolayer");
   sub->callback([o, io, execute] {
     if (!execute) return;
+    take_mcif(o->cif, o->mcif);
     if (!o->block.empty() && o->cif.empty()) throw UserError("--block needs --cif FILE");
     if (o->layer && o->cif.empty()) throw UserError("--layer needs --cif FILE");
     std::optional<GroupSpec> spec = group_spec_of(o->group, !o->cif.empty());
