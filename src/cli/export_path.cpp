@@ -129,6 +129,7 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
     throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
   if (o.profile != "default" && o.profile != "web")
     throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
+  so.atom_instance_names = !gltf_options(o).instancing;  // instanced atoms are written without names
   if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
   if (!o.block.empty() && !have_cif) throw UserError("--block needs --cif FILE");
   if (so.animate == scene::AnimateWhat::Structure && !have_cif)

@@ -301,8 +301,9 @@ void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, 
     if (g.node < 0) continue;
     Node& node = ctx.scene.nodes[g.node];
     node.instances.reserve(g.count);
-    node.instance_names.reserve(g.count);
     advise_huge_pages(node.instances);
+    if (!ctx.options.atom_instance_names) continue;
+    node.instance_names.reserve(g.count);
     advise_huge_pages(node.instance_names);
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -312,7 +313,7 @@ void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, 
     tr.scale = {g.radius, g.radius, g.radius};
     Node& node = ctx.scene.nodes[g.node];
     node.instances.push_back(tr);
-    node.instance_names.push_back(name(i));
+    if (ctx.options.atom_instance_names) node.instance_names.push_back(name(i));
   }
 }
 

@@ -109,6 +109,9 @@ struct SceneOptions {
   AnimateWhat animate = AnimateWhat::General;
   GroupKind kind = GroupKind::Space;
   std::optional<MagneticMarks> magnetic;  // set for a magnetic group
+  // Readable names of the atoms' instances ("Na1 +1+0+0"), for exporters that write each instance as a node;
+  // off when every instance goes to GPU instancing (a million atoms: 32 bytes or more each, never written).
+  bool atom_instance_names = true;
   // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into
   // the cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free() const { return kind == GroupKind::Point; }
