@@ -169,6 +169,7 @@ struct Builder {
   std::vector<AddedNode> added;
   std::vector<std::vector<std::array<int, 2>>> samplers;  // per animation, per channel: input, output
   std::map<std::vector<float>, int> time_accessors;       // animation inputs shared between channels
+  std::map<std::pair<std::string, std::vector<float>>, int> value_accessors;  // outputs, with compact_json
   std::vector<float> animation_data;  // every animation input and output, in one buffer view
   int animation_view = -1;
   std::set<std::string> used, required;
@@ -404,6 +405,17 @@ struct Builder {
   // they can share it; one view instead of one per channel keeps about 60 bytes of JSON per channel).
   template <typename Values>
   int animation_accessor(const Values& values, const char* type, std::size_t count) {
+    if (opt.compact_json) {  // the same keys (a visibility step, a rotation by the same angle) written once
+      auto key = std::make_pair(std::string(type), std::vector<float>(values.begin(), values.end()));
+      if (auto it = value_accessors.find(key); it != value_accessors.end()) return it->second;
+      int index = new_animation_accessor(values, type, count);
+      value_accessors.emplace(std::move(key), index);
+      return index;
+    }
+    return new_animation_accessor(values, type, count);
+  }
+  template <typename Values>
+  int new_animation_accessor(const Values& values, const char* type, std::size_t count) {
     Accessor a;
     a.view = animation_view;
     a.offset = animation_data.size() * sizeof(float);
@@ -416,7 +428,7 @@ struct Builder {
   int time_accessor(const std::vector<float>& times) {
     auto it = time_accessors.find(times);
     if (it != time_accessors.end()) return it->second;
-    int index = animation_accessor(times, "SCALAR", times.size());
+    int index = new_animation_accessor(times, "SCALAR", times.size());
     accessors[index].bounds = 1;
     accessors[index].min[0] = times.front();
     accessors[index].max[0] = times.back();
@@ -466,10 +478,17 @@ struct Builder {
 
   static bool has_extras(const nlohmann::json& j) { return !j.is_null() && !(j.is_object() && j.empty()); }
 
-  static void write_trs(JsonWriter& w, const Transform& t) {
-    if (t.translation != scene::Vec3d{0, 0, 0}) w.key("translation").numbers(t.translation);
-    if (t.rotation != scene::Quat{0, 0, 0, 1}) w.key("rotation").numbers(t.rotation);
-    if (t.scale != scene::Vec3d{1, 1, 1}) w.key("scale").numbers(t.scale);
+  void write_trs(JsonWriter& w, const Transform& t) const {
+    auto numbers = [&](const char* key, const auto& v) {
+      w.key(key);
+      if (opt.compact_json)
+        w.numbers_as_float(v);
+      else
+        w.numbers(v);
+    };
+    if (t.translation != scene::Vec3d{0, 0, 0}) numbers("translation", t.translation);
+    if (t.rotation != scene::Quat{0, 0, 0, 1}) numbers("rotation", t.rotation);
+    if (t.scale != scene::Vec3d{1, 1, 1}) numbers("scale", t.scale);
   }
 
   static void write_instancing(JsonWriter& w, const Instancing& in) {
@@ -697,7 +716,7 @@ GltfOptions gltf_profile(const std::string& name) {
   GltfOptions o;
   if (name == "default") return o;
   if (name == "web") {
-    o.draco = o.instancing = o.quantize = true;
+    o.draco = o.instancing = o.quantize = o.compact_json = true;
     return o;
   }
   throw std::invalid_argument("unknown glTF profile '" + name + "' (use default or web)");

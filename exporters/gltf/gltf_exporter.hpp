@@ -23,9 +23,14 @@ struct GltfOptions {
   int draco_position_bits = 14;  // Draco quantisation of positions over the mesh's bounding box
   int draco_normal_bits = 10;
   int draco_speed = 5;  // libdraco's speed option, 0 (smallest) .. 10 (fastest)
+  // Smaller JSON: node transforms written at float precision (the shortest decimal that reads back to the
+  // same float32, what viewers compute with) and animation samplers with the same key values share one
+  // accessor.
+  bool compact_json = false;
 };
 
-// "default" (no extensions) or "web" (draco + instancing + quantize). Throws std::invalid_argument otherwise.
+// "default" (no extensions) or "web" (draco + instancing + quantize + compact_json). Throws
+// std::invalid_argument otherwise.
 GltfOptions gltf_profile(const std::string& name);
 
 // The binary glTF (.glb) file: header, JSON chunk, BIN chunk.

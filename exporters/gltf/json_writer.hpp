@@ -87,6 +87,15 @@ struct JsonWriter {
     out.append(buf, std::to_chars(buf, buf + sizeof buf, d).ptr);
     return *this;
   }
+  // d rounded to float32, in the shortest form that reads back to that float.
+  JsonWriter& value_as_float(double d) {
+    if (!std::isfinite(d) || !std::isfinite(static_cast<float>(d)))
+      throw std::invalid_argument("bad scene: a number is not finite");
+    separate(false);
+    char buf[32];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<float>(d)).ptr);
+    return *this;
+  }
   // Already serialised JSON (e.g. nlohmann's dump of extras).
   JsonWriter& raw(std::string_view json) {
     separate(false);
@@ -97,6 +106,12 @@ struct JsonWriter {
   JsonWriter& numbers(const Range& r) {
     begin_array();
     for (const auto& x : r) value(x);
+    return end_array();
+  }
+  template <typename Range>
+  JsonWriter& numbers_as_float(const Range& r) {
+    begin_array();
+    for (const auto& x : r) value_as_float(x);
     return end_array();
   }
 

@@ -80,6 +80,31 @@ set_tests_properties(gltf_groups_validator_all gltf_groups_validator_web gltf_gr
                      gltf_groups_three_web gltf_groups_blender PROPERTIES
                      FIXTURES_REQUIRED gltf_groups LABELS tools TIMEOUT 600)
 
+# The web profile against `gltf-transform draco` of the default file, for Fd-3m and a large CIF structure
+# (docs/performance.md compares their sizes): both decoded by three.js (Draco through draco3d) draw the same
+# copies of the same meshes, world-space bounding boxes within 1e-3 (the quantisation error); the web files
+# also against the default ones, and through the Khronos validator.
+set(SGV_GLTF_VS_GT ${PROJECT_BINARY_DIR}/test-gltf-vs-gltf-transform)
+add_test(NAME gltf_web_vs_gltf_transform_write
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/web_vs_gltf_transform.sh $<TARGET_FILE:sgv> ${SGV_NODE}
+                 ${SGV_NODE_MODULES}/@gltf-transform/cli/bin/cli.js ${SGV_GLTF_VS_GT}
+                 ${PROJECT_SOURCE_DIR}/tests/data/cifs-wild/dans_diffraction/Sr3LiRuO6.cif)
+set_tests_properties(gltf_web_vs_gltf_transform_write PROPERTIES FIXTURES_SETUP gltf_vs_gt LABELS tools
+                     TIMEOUT 600)
+add_test(NAME gltf_web_vs_gltf_transform_three
+         COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs --same-as ${SGV_GLTF_VS_GT}/gltf-transform
+                 ${SGV_GLTF_VS_GT}/web/fd3m.glb ${SGV_GLTF_VS_GT}/web/structure.glb)
+add_test(NAME gltf_web_vs_default_three
+         COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs --same-as ${SGV_GLTF_VS_GT}/default
+                 ${SGV_GLTF_VS_GT}/web/fd3m.glb ${SGV_GLTF_VS_GT}/web/structure.glb)
+add_test(NAME gltf_web_vs_gltf_transform_validator
+         COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --source ${SGV_GLTF_VS_GT}/default
+                 ${SGV_GLTF_VS_GT}/web/fd3m.glb ${SGV_GLTF_VS_GT}/web/structure.glb)
+set_tests_properties(gltf_web_vs_gltf_transform_three gltf_web_vs_default_three
+                     gltf_web_vs_gltf_transform_validator PROPERTIES
+                     FIXTURES_REQUIRED gltf_vs_gt LABELS tools TIMEOUT 600
+                     ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
+
 # The wyckoff layer (docs/wyckoff.md): Fd-3m (8 special positions, 192 copies collapsing) and P2_1/c (4) with
 # their loci and collapse animations; the validator, three.js and Blender (the collapses at the last frame).
 set(SGV_GLTF_WYCKOFF ${PROJECT_BINARY_DIR}/test-gltf-wyckoff)
