@@ -40,6 +40,13 @@ sorted=$(printf '%s\n' "${times[@]}" | sort -n)
 fd3m_best=$(echo "$sorted" | head -1)
 fd3m_median=$(echo "$sorted" | sed -n 6p)
 fd3m_bytes=$(stat -c %s "$tmp/fd3m.glb")
+# CPU time (user + sys, ms) of the same export, median of 11: the figure the load of the moment changes least
+cpus=()
+for i in $(seq 11); do
+  /usr/bin/time -f "%U %S" -o "$tmp/cpu.txt" "$SGV" export 227 -o "$tmp/fd3m.glb"
+  cpus+=("$(awk '{printf "%d", ($1 + $2) * 1000}' "$tmp/cpu.txt")")
+done
+fd3m_cpu=$(printf '%s\n' "${cpus[@]}" | sort -n | sed -n 6p)
 /usr/bin/time -f "%M" -o "$tmp/mem.txt" "$SGV" export 227 -o "$tmp/fd3m.glb"; fd3m_kb=$(cat "$tmp/mem.txt")
 anims=$(node -e "const fs=require('fs');const b=fs.readFileSync('$tmp/fd3m.glb');const n=b.readUInt32LE(12);console.log(JSON.parse(b.subarray(20,20+n)).animations.length)")
 
@@ -64,14 +71,16 @@ t0=${EPOCHREALTIME/./}; "$SGV" export 227 -o "$tmp/fd3m-web.glb" --profile web; 
 echo "Supercells of rock salt (best of 3 each) ..." >&2
 super_rows=""
 prev_atoms=0; prev_ms=0
-for n in 5 11 23 50; do
+for n in 5 11 23 50 61; do
   best=999999999; kb=0
   for i in 1 2 3; do
     t0=${EPOCHREALTIME/./}
-    /usr/bin/time -f "%M" -o "$tmp/mem.txt" "$SGV" export --cif "$NACL" --cells "$n,$n,$n" --layers atoms \
+    /usr/bin/time -f "%M %U %S" -o "$tmp/mem.txt" "$SGV" export --cif "$NACL" --cells "$n,$n,$n" --layers atoms \
       --profile web -o "$tmp/nacl.glb"
     t=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
-    if [ "$t" -lt "$best" ]; then best=$t; kb=$(cat "$tmp/mem.txt"); fi
+    if [ "$t" -lt "$best" ]; then
+      best=$t; kb=$(cut -d' ' -f1 "$tmp/mem.txt"); cpu=$(awk '{printf "%d", ($2 + $3) * 1000}' "$tmp/mem.txt")
+    fi
   done
   bytes=$(stat -c %s "$tmp/nacl.glb")
   atoms=$(node -e "const fs=require('fs');const b=fs.readFileSync('$tmp/nacl.glb');const n=b.readUInt32LE(12);const j=JSON.parse(b.subarray(20,20+n));let c=0;for(const x of j.nodes)if(/^atoms /.test(x.name||'')&&x.extensions)c+=j.accessors[x.extensions.EXT_mesh_gpu_instancing.attributes.TRANSLATION].count;console.log(c)")
@@ -83,14 +92,14 @@ for n in 5 11 23 50; do
     rm -f "$tmp/zero.bin"
   done
   [ "$wbest" -lt 1 ] && wbest=1
-  limit_mb=$(( 3 * bytes / 1048576 + 100 ))
+  limit_mb=$(( 2 * bytes / 1048576 + 50 ))
   ratio=$(echo "scale=1; $best / $wbest" | bc)
   if [ "$prev_atoms" -gt 0 ]; then
     slope="$(echo "scale=0; ($best - $prev_ms) * 1000000 / ($atoms - $prev_atoms)" | bc) ns/atom since the previous size"
   else
     slope="(startup and fixed scene)"
   fi
-  super_rows+="| supercell ${n}x${n}x${n}, ${atoms} atoms, web | ${best} ms, peak $((kb / 1024)) MB (limit ${limit_mb} MB), $((bytes / 1024)) KiB; ${slope} | writing the same bytes (fsync): ${wbest} ms, sgv = ${ratio}x |"$'\n'
+  super_rows+="| supercell ${n}x${n}x${n}, ${atoms} atoms, web | ${best} ms (CPU ${cpu} ms), peak $((kb / 1024)) MB (limit ${limit_mb} MB), $((bytes / 1024)) KiB; ${slope} | writing the same bytes (fsync): ${wbest} ms, sgv = ${ratio}x |"$'\n'
   prev_atoms=$atoms; prev_ms=$best
 done
 
@@ -108,7 +117,7 @@ cat <<EOT
 |---|---|---|
 | generation of all 530 settings (median of 7, interleaved) | $(fig sgv_generate_530_ms 3) ms (sgv_generate_530_ms) | gemmi $(fig gemmi_generate_530_ms 3) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms 3) ms (spglib_decode_530_ms) |
 | element enumeration, one cell of each of the 230 groups | $(fig Elements230OneCell_ms) ms, $(fig Elements230OneCell_elements 0) elements (Elements230OneCell_ms) | |
-| Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
+| Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; CPU (user+sys) median ${fd3m_cpu} ms; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
 | export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |
 | export of all 230 groups, one process for all (scene + GLB in memory) | $(fig AllGroupsGlb_ms 0) ms, slowest No. $(fig AllGroupsGlb_slowest_group 0) $(fig AllGroupsGlb_slowest_ms 1) ms | |
 | Fd-3m web profile (Draco, instancing, quantization) | $((web_bytes / 1024)) KiB in ${web_ms} ms | gltf-transform draco of the default file: $((gt_bytes / 1024)) KiB in ${gt_ms} ms |
