@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -266,6 +267,58 @@ TEST(GltfExporter, WebProfileExtensions) {
   float sv[6];
   std::memcpy(sv, bin.data() + view.value("byteOffset", 0), sizeof sv);
   for (int k = 0; k < 2; ++k) EXPECT_GT(sv[3 * k] * sv[3 * k + 1] * sv[3 * k + 2], 0.0f);
+}
+
+// compact_json (the web profile): every node transform reads back as the float32 of the scene's double, in
+// at most 9 significant digits; channels with the same keys share one output accessor, with the same bytes.
+TEST(GltfExporter, CompactJsonFloatTransformsAndSharedOutputs) {
+  auto s = sgv::test::synthetic_scene();
+  s.nodes[1].transform.rotation = {0.1, 0.2, 0.3, std::sqrt(1 - 0.14)};  // digits a float cannot hold
+  s.nodes[1].transform.translation = {1.0 / 3, -2.0 / 7, 0.125};
+  sgv::scene::Animation copy = s.animations[0];  // the same keys on another node: one accessor for both
+  copy.name = "copy of " + copy.name;
+  for (auto& c : copy.channels) c.node = 1;
+  s.animations.push_back(copy);
+  GltfOptions compact;
+  compact.compact_json = true;
+  json j, d;
+  std::vector<std::uint8_t> bin, dbin;
+  split_glb(sgv::exporters::to_glb(s, compact), j, bin);
+  split_glb(sgv::exporters::to_glb(s, {}), d, dbin);
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    const auto& t = s.nodes[i].transform;
+    const auto& n = j["nodes"][i];
+    auto check = [&](const char* key, const auto& v) {
+      if (!n.contains(key)) return;
+      ASSERT_EQ(n[key].size(), v.size());
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        EXPECT_EQ(n[key][k].get<double>(), double(float(v[k]))) << key << " of node " << i;
+        EXPECT_LE(n[key][k].dump().size(), 16u);
+      }
+    };
+    check("translation", t.translation);
+    check("rotation", t.rotation);
+    check("scale", t.scale);
+  }
+  EXPECT_GT(d["nodes"][1]["rotation"][0].dump().size(), j["nodes"][1]["rotation"][0].dump().size());
+  const auto& a = j["animations"][0]["samplers"];
+  const auto& b = j["animations"][s.animations.size() - 1]["samplers"];
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k]["output"], b[k]["output"]);
+  // Without compact_json every channel has its own output accessor; the shared one holds the same floats.
+  const auto& da = d["animations"][0]["samplers"];
+  const auto& db = d["animations"][s.animations.size() - 1]["samplers"];
+  EXPECT_NE(da[0]["output"], db[0]["output"]);
+  auto bytes = [](const json& doc, const std::vector<std::uint8_t>& data, int acc) {
+    const auto& x = doc["accessors"][acc];
+    const auto& v = doc["bufferViews"][x["bufferView"].get<int>()];
+    std::size_t at = v.value("byteOffset", 0) + x.value("byteOffset", 0);
+    std::size_t n = x["count"].get<std::size_t>() * (x["type"] == "VEC4" ? 16 : x["type"] == "VEC3" ? 12 : 4);
+    return std::vector<std::uint8_t>(data.begin() + at, data.begin() + at + n);
+  };
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_EQ(bytes(j, bin, a[k]["output"].get<int>()), bytes(d, dbin, da[k]["output"].get<int>()));
+  EXPECT_LT(j["accessors"].size(), d["accessors"].size());
 }
 
 TEST(GltfExporter, QuantizedNormals) {
