@@ -152,11 +152,15 @@ void check_group(const Kind& k, int n) {
   for (const auto& tr : s.nodes[lattice].instances) {
     const auto f = frame.fract({tr.translation[0], tr.translation[1], tr.translation[2]});
     for (int i = 0; i < 3; ++i)
-      if (!k.periodic[i]) EXPECT_NEAR(f[i], 0, 1e-9);
+      if (!k.periodic[i]) {
+        EXPECT_NEAR(f[i], 0, 1e-9);
+      }
   }
   // Element geometry (planes, axes and points, meshes in world space) within the drawn extent across.
   const double cylinder = sgv.value("cylinder_radius", 0.0);
-  if (k.kind == GroupKind::Rod) EXPECT_GT(cylinder, 1.0);
+  if (k.kind == GroupKind::Rod) {
+    EXPECT_GT(cylinder, 1.0);
+  }
   for (const char* layer : {"mirrors", "glides", "rotations", "screws", "inversions", "rotoinversions"}) {
     if (!sgv["layers"].contains(layer)) continue;
     std::vector<int> todo{sgv["layers"][layer].get<int>()};
