@@ -136,13 +136,16 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   return so;
 }
 
-scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& so, const SceneArgs& o) {
+scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, const SceneArgs& o) {
   const Structure cif = std::move(s);
+  scene::SceneOptions so = options;
+  so.magnetic = scene::magnetic_marks(cif);  // a magnetic CIF's primed operations
   const SpaceGroup g = cif.group.operations.empty() ? make_space_group(cif.hall_number, cif.cell) : cif.group;
   scene::StructureInput structure;
   structure.name = cif.name;
   for (const auto& a : cif.atoms)
-    structure.atoms.push_back({a.element, a.label, a.fract, a.occupancy, {}, 0, {}});
+    structure.atoms.push_back(
+        {a.element, a.label, a.fract, a.occupancy, {}, 0, {}, cif.sites[a.site].has_moment, a.moment});
   scene::check_scene_options(g, so, &structure);  // refuses a block too large, before any layout
   // The structure stage lays the atoms out in the block (boundary repeats as crystallographers draw cells)
   // and finds the bonds from covalent radii; the scene draws them.

@@ -109,7 +109,10 @@ std::vector<double> key_fractions(const Motion& m) {
 }  // namespace
 
 void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_start,
-                    const std::vector<DrawnAtom>& structure) {
+                    const std::vector<DrawnAtom>& structure, const std::vector<MomentArrow>& arrows) {
+  std::vector<DrawnAtom> magnetic_atoms;  // moved with their arrows when the structure is not
+  if (structure.empty())
+    for (const auto& a : arrows) magnetic_atoms.push_back(a.atom);
   int parent = ctx.has_layer(Layer::Motif) ? ctx.layer(Layer::Motif) : ctx.add_node("operations", -1);
   int motif = ctx.meshes.at("motif proper");
   float duration = float(ctx.options.seconds_per_operation);
@@ -145,6 +148,7 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     int n_shape = ctx.add_node("op " + name + " shape", n_copy, hidden(), motif);
     std::vector<int> moving{n_copy};
     std::vector<int> shown{n_shape};
+    int arrows_parent = -1;
     if (!structure.empty()) {
       // The whole structure as one moving parent (one animated node per operation, never per atom).
       int n_struct = ctx.add_node("op " + name + " structure", n_unpivot);
@@ -152,7 +156,20 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
       add_atom_nodes(ctx, structure, n_struct_shape, "op " + name + " ");
       moving.push_back(n_struct);
       shown.push_back(n_struct_shape);
+      arrows_parent = n_struct_shape;
+    } else if (!arrows.empty()) {  // the magnetic atoms and their arrows
+      int n_mom = ctx.add_node("op " + name + " moments", n_unpivot);
+      arrows_parent = ctx.add_node("op " + name + " moments shape", n_mom, hidden());
+      add_atom_nodes(ctx, magnetic_atoms, arrows_parent, "op " + name + " ");
+      moving.push_back(n_mom);
+      shown.push_back(arrows_parent);
     }
+    // A moment maps to theta det(W) W m: the motion carries an arrow as W m, so it is reversed on top where
+    // theta det(W) = -1 (an unprimed improper or a primed proper operation).
+    const int reversal = time_reversal * (op.is_proper() ? 1 : -1);
+    std::vector<int> arrow_nodes;
+    for (const auto& a : arrows)
+      arrow_nodes.push_back(add_moving_arrow(ctx, a, arrows_parent, "op " + name + " "));
 
     Animation anim;
     anim.name = name;
@@ -194,11 +211,22 @@ void add_animations(Context& ctx, const SpaceGroup& group, const Affine& motif_s
     }
     anim.channels = {tr, rot, sc};
     for (int node : shown) anim.channels.push_back(step_visible(node, duration));
+    if (reversal < 0)  // along the arrow, 1 -> 0 (half way) -> -1: linear keys are exact
+      for (int node : arrow_nodes)
+        anim.channels.push_back(
+            {node, Path::Scale, Interpolation::Linear, {0.0f, duration}, {1, 1, 1, 1, -1, 1}});
     int hl = add_highlight(ctx, m, name);
     if (hl >= 0) anim.channels.push_back(step_visible(hl, duration));
     anim.extras["sgv"] = {
         {"xyz", xyz}, {"ita", ita}, {"seitz", seitz}, {"moving_nodes", moving}, {"proper", op.is_proper()}};
-    if (ctx.options.magnetic) anim.extras["sgv"]["primed"] = time_reversal < 0;
+    if (ctx.options.magnetic) {
+      anim.extras["sgv"]["primed"] = time_reversal < 0;
+      anim.extras["sgv"]["time_reversal"] = time_reversal;
+    }
+    if (!arrows.empty()) {
+      anim.extras["sgv"]["moment_arrows"] = arrow_nodes;
+      anim.extras["sgv"]["moment_reversal"] = reversal;
+    }
     ctx.scene.animations.push_back(std::move(anim));
   }
 }

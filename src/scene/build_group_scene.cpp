@@ -39,7 +39,7 @@ std::string primed_srgb(std::string_view srgb) {
 
 constexpr std::array<std::string_view, kLayerCount> kLayerNames{
     "cell",   "atoms",     "bonds",  "motif",      "cluster",        "vectors", "mirrors",
-    "glides", "rotations", "screws", "inversions", "rotoinversions", "wyckoff"};
+    "glides", "rotations", "screws", "inversions", "rotoinversions", "wyckoff", "moments"};
 
 // The general position of the motif's foot: no special coordinates in any setting (x != y != z, x != 2y,
 // ...).
@@ -125,6 +125,16 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
   // Wyckoff positions (at most 26 special ones): points and lines are instances, planes one node each (a
   // plane position has at most |G| / 2 planes per cell, stacked along the box), two nodes per moving copy.
   if (has(Layer::Wyckoff)) n += 26 * (2 * ops + 4) + ops * (o.elements_in_one_cell ? 3 : n1 + n2 + n3);
+  // Moments: an arrow per atom with a moment, and two nodes per arrow in each operation's moving copy.
+  if (has(Layer::Moments) && s && detail::has_moments(*s)) {
+    std::size_t magnetic = 0;
+    if (laid_out)
+      for (const auto& c : s->copies) magnetic += s->atoms[c.atom].has_moment;
+    else
+      for (const auto& a : s->atoms) magnetic += a.has_moment;
+    if (!laid_out) magnetic *= (n1 + 1) * (n2 + 1) * (n3 + 1);
+    n += magnetic * (1 + 3 * ops);
+  }
   // Animations: pivot nodes and the moving copy per operation (with the structure, its atoms too).
   n += 6 * ops + (o.animate == AnimateWhat::Structure ? ops * (atoms * 3 + 1) : ops);
   return n;
@@ -586,7 +596,7 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   for (std::size_t i = 0; i < s.atoms.size(); ++i) {
     const Atom& a = s.atoms[i];
     in.atoms.push_back({a.element, a.label, a.fract, a.occupancy, wyckoff[i].letter, wyckoff[i].multiplicity,
-                        wyckoff[i].site_symmetry});
+                        wyckoff[i].site_symmetry, s.sites[a.site].has_moment, a.moment});
   }
   const IVec3 n{cells[0], cells[1], cells[2]};
   if (!bonds) {
@@ -619,6 +629,15 @@ MagneticMarks magnetic_marks(const MagneticSpaceGroup& g) {
   return m;
 }
 
+std::optional<MagneticMarks> magnetic_marks(const Structure& s) {
+  if (s.time_reversal.empty()) return std::nullopt;
+  MagneticMarks m;
+  for (std::size_t k = 0; k < s.ops.size() && k < s.time_reversal.size(); ++k)
+    if (s.time_reversal[k] < 0) m.primed.insert(s.ops[k].wrapped());
+  m.info = {{"source", "magnetic CIF"}, {"grey", false}, {"primed_operations", m.primed.size()}};
+  return m;
+}
+
 Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         const StructureInput* structure) {
   check_scene_options(group, options, structure);
@@ -639,8 +658,10 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
   ctx.rod_radius = 0.008 * (la + lb + lc) / 3;
   ctx.motif_size = std::min(0.18 * std::min({la, lb, lc}), 0.9 * std::cbrt(volume / order));
 
+  const bool moments = structure && detail::has_moments(*structure);
   for (Layer l : all_layers())
-    if (std::find(options.layers.begin(), options.layers.end(), l) != options.layers.end())
+    if (std::find(options.layers.begin(), options.layers.end(), l) != options.layers.end() &&
+        (l != Layer::Moments || moments))
       ctx.layer_nodes[l] = ctx.add_node(std::string(layer_name(l)), -1);
 
   int motif_proper =
@@ -675,8 +696,13 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
     if (ctx.has_layer(Layer::Bonds)) add_bonds(ctx, atoms, *structure);
     if (options.animate == AnimateWhat::Structure) drawn = std::move(atoms);
   }
+  std::vector<detail::MomentArrow> arrows;
+  if (structure && ctx.has_layer(Layer::Moments)) {
+    arrows = detail::moment_arrows(ctx, *structure);
+    detail::add_moments(ctx, arrows);
+  }
   detail::add_elements(ctx, group, centre);
-  detail::add_animations(ctx, group, motif_start, drawn);
+  detail::add_animations(ctx, group, motif_start, drawn, arrows);
   nlohmann::json wyckoff = detail::add_wyckoff(ctx, group, motif_start);
 
   // Metadata contract (docs/scene.md): scenes[0].extras.sgv.
@@ -741,8 +767,10 @@ Scene build_group_scene(const SpaceGroup& group, const SceneOptions& options,
                         {"color", primed_srgb(e->srgb)},
                         {"alpha", e->alpha},
                         {"meaning", std::string(e->meaning) + ", primed (combined with time reversal)"}});
+  if (ctx.has_layer(Layer::Moments)) detail::add_moment_legend(ctx, legend);
   sgv["legend"] = legend;
   if (ctx.has_layer(Layer::Wyckoff)) sgv["wyckoff"] = wyckoff;
+  if (ctx.has_layer(Layer::Moments)) sgv["moments"] = detail::moments_json(ctx, arrows);
   sgv["crystal_system"] = to_string(group.crystal_system);
   sgv["choice"] = group.setting.choice;
   if (structure) {

@@ -73,12 +73,31 @@ inline Channel step_visible(int node, float end) {
   return c;
 }
 
+// A magnetic moment drawn as an arrow (layer `moments`): one per drawn copy of an atom with a moment.
+struct MomentArrow {
+  DrawnAtom atom;     // the copy it sits on
+  std::string site;   // the site's label: one colour per site
+  geom::V3 moment{};  // scene coordinates, Bohr magnetons
+};
+inline constexpr const char* kMomentMaterial = "moment ";  // material "moment Mn1", one per site
+bool has_moments(const StructureInput& s);
+// The arrows of the drawn copies: moment components along the unit vectors of a, b, c -> scene.
+std::vector<MomentArrow> moment_arrows(const Context& ctx, const StructureInput& s);
+// The static layer: one node per site, an instance per arrow (centred on its atom).
+void add_moments(Context& ctx, const std::vector<MomentArrow>& arrows);
+// An arrow in an operation's moving copy: a node at the atom whose local +Y is the moment (its scale along
+// +Y animates to `reversal`, through zero when -1), its child the centred arrow mesh. Returns the node.
+int add_moving_arrow(Context& ctx, const MomentArrow& a, int parent, const std::string& prefix);
+nlohmann::json moments_json(const Context& ctx, const std::vector<MomentArrow>& arrows);
+void add_moment_legend(const Context& ctx, nlohmann::json& legend);
+
 // Builders of the parts (one file each).
 // With options.lattice_free(), only the elements through `centre` (scene) are drawn.
 void add_elements(Context& ctx, const SpaceGroup& group, const geom::V3& centre);
 // `structure`: atoms moved as one copy per operation (empty: only the general element moves).
+// `arrows`: the moment arrows, moved with their atoms and reversed where theta det(W) = -1.
 void add_animations(Context& ctx, const SpaceGroup& group, const geom::Affine& motif_start,
-                    const std::vector<DrawnAtom>& structure);
+                    const std::vector<DrawnAtom>& structure, const std::vector<MomentArrow>& arrows);
 // The `wyckoff` layer (space groups): each special position's loci in the box and its collapse animation
 // (the general element's orbit moving onto the position), appended after the operations' animations.
 // Returns the positions' metadata for scenes[0].extras.sgv.wyckoff.

@@ -819,7 +819,7 @@ Structure read_structure(const std::string& text, const std::string& name, const
   if (magnetic)
     s.warnings.push_back(src.at(ops_line) + "magnetic data read (" + std::to_string(s.ops.size()) +
                          " operations with time reversal, " + std::to_string(moments) +
-                         " moments), moments not drawn yet");
+                         " moments), moments drawn in the layer 'moments'");
   // The metric must be invariant under the operations' linear parts (W^T G W = G), within CIF precision.
   {
     ga::Vec3 e[3];

@@ -241,7 +241,7 @@ TEST_F(SiteCif, MagneticCifSpatialStructureAndMoments) {
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_EQ(s.warnings[0], p + ":" + std::to_string(line_of(text, "loop_\n" + ops_tag)) +
                                  ": magnetic data read (8 operations with time reversal, 1 moments), moments "
-                                 "not drawn yet");
+                                 "drawn in the layer 'moments'");
     ASSERT_TRUE(s.sites[0].has_moment);
     EXPECT_FALSE(s.sites[1].has_moment);
     // Mn at (0.1, 0, 0) and its images, m' = theta det(W) W m by hand

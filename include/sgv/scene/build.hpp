@@ -37,9 +37,10 @@ enum class Layer {
   Screws,
   Inversions,
   Rotoinversions,
-  Wyckoff  // special Wyckoff positions and their collapse animations (space groups; off by default)
+  Wyckoff,  // special Wyckoff positions and their collapse animations (space groups; off by default)
+  Moments   // magnetic moments as arrows on their atoms (magnetic CIFs; drawn only when there are moments)
 };
-constexpr int kLayerCount = 13;
+constexpr int kLayerCount = 14;
 std::string_view layer_name(Layer);  // "cell", "atoms", ...
 std::vector<Layer> all_layers();
 // What `sgv export` draws without --layers: every layer but `wyckoff` (tens of positions and one more
@@ -60,6 +61,9 @@ struct StructureAtom {
   std::string wyckoff;
   int multiplicity = 0;
   std::string site_symmetry;
+  // Magnetic CIFs: the moment in Bohr magnetons along the unit vectors of a, b, c (Atom::moment).
+  bool has_moment = false;
+  std::array<double, 3> moment{};
 };
 // One drawn copy of a cell atom (index into StructureInput::atoms): the atom's fract plus a lattice offset,
 // named "label [i,j,k]" (16 bytes each: the compact form for millions of atoms).
@@ -100,6 +104,11 @@ struct MagneticMarks {
   nlohmann::json info;  // scenes[0].extras.sgv.magnetic: uni_number, bns_number, bns_symbol, og_number, type
 };
 MagneticMarks magnetic_marks(const MagneticSpaceGroup& g);
+// The marks of a magnetic CIF's group (Structure::time_reversal); empty for a file without time reversal.
+std::optional<MagneticMarks> magnetic_marks(const Structure& s);
+
+// Moment arrows (layer `moments`, docs/magnetic.md): centred on the atom, this long per Bohr magneton.
+constexpr double kAngstromPerBohrMagneton = 0.6;
 
 struct SceneOptions {
   std::array<int, 3> cells{1, 1, 1};  // n1, n2, n3
