@@ -11,6 +11,7 @@
 // `basis`/`origin` (tests/js/gltf_io.mjs). Wyckoff collapses (extras.sgv.kind "wyckoff", docs/wyckoff.md) instead:
 // every moving node keeps its orientation, and their end positions are `multiplicity` distinct points with
 // |moving_nodes| / multiplicity copies on each. InstancedMesh objects must not mix instance handedness.
+// Animations with `moment_arrows` (docs/magnetic.md): each arrow ends as theta det(W) W m of its start m.
 // --print NAME prints start, end and expected matrices of that clip's moving nodes.
 // --same-as REF (a file, or a directory with files of the same names): every file draws the same meshes as REF (e.g. the default-profile export of the same scene): the
 // multiset of (primitive kind and index count, handedness, world-space bounding box) over all drawn copies, instances included, agrees.
@@ -179,7 +180,7 @@ for (const file of files) {
   const rest = [];
   root.traverse(o => rest.push([o, o.position.clone(), o.quaternion.clone(), o.scale.clone()]));
   const restore = () => { for (const [o, p, q, s] of rest) { o.position.copy(p); o.quaternion.copy(q); o.scale.copy(s); } };
-  let checks = 0, worst = 0;
+  let checks = 0, worst = 0, momentChecks = 0;
   for (const a of anims) {
     const sgv = a.extras && a.extras.sgv;
     if (only ? !only.includes(a.name) : !sgv) continue;
@@ -202,6 +203,18 @@ for (const file of files) {
     const moving = sgv.moving_nodes || [];
     if (!moving.length) problems.push(`'${a.name}': moving_nodes is empty`);
     const start = moving.map(n => byNode.get(n) ? byNode.get(n).matrixWorld.toArray() : null);
+    // Moment arrows (docs/magnetic.md): the vector tail -> tip of each arrow's mesh child, in scene units.
+    const arrows = sgv.moment_arrows || [];
+    const arrowVector = n => {
+      const mesh = byNode.get(n) && byNode.get(n).children.find(c => c.isMesh || c.children.some(d => d.isMesh));
+      const m = mesh && (mesh.isMesh ? mesh : mesh.children.find(d => d.isMesh));
+      if (!m) return null;
+      if (!m.geometry.boundingBox) m.geometry.computeBoundingBox();
+      const tail = new THREE.Vector3(0, 0, 0).applyMatrix4(m.matrixWorld);
+      const tip = new THREE.Vector3(0, m.geometry.boundingBox.max.y, 0).applyMatrix4(m.matrixWorld);
+      return tip.sub(tail).toArray();
+    };
+    const arrowStart = arrows.map(arrowVector);
     for (let k = 0; k < 8; ++k) mixer.update(clip.duration / 8);
     root.updateMatrixWorld(true);
     if (!action.paused && action.isRunning()) problems.push(`'${a.name}': clip still running after its duration`);
@@ -229,6 +242,22 @@ for (const file of files) {
       mixer.uncacheRoot(root);
       continue;
     }
+    // the flip contract: an arrow ends as theta det(W) W m, W the operation's linear part (from its xyz) and
+    // theta its time reversal (-1 for a primed operation)
+    if (arrows.length) {
+      const theta = sgv.time_reversal === undefined ? 1 : sgv.time_reversal;
+      const det = G[0] * (G[5] * G[10] - G[9] * G[6]) - G[4] * (G[1] * G[10] - G[9] * G[2]) + G[8] * (G[1] * G[6] - G[5] * G[2]);
+      const sign = theta * Math.sign(det);
+      arrows.forEach((n, k) => {
+        const v0 = arrowStart[k], v1 = arrowVector(n);
+        if (!v0 || !v1) { problems.push(`'${a.name}': moment arrow ${n} has no mesh in the three.js scene`); return; }
+        const want = [0, 1, 2].map(i => sign * (G[i] * v0[0] + G[4 + i] * v0[1] + G[8 + i] * v0[2]));
+        const d = Math.max(...want.map((x, i) => Math.abs(x - v1[i])));
+        ++momentChecks;
+        if (d > 1e-4 * Math.max(1, ...want.map(Math.abs)))
+          problems.push(`'${a.name}' (${sgv.xyz}) moment arrow ${n} '${json.nodes[n].name}': ends at ${v1}, not theta det(W) W m = ${want}`);
+      });
+    }
     moving.forEach((n, k) => {
       const o = byNode.get(n);
       if (!o) { problems.push(`'${a.name}': moving node ${n} not in the three.js scene`); return; }
@@ -247,7 +276,7 @@ for (const file of files) {
   }
   restore();
   if (!checks && !only) problems.push('no animation with an sgv contract was checked');
-  const summary = `${gltf.animations.length} clips found by name, ${checks} moving-node checks (max relative deviation ${worst.toExponential(2)}), ${instanced} InstancedMesh`;
+  const summary = `${gltf.animations.length} clips found by name, ${checks} moving-node checks (max relative deviation ${worst.toExponential(2)}), ${momentChecks} moment-arrow checks, ${instanced} InstancedMesh`;
   if (problems.length) { ++failed; console.log(`FAIL ${file}: ${summary}`); for (const p of problems) console.log(`  ${p}`); }
   else { ++passed; console.log(`ok   ${file}: ${summary}`); }
 }

@@ -124,8 +124,31 @@ def check_file(path, max_checks):
         end_time = max(acc_max(g, s["input"]) for s in a["samplers"])
         scene.frame_set(0)
         start = {n: objects[nodes[n]["name"]].matrix_world.copy() for n in sgv["moving_nodes"] if nodes[n]["name"] in objects}
+        # moment arrows (docs/magnetic.md): tail -> apex of each arrow's mesh (its vertex farthest from the tail)
+        def arrow_vector(n):
+            obj = objects.get(nodes[nodes[n]["children"][0]]["name"])
+            if obj is None or obj.type != "MESH":
+                return None
+            apex = max((v.co for v in obj.data.vertices), key=lambda c: c.length)
+            return obj.matrix_world @ apex - obj.matrix_world.translation
+        arrows = sgv.get("moment_arrows", [])
+        arrow_start = [arrow_vector(n) for n in arrows]
         frame = end_time * fps
         scene.frame_set(int(frame), subframe=frame - int(frame))
+        if arrows:  # each ends as theta det(W) W m: theta the time reversal, W from the xyz
+            sign = sgv.get("time_reversal", 1) * (1 if G.to_3x3().determinant() > 0 else -1)
+            for n, v0 in zip(arrows, arrow_start):
+                v1 = arrow_vector(n)
+                if v0 is None or v1 is None:
+                    problems.append("%r: moment arrow %r not imported" % (a["name"], nodes[n]["name"]))
+                    continue
+                want = sign * (G.to_3x3() @ v0)
+                checks += 1
+                # Blender keeps object transforms in float32 (the moving nodes' 1e-4 is relative to translations
+                # of several angstrom): 1e-3 A, far below a wrong reversal (2 |m| 0.6 A)
+                if (v1 - want).length > 1e-3 * max(1.0, want.length):
+                    problems.append("%r (%s) moment arrow %r ends at %s, not theta det(W) W m = %s"
+                                    % (a["name"], sgv["xyz"], nodes[n]["name"], v1, want))
         if collapse:  # a Wyckoff collapse: multiplicity points, |moving| / multiplicity copies on each
             points = []
             for n, m0 in start.items():
