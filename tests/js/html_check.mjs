@@ -18,6 +18,7 @@
 // --cif FILE, read independently, and/or --expect-title TEXT), legend counts and toggles, tooltips on hover,
 // fragment links, copy link, PNG download, keyboard, dark theme, narrow layout.
 // Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
+//   - a magnetic scene: the magnetic panel lists every operation, primed ones with a prime (--expect-primed N).
 // Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-wyckoff N] [--expect-draco] [--http]
 //          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] PAGE.html ...
 import fs from 'node:fs';
@@ -33,13 +34,14 @@ const { chromium } = require('playwright-core');
 
 const CHROMIUM = '/usr/bin/chromium';
 const args = process.argv.slice(2);
-const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectWyckoff: null, expectDraco: false, http: false, reader: false, cif: null, title: null, pages: [] };
+const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectWyckoff: null, expectPrimed: null, expectDraco: false, http: false, reader: false, cif: null, title: null, pages: [] };
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === '--artifacts') opt.artifacts = args[++i];
   else if (a === '--expect-ops') opt.expectOps = Number(args[++i]);
   else if (a === '--expect-draco') opt.expectDraco = true;
   else if (a === '--expect-wyckoff') opt.expectWyckoff = Number(args[++i]);
+  else if (a === '--expect-primed') opt.expectPrimed = Number(args[++i]);
   else if (a === '--http') opt.http = true;
   else if (a === '--reader') opt.reader = true;
   else if (a === '--reader-only') { opt.reader = true; opt.readerOnly = true; }
@@ -219,6 +221,26 @@ async function checkPage(context, file, serverUrl) {
     }
 
     if (solo) await page.evaluate((ls) => { for (const [l, v] of Object.entries(ls)) window.sgv.setLayer(l, v); }, allLayers);
+
+    // The magnetic panel (docs/magnetic.md): one row per operation, in the scene's order, a prime on exactly the
+    // animations with extras.sgv.primed (with --expect-primed N, N of them); the legend explains the prime.
+    const magnetic = ((scene0.extras || {}).sgv || {}).magnetic;
+    const magRows = await page.$$eval('[data-sgv-magnetic-op]', (els) => els.map((e) => ({ name: e.dataset.sgvMagneticOp, primed: e.dataset.primed === 'true', text: e.textContent })));
+    if (magnetic || opt.expectPrimed !== null) {
+      check(magRows.length === animations.length, `${magRows.length} magnetic panel rows for ${animations.length} operations`);
+      const primedAnims = animations.filter((a) => ((a.extras && a.extras.sgv) || {}).primed === true);
+      animations.forEach((a, i) => {
+        const want = ((a.extras && a.extras.sgv) || {}).primed === true;
+        const r = magRows[i] || {};
+        check(r.name === a.name && r.primed === want && /['\u2032]/.test(r.text || '') === want,
+          `magnetic panel row ${i} "${r.text}" (primed ${r.primed}) for animation '${a.name}' (primed ${want})`);
+      });
+      if (opt.expectPrimed !== null) check(primedAnims.length === opt.expectPrimed && magRows.filter((r) => r.primed).length === opt.expectPrimed,
+        `${magRows.filter((r) => r.primed).length} primed operations listed, expected ${opt.expectPrimed}`);
+      const legend = await page.$eval('.sgv-magnetic-legend', (e) => e.textContent).catch(() => '');
+      check(/time reversal/.test(legend), `the magnetic panel does not explain the prime: "${legend}"`);
+      report.magneticRows = magRows.length;
+    }
 
     // The Wyckoff table: one row per special position, in the scene's order; a click plays its collapse.
     const rows = await page.$$eval('[data-sgv-wyckoff]', (els) => els.map((e) => ({ key: e.dataset.sgvWyckoff, text: e.textContent })));

@@ -68,6 +68,17 @@ set_tests_properties(html_export_wyckoff_pages PROPERTIES FIXTURES_SETUP html_wy
 set_tests_properties(html_browser_wyckoff_p2_1c PROPERTIES FIXTURES_REQUIRED html_wyckoff LABELS html TIMEOUT 900
                      RUN_SERIAL ON)
 
+# A magnetic structure on the page (docs/magnetic.md): LaMnO3 (Pn'ma', MAGNDATA via Dans_Diffraction) with its
+# moments; the magnetic panel lists the 8 operations, the 4 primed ones with a prime, and explains the prime.
+add_test(NAME html_export_magnetic_pages
+  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export --cif '${PROJECT_SOURCE_DIR}/tests/data/cifs-wild/dans_diffraction/LaMnO3.mcif' -o '${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html'")
+add_test(NAME html_browser_magnetic_lamno3
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 8 --expect-primed 4
+          ${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html)
+set_tests_properties(html_export_magnetic_pages PROPERTIES FIXTURES_SETUP html_magnetic LABELS html)
+set_tests_properties(html_browser_magnetic_lamno3 PROPERTIES FIXTURES_REQUIRED html_magnetic LABELS html TIMEOUT 900
+                     RUN_SERIAL ON)
+
 # What a reader does with a page (tests/js/reader_checks.mjs): on a structure page (alpha-quartz, expectations
 # read from the CIF by the test itself) and a group page (Pnnn, origin choice 2: the title as ITA names the setting): title and
 # formula, legend counts and toggles, tooltips on hover, click-to-play, fragment links, copy link, PNG,

@@ -30,6 +30,7 @@ import { setupLink } from './link.js';
 import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
+import './magnetic.js'; // registers the magnetic panel (primes, moments)
 
 const $ = (id) => document.getElementById(id);
 
@@ -518,6 +519,7 @@ function main() {
     get wyckoff() { return ctx.wyckoff ? ctx.wyckoff.positions : []; },
     selectWyckoff: (key) => { if (!ctx.wyckoff) throw new Error('this scene has no Wyckoff positions'); ctx.wyckoff.select(key); },
     atomSite: (object) => (ctx.wyckoff ? ctx.wyckoff.atomSite(object) : null),
+    get magnetic() { return ctx.magnetic || null; },
   };
 }
 
