@@ -85,6 +85,8 @@ circle.sgv-thin{fill:var(--paper)}
 .sgv-heading{fill:var(--ink);font:18px serif}
 .sgv-atom{stroke:var(--ink);stroke-width:0.8}
 .sgv-head{fill:var(--ink);stroke:none}
+.sgv-diagram .sgv-primed{--ink:#c00000}
+.sgv-diagram.sgv-dark .sgv-primed{--ink:#ff6b6b}
 )";
 
 void arrow_head(std::string& out, const Primitive& p) {
@@ -147,6 +149,9 @@ std::string to_svg(const scene::Diagram& d, const SvgOptions& options) {
     out += "<g class=\"sgv-panel\" data-sgv-panel=\"" + escape(panel.name) + "\">\n";
     for (const auto& item : panel.items) {
       out += "<g";
+      // a magnetic group's primed element: drawn in the primed ink (red)
+      for (const auto& [k, v] : item.data)
+        if (k == "primed" && v == "true") out += " class=\"sgv-primed\"";
       for (const auto& [k, v] : item.data) out += " data-sgv-" + k + "=\"" + escape(v) + "\"";
       out += ">";
       for (const auto& p : item.shapes) primitive(out, p);

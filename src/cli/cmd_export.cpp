@@ -53,11 +53,18 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
     in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
     for (const auto& a : s.atoms)
       in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+    if (auto marks = scene::magnetic_marks(s)) in.primed = marks->primed;
   } else {
     GroupKind kind = spec->kind;
-    if (kind != GroupKind::Space)
-      throw UserError("an .svg diagram needs a space group (ITA's diagrams of one cell)");
-    in = scene::diagram_input(make_group(*spec));
+    if (kind == GroupKind::Magnetic) {  // the family group, its primed elements marked
+      const MagneticSpaceGroup mg = make_magnetic_space_group(spec->number);
+      in = scene::diagram_input(magnetic_as_space_group(mg));
+      in.primed = scene::magnetic_marks(mg).primed;
+    } else {
+      if (kind != GroupKind::Space)
+        throw UserError("an .svg diagram needs a space group (ITA's diagrams of one cell)");
+      in = scene::diagram_input(make_group(*spec));
+    }
   }
   exporters::write_svg(scene::build_diagram(in, along), o.out);
 }

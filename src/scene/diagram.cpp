@@ -169,11 +169,15 @@ std::string height_label(std::vector<Rational> heights) {
   return join(s, ",");
 }
 
-DiagramItem element_item(const SymmetryElement& e) {
+// In a magnetic group an element is primed when its first operation occurs only with time reversal: its
+// symbol gains a prime and the item data-sgv-primed (the SVG draws it in the primed ink, docs/magnetic.md).
+DiagramItem element_item(const SymmetryElement& e, const std::set<Op>& primed) {
+  const bool is_primed = !e.operations.empty() && primed.count(e.operations[0].op.wrapped()) > 0;
   DiagramItem it;
   it.data.push_back({"kind", to_string(e.kind)});
-  it.data.push_back({"symbol", e.symbol});
+  it.data.push_back({"symbol", is_primed ? e.symbol + "'" : e.symbol});
   it.data.push_back({"ops", ops_attr(e)});
+  if (is_primed) it.data.push_back({"primed", "true"});
   return it;
 }
 
@@ -200,7 +204,8 @@ struct EndOnStack {
   std::vector<const SymmetryElement*> lines, rotos, centres;
 };
 
-void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& f, DiagramPanel& panel) {
+void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& f, const std::set<Op>& primed,
+                          DiagramPanel& panel) {
   const int iu = f.iu, iv = f.iv, ih = f.ih;
   const Rational one(1);
   std::map<std::pair<Rational, Rational>, EndOnStack> stacks;
@@ -249,7 +254,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
         if (s < smin) smin = s, a = p;
         if (s > smax) smax = s, b = p;
       }
-      DiagramItem it = element_item(e);
+      DiagramItem it = element_item(e, primed);
       it.data.push_back({"line", line_attr(a, b)});
       Paint paint = Paint::Mirror;
       const RVec3& g = first.intrinsic;
@@ -276,7 +281,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
     } else if (row[iu] == 0 && row[iv] == 0) {  // parallel to the drawing: a corner symbol with its height
       Rational h = e.location.plane_d / Rational(row[ih]);
       if (h == one) continue;
-      DiagramItem it = element_item(e);
+      DiagramItem it = element_item(e, primed);
       it.data.push_back({"height", h.str()});
       Rational low = h >= Rational(1, 2) ? h - Rational(1, 2) : h;
       if (parallel_drawn.insert({e.symbol, low}).second) {
@@ -302,7 +307,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
       }
       panel.items.push_back(std::move(it));
     } else {  // inclined (cubic, and the trigonal planes seen along a or b): data only
-      DiagramItem it = element_item(e);
+      DiagramItem it = element_item(e, primed);
       it.data.push_back({"direction", dir_attr(e.location.normal)});
       panel.items.push_back(std::move(it));
     }
@@ -317,7 +322,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
     const IVec3 d = e.location.direction;
     if (d[iu] == 0 && d[iv] == 0) continue;  // end-on, below
     const RVec3& p = roto ? e.location.point : e.clip[0];
-    DiagramItem it = element_item(e);
+    DiagramItem it = element_item(e, primed);
     const RVec3 &a = e.clip[0], &b = e.clip[1];
     if (d[ih] == 0) {
       if (p[ih] == one) continue;
@@ -370,7 +375,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
     for (const auto* e : s.rotos) roto_order = std::max(roto_order, e->symbol[1] - '0');
     bool roto_draws = roto_order > line_order;
     for (const auto* e : s.lines) {
-      DiagramItem it = element_item(*e);
+      DiagramItem it = element_item(*e, primed);
       it.data.push_back({"at", at});
       if (e == top && !roto_draws) it.shapes = end_on_symbol(c, e->symbol);
       panel.items.push_back(std::move(it));
@@ -379,7 +384,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
     std::vector<Rational> roto_heights;
     for (const auto* e : s.rotos) roto_heights.push_back(e->location.point[ih]);
     for (const auto* e : s.rotos) {
-      DiagramItem it = element_item(*e);
+      DiagramItem it = element_item(*e, primed);
       it.data.push_back({"at", at});
       it.data.push_back({"height", e->location.point[ih].str()});
       if (roto_draws && !roto_drawn && e->symbol[1] - '0' == roto_order) {
@@ -393,7 +398,7 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
     bool on_axis = !s.lines.empty() || !s.rotos.empty();
     for (std::size_t k = 0; k < s.centres.size(); ++k) {
       const auto* e = s.centres[k];
-      DiagramItem it = element_item(*e);
+      DiagramItem it = element_item(*e, primed);
       it.data.push_back({"at", at});
       it.data.push_back({"height", e->location.point[ih].str()});
       if (k == 0) {
@@ -532,7 +537,7 @@ Diagram build_diagram(const DiagramInput& in, char along) {
     title.shapes.push_back(text({panel * pw + kMargin, top - 10}, p.title, Paint::Title));
     p.items.push_back(title);
     if (panel == 0)
-      build_elements_panel(els, pf, p);
+      build_elements_panel(els, pf, in.primed, p);
     else
       build_general_panel(in, pf, p);
     d.panels.push_back(std::move(p));

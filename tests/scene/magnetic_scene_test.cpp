@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sgv/scene/build.hpp"
+#include "sgv/scene/diagram.hpp"
 
 namespace {
 
@@ -102,6 +103,39 @@ TEST(MagneticScene, OtherScenesCarryNoTimeReversal) {
     if (n.extras.contains("sgv")) {
       EXPECT_FALSE(n.extras["sgv"].contains("primed")) << n.name;
     }
+}
+
+// The SVG diagram's symmetry elements: an element is primed (data-sgv-primed, a primed symbol) exactly when
+// spglib gives its first operation only with time reversal (the operation found through its ITA symbol).
+TEST(MagneticScene, DiagramElementsPrimedAsSpglibSignsThem) {
+  for (int uni : {546, 548, 1442}) {
+    SCOPED_TRACE("UNI " + std::to_string(uni));
+    const std::map<Op, std::set<int>> signs = spglib_signs(uni);
+    const MagneticSpaceGroup g = make_magnetic_space_group(uni);
+    std::map<std::string, Op> op_of_ita;  // the family group's operations by unprimed ITA symbol
+    for (const auto& a : magnetic_scene(uni).animations) {
+      std::string ita = a.extras.at("sgv").at("ita");
+      std::erase(ita, '\'');
+      op_of_ita[ita] = parse_triplet(a.extras.at("sgv").at("xyz").get<std::string>()).wrapped();
+    }
+    scene::DiagramInput in = scene::diagram_input(magnetic_as_space_group(g));
+    in.primed = scene::magnetic_marks(g).primed;
+    int primed = 0, items = 0;
+    for (const auto& panel : scene::build_diagram(in).panels)
+      for (const auto& it : panel.items) {
+        std::map<std::string, std::string> d(it.data.begin(), it.data.end());
+        if (!d.count("ops")) continue;
+        const std::string first = d["ops"].substr(0, d["ops"].find(" | "));
+        if (!op_of_ita.count(first)) continue;  // an element of a neighbouring cell ("m x,3/4,z")
+        const bool want = signs.at(op_of_ita[first]) == std::set<int>{-1};
+        EXPECT_EQ(d.count("primed") > 0, want) << first;
+        EXPECT_EQ(d["symbol"].back() == '\'', want) << first;
+        primed += want;
+        ++items;
+      }
+    EXPECT_GT(primed, 0);
+    EXPECT_GT(items, primed);
+  }
 }
 
 }  // namespace

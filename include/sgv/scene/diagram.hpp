@@ -5,6 +5,7 @@
 // item stands for; an exporter (exporters/svg) writes them without knowing any crystallography.
 #pragma once
 #include <array>
+#include <set>
 #include <span>
 #include <string>
 #include <utility>
@@ -84,6 +85,9 @@ struct DiagramInput {
   Cell cell;            // the drawing's metric (angles and length ratios of the projected cell)
   int hall_number = 0;
   std::vector<DiagramAtom> atoms;
+  // A magnetic group's operations that occur only with time reversal (MagneticMarks::primed): their elements
+  // are drawn primed.
+  std::set<Op> primed;
 };
 
 // The generic point of the general-position diagram: near the origin, z > 0, its images apart in every
