@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "sgv/symmetry/elements.hpp"
 #include "sgv/symmetry/op.hpp"
 #include "sgv/symmetry/space_group.hpp"
 
@@ -88,6 +89,9 @@ struct DiagramInput {
   // A magnetic group's operations that occur only with time reversal (MagneticMarks::primed): their elements
   // are drawn primed.
   std::set<Op> primed;
+  // The elements listed (one cell); a layer group's box spans z in [-1, 1] and is periodic along a and b
+  // only, and the general position is reduced into the cell only along the periodic directions.
+  Box box;
 };
 
 // The generic point of the general-position diagram: near the origin, z > 0, its images apart in every
