@@ -54,23 +54,30 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
     in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
     for (const auto& a : s.atoms)
       in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+    if (auto marks = scene::magnetic_marks(s)) in.primed = marks->primed;
   } else {
     GroupKind kind = spec->kind;
-    if (kind == GroupKind::Rod)
-      throw UserError(
-          "an .svg diagram is drawn for space, layer and frieze groups (a rod group's projection "
-          "along c is its point group's stereogram: sgv export --point-group)");
-    if (kind != GroupKind::Space && kind != GroupKind::Layer && kind != GroupKind::Frieze)
-      throw UserError(
-          "an .svg diagram needs a space, layer or frieze group (ITA's and ITE's diagrams of one cell)");
-    if (kind != GroupKind::Space && along != 'c')
-      throw UserError("a " + std::string(to_string(kind)) + "'s .svg diagram is drawn along c only");
-    in = scene::diagram_input(make_group(*spec));
-    if (kind != GroupKind::Space) {  // one cell of the lattice, the whole extent across it (scene_box)
-      scene::SceneOptions one;
-      one.kind = kind;
-      in.box = scene::scene_box(one);
-      in.title = std::string(to_string(kind)) + " " + in.title;
+    if (kind == GroupKind::Magnetic) {  // the family group, its primed elements marked
+      const MagneticSpaceGroup mg = make_magnetic_space_group(spec->number);
+      in = scene::diagram_input(magnetic_as_space_group(mg));
+      in.primed = scene::magnetic_marks(mg).primed;
+    } else {
+      if (kind == GroupKind::Rod)
+        throw UserError(
+            "an .svg diagram is drawn for space, layer and frieze groups (a rod group's projection "
+            "along c is its point group's stereogram: sgv export --point-group)");
+      if (kind != GroupKind::Space && kind != GroupKind::Layer && kind != GroupKind::Frieze)
+        throw UserError(
+            "an .svg diagram needs a space, layer or frieze group (ITA's and ITE's diagrams of one cell)");
+      if (kind != GroupKind::Space && along != 'c')
+        throw UserError("a " + std::string(to_string(kind)) + "'s .svg diagram is drawn along c only");
+      in = scene::diagram_input(make_group(*spec));
+      if (kind != GroupKind::Space) {  // one cell of the lattice, the whole extent across it (scene_box)
+        scene::SceneOptions one;
+        one.kind = kind;
+        in.box = scene::scene_box(one);
+        in.title = std::string(to_string(kind)) + " " + in.title;
+      }
     }
   }
   exporters::write_svg(scene::build_diagram(in, along), o.out);

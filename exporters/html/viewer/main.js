@@ -31,6 +31,7 @@ import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
 import { subperiodicFit } from './subperiodic.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
+import './magnetic.js'; // registers the magnetic panel (primes, moments)
 
 const $ = (id) => document.getElementById(id);
 
@@ -522,6 +523,7 @@ function main() {
     get wyckoff() { return ctx.wyckoff ? ctx.wyckoff.positions : []; },
     selectWyckoff: (key) => { if (!ctx.wyckoff) throw new Error('this scene has no Wyckoff positions'); ctx.wyckoff.select(key); },
     atomSite: (object) => (ctx.wyckoff ? ctx.wyckoff.atomSite(object) : null),
+    get magnetic() { return ctx.magnetic || null; },
   };
 }
 
