@@ -1,6 +1,7 @@
 #include "html/html.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
@@ -178,6 +179,18 @@ std::string to_html(std::span<const std::uint8_t> glb, const HtmlOptions& option
             std::string(html_assets::draco_wasm_b64) + "</script>\n";
   }
   const std::string model = base64(glb);
+  std::string diagram;
+  if (!options.diagram_svg.empty()) {
+    // Raw text inside <script type="image/svg+xml"> (HTML: a script's content ends at "</script"): the page
+    // parses it as XML. Refuse rather than alter markup that would end the block early.
+    std::string lower = options.diagram_svg;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower.find("</script") != std::string::npos || lower.find("<!--") != std::string::npos)
+      throw std::invalid_argument(
+          "the diagram's SVG contains '</script' or '<!--'; it cannot go into the page");
+    diagram = "<script type=\"image/svg+xml\" id=\"sgv-diagram\">" + options.diagram_svg + "</script>\n";
+  }
 
   // Fill the template's @SGV_NAME@ placeholders in one pass, so that inserted text is never scanned again.
   const std::string_view page = html_assets::page_html;
@@ -203,6 +216,8 @@ std::string to_html(std::span<const std::uint8_t> glb, const HtmlOptions& option
       out += model;
     else if (key == "SGV_DRACO")
       out += draco;
+    else if (key == "SGV_DIAGRAM")
+      out += diagram;
     else
       throw std::logic_error("page template: unknown placeholder " + std::string(key));
     at = close + 1;

@@ -13,9 +13,13 @@ namespace sgv::exporters {
 struct HtmlOptions {
   std::string title;  // the page's heading and <title>; empty: scenes[0].extras.sgv.hm, else the scene's name
   std::string subtitle;  // a line under the heading (e.g. the structure's name or formula); may be empty
+  // An SVG document shown beside the 3D view (viewer/diagram.js links its data-sgv-* symbols to the scene's
+  // elements and animations); empty: none.
+  std::string diagram_svg;
 };
 
-// Throws std::invalid_argument when `glb` is not a binary glTF 2.0 file with a JSON chunk.
+// Throws std::invalid_argument when `glb` is not a binary glTF 2.0 file with a JSON chunk, or when
+// `diagram_svg` could end the <script> block that carries it.
 std::string to_html(std::span<const std::uint8_t> glb, const HtmlOptions& options = {});
 
 }  // namespace sgv::exporters

@@ -480,7 +480,10 @@ void Batch::prepare() {
                         O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (o_.resume ? 0 : O_TRUNC), 0644);
   if (manifest_fd_ < 0)
     throw UserError("cannot write '" + manifest_path_.string() + "': " + std::strerror(errno));
-  work_ = std::make_unique<Work>(Work{inputs_, stems_, extensions_, outdir, so, o_.scene});
+  SceneArgs args = o_.scene;
+  // the page's diagram is drawn only for pages
+  if (std::find(extensions_.begin(), extensions_.end(), ".html") == extensions_.end()) args.no_diagram = true;
+  work_ = std::make_unique<Work>(Work{inputs_, stems_, extensions_, outdir, so, args});
   tty_ = io_.err == &std::cerr && ::isatty(STDERR_FILENO);
 }
 

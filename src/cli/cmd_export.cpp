@@ -10,7 +10,6 @@
 #include "common/output_file.hpp"
 #include "export_path.hpp"
 #include "sgv/scene/diagram.hpp"
-#include "sgv/structure/periodic_table.hpp"
 #include "svg/svg.hpp"
 
 namespace sgv::cli {
@@ -48,11 +47,7 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
   if (!o.cif.empty()) {
     Structure s = load_structure(o.cif, o.scene.block);
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
-    SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
-    in = scene::diagram_input(g);
-    in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
-    for (const auto& a : s.atoms)
-      in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+    in = diagram_input(s);
   } else {
     GroupKind kind = spec->kind;
     if (kind != GroupKind::Space)
@@ -88,6 +83,9 @@ void run_export(const Opts& o, Streams io) {
       so.magnetic = scene::magnetic_marks(make_magnetic_space_group(spec->number));
     scene::check_scene_options(g, so, nullptr);  // refuses a block too large, before any layout
     s = scene::build_group_scene(g, so, nullptr);
+    // ITA's diagrams for the page; they are of space groups only (a magnetic group's would lack its primes)
+    if (so.kind == GroupKind::Space && exporters::extension_of(o.out) == ".html")
+      s.diagram = page_diagram(g, nullptr, o.scene);
   }
 
   // 3. The file.

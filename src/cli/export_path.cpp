@@ -11,6 +11,8 @@
 #include "gltf/gltf_exporter.hpp"
 #include "html/html.hpp"
 #include "sgv/structure/bonds.hpp"
+#include "sgv/structure/periodic_table.hpp"
+#include "svg/svg.hpp"
 #include "usd/usd.hpp"
 
 namespace sgv::cli {
@@ -28,7 +30,9 @@ exporters::GltfOptions gltf_options(const SceneArgs& w) {
 // One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html,
 // docs/embedding.md).
 void write_html_file(const scene::Scene& s, const std::string& path, const SceneArgs& w) {
-  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w))));
+  exporters::HtmlOptions ho;
+  if (s.diagram) ho.diagram_svg = exporters::to_svg(*s.diagram);
+  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w)), ho));
 }
 
 void write_gltf_file(const scene::Scene& s, const std::string& path, const SceneArgs& w) {
@@ -114,6 +118,7 @@ void add_scene_options(CLI::App& sub, SceneArgs& o, bool with_block) {
   sub.add_flag("--quantize", o.quantize, "KHR_mesh_quantization");
   sub.add_option("--animate", o.animate, "general (a copy of the general element) or structure");
   sub.add_option("--seconds", o.seconds, "seconds per operation (default 2)");
+  sub.add_flag("--no-diagram", o.no_diagram, ".html: no ITA symmetry-element diagram beside the 3D view");
 }
 
 scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
@@ -136,6 +141,22 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   return so;
 }
 
+scene::DiagramInput diagram_input(const Structure& s) {
+  SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
+  scene::DiagramInput in = scene::diagram_input(g);
+  in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
+  for (const auto& a : s.atoms)
+    in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+  return in;
+}
+
+std::shared_ptr<const scene::Diagram> page_diagram(const SpaceGroup& g, const Structure* s,
+                                                   const SceneArgs& o) {
+  if (o.no_diagram) return nullptr;
+  return std::make_shared<const scene::Diagram>(
+      scene::build_diagram(s ? diagram_input(*s) : scene::diagram_input(g)));
+}
+
 scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& so, const SceneArgs& o) {
   const Structure cif = std::move(s);
   const SpaceGroup g = cif.group.operations.empty() ? make_space_group(cif.hall_number, cif.cell) : cif.group;
@@ -151,7 +172,9 @@ scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& so, const
   bo.factor = o.bond_factor;
   // bonds are searched for only when drawn
   structure = scene::structure_input(cif, so.cells, !o.no_bonds && draw_bonds ? &bo : nullptr);
-  return scene::build_group_scene(g, so, &structure);
+  scene::Scene out = scene::build_group_scene(g, so, &structure);
+  out.diagram = page_diagram(g, &cif, o);
+  return out;
 }
 
 }  // namespace sgv::cli

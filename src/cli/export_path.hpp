@@ -3,9 +3,11 @@
 // chosen by the output's extension.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 
 #include "sgv/scene/build.hpp"
+#include "sgv/scene/diagram.hpp"
 #include "sgv/structure/structure.hpp"
 
 namespace sgv::cli {
@@ -15,6 +17,7 @@ struct SceneArgs {
   std::string cells, layers, profile = "default", animate = "general";
   std::string block;  // `sgv export --cif FILE --block NAME`; `sgv batch` has no --block
   bool draco = false, instancing = false, quantize = false, one_cell = false, no_bonds = false;
+  bool no_diagram = false;  // .html: no ITA diagram beside the 3D view
   double bond_factor = 1.15;
   double seconds = 2.0;
 };
@@ -31,8 +34,17 @@ scene::SceneOptions checked_scene_options(const SceneArgs& args, bool have_cif);
 using SceneWriter = void (*)(const scene::Scene&, const std::string& path, const SceneArgs&);
 SceneWriter writer_for(const std::string& path);
 
+// ITA's diagrams of `g` (scene/diagram.hpp), for the page beside the 3D view, with the structure's atoms when
+// given; null with --no-diagram.
+std::shared_ptr<const scene::Diagram> page_diagram(const SpaceGroup& g, const Structure* s,
+                                                   const SceneArgs& args);
+
+// The diagrams' input for a structure: its group in the file's setting, its name in the title, its atoms.
+scene::DiagramInput diagram_input(const Structure& s);
+
 // The scene of a CIF structure: its group in the file's cell, the atoms laid out in the block and the bonds
-// (when drawn). Takes the structure so that it is freed before the scene is written.
+// (when drawn), and the page's diagram (page_diagram). Takes the structure so that it is freed before the
+// scene is written.
 scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, const SceneArgs& args);
 
 }  // namespace sgv::cli

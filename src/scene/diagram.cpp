@@ -147,6 +147,13 @@ std::string ops_attr(const SymmetryElement& e) {
   return join(v, " | ");
 }
 
+// The same operations as xyz triplets, translations as the element carries them (a page plays them).
+std::string xyz_attr(const SymmetryElement& e) {
+  std::vector<std::string> v;
+  for (const auto& o : e.operations) v.push_back(o.op.triplet());
+  return join(v, " | ");
+}
+
 std::string dir_attr(const IVec3& d) {
   return std::to_string(d[0]) + "," + std::to_string(d[1]) + "," + std::to_string(d[2]);
 }
@@ -174,6 +181,7 @@ DiagramItem element_item(const SymmetryElement& e) {
   it.data.push_back({"kind", to_string(e.kind)});
   it.data.push_back({"symbol", e.symbol});
   it.data.push_back({"ops", ops_attr(e)});
+  it.data.push_back({"xyz", xyz_attr(e)});
   return it;
 }
 
@@ -415,6 +423,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
     std::array<double, 3> x;
     bool proper;
     std::string label;
+    std::string xyz;  // the operation that maps the general point here
   };
   std::vector<Image> images;
   auto wrap = [](double v) {
@@ -441,7 +450,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
     Rational off = Rational::from24(op.tran[ih]).frac();
     std::string label = (off.is_zero() ? "" : off.str()) + (r[var] > 0 ? "+" : "-");
     if (var != ih || r[iu] != 0 || r[iv] != 0) label += std::string(1, "xyz"[var]);
-    images.push_back({x, op.det() > 0, label});
+    images.push_back({x, op.det() > 0, label, op.triplet()});
   }
   std::vector<bool> done(images.size(), false);
   for (std::size_t i = 0; i < images.size(); ++i) {
@@ -458,6 +467,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
       DiagramItem it;
       it.data.push_back({"point", num(im.x[0]) + "," + num(im.x[1]) + "," + num(im.x[2])});
       it.data.push_back({"handed", im.proper ? "+" : "-"});
+      it.data.push_back({"xyz", im.xyz});
       if (spot.size() == 1) {
         it.shapes.push_back(circle(c, kCircle, Paint::Thin));
         it.shapes.push_back(text(add(c, {kCircle * 0.9, -kCircle * 0.9}), im.label));

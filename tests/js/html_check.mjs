@@ -17,15 +17,19 @@
 // With --reader, also what a reader does with the page (tests/js/reader_checks.mjs): title and formula (from
 // --cif FILE, read independently, and/or --expect-title TEXT), legend counts and toggles, tooltips on hover,
 // fragment links, copy link, PNG download, keyboard, dark theme, narrow layout.
+// With --diagram, also the ITA diagram beside the view (tests/js/diagram_checks.mjs: hover a symbol lights its
+// element, a click plays its operation, playing an operation marks its symbols); --expect-no-diagram: the page
+// has none (sgv export --no-diagram).
 // Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
 // Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-wyckoff N] [--expect-draco] [--http]
-//          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] PAGE.html ...
+//          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] [--diagram|--expect-no-diagram] PAGE.html ...
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
+import { checkDiagram, DiagramCheckError, diagramOfPage } from './diagram_checks.mjs';
 import { checkReader, cifExpectations, ReaderCheckError } from './reader_checks.mjs';
 
 const require = createRequire(import.meta.url);
@@ -45,6 +49,8 @@ for (let i = 0; i < args.length; i++) {
   else if (a === '--reader-only') { opt.reader = true; opt.readerOnly = true; }
   else if (a === '--cif') opt.cif = args[++i];
   else if (a === '--expect-title') opt.title = args[++i];
+  else if (a === '--diagram') opt.diagram = true;
+  else if (a === '--expect-no-diagram') opt.noDiagram = true;
   else if (a.startsWith('--')) { console.error(`html_check: unknown option ${a}`); process.exit(2); }
   else opt.pages.push(a);
 }
@@ -332,6 +338,24 @@ try {
         const r = opt.readerOnly ? null : await checkPage(context, file, serverUrl);
         if (r) console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
           `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, wyckoff ${JSON.stringify(r.wyckoffChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
+        if (opt.diagram && !serverUrl) {
+          const dir = path.join(opt.artifacts, path.basename(file, '.html'));
+          const html = fs.readFileSync(file, 'utf8');
+          const dr = await checkDiagram(context, pathToFileURL(path.resolve(file)).href, {
+            html, json: glbOfPage(html).json, dir, pngStats: pixelStats,
+          });
+          console.log(`ok   ${file} (diagram): ${JSON.stringify(dr)}`);
+        }
+        if (opt.noDiagram && !serverUrl) {
+          check(!diagramOfPage(fs.readFileSync(file, 'utf8')), 'the page carries a diagram');
+          const p = await context.newPage();
+          await p.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
+          await p.waitForFunction(() => window.sgv && window.sgv.ready, null, { timeout: 120000 });
+          const shown = await p.evaluate(() => { const s = document.querySelector('#sgv-panel-diagram'); return Boolean(s && !s.hidden); });
+          await p.close();
+          check(!shown, 'a page without a diagram shows a diagram panel');
+          console.log(`ok   ${file}: no diagram`);
+        }
         if (opt.reader && !serverUrl) {
           const dir = path.join(opt.artifacts, path.basename(file, '.html'));
           const rr = await checkReader(context, pathToFileURL(path.resolve(file)).href, {
@@ -341,7 +365,7 @@ try {
         }
       } catch (e) {
         status = 1;
-        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof ReaderCheckError ? e.message : e.stack}`);
+        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof ReaderCheckError || e instanceof DiagramCheckError ? e.message : e.stack}`);
       }
     }
     if (server) { server.close(); server = null; }

@@ -7,7 +7,7 @@
 //   elements   ITA symbol and location (extras.sgv.symbol, .location) and the operations of the element
 //              (extras.sgv.ita and .operations, xyz): clicking the element plays them, one per click.
 // Other modules add lines through registerTooltip (panels.js).
-import { Matrix4, Raycaster, Vector2, Vector3 } from 'three';
+import { Matrix4, MeshStandardMaterial, Raycaster, Vector2, Vector3 } from 'three';
 import { tooltipDescribers } from './panels.js';
 
 // "-x+y+1/2" -> [wx, wy, wz, t]; null when not a triplet.
@@ -28,6 +28,12 @@ function parseRow(row) {
   return seen ? v : null;
 }
 
+// "x,-y,z+1/2" -> the rows [wx, wy, wz, t] of (W, w); null when not a triplet.
+export function parseOp(xyz) {
+  const rows = String(xyz).replace(/\s/g, '').toLowerCase().split(',').map(parseRow);
+  return rows.length === 3 && rows.every(Boolean) ? rows : null;
+}
+
 // The operation's key modulo lattice translations: W and w mod 1 in 1/24 (exact for crystallographic ops).
 export function opKey(xyz) {
   const rows = String(xyz).replace(/\s/g, '').toLowerCase().split(',').map(parseRow);
@@ -36,6 +42,47 @@ export function opKey(xyz) {
 }
 
 const fmt = (x) => (Math.abs(x) < 5e-5 ? 0 : x).toFixed(4);
+
+// Lights symmetry-element nodes up: every mesh under them is drawn in the colour the scene gives a playing
+// operation's element (its "highlight" material; "highlight plane" for translucent planes), in front of
+// whatever hides it (no depth test: a centre inside a lattice point still shows), and the nodes lit before are
+// put back; highlight([]) clears. Returns the number of meshes lit. The one place where the page changes
+// element meshes for a highlight (diagram.js uses it through ctx.highlightElements).
+export function elementHighlighter(ctx) {
+  let solid = null; let plane = null;
+  ctx.root.traverse((o) => {
+    if (!o.isMesh) return;
+    for (const m of [].concat(o.material)) {
+      if (m && m.name === 'highlight') solid = m;
+      if (m && m.name === 'highlight plane') plane = m;
+    }
+  });
+  const onTop = (m, opacity) => {
+    const c = m.clone();
+    c.depthTest = false;
+    c.depthWrite = false;
+    c.transparent = true;
+    c.opacity = opacity;
+    return c;
+  };
+  solid = onTop(solid || new MeshStandardMaterial({ color: 0xffff40, emissive: 0xffff40 }), 0.9);
+  plane = plane ? onTop(plane, plane.opacity) : onTop(solid, 0.5);
+  const lit = new Map(); // mesh -> its own material and render order
+  return function highlight(nodes) {
+    for (const [mesh, [m, order]] of lit) { mesh.material = m; mesh.renderOrder = order; }
+    lit.clear();
+    for (const n of nodes) {
+      n.traverse((o) => {
+        if (!o.isMesh || lit.has(o)) return;
+        lit.set(o, [o.material, o.renderOrder]);
+        o.material = [].concat(o.material).some((m) => m && m.transparent) ? plane : solid;
+        o.renderOrder = 10;
+      });
+    }
+    ctx.render();
+    return lit.size;
+  };
+}
 
 export function setupHover(ctx) {
   const { canvas, viewport } = ctx;
@@ -149,6 +196,7 @@ export function setupHover(ctx) {
   }
 
   function show(info, x, y) {
+    if (ctx.hovered !== info) ctx.emit('hover', info);
     if (!info) { tip.hidden = true; ctx.hovered = null; return; }
     ctx.hovered = info;
     tip.replaceChildren();

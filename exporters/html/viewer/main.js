@@ -11,11 +11,12 @@
 //   scenes[0].extras.sgv.wyckoff and animations with extras.sgv.kind "wyckoff": the Wyckoff table (wyckoff.js)
 //
 // Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render, legend, hover,
-// link, png), used by tests/js/html_check.mjs to drive the page deterministically.
+// link, png, diagram), used by tests/js/html_check.mjs to drive the page deterministically.
 //
 // Page modules (each its own file, given the page context `ctx` once the model is loaded): legend.js (legend
-// toggles), hover.js (tooltips, click an element to play it), link.js (state in the URL fragment), png.js
-// (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip lines.
+// toggles), hover.js (tooltips, click an element to play it, element highlights), link.js (state in the URL
+// fragment), png.js (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip
+// lines (wyckoff.js, diagram.js).
 import {
   AmbientLight, AnimationMixer, Box3, Color, DirectionalLight, HemisphereLight, LoopOnce, LoopRepeat,
   Object3D, OrthographicCamera, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer,
@@ -23,13 +24,14 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { DRACOLoader } from 'three/examples/jsm/loaders/DRACOLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { setupHover } from './hover.js';
+import { elementHighlighter, setupHover } from './hover.js';
 import { setupKeys } from './keys.js';
 import { mountLegend } from './legend.js';
 import { setupLink } from './link.js';
 import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
+import './diagram.js'; // registers the ITA diagram panel (the page's <script id="sgv-diagram">)
 
 const $ = (id) => document.getElementById(id);
 
@@ -314,6 +316,7 @@ function main() {
     opTitle.append(title);
     updateTimeUi();
     render();
+    ev.emit('clip', clip);
   }
 
   function setTime(t) {
@@ -468,6 +471,7 @@ function main() {
     modules.legend = mountLegend(ctx, $('sgv-legend'));
     if (!ctx.legendEntries.length) $('sgv-legend-box').hidden = true;
     modules.hover = setupHover(ctx);
+    ctx.highlightElements = elementHighlighter(ctx);
     modules.link = setupLink(ctx);
     setupPng(ctx);
     setupKeys(ctx);
@@ -514,6 +518,7 @@ function main() {
     get legend() { return modules.legend; },
     get hover() { return modules.hover; },
     get link() { return modules.link; },
+    get diagram() { return ctx.diagram || null; },
     ctx,
     get wyckoff() { return ctx.wyckoff ? ctx.wyckoff.positions : []; },
     selectWyckoff: (key) => { if (!ctx.wyckoff) throw new Error('this scene has no Wyckoff positions'); ctx.wyckoff.select(key); },

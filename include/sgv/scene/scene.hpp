@@ -7,11 +7,14 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace sgv::scene {
+
+struct Diagram;  // diagram.hpp: ITA's 2D diagrams, a format-neutral picture
 
 using Vec3f = std::array<float, 3>;
 using Quat = std::array<double, 4>;  // x, y, z, w
@@ -90,6 +93,8 @@ struct Scene {
   std::vector<int> roots;  // top-level nodes (one per layer)
   std::vector<Animation> animations;
   nlohmann::json extras = nlohmann::json::object();  // goes to scenes[0].extras (glTF), customLayerData (USD)
+  // ITA's diagrams of the group for a page beside the 3D view (the HTML writer draws them as SVG), or null
+  std::shared_ptr<const Diagram> diagram;
 };
 
 }  // namespace sgv::scene
