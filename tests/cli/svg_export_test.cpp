@@ -61,6 +61,46 @@ TEST(SvgExport, StructureAtoms) {
   EXPECT_EQ(count(svg, "data-sgv-handed="), 192);
 }
 
+TEST(SvgExport, OperationsAsTriplets) {
+  // P2_1/c (14), ITA's general position: (2) -x,y+1/2,-z+1/2 is 2(0,1/2,0) 0,y,1/4; (3) -x,-y,-z is -1 at
+  // 0,0,0; (4) x,-y+1/2,z+1/2 is c x,1/4,z. The image of the general point x,y,z under each carries its
+  // triplet.
+  std::string svg = export_svg("14");
+  EXPECT_NE(svg.find("data-sgv-ops=\"2 (0,1/2,0) 0,y,1/4\" data-sgv-xyz=\"-x,y+1/2,-z+1/2\""),
+            std::string::npos);
+  EXPECT_NE(svg.find("data-sgv-ops=\"-1  0,0,0\" data-sgv-xyz=\"-x,-y,-z\""), std::string::npos);
+  EXPECT_NE(svg.find("data-sgv-ops=\"c  x,1/4,z\" data-sgv-xyz=\"x,-y+1/2,z+1/2\""), std::string::npos);
+  EXPECT_NE(svg.find("data-sgv-handed=\"+\" data-sgv-xyz=\"x,y,z\""), std::string::npos);
+  EXPECT_NE(svg.find("data-sgv-handed=\"+\" data-sgv-xyz=\"-x,y+1/2,-z+1/2\""), std::string::npos);
+  EXPECT_NE(svg.find("data-sgv-handed=\"-\" data-sgv-xyz=\"-x,-y,-z\""), std::string::npos);
+  EXPECT_NE(svg.find("data-sgv-handed=\"-\" data-sgv-xyz=\"x,-y+1/2,z+1/2\""), std::string::npos);
+  EXPECT_EQ(count(svg, "data-sgv-handed="), 4);
+}
+
+TEST(SvgExport, PageCarriesTheDiagramUnlessTurnedOff) {
+  // `sgv export 14 -o F.html`: the page carries the same SVG as `-o F.svg`; --no-diagram leaves it out; pages
+  // of other kinds of groups have none.
+  auto page = [](const std::string& what) {
+    fs::path out = temp_svg("page").replace_extension(".html");
+    sgv::cli_test::SgvRun r = sgv::cli_test::run_sgv("export " + what + " -o " + out.string());
+    EXPECT_EQ(r.status, 0) << what << ": " << r.err;
+    std::ifstream f(out);
+    std::string text((std::istreambuf_iterator<char>(f)), {});
+    fs::remove(out);
+    return text;
+  };
+  const std::string svg = export_svg("14");
+  EXPECT_NE(page("14").find("<script type=\"image/svg+xml\" id=\"sgv-diagram\">" + svg), std::string::npos);
+  EXPECT_EQ(page("14 --no-diagram").find("id=\"sgv-diagram\""), std::string::npos);
+  EXPECT_EQ(page("--point-group 4/m").find("id=\"sgv-diagram\""), std::string::npos);
+  const std::string quartz =
+      page("--cif " + std::string(SGV_TEST_DATA) + "/cifs/alpha-quartz_P3121_COD1526860.cif");
+  EXPECT_NE(quartz.find("id=\"sgv-diagram\""), std::string::npos);
+  EXPECT_EQ(count(quartz, "data-sgv-atom="), count(export_svg("--cif " + std::string(SGV_TEST_DATA) +
+                                                              "/cifs/alpha-quartz_P3121_COD1526860.cif"),
+                                                   "data-sgv-atom="));
+}
+
 TEST(SvgExport, BadInputWritesNothing) {
   fs::path out = temp_svg("bad");
   for (const std::string& args : {std::string("export 14 --along q -o "), std::string("export x -o "),

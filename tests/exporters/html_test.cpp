@@ -197,6 +197,22 @@ TEST(Html, SelfContained) {
   EXPECT_GT(page.size(), 200000u);
 }
 
+TEST(Html, CarriesTheDiagramOnlyWhenGiven) {
+  const std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><g data-sgv-kind=\"mirror\"/></svg>";
+  sgv::exporters::HtmlOptions o;
+  o.diagram_svg = svg;
+  const std::string page = to_html(make_glb(group_json()), o);
+  EXPECT_NE(page.find("<script type=\"image/svg+xml\" id=\"sgv-diagram\">" + svg + "</script>"),
+            std::string::npos);
+  EXPECT_EQ(to_html(make_glb(group_json())).find("id=\"sgv-diagram\""), std::string::npos);
+  // markup that would end its <script> block early is refused, not altered
+  for (const std::string bad : {svg + "</SCRIPT>", svg + "<!-- x -->"}) {
+    o.diagram_svg = bad;
+    EXPECT_THROW(to_html(make_glb(group_json()), o), std::invalid_argument) << bad;
+  }
+}
+
 TEST(Html, RefusesWhatIsNotAGlb) {
   const auto good = make_glb(group_json(), 8);
   auto expect_refused = [](std::vector<std::uint8_t> bytes, const std::string& reason) {
