@@ -147,6 +147,13 @@ std::string ops_attr(const SymmetryElement& e) {
   return join(v, " | ");
 }
 
+// The same operations as xyz triplets, translations as the element carries them (a page plays them).
+std::string xyz_attr(const SymmetryElement& e) {
+  std::vector<std::string> v;
+  for (const auto& o : e.operations) v.push_back(o.op.triplet());
+  return join(v, " | ");
+}
+
 std::string dir_attr(const IVec3& d) {
   return std::to_string(d[0]) + "," + std::to_string(d[1]) + "," + std::to_string(d[2]);
 }
@@ -178,6 +185,7 @@ DiagramItem element_item(const SymmetryElement& e, const std::set<Op>& primed) {
   it.data.push_back({"symbol", is_primed ? e.symbol + "'" : e.symbol});
   it.data.push_back({"ops", ops_attr(e)});
   if (is_primed) it.data.push_back({"primed", "true"});
+  it.data.push_back({"xyz", xyz_attr(e)});
   return it;
 }
 
@@ -420,6 +428,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
     std::array<double, 3> x;
     bool proper;
     std::string label;
+    std::string xyz;  // the operation that maps the general point here
   };
   std::vector<Image> images;
   auto wrap = [](double v) {
@@ -446,7 +455,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
     Rational off = Rational::from24(op.tran[ih]).frac();
     std::string label = (off.is_zero() ? "" : off.str()) + (r[var] > 0 ? "+" : "-");
     if (var != ih || r[iu] != 0 || r[iv] != 0) label += std::string(1, "xyz"[var]);
-    images.push_back({x, op.det() > 0, label});
+    images.push_back({x, op.det() > 0, label, op.triplet()});
   }
   std::vector<bool> done(images.size(), false);
   for (std::size_t i = 0; i < images.size(); ++i) {
@@ -463,6 +472,7 @@ void build_general_panel(const DiagramInput& in, const Frame& f, DiagramPanel& p
       DiagramItem it;
       it.data.push_back({"point", num(im.x[0]) + "," + num(im.x[1]) + "," + num(im.x[2])});
       it.data.push_back({"handed", im.proper ? "+" : "-"});
+      it.data.push_back({"xyz", im.xyz});
       if (spot.size() == 1) {
         it.shapes.push_back(circle(c, kCircle, Paint::Thin));
         it.shapes.push_back(text(add(c, {kCircle * 0.9, -kCircle * 0.9}), im.label));
