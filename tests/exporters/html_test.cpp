@@ -135,7 +135,7 @@ TEST(Html, HeaderNamesTheStructure) {
 }
 
 TEST(Html, OptionsOverrideTheTitle) {
-  const std::string page = to_html(make_glb(group_json()), HtmlOptions{"Diamond", "C, a = 3.567 \u00c5"});
+  const std::string page = to_html(make_glb(group_json()), HtmlOptions{"Diamond", "C, a = 3.567 \u00c5", ""});
   EXPECT_NE(page.find("<title>Diamond (No. 227) - C, a = 3.567 \u00c5</title>"), std::string::npos);
   EXPECT_NE(page.find("<h1>Diamond</h1>"), std::string::npos);
   EXPECT_NE(page.find("<span class=\"sgv-hm sgv-sym\">Fd-3m</span>"), std::string::npos);
@@ -207,7 +207,7 @@ TEST(Html, CarriesTheDiagramOnlyWhenGiven) {
             std::string::npos);
   EXPECT_EQ(to_html(make_glb(group_json())).find("id=\"sgv-diagram\""), std::string::npos);
   // markup that would end its <script> block early is refused, not altered
-  for (const std::string bad : {svg + "</SCRIPT>", svg + "<!-- x -->"}) {
+  for (const std::string& bad : {svg + "</SCRIPT>", svg + "<!-- x -->"}) {
     o.diagram_svg = bad;
     EXPECT_THROW(to_html(make_glb(group_json()), o), std::invalid_argument) << bad;
   }
