@@ -51,7 +51,7 @@ TEST(SvgExport, AlongA) {
   EXPECT_NE(svg.find("data-sgv-along=\"a\""), std::string::npos);
   EXPECT_TRUE(
       std::regex_search(svg, std::regex("data-sgv-symbol=\"2_1\" data-sgv-ops=\"2 \\(1/2,0,0\\) x,1/4,1/4\" "
-                                        "data-sgv-at=\"1/4,1/4\"")));
+                                        "(data-sgv-xyz=\"[^\"]*\" )?data-sgv-at=\"1/4,1/4\"")));
 }
 
 TEST(SvgExport, StructureAtoms) {
