@@ -5,7 +5,11 @@ import fs from 'node:fs';
 import path from 'node:path';
 
 export function readGltf(file) {
-  const bytes = fs.readFileSync(file);
+  return gltfOfBytes(fs.readFileSync(file), file);
+}
+
+// A glTF from its bytes (GLB or JSON); `file` names it in errors and resolves external buffers.
+export function gltfOfBytes(bytes, file = 'glTF') {
   let json, bin = null;
   if (bytes.readUInt32LE(0) === 0x46546c67) {  // "glTF"
     if (bytes.readUInt32LE(4) !== 2) throw new Error(`${file}: GLB version ${bytes.readUInt32LE(4)}`);

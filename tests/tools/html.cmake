@@ -84,3 +84,21 @@ add_test(NAME html_browser_reader_pnnn
 set_tests_properties(html_reader_pages PROPERTIES FIXTURES_SETUP html_reader LABELS html)
 set_tests_properties(html_browser_reader_quartz html_browser_reader_pnnn PROPERTIES FIXTURES_REQUIRED html_reader
                      LABELS html TIMEOUT 900 RUN_SERIAL ON)
+
+# What the page draws (tests/js/html_draw_check.mjs): Fd-3m in at most 300 WebGL draw calls per frame (static
+# meshes instanced per geometry and material), and the drawn meshes and their world matrices equal to the GLB's
+# own nodes and animation samplers evaluated by the test, at rest, while operations play (chosen by a click on
+# their button and by a click on an element in the view), with a layer or a legend entry hidden and one element
+# highlighted; P2_1/c with the wyckoff layer: each Wyckoff row draws only its loci and its collapse. Timings are
+# printed, not asserted (docs/performance.md).
+add_test(NAME html_export_draw_pages
+  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export 227 -o '${SGV_HTML_ARTIFACTS}/fd-3m.html' && '$<TARGET_FILE:sgv>' export 14 --layers +wyckoff -o '${SGV_HTML_ARTIFACTS}/p2_1c-wyckoff-draw.html'")
+add_test(NAME html_browser_draw_calls_fd3m
+  COMMAND ${SGV_NODE} ${PROJECT_SOURCE_DIR}/tests/js/html_draw_check.mjs --artifacts ${SGV_HTML_ARTIFACTS} --max-calls 300
+          ${SGV_HTML_ARTIFACTS}/fd-3m.html)
+add_test(NAME html_browser_draw_wyckoff_p2_1c
+  COMMAND ${SGV_NODE} ${PROJECT_SOURCE_DIR}/tests/js/html_draw_check.mjs --artifacts ${SGV_HTML_ARTIFACTS} --max-calls 300
+          --wyckoff ${SGV_HTML_ARTIFACTS}/p2_1c-wyckoff-draw.html)
+set_tests_properties(html_export_draw_pages PROPERTIES FIXTURES_SETUP html_draw LABELS html)
+set_tests_properties(html_browser_draw_calls_fd3m html_browser_draw_wyckoff_p2_1c PROPERTIES FIXTURES_REQUIRED html_draw
+                     LABELS html TIMEOUT 900 RUN_SERIAL ON)

@@ -64,7 +64,7 @@ export function setupHover(ctx) {
     const r = canvas.getBoundingClientRect();
     ndc.set(((x - r.left) / r.width) * 2 - 1, -((y - r.top) / r.height) * 2 + 1);
     raycaster.setFromCamera(ndc, ctx.camera);
-    for (const hit of raycaster.intersectObject(ctx.root, true)) {
+    for (const hit of ctx.intersect(raycaster)) {
       if (!visible(hit.object)) continue;
       const info = describe(hit);
       if (info) return info;

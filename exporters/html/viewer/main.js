@@ -11,11 +11,13 @@
 //   scenes[0].extras.sgv.wyckoff and animations with extras.sgv.kind "wyckoff": the Wyckoff table (wyckoff.js)
 //
 // Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render, legend, hover,
-// link, png), used by tests/js/html_check.mjs to drive the page deterministically.
+// link, png, stats, highlight), used by tests/js/html_check.mjs to drive the page deterministically.
 //
 // Page modules (each its own file, given the page context `ctx` once the model is loaded): legend.js (legend
 // toggles), hover.js (tooltips, click an element to play it), link.js (state in the URL fragment), png.js
-// (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip lines.
+// (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip lines. batch.js
+// draws the model in few draw calls: pick through ctx.intersect(raycaster) and highlight through
+// ctx.highlight(node, on) (they work on single objects of a batch); stats.js gives window.sgvStats and ?stats.
 import {
   AmbientLight, AnimationMixer, Box3, Color, DirectionalLight, HemisphereLight, LoopOnce, LoopRepeat,
   Object3D, OrthographicCamera, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer,
@@ -29,6 +31,8 @@ import { mountLegend } from './legend.js';
 import { setupLink } from './link.js';
 import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
+import { setupBatching } from './batch.js';
+import { setupStats } from './stats.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
 
 const $ = (id) => document.getElementById(id);
@@ -136,6 +140,7 @@ function legendEntries(sceneExtras, json) {
 }
 
 function main() {
+  const times = { script: performance.now(), model: null };
   for (const el of document.querySelectorAll('.sgv-sym')) el.replaceChildren(typeset(el.textContent));
   const viewport = $('sgv-viewport');
   const canvas = $('sgv-canvas');
@@ -380,8 +385,14 @@ function main() {
     if (Array.isArray(sceneExtras.basis) && sceneExtras.basis.length === 3) {
       basis = sceneExtras.basis.map((v) => new Vector3(v[0], v[1], v[2]));
     }
+    times.model = performance.now();
     const root = gltf.scene;
     scene.add(root);
+    // Few draw calls: static meshes instanced per geometry and material (batch.js); figures in stats.js.
+    const batch = setupBatching(ctx, { root, clips: gltf.animations, parser: gltf.parser });
+    ctx.intersect = batch.intersect;
+    ctx.highlight = batch.highlight;
+    modules.stats = setupStats(ctx, batch, times);
 
     // Layers: the scene's top-level nodes.
     const layerList = $('sgv-layers');
@@ -514,6 +525,8 @@ function main() {
     get legend() { return modules.legend; },
     get hover() { return modules.hover; },
     get link() { return modules.link; },
+    get stats() { return modules.stats; },
+    highlight: (node, on) => ctx.highlight(node, on),
     ctx,
     get wyckoff() { return ctx.wyckoff ? ctx.wyckoff.positions : []; },
     selectWyckoff: (key) => { if (!ctx.wyckoff) throw new Error('this scene has no Wyckoff positions'); ctx.wyckoff.select(key); },

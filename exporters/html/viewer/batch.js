@@ -1,0 +1,181 @@
+// Draws the model in few WebGL draw calls: the meshes that no animation moves are drawn by one InstancedMesh per
+// (geometry, material), the animated ones one by one and only while their scale is not zero (the scene keeps
+// an operation's copy and highlight at scale 0 at rest, docs/scene.md). The model's own objects stay where they
+// are and keep their meaning: names, extras, `visible`, `material` and transforms are read from them before
+// every frame (Scene.onBeforeRender), so the layers, the legend, the Wyckoff panel and any module that hides,
+// moves or recolours an object keep working; a mesh whose material or geometry is swapped (highlight) is drawn
+// on its own until it gets its own back.
+// A batched mesh moves to PICK_LAYER: not drawn by the cameras (layer 0), still found by a raycaster that
+// enables the layer (ctx.intersect does). A mesh at zero scale goes to HIDDEN_LAYER: neither drawn nor picked.
+import { Color, Group, InstancedMesh } from 'three';
+
+export const PICK_LAYER = 31;
+const HIDDEN_LAYER = 30;
+
+const isPlainMesh = (o) => o.isMesh && !o.isInstancedMesh && !o.isSkinnedMesh && !Array.isArray(o.material)
+  && !o.morphTargetInfluences;
+
+// The objects an animation clip moves: the targets of its tracks, found by name as the mixer finds them.
+function animatedObjects(root, clips) {
+  const out = new Set();
+  for (const clip of clips) {
+    for (const t of clip.tracks) {
+      const name = t.name.slice(0, t.name.lastIndexOf('.'));
+      const o = root.getObjectByName(name) || root.getObjectByProperty('uuid', name);
+      if (o) out.add(o);
+    }
+  }
+  return out;
+}
+
+export function setupBatching(ctx, { root, clips, parser }) {
+  const { scene } = ctx;
+  const moving = animatedObjects(root, clips);
+  const batches = new Map(); // "geometry material" -> { geometry, material, proxies: [], mesh }
+  const dynamic = []; // meshes under an animated object (or not instanceable): drawn one by one
+  const proxyOf = new Map(); // mesh -> its batch
+  (function walk(o, animated) {
+    const a = animated || moving.has(o);
+    if (o.isMesh) {
+      if (!a && isPlainMesh(o)) {
+        const key = `${o.geometry.uuid} ${o.material.uuid}`;
+        if (!batches.has(key)) batches.set(key, { geometry: o.geometry, material: o.material, proxies: [], mesh: null });
+        const b = batches.get(key);
+        b.proxies.push(o);
+        proxyOf.set(o, b);
+      } else {
+        dynamic.push(o);
+      }
+    }
+    for (const c of o.children) walk(c, a);
+  }(root, false));
+
+  const group = new Group();
+  group.name = 'sgv batches';
+  for (const b of batches.values()) {
+    b.mesh = new InstancedMesh(b.geometry, b.material, b.proxies.length);
+    b.mesh.name = `batch ${b.material.name || ''}`;
+    b.mesh.count = 0;
+    b.mesh.visible = false;
+    b.mesh.raycast = () => {}; // picking goes through the model's own meshes
+    b.scratch = new Float32Array(b.proxies.length * 16);
+    group.add(b.mesh);
+  }
+  scene.add(group);
+
+  // Effective visibility: the object and all its parents up to the scene.
+  const shown = new Map();
+  function visibility(o, parentShown) {
+    const v = parentShown && o.visible;
+    shown.set(o, v);
+    for (const c of o.children) visibility(c, v);
+  }
+  const flat = (m) => Math.abs(m.determinant()) < 1e-12;
+  let individually = 0;
+
+  function sync() {
+    let up = true;
+    for (let p = root.parent; p; p = p.parent) up = up && p.visible;
+    visibility(root, up);
+    individually = 0;
+    for (const b of batches.values()) {
+      let n = 0;
+      for (const o of b.proxies) {
+        const own = o.material === b.material && o.geometry === b.geometry;
+        if (!shown.get(o)) continue;
+        if (flat(o.matrixWorld)) { o.layers.set(HIDDEN_LAYER); continue; }
+        if (!own) { o.layers.set(0); individually++; continue; }
+        o.layers.set(PICK_LAYER);
+        o.matrixWorld.toArray(b.scratch, n * 16);
+        n++;
+      }
+      const target = b.mesh.instanceMatrix.array;
+      let same = n === b.mesh.count;
+      for (let i = 0; same && i < n * 16; i++) same = target[i] === b.scratch[i];
+      if (!same) {
+        target.set(b.scratch.subarray(0, n * 16));
+        b.mesh.count = n;
+        b.mesh.instanceMatrix.needsUpdate = true;
+        b.mesh.instanceMatrix.clearUpdateRanges();
+        b.mesh.instanceMatrix.addUpdateRange(0, n * 16);
+        if (n) b.mesh.computeBoundingSphere();
+      }
+      b.mesh.visible = n > 0;
+    }
+    for (const o of dynamic) {
+      if (!shown.get(o)) continue;
+      const f = flat(o.matrixWorld);
+      o.layers.set(f ? HIDDEN_LAYER : 0);
+      if (!f) individually++;
+    }
+  }
+  const before = scene.onBeforeRender;
+  scene.onBeforeRender = (...args) => { before.apply(scene, args); sync(); };
+
+  // What the renderer draws, as glTF node and primitive indices with their world matrices (column-major), for
+  // tests that compare it with the file's own animation data.
+  const gltfRef = (o) => {
+    const a = parser.associations.get(o) || {};
+    const node = a.nodes !== undefined ? a.nodes : (parser.associations.get(o.parent) || {}).nodes;
+    return { node, primitive: a.primitives || 0 };
+  };
+  function drawn() {
+    sync();
+    const out = [];
+    for (const b of batches.values()) {
+      const m = b.mesh.instanceMatrix.array;
+      let i = 0;
+      for (const o of b.proxies) {
+        if (!shown.get(o) || !o.layers.isEnabled(PICK_LAYER)) continue;
+        out.push({ ...gltfRef(o), batched: true, matrix: Array.from(m.subarray(i * 16, i * 16 + 16)) });
+        i++;
+      }
+    }
+    for (const b of batches.values()) {
+      for (const o of b.proxies) if (shown.get(o) && o.layers.isEnabled(0)) out.push({ ...gltfRef(o), batched: false, matrix: o.matrixWorld.toArray() });
+    }
+    for (const o of dynamic) if (shown.get(o) && o.layers.isEnabled(0)) out.push({ ...gltfRef(o), batched: false, matrix: o.matrixWorld.toArray() });
+    return out;
+  }
+
+  // A highlight draws the object's meshes with a brighter copy of their material (the same name, so the legend
+  // still finds them); `on` false gives them their own back.
+  const bright = new Map();
+  const own = new Map();
+  function highlight(node, on = true) {
+    node.traverse((o) => {
+      if (!o.isMesh || Array.isArray(o.material)) return;
+      if (on && !own.has(o)) {
+        own.set(o, o.material);
+        if (!bright.has(o.material)) {
+          const m = o.material.clone();
+          if (m.emissive) m.emissive = new Color(0xffd24a).multiplyScalar(0.55);
+          else if (m.color) m.color.lerp(new Color(0xffd24a), 0.5);
+          bright.set(o.material, m);
+        }
+        o.material = bright.get(o.material);
+      } else if (!on && own.has(o)) {
+        o.material = own.get(o);
+        own.delete(o);
+      }
+    });
+    ctx.render();
+  }
+  const highlighted = (node) => { let h = false; node.traverse((o) => { h = h || own.has(o); }); return h; };
+
+  return {
+    highlight,
+    highlighted,
+    drawn,
+    // Raycasts the model (its batched meshes included): what a pick should use.
+    intersect(raycaster, object = root) {
+      raycaster.layers.enable(PICK_LAYER);
+      return raycaster.intersectObject(object, true);
+    },
+    get batches() { return batches.size; },
+    get batchedMeshes() { return proxyOf.size; },
+    get individually() { return individually; },
+    get animatedMeshes() { return dynamic.length; },
+    sync,
+  };
+}
