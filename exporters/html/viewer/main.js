@@ -139,13 +139,26 @@ function legendEntries(sceneExtras, json) {
   return entries;
 }
 
+// A WebGL implementation that draws on the CPU (SwiftShader, llvmpipe, WARP), asked of a throwaway context.
+function softwareWebGL() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  const lose = gl.getExtension('WEBGL_lose_context');
+  if (lose) lose.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+}
+
 function main() {
   const times = { script: performance.now(), model: null };
   for (const el of document.querySelectorAll('.sgv-sym')) el.replaceChildren(typeset(el.textContent));
   const viewport = $('sgv-viewport');
   const canvas = $('sgv-canvas');
   const status = $('sgv-status');
-  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true }); // alpha: transparent PNGs
+  // alpha: transparent PNGs. No multisampling on a software renderer: it shades every sample on the CPU, and a
+  // frame costs 2.5x the CPU time with it (docs/performance.md).
+  const renderer = new WebGLRenderer({ canvas, antialias: !softwareWebGL(), alpha: true });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.outputColorSpace = SRGBColorSpace;
 

@@ -5,6 +5,7 @@
 //   frameMs, fps        time between frames while the view keeps changing (orbiting, playing), averaged
 //   firstFrameMs        from navigation start to the first frame with the model, finished on the GPU (a 1-pixel
 //                       read waits for it); loadMs, modelMs: the load event and the model read, on the same clock
+//   antialias           whether the canvas is multisampled (not on a software renderer, main.js)
 //   batches, batchedMeshes, individually, animatedMeshes: how batch.js draws the model
 //   orbit(seconds)      turns the camera about the view's centre for that long; resolves to { frames, fps }
 import { Vector3 } from 'three';
@@ -14,6 +15,7 @@ export function setupStats(ctx, batch, times) {
   const st = {
     calls: 0, triangles: 0, cpuMs: 0, frameMs: 0, fps: 0, frames: 0,
     firstFrameMs: null, modelMs: times.model, scriptMs: times.script,
+    antialias: renderer.getContext().getContextAttributes().antialias,
   };
   let started = 0; let lastEnd = 0;
   const before = scene.onBeforeRender;
@@ -83,7 +85,8 @@ export function setupStats(ctx, batch, times) {
     const ms = (x) => (x === null || x === undefined ? '-' : `${x.toFixed(1)} ms`);
     panel.textContent = `${st.calls} draw calls · ${st.triangles.toLocaleString('en')} triangles\n`
       + `render ${ms(st.cpuMs)} · frame ${ms(st.frameMs)}${st.fps ? ` (${st.fps.toFixed(0)} fps)` : ''}\n`
-      + `first frame ${ms(st.firstFrameMs)} · ${batch.batches} batches, ${batch.individually} single meshes`;
+      + `first frame ${ms(st.firstFrameMs)} · ${batch.batches} batches, ${batch.individually} single meshes`
+      + `${st.antialias ? '' : ' · no MSAA'}`;
   }
   return api;
 }
