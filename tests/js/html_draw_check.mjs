@@ -5,7 +5,7 @@
 //     renderer.info), at rest and while an operation plays; `?stats` shows the figures in the view;
 //   - the meshes it draws (window.sgvStats.drawn(): glTF node and primitive, world matrix, whether instanced)
 //     are exactly the file's mesh primitives that are shown and not at zero scale, with the file's world
-//     matrices: at rest, part-way through operations chosen by a real click on their buttons, after a real click
+//     matrices and handedness (a reflected copy drawn with reflected faces): at rest, part-way through operations chosen by a real click on their buttons, after a real click
 //     on a symmetry element in the view (the operation it plays is one of the element's own), with a layer
 //     hidden, with a legend entry hidden (every primitive of that material), and with one element highlighted
 //     (drawn on its own, the picture changes, and back);
@@ -136,6 +136,9 @@ function compare(page, want, what) {
     if (e > worst) { worst = e; where = k; }
   }
   check(worst < 1e-4, `${what}: ${name(where)} is drawn ${worst.toExponential(2)} away from its place in the file`);
+  // A reflected copy (det < 0) must be drawn with reflected faces, or its inside shows.
+  const wrong = [...want].filter(([k, m]) => got.get(k).reflected !== det3(m) < 0).map(([k]) => k);
+  check(!wrong.length, `${what}: ${wrong.length} primitives drawn with the wrong handedness, e.g. ${wrong.slice(0, 3).map(name).join(', ')}`);
   return { primitives: got.size, instanced: page.filter((d) => d.batched).length };
 }
 

@@ -7,7 +7,7 @@
 // on its own until it gets its own back.
 // A batched mesh moves to PICK_LAYER: not drawn by the cameras (layer 0), still found by a raycaster that
 // enables the layer (ctx.intersect does). A mesh at zero scale goes to HIDDEN_LAYER: neither drawn nor picked.
-import { Color, Group, InstancedMesh } from 'three';
+import { Color, Group, InstancedMesh, Matrix4 } from 'three';
 
 export const PICK_LAYER = 31;
 const HIDDEN_LAYER = 30;
@@ -50,16 +50,23 @@ export function setupBatching(ctx, { root, clips, parser }) {
     for (const c of o.children) walk(c, a);
   }(root, false));
 
+  // Two instanced meshes per batch: one for the instances that keep handedness and one, itself a reflection, for
+  // those that reverse it (the improper copies): three.js picks the front face from the object's determinant,
+  // so a mirrored instance in the first would show its inside.
   const group = new Group();
   group.name = 'sgv batches';
+  const mirror = new Matrix4().makeScale(-1, 1, 1);
   for (const b of batches.values()) {
-    b.mesh = new InstancedMesh(b.geometry, b.material, b.proxies.length);
-    b.mesh.name = `batch ${b.material.name || ''}`;
-    b.mesh.count = 0;
-    b.mesh.visible = false;
-    b.mesh.raycast = () => {}; // picking goes through the model's own meshes
-    b.scratch = new Float32Array(b.proxies.length * 16);
-    group.add(b.mesh);
+    b.halves = [false, true].map((reflected) => {
+      const mesh = new InstancedMesh(b.geometry, b.material, b.proxies.length);
+      mesh.name = `batch ${b.material.name || ''}${reflected ? ' reflected' : ''}`;
+      mesh.count = 0;
+      mesh.visible = false;
+      mesh.raycast = () => {}; // picking goes through the model's own meshes
+      if (reflected) { mesh.matrixAutoUpdate = false; mesh.matrix.copy(mirror); }
+      group.add(mesh);
+      return { mesh, reflected, scratch: new Float32Array(b.proxies.length * 16), drawn: [] };
+    });
   }
   scene.add(group);
 
@@ -70,8 +77,29 @@ export function setupBatching(ctx, { root, clips, parser }) {
     shown.set(o, v);
     for (const c of o.children) visibility(c, v);
   }
-  const flat = (m) => Math.abs(m.determinant()) < 1e-12;
+  const flat = (d) => Math.abs(d) < 1e-12;
   let individually = 0;
+
+  // Writes a half's instances (world matrices; mirrored back for the reflected half) where they changed.
+  function fill(h) {
+    const n = h.drawn.length;
+    const target = h.mesh.instanceMatrix.array;
+    h.drawn.forEach((o, i) => {
+      o.matrixWorld.toArray(h.scratch, i * 16);
+      if (h.reflected) for (const k of [0, 4, 8, 12]) h.scratch[i * 16 + k] = -h.scratch[i * 16 + k];
+    });
+    let same = n === h.mesh.count;
+    for (let i = 0; same && i < n * 16; i++) same = target[i] === h.scratch[i];
+    if (!same) {
+      target.set(h.scratch.subarray(0, n * 16));
+      h.mesh.count = n;
+      h.mesh.instanceMatrix.needsUpdate = true;
+      h.mesh.instanceMatrix.clearUpdateRanges();
+      h.mesh.instanceMatrix.addUpdateRange(0, n * 16);
+      if (n) h.mesh.computeBoundingSphere();
+    }
+    h.mesh.visible = n > 0;
+  }
 
   function sync() {
     let up = true;
@@ -79,32 +107,20 @@ export function setupBatching(ctx, { root, clips, parser }) {
     visibility(root, up);
     individually = 0;
     for (const b of batches.values()) {
-      let n = 0;
+      for (const h of b.halves) h.drawn.length = 0;
       for (const o of b.proxies) {
-        const own = o.material === b.material && o.geometry === b.geometry;
         if (!shown.get(o)) continue;
-        if (flat(o.matrixWorld)) { o.layers.set(HIDDEN_LAYER); continue; }
-        if (!own) { o.layers.set(0); individually++; continue; }
+        const d = o.matrixWorld.determinant();
+        if (flat(d)) { o.layers.set(HIDDEN_LAYER); continue; }
+        if (o.material !== b.material || o.geometry !== b.geometry) { o.layers.set(0); individually++; continue; }
         o.layers.set(PICK_LAYER);
-        o.matrixWorld.toArray(b.scratch, n * 16);
-        n++;
+        b.halves[d < 0 ? 1 : 0].drawn.push(o);
       }
-      const target = b.mesh.instanceMatrix.array;
-      let same = n === b.mesh.count;
-      for (let i = 0; same && i < n * 16; i++) same = target[i] === b.scratch[i];
-      if (!same) {
-        target.set(b.scratch.subarray(0, n * 16));
-        b.mesh.count = n;
-        b.mesh.instanceMatrix.needsUpdate = true;
-        b.mesh.instanceMatrix.clearUpdateRanges();
-        b.mesh.instanceMatrix.addUpdateRange(0, n * 16);
-        if (n) b.mesh.computeBoundingSphere();
-      }
-      b.mesh.visible = n > 0;
+      for (const h of b.halves) fill(h);
     }
     for (const o of dynamic) {
       if (!shown.get(o)) continue;
-      const f = flat(o.matrixWorld);
+      const f = flat(o.matrixWorld.determinant());
       o.layers.set(f ? HIDDEN_LAYER : 0);
       if (!f) individually++;
     }
@@ -112,29 +128,30 @@ export function setupBatching(ctx, { root, clips, parser }) {
   const before = scene.onBeforeRender;
   scene.onBeforeRender = (...args) => { before.apply(scene, args); sync(); };
 
-  // What the renderer draws, as glTF node and primitive indices with their world matrices (column-major), for
-  // tests that compare it with the file's own animation data.
+  // What the renderer draws, as glTF node and primitive indices with their world matrices (column-major) and
+  // whether their faces are drawn reflected (front faces clockwise), for tests that compare it with the file.
   const gltfRef = (o) => {
     const a = parser.associations.get(o) || {};
     const node = a.nodes !== undefined ? a.nodes : (parser.associations.get(o.parent) || {}).nodes;
     return { node, primitive: a.primitives || 0 };
   };
+  const world = new Matrix4();
+  const inst = new Matrix4();
   function drawn() {
     sync();
+    group.updateMatrixWorld(true);
     const out = [];
     for (const b of batches.values()) {
-      const m = b.mesh.instanceMatrix.array;
-      let i = 0;
-      for (const o of b.proxies) {
-        if (!shown.get(o) || !o.layers.isEnabled(PICK_LAYER)) continue;
-        out.push({ ...gltfRef(o), batched: true, matrix: Array.from(m.subarray(i * 16, i * 16 + 16)) });
-        i++;
+      for (const h of b.halves) {
+        h.drawn.forEach((o, i) => {
+          world.multiplyMatrices(h.mesh.matrixWorld, inst.fromArray(h.mesh.instanceMatrix.array, i * 16));
+          out.push({ ...gltfRef(o), batched: true, reflected: h.mesh.matrixWorld.determinant() < 0, matrix: world.toArray() });
+        });
       }
     }
-    for (const b of batches.values()) {
-      for (const o of b.proxies) if (shown.get(o) && o.layers.isEnabled(0)) out.push({ ...gltfRef(o), batched: false, matrix: o.matrixWorld.toArray() });
-    }
-    for (const o of dynamic) if (shown.get(o) && o.layers.isEnabled(0)) out.push({ ...gltfRef(o), batched: false, matrix: o.matrixWorld.toArray() });
+    const single = (o) => ({ ...gltfRef(o), batched: false, reflected: o.matrixWorld.determinant() < 0, matrix: o.matrixWorld.toArray() });
+    for (const b of batches.values()) for (const o of b.proxies) if (shown.get(o) && o.layers.isEnabled(0)) out.push(single(o));
+    for (const o of dynamic) if (shown.get(o) && o.layers.isEnabled(0)) out.push(single(o));
     return out;
   }
 
@@ -172,7 +189,7 @@ export function setupBatching(ctx, { root, clips, parser }) {
       raycaster.layers.enable(PICK_LAYER);
       return raycaster.intersectObject(object, true);
     },
-    get batches() { return batches.size; },
+    get batches() { return batches.size; }, // (geometry, material) pairs
     get batchedMeshes() { return proxyOf.size; },
     get individually() { return individually; },
     get animatedMeshes() { return dynamic.length; },
