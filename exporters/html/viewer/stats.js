@@ -2,7 +2,8 @@
 // with `?stats` in the page's URL, a corner of the 3D view that shows them.
 //   calls, triangles    of the last frame (three.js renderer.info)
 //   cpuMs               time spent in the last renderer.render call
-//   frameMs, fps        time between frames while the view keeps changing (orbiting, playing), averaged
+//   frameMs, fps        time between frames while the view keeps changing (orbiting, playing), averaged;
+//                       after orbit(), its mean
 //   firstFrameMs        from navigation start to the first frame with the model, finished on the GPU (a 1-pixel
 //                       read waits for it); loadMs, modelMs: the load event and the model read, on the same clock
 //   antialias           whether the canvas is multisampled (not on a software renderer, main.js)
@@ -33,7 +34,7 @@ export function setupStats(ctx, batch, times) {
       st.firstFrameMs = performance.now();
     }
     const gap = now - lastEnd;
-    if (lastEnd && gap < 1000) { st.frameMs = st.frameMs ? st.frameMs * 0.8 + gap * 0.2 : gap; st.fps = 1000 / st.frameMs; }
+    if (lastEnd && gap < 5000) { st.frameMs = st.frameMs ? st.frameMs * 0.8 + gap * 0.2 : gap; st.fps = 1000 / st.frameMs; }
     lastEnd = now;
     st.frames++;
     if (panel) show();
@@ -51,7 +52,9 @@ export function setupStats(ctx, batch, times) {
         const t = performance.now();
         if (t - t0 >= seconds * 1000) {
           const frames = st.frames - f0;
-          resolve({ frames, seconds: (t - t0) / 1000, fps: frames / ((t - t0) / 1000) });
+          st.fps = frames / ((t - t0) / 1000);
+          st.frameMs = frames ? (t - t0) / frames : 0;
+          resolve({ frames, seconds: (t - t0) / 1000, fps: st.fps });
           return;
         }
         v.copy(ctx.camera.position).sub(target).applyAxisAngle(up, step);
