@@ -10,7 +10,6 @@
 #include "common/output_file.hpp"
 #include "export_path.hpp"
 #include "sgv/scene/diagram.hpp"
-#include "sgv/structure/periodic_table.hpp"
 #include "svg/svg.hpp"
 
 namespace sgv::cli {
@@ -30,7 +29,7 @@ void check_directory(const std::string& path) {
 
 struct Opts {
   GroupArgs group;
-  std::string cif, out;
+  std::string cif, mcif, out;
   std::string along;  // .svg: projection direction a, b or c
   SceneArgs scene;
 };
@@ -47,29 +46,32 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
   scene::DiagramInput in;
   if (!o.cif.empty()) {
     Structure s = load_structure(o.cif, o.scene.block);
+    if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
-    SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
-    in = scene::diagram_input(g);
-    in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
-    for (const auto& a : s.atoms)
-      in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+    in = diagram_input(s);
   } else {
     GroupKind kind = spec->kind;
-    if (kind == GroupKind::Rod)
-      throw UserError(
-          "an .svg diagram is drawn for space, layer and frieze groups (a rod group's projection "
-          "along c is its point group's stereogram: sgv export --point-group)");
-    if (kind != GroupKind::Space && kind != GroupKind::Layer && kind != GroupKind::Frieze)
-      throw UserError(
-          "an .svg diagram needs a space, layer or frieze group (ITA's and ITE's diagrams of one cell)");
-    if (kind != GroupKind::Space && along != 'c')
-      throw UserError("a " + std::string(to_string(kind)) + "'s .svg diagram is drawn along c only");
-    in = scene::diagram_input(make_group(*spec));
-    if (kind != GroupKind::Space) {  // one cell of the lattice, the whole extent across it (scene_box)
-      scene::SceneOptions one;
-      one.kind = kind;
-      in.box = scene::scene_box(one);
-      in.title = std::string(to_string(kind)) + " " + in.title;
+    if (kind == GroupKind::Magnetic) {  // the family group, its primed elements marked
+      const MagneticSpaceGroup mg = make_magnetic_space_group(spec->number);
+      in = scene::diagram_input(magnetic_as_space_group(mg));
+      in.primed = scene::magnetic_marks(mg).primed;
+    } else {
+      if (kind == GroupKind::Rod)
+        throw UserError(
+            "an .svg diagram is drawn for space, layer and frieze groups (a rod group's projection "
+            "along c is its point group's stereogram: sgv export --point-group)");
+      if (kind != GroupKind::Space && kind != GroupKind::Layer && kind != GroupKind::Frieze)
+        throw UserError(
+            "an .svg diagram needs a space, layer or frieze group (ITA's and ITE's diagrams of one cell)");
+      if (kind != GroupKind::Space && along != 'c')
+        throw UserError("a " + std::string(to_string(kind)) + "'s .svg diagram is drawn along c only");
+      in = scene::diagram_input(make_group(*spec));
+      if (kind != GroupKind::Space) {  // one cell of the lattice, the whole extent across it (scene_box)
+        scene::SceneOptions one;
+        one.kind = kind;
+        in.box = scene::scene_box(one);
+        in.title = std::string(to_string(kind)) + " " + in.title;
+      }
     }
   }
   exporters::write_svg(scene::build_diagram(in, along), o.out);
@@ -90,6 +92,7 @@ void run_export(const Opts& o, Streams io) {
   scene::Scene s;
   if (!o.cif.empty()) {
     Structure st = load_structure(o.cif, o.scene.block);
+    if (!o.mcif.empty()) require_magnetic(o.cif, st.is_magnetic());
     for (const auto& w : st.warnings) *io.err << "sgv: warning: " + w + "\n";
     s = structure_scene(std::move(st), so, o.scene);
   } else {
@@ -100,6 +103,9 @@ void run_export(const Opts& o, Streams io) {
       so.magnetic = scene::magnetic_marks(make_magnetic_space_group(spec->number));
     scene::check_scene_options(g, so, nullptr);  // refuses a block too large, before any layout
     s = scene::build_group_scene(g, so, nullptr);
+    // ITA's diagrams for the page; they are of space groups only (a magnetic group's would lack its primes)
+    if (so.kind == GroupKind::Space && exporters::extension_of(o.out) == ".html")
+      s.diagram = page_diagram(g, nullptr, o.scene);
   }
 
   // 3. The file.
@@ -115,6 +121,7 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   auto o = std::make_shared<Opts>();
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
+  sub->add_option("--mcif", o->mcif, "the same for a magnetic CIF (the file must have magnetic operations)");
   sub->add_option("-o,--output", o->out,
                   "output file: .glb, .gltf (+ .bin), .usda, .usdz, .html (a self-contained page) or .svg "
                   "(ITA's symmetry-element and general-position diagrams)")
@@ -122,7 +129,9 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   add_scene_options(*sub, o->scene, true);
   sub->add_option("--along", o->along, ".svg: the projection direction a, b or c (default c)");
   sub->callback([o, io, execute] {
-    if (execute) run_export(*o, io);
+    if (!execute) return;
+    take_mcif(o->cif, o->mcif);
+    run_export(*o, io);
   });
 }
 

@@ -11,6 +11,8 @@
 #include "gltf/gltf_exporter.hpp"
 #include "html/html.hpp"
 #include "sgv/structure/bonds.hpp"
+#include "sgv/structure/periodic_table.hpp"
+#include "svg/svg.hpp"
 #include "usd/usd.hpp"
 
 namespace sgv::cli {
@@ -28,7 +30,9 @@ exporters::GltfOptions gltf_options(const SceneArgs& w) {
 // One self-contained page: the GLB (same options as .glb) with the viewer (exporters/html,
 // docs/embedding.md).
 void write_html_file(const scene::Scene& s, const std::string& path, const SceneArgs& w) {
-  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w))));
+  exporters::HtmlOptions ho;
+  if (s.diagram) ho.diagram_svg = exporters::to_svg(*s.diagram);
+  exporters::write_file_atomically(path, exporters::to_html(exporters::to_glb(s, gltf_options(w)), ho));
 }
 
 void write_gltf_file(const scene::Scene& s, const std::string& path, const SceneArgs& w) {
@@ -114,6 +118,7 @@ void add_scene_options(CLI::App& sub, SceneArgs& o, bool with_block) {
   sub.add_flag("--quantize", o.quantize, "KHR_mesh_quantization");
   sub.add_option("--animate", o.animate, "general (a copy of the general element) or structure");
   sub.add_option("--seconds", o.seconds, "seconds per operation (default 2)");
+  sub.add_flag("--no-diagram", o.no_diagram, ".html: no ITA symmetry-element diagram beside the 3D view");
 }
 
 scene::SceneOptions checked_scene_options(const SceneArgs& o, GroupKind kind) {
@@ -169,6 +174,7 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
     throw UserError("--animate must be 'general' or 'structure' (got '" + o.animate + "')");
   if (o.profile != "default" && o.profile != "web")
     throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
+  so.atom_instance_names = !gltf_options(o).instancing;  // instanced atoms are written without names
   if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
   if (!o.block.empty() && !have_cif) throw UserError("--block needs --cif FILE");
   if (so.animate == scene::AnimateWhat::Structure && !have_cif)
@@ -176,13 +182,33 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   return so;
 }
 
-scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& so, const SceneArgs& o) {
+scene::DiagramInput diagram_input(const Structure& s) {
+  SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
+  scene::DiagramInput in = scene::diagram_input(g);
+  in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
+  for (const auto& a : s.atoms)
+    in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
+  if (auto marks = scene::magnetic_marks(s)) in.primed = marks->primed;  // a magnetic CIF's primes
+  return in;
+}
+
+std::shared_ptr<const scene::Diagram> page_diagram(const SpaceGroup& g, const Structure* s,
+                                                   const SceneArgs& o) {
+  if (o.no_diagram) return nullptr;
+  return std::make_shared<const scene::Diagram>(
+      scene::build_diagram(s ? diagram_input(*s) : scene::diagram_input(g)));
+}
+
+scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, const SceneArgs& o) {
   const Structure cif = std::move(s);
+  scene::SceneOptions so = options;
+  so.magnetic = scene::magnetic_marks(cif);  // a magnetic CIF's primed operations
   const SpaceGroup g = cif.group.operations.empty() ? make_space_group(cif.hall_number, cif.cell) : cif.group;
   scene::StructureInput structure;
   structure.name = cif.name;
   for (const auto& a : cif.atoms)
-    structure.atoms.push_back({a.element, a.label, a.fract, a.occupancy, {}, 0, {}});
+    structure.atoms.push_back(
+        {a.element, a.label, a.fract, a.occupancy, {}, 0, {}, cif.sites[a.site].has_moment, a.moment});
   scene::check_scene_options(g, so, &structure);  // refuses a block too large, before any layout
   // The structure stage lays the atoms out in the block (boundary repeats as crystallographers draw cells)
   // and finds the bonds from covalent radii; the scene draws them.
@@ -191,7 +217,9 @@ scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& so, const
   bo.factor = o.bond_factor;
   // bonds are searched for only when drawn
   structure = scene::structure_input(cif, so.cells, !o.no_bonds && draw_bonds ? &bo : nullptr);
-  return scene::build_group_scene(g, so, &structure);
+  scene::Scene out = scene::build_group_scene(g, so, &structure);
+  out.diagram = page_diagram(g, &cif, o);
+  return out;
 }
 
 }  // namespace sgv::cli

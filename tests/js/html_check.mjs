@@ -17,15 +17,20 @@
 // With --reader, also what a reader does with the page (tests/js/reader_checks.mjs): title and formula (from
 // --cif FILE, read independently, and/or --expect-title TEXT), legend counts and toggles, tooltips on hover,
 // fragment links, copy link, PNG download, keyboard, dark theme, narrow layout.
+// With --diagram, also the ITA diagram beside the view (tests/js/diagram_checks.mjs: hover a symbol lights its
+// element, a click plays its operation, playing an operation marks its symbols); --expect-no-diagram: the page
+// has none (sgv export --no-diagram).
 // Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
+//   - a magnetic scene: the magnetic panel lists every operation, primed ones with a prime (--expect-primed N).
 // Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-wyckoff N] [--expect-draco] [--http]
-//          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] PAGE.html ...
+//          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] [--diagram|--expect-no-diagram] PAGE.html ...
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
+import { checkDiagram, DiagramCheckError, diagramOfPage } from './diagram_checks.mjs';
 import { checkReader, cifExpectations, ReaderCheckError } from './reader_checks.mjs';
 
 const require = createRequire(import.meta.url);
@@ -33,18 +38,21 @@ const { chromium } = require('playwright-core');
 
 const CHROMIUM = '/usr/bin/chromium';
 const args = process.argv.slice(2);
-const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectWyckoff: null, expectDraco: false, http: false, reader: false, cif: null, title: null, pages: [] };
+const opt = { artifacts: 'test-artifacts/html', expectOps: null, expectWyckoff: null, expectPrimed: null, expectDraco: false, http: false, reader: false, cif: null, title: null, pages: [] };
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === '--artifacts') opt.artifacts = args[++i];
   else if (a === '--expect-ops') opt.expectOps = Number(args[++i]);
   else if (a === '--expect-draco') opt.expectDraco = true;
   else if (a === '--expect-wyckoff') opt.expectWyckoff = Number(args[++i]);
+  else if (a === '--expect-primed') opt.expectPrimed = Number(args[++i]);
   else if (a === '--http') opt.http = true;
   else if (a === '--reader') opt.reader = true;
   else if (a === '--reader-only') { opt.reader = true; opt.readerOnly = true; }
   else if (a === '--cif') opt.cif = args[++i];
   else if (a === '--expect-title') opt.title = args[++i];
+  else if (a === '--diagram') opt.diagram = true;
+  else if (a === '--expect-no-diagram') opt.noDiagram = true;
   else if (a.startsWith('--')) { console.error(`html_check: unknown option ${a}`); process.exit(2); }
   else opt.pages.push(a);
 }
@@ -220,6 +228,26 @@ async function checkPage(context, file, serverUrl) {
 
     if (solo) await page.evaluate((ls) => { for (const [l, v] of Object.entries(ls)) window.sgv.setLayer(l, v); }, allLayers);
 
+    // The magnetic panel (docs/magnetic.md): one row per operation, in the scene's order, a prime on exactly the
+    // animations with extras.sgv.primed (with --expect-primed N, N of them); the legend explains the prime.
+    const magnetic = ((scene0.extras || {}).sgv || {}).magnetic;
+    const magRows = await page.$$eval('[data-sgv-magnetic-op]', (els) => els.map((e) => ({ name: e.dataset.sgvMagneticOp, primed: e.dataset.primed === 'true', text: e.textContent })));
+    if (magnetic || opt.expectPrimed !== null) {
+      check(magRows.length === animations.length, `${magRows.length} magnetic panel rows for ${animations.length} operations`);
+      const primedAnims = animations.filter((a) => ((a.extras && a.extras.sgv) || {}).primed === true);
+      animations.forEach((a, i) => {
+        const want = ((a.extras && a.extras.sgv) || {}).primed === true;
+        const r = magRows[i] || {};
+        check(r.name === a.name && r.primed === want && /['\u2032]/.test(r.text || '') === want,
+          `magnetic panel row ${i} "${r.text}" (primed ${r.primed}) for animation '${a.name}' (primed ${want})`);
+      });
+      if (opt.expectPrimed !== null) check(primedAnims.length === opt.expectPrimed && magRows.filter((r) => r.primed).length === opt.expectPrimed,
+        `${magRows.filter((r) => r.primed).length} primed operations listed, expected ${opt.expectPrimed}`);
+      const legend = await page.$eval('.sgv-magnetic-legend', (e) => e.textContent).catch(() => '');
+      check(/time reversal/.test(legend), `the magnetic panel does not explain the prime: "${legend}"`);
+      report.magneticRows = magRows.length;
+    }
+
     // The Wyckoff table: one row per special position, in the scene's order; a click plays its collapse.
     const rows = await page.$$eval('[data-sgv-wyckoff]', (els) => els.map((e) => ({ key: e.dataset.sgvWyckoff, text: e.textContent })));
     check(rows.length === wyckoffList.length, `${rows.length} Wyckoff rows for ${wyckoffList.length} positions in the scene`);
@@ -332,6 +360,24 @@ try {
         const r = opt.readerOnly ? null : await checkPage(context, file, serverUrl);
         if (r) console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
           `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, wyckoff ${JSON.stringify(r.wyckoffChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
+        if (opt.diagram && !serverUrl) {
+          const dir = path.join(opt.artifacts, path.basename(file, '.html'));
+          const html = fs.readFileSync(file, 'utf8');
+          const dr = await checkDiagram(context, pathToFileURL(path.resolve(file)).href, {
+            html, json: glbOfPage(html).json, dir, pngStats: pixelStats,
+          });
+          console.log(`ok   ${file} (diagram): ${JSON.stringify(dr)}`);
+        }
+        if (opt.noDiagram && !serverUrl) {
+          check(!diagramOfPage(fs.readFileSync(file, 'utf8')), 'the page carries a diagram');
+          const p = await context.newPage();
+          await p.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
+          await p.waitForFunction(() => window.sgv && window.sgv.ready, null, { timeout: 120000 });
+          const shown = await p.evaluate(() => { const s = document.querySelector('#sgv-panel-diagram'); return Boolean(s && !s.hidden); });
+          await p.close();
+          check(!shown, 'a page without a diagram shows a diagram panel');
+          console.log(`ok   ${file}: no diagram`);
+        }
         if (opt.reader && !serverUrl) {
           const dir = path.join(opt.artifacts, path.basename(file, '.html'));
           const rr = await checkReader(context, pathToFileURL(path.resolve(file)).href, {
@@ -341,7 +387,7 @@ try {
         }
       } catch (e) {
         status = 1;
-        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof ReaderCheckError ? e.message : e.stack}`);
+        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof ReaderCheckError || e instanceof DiagramCheckError ? e.message : e.stack}`);
       }
     }
     if (server) { server.close(); server = null; }

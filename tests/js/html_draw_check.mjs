@@ -8,7 +8,7 @@
 //     matrices and handedness (a reflected copy drawn with reflected faces): at rest, part-way through operations chosen by a real click on their buttons, after a real click
 //     on a symmetry element in the view (the operation it plays is one of the element's own), with a layer
 //     hidden, with a legend entry hidden (every primitive of that material), and with one element highlighted
-//     (drawn on its own, the picture changes, and back);
+//     (hover.js's ctx.highlightElements, as the diagram does: drawn on its own, the picture changes, and back);
 //   - with --wyckoff: a real click on each Wyckoff row draws only that position's loci in the wyckoff layer and
 //     moves what the position's collapse animation moves.
 // Timings (first frame, orbiting frame rate) are printed, never asserted: the machine is shared.
@@ -311,7 +311,7 @@ try {
   if (hl) {
     await page.$eval('#sgv-stats', (e) => { e.style.visibility = 'hidden'; }); // its figures change
     const plain = await shot('highlight-off');
-    await page.evaluate((n) => window.sgv.highlight(window.sgvTestNode(n), true), hl);
+    await page.evaluate((n) => window.sgv.ctx.highlightElements([window.sgvTestNode(n)]), hl);
     const lit = await shot('highlight-on');
     s = await stats();
     const want = expected({ layers: await layerState(), anim: current, t: 0 });
@@ -321,7 +321,7 @@ try {
     check(s.calls <= opt.maxCalls, `element "${hl}" highlighted: ${s.calls} draw calls`);
     const changed = await changedPixels(page, plain, lit);
     check(changed >= 20, `highlighting "${hl}" changed ${changed} pixels`);
-    await page.evaluate((n) => window.sgv.highlight(window.sgvTestNode(n), false), hl);
+    await page.evaluate(() => window.sgv.ctx.highlightElements([]));
     const back = await changedPixels(page, plain, await shot('highlight-back'));
     check(back === 0, `the picture differs in ${back} pixels after the highlight of "${hl}" is taken off`);
     report.highlight = { element: hl, single, changed };

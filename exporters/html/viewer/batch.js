@@ -4,10 +4,10 @@
 // are and keep their meaning: names, extras, `visible`, `material` and transforms are read from them before
 // every frame (Scene.onBeforeRender), so the layers, the legend, the Wyckoff panel and any module that hides,
 // moves or recolours an object keep working; a mesh whose material or geometry is swapped (highlight) is drawn
-// on its own until it gets its own back.
+// on its own until it gets its own back (hover.js's element highlights do that).
 // A batched mesh moves to PICK_LAYER: not drawn by the cameras (layer 0), still found by a raycaster that
 // enables the layer (ctx.intersect does). A mesh at zero scale goes to HIDDEN_LAYER: neither drawn nor picked.
-import { Color, Group, InstancedMesh, Matrix4 } from 'three';
+import { Group, InstancedMesh, Matrix4 } from 'three';
 
 export const PICK_LAYER = 31;
 const HIDDEN_LAYER = 30;
@@ -155,34 +155,7 @@ export function setupBatching(ctx, { root, clips, parser }) {
     return out;
   }
 
-  // A highlight draws the object's meshes with a brighter copy of their material (the same name, so the legend
-  // still finds them); `on` false gives them their own back.
-  const bright = new Map();
-  const own = new Map();
-  function highlight(node, on = true) {
-    node.traverse((o) => {
-      if (!o.isMesh || Array.isArray(o.material)) return;
-      if (on && !own.has(o)) {
-        own.set(o, o.material);
-        if (!bright.has(o.material)) {
-          const m = o.material.clone();
-          if (m.emissive) m.emissive = new Color(0xffd24a).multiplyScalar(0.55);
-          else if (m.color) m.color.lerp(new Color(0xffd24a), 0.5);
-          bright.set(o.material, m);
-        }
-        o.material = bright.get(o.material);
-      } else if (!on && own.has(o)) {
-        o.material = own.get(o);
-        own.delete(o);
-      }
-    });
-    ctx.render();
-  }
-  const highlighted = (node) => { let h = false; node.traverse((o) => { h = h || own.has(o); }); return h; };
-
   return {
-    highlight,
-    highlighted,
     drawn,
     // Raycasts the model (its batched meshes included): what a pick should use.
     intersect(raycaster, object = root) {

@@ -11,13 +11,14 @@
 //   scenes[0].extras.sgv.wyckoff and animations with extras.sgv.kind "wyckoff": the Wyckoff table (wyckoff.js)
 //
 // Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render, legend, hover,
-// link, png, stats, highlight), used by tests/js/html_check.mjs to drive the page deterministically.
+// link, png, diagram, stats), used by tests/js/html_check.mjs to drive the page deterministically.
 //
 // Page modules (each its own file, given the page context `ctx` once the model is loaded): legend.js (legend
-// toggles), hover.js (tooltips, click an element to play it), link.js (state in the URL fragment), png.js
-// (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip lines. batch.js
-// draws the model in few draw calls: pick through ctx.intersect(raycaster) and highlight through
-// ctx.highlight(node, on) (they work on single objects of a batch); stats.js gives window.sgvStats and ?stats.
+// toggles), hover.js (tooltips, click an element to play it, element highlights), link.js (state in the URL
+// fragment), png.js (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip
+// lines (wyckoff.js, diagram.js). batch.js draws the model in few draw calls: pick through
+// ctx.intersect(raycaster) (the batched meshes are on a layer the camera does not draw); a module that hides,
+// moves or swaps the material of a single object needs nothing else. stats.js: window.sgvStats and ?stats.
 import {
   AmbientLight, AnimationMixer, Box3, Color, DirectionalLight, HemisphereLight, LoopOnce, LoopRepeat,
   Object3D, OrthographicCamera, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer,
@@ -25,7 +26,7 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { DRACOLoader } from 'three/examples/jsm/loaders/DRACOLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { setupHover } from './hover.js';
+import { elementHighlighter, setupHover } from './hover.js';
 import { setupKeys } from './keys.js';
 import { mountLegend } from './legend.js';
 import { setupLink } from './link.js';
@@ -35,6 +36,8 @@ import { setupBatching } from './batch.js';
 import { setupStats } from './stats.js';
 import { subperiodicFit } from './subperiodic.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
+import './magnetic.js'; // registers the magnetic panel (primes, moments)
+import './diagram.js'; // registers the ITA diagram panel (the page's <script id="sgv-diagram">)
 
 const $ = (id) => document.getElementById(id);
 
@@ -335,6 +338,7 @@ function main() {
     opTitle.append(title);
     updateTimeUi();
     render();
+    ev.emit('clip', clip);
   }
 
   function setTime(t) {
@@ -407,7 +411,6 @@ function main() {
     // Few draw calls: static meshes instanced per geometry and material (batch.js); figures in stats.js.
     const batch = setupBatching(ctx, { root, clips: gltf.animations, parser: gltf.parser });
     ctx.intersect = batch.intersect;
-    ctx.highlight = batch.highlight;
     modules.stats = setupStats(ctx, batch, times);
 
     // Layers: the scene's top-level nodes.
@@ -496,6 +499,7 @@ function main() {
     modules.legend = mountLegend(ctx, $('sgv-legend'));
     if (!ctx.legendEntries.length) $('sgv-legend-box').hidden = true;
     modules.hover = setupHover(ctx);
+    ctx.highlightElements = elementHighlighter(ctx);
     modules.link = setupLink(ctx);
     setupPng(ctx);
     setupKeys(ctx);
@@ -542,12 +546,13 @@ function main() {
     get legend() { return modules.legend; },
     get hover() { return modules.hover; },
     get link() { return modules.link; },
+    get diagram() { return ctx.diagram || null; },
     get stats() { return modules.stats; },
-    highlight: (node, on) => ctx.highlight(node, on),
     ctx,
     get wyckoff() { return ctx.wyckoff ? ctx.wyckoff.positions : []; },
     selectWyckoff: (key) => { if (!ctx.wyckoff) throw new Error('this scene has no Wyckoff positions'); ctx.wyckoff.select(key); },
     atomSite: (object) => (ctx.wyckoff ? ctx.wyckoff.atomSite(object) : null),
+    get magnetic() { return ctx.magnetic || null; },
   };
 }
 

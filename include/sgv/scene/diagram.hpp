@@ -5,6 +5,7 @@
 // item stands for; an exporter (exporters/svg) writes them without knowing any crystallography.
 #pragma once
 #include <array>
+#include <set>
 #include <span>
 #include <string>
 #include <utility>
@@ -85,6 +86,9 @@ struct DiagramInput {
   Cell cell;            // the drawing's metric (angles and length ratios of the projected cell)
   int hall_number = 0;
   std::vector<DiagramAtom> atoms;
+  // A magnetic group's operations that occur only with time reversal (MagneticMarks::primed): their elements
+  // are drawn primed.
+  std::set<Op> primed;
   // The elements listed (one cell); a layer group's box spans z in [-1, 1] and is periodic along a and b
   // only, and the general position is reduced into the cell only along the periodic directions.
   Box box;
