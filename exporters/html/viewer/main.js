@@ -11,12 +11,14 @@
 //   scenes[0].extras.sgv.wyckoff and animations with extras.sgv.kind "wyckoff": the Wyckoff table (wyckoff.js)
 //
 // Test hook: window.sgv (ready, ops, select, setTime, play, pause, setLayer, view, render, legend, hover,
-// link, png, diagram), used by tests/js/html_check.mjs to drive the page deterministically.
+// link, png, diagram, stats), used by tests/js/html_check.mjs to drive the page deterministically.
 //
 // Page modules (each its own file, given the page context `ctx` once the model is loaded): legend.js (legend
 // toggles), hover.js (tooltips, click an element to play it, element highlights), link.js (state in the URL
 // fragment), png.js (picture), keys.js (keyboard); panels.js lets further modules add side panels and tooltip
-// lines (wyckoff.js, diagram.js).
+// lines (wyckoff.js, diagram.js). batch.js draws the model in few draw calls: pick through
+// ctx.intersect(raycaster) (the batched meshes are on a layer the camera does not draw); a module that hides,
+// moves or swaps the material of a single object needs nothing else. stats.js: window.sgvStats and ?stats.
 import {
   AmbientLight, AnimationMixer, Box3, Color, DirectionalLight, HemisphereLight, LoopOnce, LoopRepeat,
   Object3D, OrthographicCamera, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer,
@@ -30,6 +32,8 @@ import { mountLegend } from './legend.js';
 import { setupLink } from './link.js';
 import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
+import { setupBatching } from './batch.js';
+import { setupStats } from './stats.js';
 import { subperiodicFit } from './subperiodic.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
 import './magnetic.js'; // registers the magnetic panel (primes, moments)
@@ -139,12 +143,26 @@ function legendEntries(sceneExtras, json) {
   return entries;
 }
 
+// A WebGL implementation that draws on the CPU (SwiftShader, llvmpipe, WARP), asked of a throwaway context.
+function softwareWebGL() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  const lose = gl.getExtension('WEBGL_lose_context');
+  if (lose) lose.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+}
+
 function main() {
+  const times = { script: performance.now(), model: null };
   for (const el of document.querySelectorAll('.sgv-sym')) el.replaceChildren(typeset(el.textContent));
   const viewport = $('sgv-viewport');
   const canvas = $('sgv-canvas');
   const status = $('sgv-status');
-  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true }); // alpha: transparent PNGs
+  // alpha: transparent PNGs. No multisampling on a software renderer: it shades every sample on the CPU, and a
+  // frame costs 2.5x the CPU time with it (docs/performance.md).
+  const renderer = new WebGLRenderer({ canvas, antialias: !softwareWebGL(), alpha: true });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.outputColorSpace = SRGBColorSpace;
 
@@ -387,8 +405,13 @@ function main() {
     if (Array.isArray(sceneExtras.basis) && sceneExtras.basis.length === 3) {
       basis = sceneExtras.basis.map((v) => new Vector3(v[0], v[1], v[2]));
     }
+    times.model = performance.now();
     const root = gltf.scene;
     scene.add(root);
+    // Few draw calls: static meshes instanced per geometry and material (batch.js); figures in stats.js.
+    const batch = setupBatching(ctx, { root, clips: gltf.animations, parser: gltf.parser });
+    ctx.intersect = batch.intersect;
+    modules.stats = setupStats(ctx, batch, times);
 
     // Layers: the scene's top-level nodes.
     const layerList = $('sgv-layers');
@@ -524,6 +547,7 @@ function main() {
     get hover() { return modules.hover; },
     get link() { return modules.link; },
     get diagram() { return ctx.diagram || null; },
+    get stats() { return modules.stats; },
     ctx,
     get wyckoff() { return ctx.wyckoff ? ctx.wyckoff.positions : []; },
     selectWyckoff: (key) => { if (!ctx.wyckoff) throw new Error('this scene has no Wyckoff positions'); ctx.wyckoff.select(key); },
