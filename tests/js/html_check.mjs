@@ -21,7 +21,9 @@
 // element, a click plays its operation, playing an operation marks its symbols); --expect-no-diagram: the page
 // has none (sgv export --no-diagram).
 // Screenshots go to --artifacts DIR (one folder per page). Exit status 1 on the first failed page.
-//   - a magnetic scene: the magnetic panel lists every operation, primed ones with a prime (--expect-primed N).
+//   - a magnetic scene: the magnetic panel lists every operation, primed ones with a prime (--expect-primed N);
+//     with --mcif FILE, every operation played from the panel draws its moment arrows as the test expands them
+//     from the mCIF itself (tests/js/moment_checks.mjs); --perturb-moments no-reversal expects no reversal (fails).
 // Usage: node html_check.mjs [--artifacts DIR] [--expect-ops N] [--expect-wyckoff N] [--expect-draco] [--http]
 //          [--reader|--reader-only [--cif FILE] [--expect-title TEXT]] [--diagram|--expect-no-diagram] PAGE.html ...
 import fs from 'node:fs';
@@ -31,6 +33,7 @@ import path from 'node:path';
 import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
 import { checkDiagram, DiagramCheckError, diagramOfPage } from './diagram_checks.mjs';
+import { checkMoments, MomentCheckError } from './moment_checks.mjs';
 import { checkReader, cifExpectations, ReaderCheckError } from './reader_checks.mjs';
 
 const require = createRequire(import.meta.url);
@@ -46,6 +49,9 @@ for (let i = 0; i < args.length; i++) {
   else if (a === '--expect-draco') opt.expectDraco = true;
   else if (a === '--expect-wyckoff') opt.expectWyckoff = Number(args[++i]);
   else if (a === '--expect-primed') opt.expectPrimed = Number(args[++i]);
+  else if (a === '--mcif') opt.mcif = args[++i];
+  else if (a === '--perturb-moments') opt.perturbMoments = args[++i];
+  else if (a === '--moments-only') opt.momentsOnly = true;
   else if (a === '--http') opt.http = true;
   else if (a === '--reader') opt.reader = true;
   else if (a === '--reader-only') { opt.reader = true; opt.readerOnly = true; }
@@ -143,6 +149,12 @@ async function checkPage(context, file, serverUrl) {
     await page.waitForFunction(() => (window.sgv && window.sgv.ready) || document.querySelector('.sgv-error'), null, { timeout: 120000 });
     const failed = await page.$eval('#sgv-status', (el) => (el.classList.contains('sgv-error') ? el.textContent : ''));
     check(!failed, `the page could not show its model: ${failed}`);
+    if (opt.mcif) {
+      const mr = await checkMoments(page, { json, mcif: opt.mcif, perturb: opt.perturbMoments || null });
+      console.log(`moments: ${mr.arrows} arrows checked at start, half way and end of ${mr.played.length} operations ` +
+        `(max deviation ${mr.worst.toExponential(2)} A): ${JSON.stringify(mr.played)}`);
+      if (opt.momentsOnly) return null;
+    }
     const canvas = page.locator('#sgv-canvas');
     const shot = async (label) => {
       await page.evaluate(() => window.sgv.render());
@@ -358,6 +370,7 @@ try {
     for (const serverUrl of runs) {
       try {
         const r = opt.readerOnly ? null : await checkPage(context, file, serverUrl);
+        if (opt.momentsOnly) { console.log(`ok   ${file}: moments`); continue; }
         if (r) console.log(`ok   ${file}${serverUrl ? ' (http)' : ''}: ${r.operations} operations, page ${r.pageBytes} B (GLB ${r.glbBytes} B), ` +
           `${r.defaultView.distinct} colours, ${r.requests} requests (page/data/blob only), ops ${JSON.stringify(r.opsChecked)}, wyckoff ${JSON.stringify(r.wyckoffChecked)}, layers ${JSON.stringify(r.layersChecked)}`);
         if (opt.diagram && !serverUrl) {
@@ -387,7 +400,7 @@ try {
         }
       } catch (e) {
         status = 1;
-        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof ReaderCheckError || e instanceof DiagramCheckError ? e.message : e.stack}`);
+        console.log(`FAIL ${file}${serverUrl ? ' (http)' : ''}: ${e instanceof CheckError || e instanceof MomentCheckError || e instanceof ReaderCheckError || e instanceof DiagramCheckError ? e.message : e.stack}`);
       }
     }
     if (server) { server.close(); server = null; }

@@ -8,11 +8,12 @@ set(_bl_dir ${CMAKE_BINARY_DIR}/test-artifacts/blender)
 set(_bl ${SGV_BLENDER} -b --factory-startup -noaudio --python-exit-code 1 --python)
 
 add_test(NAME blender.export_fixtures
-         COMMAND sh -c "mkdir -p '${_bl_dir}' && '$<TARGET_FILE:sgv>' export 227 -o '${_bl_dir}/diamond.glb' && '$<TARGET_FILE:sgv>' export 14 -o '${_bl_dir}/p21c.glb' && '$<TARGET_FILE:sgv>' export 152 -o '${_bl_dir}/p3121.glb' && '$<TARGET_FILE:sgv>' export 227 --layers +wyckoff -o '${_bl_dir}/diamond-wyckoff.glb' && '$<TARGET_FILE:sgv>' export 14 --layers +wyckoff -o '${_bl_dir}/p21c-wyckoff.glb'")
+         COMMAND sh -c "mkdir -p '${_bl_dir}' && '$<TARGET_FILE:sgv>' export 227 -o '${_bl_dir}/diamond.glb' && '$<TARGET_FILE:sgv>' export 14 -o '${_bl_dir}/p21c.glb' && '$<TARGET_FILE:sgv>' export 152 -o '${_bl_dir}/p3121.glb' && '$<TARGET_FILE:sgv>' export 227 --layers +wyckoff -o '${_bl_dir}/diamond-wyckoff.glb' && '$<TARGET_FILE:sgv>' export 14 --layers +wyckoff -o '${_bl_dir}/p21c-wyckoff.glb' && '$<TARGET_FILE:sgv>' export --cif '${SGV_TEST_DATA}/cifs-wild/dans_diffraction/LaMnO3.mcif' -o '${_bl_dir}/lamno3.glb'")
 set_tests_properties(blender.export_fixtures PROPERTIES FIXTURES_SETUP sgv_blender_files LABELS blender)
 
 # diamond-wyckoff: 3500 animated objects (192 copies per collapse), 2 operations and 2 collapses (6 take 20 min)
-foreach(f diamond:6 p21c:6 p3121:6 diamond-wyckoff:2 p21c-wyckoff:6)
+# lamno3: a magnetic CIF (Pn'ma'): the primes in the list and the moment flip when played (docs/magnetic.md)
+foreach(f diamond:6 p21c:6 p3121:6 diamond-wyckoff:2 p21c-wyckoff:6 lamno3:8)
   string(REPLACE ":" ";" _fn ${f})
   list(GET _fn 0 f)
   list(GET _fn 1 _n)

@@ -7,7 +7,11 @@
 # play_all, the layer toggles and that an unknown name is refused. With the wyckoff layer: the add-on lists the
 # scene's Wyckoff positions; for up to N of them play_operation(name="8a") and by animation name chooses the
 # collapse, shows only that position within the layer, and at the last frame its copies stand on
-# `multiplicity` points, |copies| / multiplicity on each, oriented as at the start. Exits 1 on any failure.
+# `multiplicity` points, |copies| / multiplicity on each, oriented as at the start. A magnetic scene
+# (docs/magnetic.md): the add-on's operation list marks as primed exactly the animations whose own extras say
+# time_reversal -1, and playing each operation that carries moment arrows ends every arrow as
+# theta det(W) W m of its start (theta from the file's extras, det W from its xyz), of zero length half way
+# where that reverses it; at least one primed operation must reverse arrows. Exits 1 on any failure.
 import importlib.util
 import json
 import struct
@@ -66,6 +70,66 @@ def op_matrix_blender(xyz, basis, origin):
 
 def close(m1, m2, tol):
     return max(abs(m1[i][j] - m2[i][j]) for i in range(4) for j in range(4)) <= tol
+
+
+def check_magnetic(addon, scene, doc, anims, basis, origin):
+    """The primes of the add-on's list against the file's animation extras; the moment flip when played."""
+    if not addon.magnetic_heading(scene):
+        fail("the add-on shows no magnetic group for a magnetic scene")
+    ops = [a for a in anims if a["extras"]["sgv"].get("kind") != "wyckoff"]
+    listed = addon.operation_list(scene)
+    if [n for n, _, _ in listed] != [a["name"] for a in ops]:
+        fail("the add-on lists %s, the file's animations are %s" % ([n for n, _, _ in listed], [a["name"] for a in ops]))
+    for (name, label, primed), a in zip(listed, ops):
+        want = a["extras"]["sgv"].get("time_reversal") == -1
+        if primed != want or ("time reversal" in label) != want or ("'" in label) != want:
+            fail("the add-on lists %r as %r (primed %s); the file's time_reversal is %s"
+                 % (name, label, primed, a["extras"]["sgv"].get("time_reversal")))
+    nodes = doc["nodes"]
+
+    def arrow_vector(n):
+        obj = bpy.data.objects.get(nodes[nodes[n]["children"][0]]["name"])
+        if obj is None or obj.type != "MESH":
+            fail("moment arrow %r not imported as a mesh" % nodes[n]["name"])
+        apex = max((v.co for v in obj.data.vertices), key=lambda c: c.length)
+        return obj.matrix_world @ apex - obj.matrix_world.translation
+
+    reversed_arrows = primed_played = 0
+    for a in ops:
+        sg = a["extras"]["sgv"]
+        arrows = sg.get("moment_arrows", [])
+        if not arrows:
+            continue
+        rows, _ = parse_xyz(sg["xyz"])
+        det = Matrix([[float(x) for x in r] for r in rows]).determinant()
+        sign = sg.get("time_reversal", 1) * (1 if det > 0 else -1)
+        G = op_matrix_blender(sg["xyz"], basis, origin).to_3x3()
+        if bpy.ops.sgv.play_operation(name=sg["ita"]) != {"FINISHED"} or scene.get("sgv_current") != a["name"]:
+            fail("play_operation(%r) did not play %r" % (sg["ita"], a["name"]))
+        scene.frame_set(scene.frame_start)
+        start = [arrow_vector(n) for n in arrows]
+        mid = (scene.frame_start + scene.frame_end) / 2
+        scene.frame_set(int(mid), subframe=mid - int(mid))
+        half = [arrow_vector(n) for n in arrows]
+        scene.frame_set(scene.frame_end)
+        for n, v0, vh in zip(arrows, start, half):
+            v1 = arrow_vector(n)
+            want = sign * (G @ v0)
+            # Blender keeps transforms in float32: 1e-3 A, far below a wrong reversal (2 |m| 0.6 A)
+            if v0.length < 0.1 or (v1 - want).length > 1e-3 * max(1.0, want.length):
+                fail("%s (%s, time reversal %s): moment arrow %r ends as %s, not theta det(W) W m = %s"
+                     % (a["name"], sg["xyz"], sg.get("time_reversal"), nodes[n]["name"], v1, want))
+            if sign < 0 and vh.length > 1e-3:
+                fail("%s: reversed moment arrow %r is %g long half way, not 0" % (a["name"], nodes[n]["name"], vh.length))
+            if sign > 0 and abs(vh.length - v0.length) > 1e-3:
+                fail("%s: moment arrow %r is %g long half way, not %g" % (a["name"], nodes[n]["name"], vh.length, v0.length))
+            reversed_arrows += sign < 0
+        primed_played += sg.get("time_reversal") == -1
+    if not primed_played or not reversed_arrows:
+        fail("no primed operation with moment arrows was played (%d primed, %d arrows reversed)" % (primed_played, reversed_arrows))
+    print("blender_addon_check: magnetic: %d operations listed, %d primed; %d primed played, %d arrows reversed"
+          % (len(listed), sum(p for _, _, p in listed), primed_played, reversed_arrows))
+    return reversed_arrows
 
 
 def main():
@@ -152,6 +216,7 @@ def main():
                 fail("%s: the copies end on %d points %s, expected %d with %d each" % (
                     name, len(points), [c for _, c in points], w["multiplicity"], len(moving) // w["multiplicity"]))
             collapses += 1
+    reversed_arrows = check_magnetic(addon, scene, doc, anims, basis, origin) if "magnetic" in meta else 0
     if bpy.ops.sgv.play_all() != {"FINISHED"}:
         fail("play_all did not finish")
     try:

@@ -70,14 +70,28 @@ set_tests_properties(html_browser_wyckoff_p2_1c PROPERTIES FIXTURES_REQUIRED htm
 
 # A magnetic structure on the page (docs/magnetic.md): LaMnO3 (Pn'ma', MAGNDATA via Dans_Diffraction) with its
 # moments; the magnetic panel lists the 8 operations, the 4 primed ones with a prime, and explains the prime.
+# With --mcif, every operation played from the panel draws its moment arrows (start, half way, end) as the test
+# expands them from the mCIF itself (tests/js/moment_checks.mjs), here and for Sr3LiRuO6 (C2'/c', a hexagonal
+# cell); the same check expecting no reversal must fail.
+set(_mag_dir ${PROJECT_SOURCE_DIR}/tests/data/cifs-wild/dans_diffraction)
+set(_sr3_mcif "${_mag_dir}/Sr3LiRuO6_C2'c'.mcif")
 add_test(NAME html_export_magnetic_pages
-  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export --cif '${PROJECT_SOURCE_DIR}/tests/data/cifs-wild/dans_diffraction/LaMnO3.mcif' -o '${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html'")
+  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export --cif '${_mag_dir}/LaMnO3.mcif' -o '${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html' && '$<TARGET_FILE:sgv>' export --cif \"${_sr3_mcif}\" -o '${SGV_HTML_ARTIFACTS}/sr3liruo6-magnetic.html'")
 add_test(NAME html_browser_magnetic_lamno3
   COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 8 --expect-primed 4
-          ${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html)
+          --mcif ${_mag_dir}/LaMnO3.mcif ${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html)
+add_test(NAME html_browser_moments_sr3liruo6
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --moments-only --mcif ${_sr3_mcif}
+          ${SGV_HTML_ARTIFACTS}/sr3liruo6-magnetic.html)
+add_test(NAME html_browser_moments_lamno3_no_reversal_fails
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --moments-only --mcif ${_mag_dir}/LaMnO3.mcif
+          --perturb-moments no-reversal ${SGV_HTML_ARTIFACTS}/lamno3-magnetic.html)
 set_tests_properties(html_export_magnetic_pages PROPERTIES FIXTURES_SETUP html_magnetic LABELS html)
-set_tests_properties(html_browser_magnetic_lamno3 PROPERTIES FIXTURES_REQUIRED html_magnetic LABELS html TIMEOUT 900
-                     RUN_SERIAL ON)
+set_tests_properties(html_browser_magnetic_lamno3 html_browser_moments_sr3liruo6
+                     html_browser_moments_lamno3_no_reversal_fails PROPERTIES FIXTURES_REQUIRED html_magnetic
+                     LABELS html TIMEOUT 900 RUN_SERIAL ON)
+set_tests_properties(html_browser_moments_lamno3_no_reversal_fails PROPERTIES
+                     PASS_REGULAR_EXPRESSION "FAIL moment arrow")
 
 # What a reader does with a page (tests/js/reader_checks.mjs): on a structure page (alpha-quartz, expectations
 # read from the CIF by the test itself) and a group page (Pnnn, origin choice 2: the title as ITA names the setting): title and

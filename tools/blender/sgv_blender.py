@@ -8,7 +8,10 @@
 # to it and plays it. Scenes exported with the wyckoff layer (--layers +wyckoff) list their special Wyckoff
 # positions too (letter, multiplicity, site symmetry, first coordinates); choosing one shows only that
 # position's loci and plays its collapse (the general orbit moving onto it) in the same way. With a CIF, the
-# active atom's Wyckoff position is shown. Scriptable:
+# active atom's Wyckoff position is shown. A magnetic scene (docs/magnetic.md) heads the list with its magnetic
+# group and marks each primed operation (combined with time reversal 1', metadata `operations[i].primed`) with
+# a prime and "time reversal"; playing one reverses the moment arrows it carries, as the animation does.
+# Scriptable:
 #     bpy.ops.sgv.play_operation(name="4+(0,0,1/4) 0,0,z")   # ITA symbol, xyz triplet or animation name
 #     bpy.ops.sgv.play_operation(name="wyckoff 8a")           # a Wyckoff collapse (also "8a")
 #     bpy.ops.sgv.play_all()                                  # every operation in turn, as one NLA sequence
@@ -54,6 +57,32 @@ def operation_names(scene):
             if t.name != ALL_TRACK and t.name not in seen:
                 seen.append(t.name)
     return seen
+
+
+def operation_list(scene):
+    """[(animation name, label, primed)] in file order, as the panel lists them: primed operations (metadata
+    `operations[i].primed`, time reversal 1') labelled with a prime and "time reversal"."""
+    ops = _meta(scene).get("operations") or [{"animation": n, "ita": n} for n in operation_names(scene)]
+    out = []
+    for op in ops:
+        name = op.get("animation") or op.get("ita")
+        label = op.get("ita") or name
+        primed = bool(op.get("primed", False))
+        if primed:
+            label = (label if "'" in label.split(" ")[0] else label + "'") + "  (time reversal)"
+        out.append((name, label, primed))
+    return out
+
+
+def magnetic_heading(scene):
+    """One line naming the magnetic group (or "magnetic structure" for a magnetic CIF), or None."""
+    m = _meta(scene).get("magnetic")
+    if not m:
+        return None
+    head = m.get("bns_symbol") or "magnetic structure"
+    if m.get("bns_number"):
+        head += "  BNS %s" % m["bns_number"]
+    return head + ("  (grey: every operation also with 1')" if m.get("grey") else "")
 
 
 def wyckoff_positions(scene):
@@ -295,15 +324,18 @@ class SGV_PT_panel(bpy.types.Panel):
         if meta.get("geometric_symbol"):
             box.label(text="geometric: %s" % meta["geometric_symbol"])
         layout.operator(SGV_OT_play_all.bl_idname, icon="PLAY")
+        magnetic = magnetic_heading(scene)
+        if magnetic:
+            box.label(text=magnetic)
+            box.label(text="' : with time reversal 1', moments reverse")
         layout.label(text="Operations")
         col = layout.column(align=True)
         current = scene.get("sgv_current")
-        for op in meta.get("operations", []) or [{"animation": n, "ita": n} for n in operation_names(scene)]:
-            label = op.get("ita") or op.get("animation")
+        for name, label, primed in operation_list(scene):
             row = col.row(align=True)
-            b = row.operator(SGV_OT_play_operation.bl_idname, text=label,
-                             depress=(current == (op.get("animation") or label)))
-            b.name = op.get("animation") or label
+            b = row.operator(SGV_OT_play_operation.bl_idname, text=label, depress=(current == name),
+                             icon="FILE_REFRESH" if primed else "NONE")
+            b.name = name
         positions = wyckoff_positions(scene)
         if positions:
             layout.label(text="Wyckoff positions")
