@@ -11,7 +11,7 @@
 # (docs/magnetic.md): the add-on's operation list marks as primed exactly the animations whose own extras say
 # time_reversal -1, and playing each operation that carries moment arrows ends every arrow as
 # theta det(W) W m of its start (theta from the file's extras, det W from its xyz), of zero length half way
-# where that reverses it; at least one primed operation must reverse arrows. Exits 1 on any failure.
+# where that reverses it (of full length where a proper operation does not); at least one primed operation must reverse arrows. Exits 1 on any failure.
 import importlib.util
 import json
 import struct
@@ -121,7 +121,8 @@ def check_magnetic(addon, scene, doc, anims, basis, origin):
                      % (a["name"], sg["xyz"], sg.get("time_reversal"), nodes[n]["name"], v1, want))
             if sign < 0 and vh.length > 1e-3:
                 fail("%s: reversed moment arrow %r is %g long half way, not 0" % (a["name"], nodes[n]["name"], vh.length))
-            if sign > 0 and abs(vh.length - v0.length) > 1e-3:
+            # a proper operation moves its copy rigidly; an improper one flattens it half way (not checked)
+            if sign > 0 and det > 0 and abs(vh.length - v0.length) > 1e-3:
                 fail("%s: moment arrow %r is %g long half way, not %g" % (a["name"], nodes[n]["name"], vh.length, v0.length))
             reversed_arrows += sign < 0
         primed_played += sg.get("time_reversal") == -1
