@@ -24,6 +24,13 @@ foreach(f diamond:6 p21c:6 p3121:6 diamond-wyckoff:2 p21c-wyckoff:6 lamno3:8)
                        PASS_REGULAR_EXPRESSION "blender_addon_check: OK" FAIL_REGULAR_EXPRESSION "FAIL|Traceback")
 endforeach()
 
+# The same magnetic check expecting no reversal must find a wrong moment arrow.
+add_test(NAME blender.addon_lamno3_no_reversal_fails
+         COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tests/tools/blender_addon_check.py --
+                 ${PROJECT_SOURCE_DIR}/tools/blender/sgv_blender.py ${_bl_dir}/lamno3.glb 8 no-reversal)
+set_tests_properties(blender.addon_lamno3_no_reversal_fails PROPERTIES FIXTURES_REQUIRED sgv_blender_files
+                     LABELS blender PASS_REGULAR_EXPRESSION "FAIL: .*time reversal 1.*: moment arrow .* ends as")
+
 add_test(NAME blender.figures_render
          COMMAND ${_bl} ${PROJECT_SOURCE_DIR}/tools/blender/sgv_figures.py -- ${_bl_dir}/diamond.glb
                  ${_bl_dir}/figures --size 400)

@@ -11,7 +11,9 @@
 # (docs/magnetic.md): the add-on's operation list marks as primed exactly the animations whose own extras say
 # time_reversal -1, and playing each operation that carries moment arrows ends every arrow as
 # theta det(W) W m of its start (theta from the file's extras, det W from its xyz), of zero length half way
-# where that reverses it (of full length where a proper operation does not); at least one primed operation must reverse arrows. Exits 1 on any failure.
+# where that reverses it (of full length where a proper operation does not); at least one primed operation
+# must reverse arrows. A 4th argument `no-reversal` expects no arrow to reverse (the check must then fail).
+# Exits 1 on any failure.
 import importlib.util
 import json
 import struct
@@ -72,6 +74,9 @@ def close(m1, m2, tol):
     return max(abs(m1[i][j] - m2[i][j]) for i in range(4) for j in range(4)) <= tol
 
 
+PERTURB = None
+
+
 def check_magnetic(addon, scene, doc, anims, basis, origin):
     """The primes of the add-on's list against the file's animation extras; the moment flip when played."""
     if not addon.magnetic_heading(scene):
@@ -102,7 +107,7 @@ def check_magnetic(addon, scene, doc, anims, basis, origin):
             continue
         rows, _ = parse_xyz(sg["xyz"])
         det = Matrix([[float(x) for x in r] for r in rows]).determinant()
-        sign = sg.get("time_reversal", 1) * (1 if det > 0 else -1)
+        sign = 1 if PERTURB == "no-reversal" else sg.get("time_reversal", 1) * (1 if det > 0 else -1)
         G = op_matrix_blender(sg["xyz"], basis, origin).to_3x3()
         if bpy.ops.sgv.play_operation(name=sg["ita"]) != {"FINISHED"} or scene.get("sgv_current") != a["name"]:
             fail("play_operation(%r) did not play %r" % (sg["ita"], a["name"]))
@@ -137,6 +142,8 @@ def main():
     argv = sys.argv[sys.argv.index("--") + 1:]
     addon_path, glb = argv[0], argv[1]
     count = int(argv[2]) if len(argv) > 2 else 6
+    global PERTURB
+    PERTURB = argv[3] if len(argv) > 3 else None
     spec = importlib.util.spec_from_file_location("sgv_blender", addon_path)
     addon = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(addon)
