@@ -182,6 +182,7 @@ export async function checkMoments(page, { json, mcif, perturb = null }) {
   for (let i = 0; i < rows.length; i++) {
     const anim = (json.animations || []).find((a) => a.name === rows[i].name);
     check(anim, `panel row '${rows[i].name}' has no animation`);
+    check(pageOps[i].name === rows[i].name, `panel row ${i} '${rows[i].name}' is operation '${pageOps[i].name}' of the page's list`);
     const arrowNodes = ((anim.extras || {}).sgv || {}).moment_arrows || [];
     const op = parseXyzt(pageOps[i].xyz);
     const match = ex.ops.filter((o) => o.W.every((r, k) => r.every((x, j) => x === op.W[k][j])) && dist1(o.w, op.w) < 1e-6);
