@@ -182,9 +182,13 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   return so;
 }
 
+// The structure's versor group, or its listed setting's when the reader left it empty.
+static SpaceGroup structure_group(const Structure& s) {
+  return s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
+}
+
 scene::DiagramInput diagram_input(const Structure& s) {
-  SpaceGroup g = s.group.operations.empty() ? make_space_group(s.hall_number, s.cell) : s.group;
-  scene::DiagramInput in = scene::diagram_input(g);
+  scene::DiagramInput in = scene::diagram_input(structure_group(s));
   in.title = (s.name.empty() ? "" : s.name + ", ") + in.title;
   for (const auto& a : s.atoms)
     in.atoms.push_back({a.label, a.element, element(a.z).srgb, {a.fract[0], a.fract[1], a.fract[2]}});
@@ -203,7 +207,7 @@ scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, 
   const Structure cif = std::move(s);
   scene::SceneOptions so = options;
   so.magnetic = scene::magnetic_marks(cif);  // a magnetic CIF's primed operations
-  const SpaceGroup g = cif.group.operations.empty() ? make_space_group(cif.hall_number, cif.cell) : cif.group;
+  const SpaceGroup g = structure_group(cif);
   scene::StructureInput structure;
   structure.name = cif.name;
   for (const auto& a : cif.atoms)
