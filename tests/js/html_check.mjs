@@ -199,8 +199,32 @@ async function checkPage(context, file, serverUrl) {
     const allLayers = await page.evaluate(() => window.sgv.layers);
     const solo = 'motif' in allLayers;
     if (solo) await page.evaluate((ls) => { for (const l of Object.keys(ls)) window.sgv.setLayer(l, l === 'motif'); }, allLayers);
+    // What choosing shows a user is the moving copy and its element lit up. A copy that moves little (a general
+    // point near an inversion centre shrinks almost in place) shows the choice mostly by the lit element: the
+    // choice is also watched with the layer that holds the operation's highlight shown (read from the GLB: the
+    // top-level node above each animated "highlight" node). The motion is watched on the moving copy alone (the
+    // motif layer with its resting copies hidden): where it starts it covers the drawn general element, and where
+    // it goes it may cover the drawn orbit, so beside them a copy that moves a little changes few pixels.
+    const parentOf = new Map();
+    (json.nodes || []).forEach((n, i) => (n.children || []).forEach((c) => parentOf.set(c, i)));
+    const topName = (i) => { while (parentOf.has(i)) i = parentOf.get(i); return json.nodes[i].name; };
+    const highlightLayers = (a) => [...new Set(a.channels.map((c) => c.target.node)
+      .filter((n) => n !== undefined && (json.nodes[n].name || '').startsWith('highlight')).map(topName))]
+      .filter((l) => l in allLayers && l !== 'motif');
+    // The motif's resting copies (the drawn orbit), shown or hidden; the operations' moving copies stay.
+    const resting = (on) => page.evaluate((v) => {
+      for (const n of ['motif proper copies', 'motif improper copies']) {
+        const o = window.sgv.ctx.scene.getObjectByName(n.replace(/ /g, '_'));
+        if (o) o.visible = v;
+      }
+    }, on);
+    const light = async (ls, on) => { for (const l of ls) await page.evaluate(([n, v]) => window.sgv.setLayer(n, v), [l, on]); };
     for (const o of pick) {
+      const lit = solo ? highlightLayers(animations[o.i]) : [];
       const unchosen = await shot(`op${o.i}-before`);
+      await light(lit, true);
+      const unchosenLit = lit.length ? await shot(`op${o.i}-before-lit`) : null;
+      await light(lit, false);
       const el = page.locator(`[data-sgv-op="${o.xyz.replace(/"/g, '\\"')}"]`);
       await el.scrollIntoViewIfNeeded();
       await el.click();
@@ -209,21 +233,33 @@ async function checkPage(context, file, serverUrl) {
       const duration = await page.evaluate(() => window.sgv.ops[window.sgv.current].duration);
       check(duration > 0, `operation ${o.xyz}: its animation has no duration`);
       await page.evaluate(() => window.sgv.setTime(0));
-      const s0 = await shot(`op${o.i}-start`);
+      await shot(`op${o.i}-start`);
+      await resting(false);
+      const s0 = await shot(`op${o.i}-start-alone`);
+      await resting(true);
       // Several moments: a copy shrinking through an inversion centre is small at some of them.
       const dChoice = { changed: 0 }; const dMotion = { changed: 0 };
       for (const f of [0.15, 0.4, 0.85]) {
         await page.evaluate((t) => window.sgv.setTime(t), duration * f);
         const s = await shot(`op${o.i}-at${f}`);
         dChoice.changed = Math.max(dChoice.changed, (await pixelStats(page, unchosen, s)).changed);
-        dMotion.changed = Math.max(dMotion.changed, (await pixelStats(page, s0, s)).changed);
+        await resting(false);
+        const alone = await shot(`op${o.i}-at${f}-alone`);
+        dMotion.changed = Math.max(dMotion.changed, (await pixelStats(page, s0, alone)).changed);
+        await resting(true);
+        if (unchosenLit) {
+          await light(lit, true);
+          const sLit = await shot(`op${o.i}-at${f}-lit`);
+          dChoice.changed = Math.max(dChoice.changed, (await pixelStats(page, unchosenLit, sLit)).changed);
+          await light(lit, false);
+        }
       }
       await page.evaluate((t) => window.sgv.setTime(t), duration);
       await shot(`op${o.i}-end`);
       // Rendering is deterministic (an unchanged scene gives 0 changed pixels), so a few dozen pixels are a change.
       check(dChoice.changed >= 40, `operation ${o.xyz}: choosing it did not change the picture (${dChoice.changed} pixels)`);
       check(dMotion.changed >= 40, `operation ${o.xyz}: its animation does not move anything (${dMotion.changed} pixels changed)`);
-      report.opsChecked.push({ xyz: o.xyz, changedByChoice: dChoice.changed, changedByMotion: dMotion.changed });
+      report.opsChecked.push({ xyz: o.xyz, changedByChoice: dChoice.changed, changedByMotion: dMotion.changed, lit });
     }
     if (moving.length) {
       // Scrubber seeks, play advances, pause stops.
