@@ -47,8 +47,15 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
   if (!o.cif.empty()) {
     Structure s = load_structure(o.cif, o.scene.block);
     if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
+    if (o.scene.layer) s = layer_slab(s);
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
     in = diagram_input(s);
+    if (o.scene.layer) {  // the slab's cell, the extent along c as for a layer group's diagram
+      if (along != 'c') throw UserError("a layer's .svg diagram is drawn along c only");
+      scene::SceneOptions one;
+      one.kind = GroupKind::Layer;
+      in.box = scene::scene_box(one);
+    }
   } else {
     GroupKind kind = spec->kind;
     if (kind == GroupKind::Magnetic) {  // the family group, its primed elements marked
@@ -79,12 +86,14 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
 
 void run_export(const Opts& o, Streams io) {
   // 1. Everything that can be checked without work: the group first, as `sgv info` reads it.
+  if (o.scene.layer && o.cif.empty()) throw UserError("--layer needs --cif FILE");
   const std::optional<GroupSpec> spec = group_spec_of(o.group, !o.cif.empty());
   if (exporters::extension_of(o.out) == ".svg") return run_diagram_export(o, spec, io);
   if (!o.along.empty()) throw UserError("--along is for .svg diagrams");
   SceneWriter write = writer_for(o.out);
   check_directory(o.out);
-  scene::SceneOptions so = !o.cif.empty()               ? checked_scene_options(o.scene, true)
+  scene::SceneOptions so = o.scene.layer    ? checked_scene_options(o.scene, GroupKind::Layer, true)
+                           : !o.cif.empty() ? checked_scene_options(o.scene, true)
                            : is_subperiodic(spec->kind) ? checked_scene_options(o.scene, spec->kind)
                                                         : checked_scene_options(o.scene, false);
 
@@ -127,6 +136,8 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
                   "(ITA's symmetry-element and general-position diagrams)")
       ->required();
   add_scene_options(*sub, o->scene, true);
+  sub->add_flag("--layer", o->scene.layer,
+                "with --cif: draw the slab (vacuum along c, e.g. a monolayer) with its layer group (ITE)");
   sub->add_option("--along", o->along, ".svg: the projection direction a, b or c (default c)");
   sub->callback([o, io, execute] {
     if (!execute) return;

@@ -11,6 +11,7 @@
 #include "gltf/gltf_exporter.hpp"
 #include "html/html.hpp"
 #include "sgv/structure/bonds.hpp"
+#include "sgv/structure/layer.hpp"
 #include "sgv/structure/periodic_table.hpp"
 #include "svg/svg.hpp"
 #include "usd/usd.hpp"
@@ -121,15 +122,15 @@ void add_scene_options(CLI::App& sub, SceneArgs& o, bool with_block) {
   sub.add_flag("--no-diagram", o.no_diagram, ".html: no ITA symmetry-element diagram beside the 3D view");
 }
 
-scene::SceneOptions checked_scene_options(const SceneArgs& o, GroupKind kind) {
+scene::SceneOptions checked_scene_options(const SceneArgs& o, GroupKind kind, bool have_cif) {
   if (!is_subperiodic(kind)) {
-    scene::SceneOptions so = checked_scene_options(o, false);
+    scene::SceneOptions so = checked_scene_options(o, have_cif);
     so.kind = kind;
     return so;
   }
   SceneArgs rest = o;
   rest.cells.clear();
-  scene::SceneOptions so = checked_scene_options(rest, false);
+  scene::SceneOptions so = checked_scene_options(rest, have_cif);
   so.kind = kind;
   const std::string name(to_string(kind));
   if (kind == GroupKind::Layer) {
@@ -199,8 +200,16 @@ std::shared_ptr<const scene::Diagram> page_diagram(const SpaceGroup& g, const St
       scene::build_diagram(s ? diagram_input(*s) : scene::diagram_input(g)));
 }
 
+Structure layer_slab(const Structure& s) {
+  try {
+    return layer_structure(s, identify_layer_group(s));
+  } catch (const std::invalid_argument& e) {
+    throw UserError(s.path + ": " + e.what());
+  }
+}
+
 scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, const SceneArgs& o) {
-  const Structure cif = std::move(s);
+  const Structure cif = o.layer ? layer_slab(s) : std::move(s);
   scene::SceneOptions so = options;
   so.magnetic = scene::magnetic_marks(cif);  // a magnetic CIF's primed operations
   const SpaceGroup g = cif.group.operations.empty() ? make_space_group(cif.hall_number, cif.cell) : cif.group;
@@ -216,9 +225,10 @@ scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, 
   BondOptions bo;
   bo.factor = o.bond_factor;
   // bonds are searched for only when drawn
-  structure = scene::structure_input(cif, so.cells, !o.no_bonds && draw_bonds ? &bo : nullptr);
+  structure = scene::structure_input(cif, so.cells, !o.no_bonds && draw_bonds ? &bo : nullptr,
+                                     scene::periodic_directions(so.kind));
   scene::Scene out = scene::build_group_scene(g, so, &structure);
-  out.diagram = page_diagram(g, &cif, o);
+  if (so.kind == GroupKind::Space) out.diagram = page_diagram(g, &cif, o);
   return out;
 }
 

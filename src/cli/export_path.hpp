@@ -18,6 +18,7 @@ struct SceneArgs {
   std::string block;  // `sgv export --cif FILE --block NAME`; `sgv batch` has no --block
   bool draco = false, instancing = false, quantize = false, one_cell = false, no_bonds = false;
   bool no_diagram = false;  // .html: no ITA diagram beside the 3D view
+  bool layer = false;       // `sgv export --cif FILE --layer`: the slab with its layer group
   double bond_factor = 1.15;
   double seconds = 2.0;
 };
@@ -30,7 +31,11 @@ void add_scene_options(CLI::App& sub, SceneArgs& args, bool with_block);
 scene::SceneOptions checked_scene_options(const SceneArgs& args, bool have_cif);
 // The same for a group of `kind` (options.kind set): a layer group's --cells counts only a and b ("4,4" or
 // "4", default 2,2 as for plane groups), a rod or frieze group's one count (default 4); the others are 1.
-scene::SceneOptions checked_scene_options(const SceneArgs& args, GroupKind kind);
+scene::SceneOptions checked_scene_options(const SceneArgs& args, GroupKind kind, bool have_cif = false);
+
+// `sgv export --cif FILE --layer`: the slab and its layer group as layer_structure draws them; UserError
+// (one line, naming the file) for a structure that is not one slab.
+Structure layer_slab(const Structure& s);
 
 // The file writer for an output path by its extension (.glb, .gltf, .html, .usda, .usdz); throws UserError
 // naming the known ones.
@@ -46,8 +51,9 @@ std::shared_ptr<const scene::Diagram> page_diagram(const SpaceGroup& g, const St
 scene::DiagramInput diagram_input(const Structure& s);
 
 // The scene of a CIF structure: its group in the file's cell, the atoms laid out in the block and the bonds
-// (when drawn), and the page's diagram (page_diagram). Takes the structure so that it is freed before the
-// scene is written.
+// (when drawn), and the page's diagram (page_diagram); with args.layer the slab (layer_slab) as a layer
+// group's scene, without the page's diagram (as for --layer-group). Takes the structure so that it is freed
+// before the scene is written.
 scene::Scene structure_scene(Structure&& s, const scene::SceneOptions& options, const SceneArgs& args);
 
 }  // namespace sgv::cli

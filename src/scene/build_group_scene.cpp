@@ -645,8 +645,8 @@ nlohmann::json versor_json(const ga::Versor& v) {
 
 }  // namespace
 
-StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells,
-                               const BondOptions* bonds) {
+StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells, const BondOptions* bonds,
+                               const std::array<bool, 3>& periodic) {
   StructureInput in;
   in.name = s.name;
   in.about.name = display_name(s);
@@ -657,7 +657,9 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   for (const auto& a : s.sites)
     in.about.sites.push_back({a.element, a.label, a.fract, a.occupancy, {}, 0, {}});
   in.atoms.reserve(s.atoms.size());
-  const std::vector<AtomWyckoff> wyckoff = atom_wyckoff_positions(s);
+  const bool space = periodic == std::array<bool, 3>{true, true, true};
+  const std::vector<AtomWyckoff> wyckoff =
+      space ? atom_wyckoff_positions(s) : std::vector<AtomWyckoff>(s.atoms.size());
   for (std::size_t i = 0; i < s.atoms.size(); ++i) {
     const Atom& a = s.atoms[i];
     in.atoms.push_back({a.element, a.label, a.fract, a.occupancy, wyckoff[i].letter, wyckoff[i].multiplicity,
@@ -665,10 +667,10 @@ StructureInput structure_input(const Structure& s, const std::array<int, 3>& cel
   }
   const IVec3 n{cells[0], cells[1], cells[2]};
   if (!bonds) {
-    in.copies = display_offsets(s, n);  // 16 bytes per atom, no positions
+    in.copies = display_offsets(s, n, periodic);  // 16 bytes per atom, no positions
     return in;
   }
-  std::vector<DisplayAtom> shown = display_atoms(s, n);
+  std::vector<DisplayAtom> shown = display_atoms(s, n, periodic);
   in.copies.reserve(shown.size());
   for (const auto& d : shown) in.copies.push_back({d.atom, d.offset});
   for (const Bond& b : find_bonds(s, shown, *bonds)) in.bonds.push_back({b.a, b.b});

@@ -15,8 +15,8 @@ namespace {
 // Calls f(atom index, offset) for every displayed atom, atom by atom; returns an upper bound of their number
 // first through `reserve`.
 template <typename F>
-void for_each_display_atom(const Structure& s, const IVec3& cells, bool boundary_repeats, double tol,
-                           const std::function<void(size_t)>& reserve, F f) {
+void for_each_display_atom(const Structure& s, const IVec3& cells, const std::array<bool, 3>& repeats,
+                           double tol, const std::function<void(size_t)>& reserve, F f) {
   for (int n : cells)
     if (n < 1 || n > 1000)
       throw std::invalid_argument("number of cells " + std::to_string(n) + " is not in 1..1000");
@@ -29,8 +29,8 @@ void for_each_display_atom(const Structure& s, const IVec3& cells, bool boundary
     std::vector<int> offs[3];
     for (int i = 0; i < 3; ++i) {
       for (int c = 0; c < cells[i]; ++c) offs[i].push_back(c);
-      if (boundary_repeats && a.fract[i] < tol) offs[i].push_back(cells[i]);
-      if (boundary_repeats && a.fract[i] > 1 - tol) offs[i].push_back(-1);
+      if (repeats[i] && a.fract[i] < tol) offs[i].push_back(cells[i]);
+      if (repeats[i] && a.fract[i] > 1 - tol) offs[i].push_back(-1);
     }
     for (int i : offs[0])
       for (int j : offs[1])
@@ -42,10 +42,15 @@ void for_each_display_atom(const Structure& s, const IVec3& cells, bool boundary
 
 std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, bool boundary_repeats,
                                        double tol) {
+  return display_atoms(s, cells, {boundary_repeats, boundary_repeats, boundary_repeats}, tol);
+}
+
+std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells,
+                                       const std::array<bool, 3>& repeats, double tol) {
   const ga::Mat3 B = cell_basis(s.cell);  // once, not per atom (cos/sin of the cell angles)
   std::vector<DisplayAtom> out;
   for_each_display_atom(
-      s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
+      s, cells, repeats, tol, [&](size_t n) { out.reserve(n); },
       [&](int k, const IVec3& o) {
         const Atom& a = s.atoms[k];
         DisplayAtom d;
@@ -60,9 +65,14 @@ std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells, b
 
 std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells, bool boundary_repeats,
                                         double tol) {
+  return display_offsets(s, cells, {boundary_repeats, boundary_repeats, boundary_repeats}, tol);
+}
+
+std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells,
+                                        const std::array<bool, 3>& repeats, double tol) {
   std::vector<AtomOffset> out;
   for_each_display_atom(
-      s, cells, boundary_repeats, tol, [&](size_t n) { out.reserve(n); },
+      s, cells, repeats, tol, [&](size_t n) { out.reserve(n); },
       [&](int k, const IVec3& o) {
         out.push_back({k, o});
       });

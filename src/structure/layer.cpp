@@ -7,7 +7,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "sgv/ga/linalg.hpp"
 #include "sgv/structure/identify.hpp"
+#include "sgv/structure/versor_group.hpp"
 #include "sgv/symmetry/rational.hpp"
 #include "sgv/symmetry/subperiodic_group.hpp"
 
@@ -230,6 +232,40 @@ LayerIdentification identify_layer_group(const Structure& s, double min_vacuum, 
   throw std::invalid_argument("layer group: the slab's " + std::to_string(l.operations.size()) +
                               " operations (space group " + std::to_string(l.space_group_number) +
                               ") match none of the 80 layer groups");
+}
+
+Structure layer_structure(const Structure& s, const LayerIdentification& l) {
+  Structure out = s;
+  out.cell.c = l.thickness / 2 + kSlabMargin;
+  const double scale = s.cell.c / out.cell.c;
+  auto to_slab = [&](ga::Vec3& f) {
+    for (int i = 0; i < 2; ++i) {
+      f[i] -= l.origin[i];
+      f[i] -= std::floor(f[i]);
+      if (f[i] >= 1 - 1e-12) f[i] = 0;
+    }
+    double z = f[2] - l.origin[2];
+    z -= std::floor(z + 0.5);  // [-1/2, 1/2): the slab about its centre, the vacuum split above and below
+    f[2] = z * scale;
+  };
+  for (Atom& a : out.atoms) to_slab(a.fract);
+  for (AtomSite& a : out.sites) to_slab(a.fract);
+  // The ITE cell with the metric of the group's lattice system (ITE 1.2.4: oblique, rectangular, square,
+  // hexagonal) exactly, as the versors' exact keys need it; a file within spglib's tolerance differs
+  // slightly. The drawn cell is that one in the file's axes (basis (a b c)_ITE P).
+  Cell ite = listed_cell(out.cell, l.transform);
+  if (l.number >= 8) ite.gamma = 90;
+  if (l.number >= 49) ite.b = ite.a = (ite.a + ite.b) / 2;
+  if (l.number >= 65) ite.gamma = 120;
+  out.cell = cell_of_basis(ga::mul(cell_basis(ite), l.transform.P()));
+  SpaceGroup g =
+      subperiodic_group_as_space_group(make_subperiodic_group(SubperiodicKind::Layer, l.number, ite));
+  out.group = l.transform.is_identity() ? g : conjugated_group(std::move(g), out.cell, l.transform);
+  out.ops.clear();
+  for (const Operation& o : out.group.operations) out.ops.push_back(o.op);
+  out.time_reversal.clear();
+  out.magnetic = {};
+  return out;
 }
 
 nlohmann::json layer_json(const LayerIdentification& l) {

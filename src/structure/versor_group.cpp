@@ -54,7 +54,10 @@ Operation conjugate(const Operation& g, const SettingTransform& t, const ga::Euc
 
 SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTransform& t) {
   if (t.is_identity()) return make_space_group(hall_number, file_cell);
-  SpaceGroup g = make_space_group(hall_number, listed_cell(file_cell, t));
+  return conjugated_group(make_space_group(hall_number, listed_cell(file_cell, t)), file_cell, t);
+}
+
+SpaceGroup conjugated_group(SpaceGroup g, const Cell& file_cell, const SettingTransform& t) {
   const Mat4 M = listed_frame(file_cell, t);
   const ga::EuclideanVersor vm = ga::normalized(ga::euclidean_versor(ga::from_matrix(M)));
   const Mat3 Rt = ga::transpose(ga::linear_part(M));  // R^-1 = R^T: listed Cartesian directions to the file's

@@ -96,6 +96,12 @@ int find_subperiodic_group(SubperiodicKind kind, std::string_view text) {
 
 SubperiodicGroup make_subperiodic_group(SubperiodicKind kind, int number) {
   const SubperiodicRow& r = row_of(kind, number);
+  return make_subperiodic_group(kind, number,
+                                {r.cell[0], r.cell[1], r.cell[2], r.cell[3], r.cell[4], r.cell[5]});
+}
+
+SubperiodicGroup make_subperiodic_group(SubperiodicKind kind, int number, const Cell& cell) {
+  const SubperiodicRow& r = row_of(kind, number);
   const detail::TypeRow& t = r.type;
   SubperiodicGroup g;
   g.kind = kind;
@@ -107,7 +113,7 @@ SubperiodicGroup make_subperiodic_group(SubperiodicKind kind, int number) {
   g.space_group_number = t.number;
   g.point_group_geometric = t.pg_geometric;
   g.point_group_hm = point_group_hm_of_geometric(t.pg_geometric);
-  g.cell = {r.cell[0], r.cell[1], r.cell[2], r.cell[3], r.cell[4], r.cell[5]};
+  g.cell = cell;
   g.basis = cell_basis(g.cell);
   const ga::Mat3 binv = ga::inverse(g.basis);
   g.characteristic_vectors = detail::characteristic_vectors(t, g.basis);

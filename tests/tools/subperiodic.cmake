@@ -36,3 +36,14 @@ foreach(page L80:24 R24:4 F7:4)
   set_tests_properties(html_browser_subperiodic_${_g} PROPERTIES FIXTURES_REQUIRED subperiodic_html LABELS html
                        TIMEOUT 900 RUN_SERIAL ON)
 endforeach()
+
+# A monolayer CIF drawn with its layer group (`sgv export --cif F --layer`): graphene, p 6/m m m, structure
+# animated, for the Khronos validator.
+set(_layer_cif_glb ${SGV_SUBPERIODIC}/graphene-layer.glb)
+add_test(NAME subperiodic_layer_cif_write
+         COMMAND sh -c "mkdir -p '${SGV_SUBPERIODIC}' && rm -f '${_layer_cif_glb}' && '$<TARGET_FILE:sgv>' export \
+--cif '${SGV_TEST_DATA}/layers/standata/graphene-2dm-3993.cif' --layer --animate structure -o '${_layer_cif_glb}'")
+set_tests_properties(subperiodic_layer_cif_write PROPERTIES FIXTURES_SETUP subperiodic_layer_cif LABELS tools)
+add_test(NAME subperiodic_layer_cif_validator COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs ${_layer_cif_glb})
+set_tests_properties(subperiodic_layer_cif_validator PROPERTIES FIXTURES_REQUIRED subperiodic_layer_cif
+                     LABELS tools TIMEOUT 600 ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")

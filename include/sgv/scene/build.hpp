@@ -88,8 +88,11 @@ struct StructureInput {
 };
 
 // The one structure -> scene path: the cell content of `s`, its copies in the block of `cells` and, unless
-// `bonds` is null, the bonds found between them with those options.
-StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells, const BondOptions* bonds);
+// `bonds` is null, the bonds found between them with those options. Boundary repeats along the `periodic`
+// directions only; with a non-periodic one (a layer) the atoms carry no Wyckoff letters (those are the space
+// group's).
+StructureInput structure_input(const Structure& s, const std::array<int, 3>& cells, const BondOptions* bonds,
+                               const std::array<bool, 3>& periodic = {true, true, true});
 
 enum class AnimateWhat { General, Structure };
 

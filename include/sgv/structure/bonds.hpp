@@ -19,6 +19,9 @@ struct DisplayAtom {
 // as crystallographers draw cells (an atom at the origin of one cell appears at all 8 corners).
 std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells = {1, 1, 1},
                                        bool boundary_repeats = true, double tol = kPositionTolerance);
+// Boundary repeats along the directions `repeats` only (a layer's slab: not along c).
+std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells,
+                                       const std::array<bool, 3>& repeats, double tol = kPositionTolerance);
 
 // The same atoms, in the same order, as (atom index, lattice offset) only: 16 bytes each instead of 64, for
 // blocks of millions of atoms that need no Cartesian positions here.
@@ -28,6 +31,8 @@ struct AtomOffset {
 };
 std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells = {1, 1, 1},
                                         bool boundary_repeats = true, double tol = kPositionTolerance);
+std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells,
+                                        const std::array<bool, 3>& repeats, double tol = kPositionTolerance);
 
 struct Bond {
   int a = 0, b = 0;   // indices into the DisplayAtom list, a < b

@@ -36,6 +36,14 @@ constexpr double kMinVacuum = 5.0;
 LayerIdentification identify_layer_group(const Structure& s, double min_vacuum = kMinVacuum,
                                          double symprec = 1e-2);
 
+// The slab as drawn with its layer group (docs/subperiodic.md): the file's cell and setting with the origin
+// moved to `origin` (x' = x - origin, a and b wrapped to [0, 1), z to the slab about z' = 0), c shortened to
+// kSlabMargin beyond the half thickness (the scene's slab z' in [-1, 1], scene_box); `group` the layer group
+// made in that cell's ITE setting and conjugated into it (conjugated_group), `ops` its operations. The
+// atoms keep their Cartesian places relative to the elements; the cell's other fields are those of `s`.
+constexpr double kSlabMargin = 1.5;  // angstrom
+Structure layer_structure(const Structure& s, const LayerIdentification& l);
+
 nlohmann::json layer_json(const LayerIdentification& l);
 std::string layer_text(const LayerIdentification& l);
 

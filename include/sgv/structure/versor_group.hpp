@@ -22,5 +22,7 @@ Operation conjugate(const Operation& g, const SettingTransform& t, const ga::Euc
 // conjugated into the file's setting (duplicates modulo the file's lattice removed); `cell` and `basis` are
 // the file's. For the identity transformation this is make_space_group(hall_number, file_cell) itself.
 SpaceGroup versor_group(int hall_number, const Cell& file_cell, const SettingTransform& t);
+// Any group `listed` (a layer group, ...) made in listed_cell(file_cell, t), conjugated the same way.
+SpaceGroup conjugated_group(SpaceGroup listed, const Cell& file_cell, const SettingTransform& t);
 
 }  // namespace sgv

@@ -39,6 +39,9 @@ struct SubperiodicGroup {
 
 // 1..subperiodic_count(kind); throws std::invalid_argument.
 SubperiodicGroup make_subperiodic_group(SubperiodicKind kind, int number);
+// The same with the versors in `cell` (a structure's): its metric must be the group's (hexagonal a = b, gamma
+// 120 for the hexagonal groups, ...), which the operations' exact keys assume.
+SubperiodicGroup make_subperiodic_group(SubperiodicKind kind, int number, const Cell& cell);
 // "61", "p4/mmm", "p 4/m m m", "P4/mmm", "p 6_3 m c", "p63mc": ITE's number or short symbol (blanks and '_'
 // ignored). Throws std::invalid_argument naming the text.
 int find_subperiodic_group(SubperiodicKind kind, std::string_view text);
