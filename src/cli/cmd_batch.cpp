@@ -102,7 +102,7 @@ std::vector<std::string> collect_inputs(const std::vector<std::string>& args) {
     } else if (fs::is_directory(a, ec)) {
       add_directory(a, out);
     } else if (fs::is_regular_file(a, ec)) {
-      if (is_cif_name(a))
+      if (is_cif_name(a) || is_poscar_name(a))  // a POSCAR is named (directories give CIFs only)
         out.push_back(fs::path(a).lexically_normal().string());
       else
         add_list(a, out);  // a text file of paths
@@ -227,7 +227,7 @@ Json convert(const Work& w, size_t i, int result_fd) {
   Json line = manifest_line(w.inputs[i]);
   std::vector<std::string> written;
   try {
-    Structure st = load_structure(w.inputs[i]);
+    Structure st = load_input(w.inputs[i], "", false);
     line["block"] = st.block;
     line["group"] = st.number;
     if (st.hall_number >= 1 && st.hall_number <= int(all_settings().size()))
@@ -709,8 +709,10 @@ void add_batch_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand(
       "batch", "convert many CIF files (files, directories, @lists) in worker processes, with a manifest");
   auto o = std::make_shared<Opts>();
-  sub->add_option("inputs", o->inputs,
-                  "CIF files, directories (searched for *.cif) or lists of paths (@FILE)")
+  sub->add_option(
+         "inputs", o->inputs,
+         "CIF files, POSCARs (named POSCAR*, CONTCAR*, *.vasp, *.poscar), directories (searched for *.cif) "
+         "or lists of paths (@FILE)")
       ->required();
   sub->add_option("-o,--output", o->outdir, "output directory (created if missing)")->required();
   sub->add_option("--format", o->formats, "comma list of glb, html, usda, usdz, json (default glb)");

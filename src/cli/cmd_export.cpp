@@ -29,7 +29,8 @@ void check_directory(const std::string& path) {
 
 struct Opts {
   GroupArgs group;
-  std::string cif, mcif, out;
+  std::string cif, mcif, poscar_file, out;
+  bool poscar = false;
   std::string along;  // .svg: projection direction a, b or c
   SceneArgs scene;
 };
@@ -45,7 +46,7 @@ void run_diagram_export(const Opts& o, const std::optional<GroupSpec>& spec, Str
   check_directory(o.out);
   scene::DiagramInput in;
   if (!o.cif.empty()) {
-    Structure s = load_structure(o.cif, o.scene.block);
+    Structure s = load_input(o.cif, o.scene.block, o.poscar);
     if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
     if (o.scene.layer) s = layer_slab(s);
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
@@ -100,7 +101,7 @@ void run_export(const Opts& o, Streams io) {
   // 2. The group (or structure) and its scene.
   scene::Scene s;
   if (!o.cif.empty()) {
-    Structure st = load_structure(o.cif, o.scene.block);
+    Structure st = load_input(o.cif, o.scene.block, o.poscar);
     if (!o.mcif.empty()) require_magnetic(o.cif, st.is_magnetic());
     for (const auto& w : st.warnings) *io.err << "sgv: warning: " + w + "\n";
     s = structure_scene(std::move(st), so, o.scene);
@@ -131,6 +132,9 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   add_group_options(*sub, o->group);
   sub->add_option("--cif", o->cif, "draw (and with --animate structure move) the structure in a CIF file");
   sub->add_option("--mcif", o->mcif, "the same for a magnetic CIF (the file must have magnetic operations)");
+  sub->add_option("--poscar", o->poscar_file,
+                  "the same for a VASP POSCAR or CONTCAR (--cif reads one too when its name is POSCAR*, "
+                  "CONTCAR*, *.vasp or *.poscar)");
   sub->add_option("-o,--output", o->out,
                   "output file: .glb, .gltf (+ .bin), .usda, .usdz, .html (a self-contained page) or .svg "
                   "(ITA's symmetry-element and general-position diagrams)")
@@ -142,6 +146,7 @@ void add_export_command(CLI::App& app, Streams io, bool execute) {
   sub->callback([o, io, execute] {
     if (!execute) return;
     take_mcif(o->cif, o->mcif);
+    take_poscar(o->cif, o->poscar_file, o->poscar);
     run_export(*o, io);
   });
 }

@@ -17,8 +17,8 @@ namespace {
 
 struct Opts {
   GroupArgs group;
-  std::string cif, mcif, block;
-  bool json = false, wyckoff = false, layer = false;
+  std::string cif, mcif, poscar_file, block;
+  bool json = false, wyckoff = false, layer = false, poscar = false;
 };
 
 // The description of one group: the point and plane groups as themselves (their own JSON), not as the
@@ -55,12 +55,20 @@ std::string describe(const GroupSpec& spec, bool json, bool wyckoff) {
 // (e.g. a name that contradicts the operation loop) go to stderr, one line each.
 // With --layer also its layer group (a slab with vacuum along c: sgv/structure/layer.hpp), `layer` in the
 // JSON; a structure that is no slab is refused.
+// A POSCAR (no symmetry in the file: P 1) also gets the space group spglib finds in its atoms, `spglib` in
+// the JSON.
 std::string describe_cif(const Opts& o, Streams io) {
-  Structure s = load_structure(o.cif, o.block);
+  Structure s = load_input(o.cif, o.block, o.poscar);
   if (!o.mcif.empty()) require_magnetic(o.cif, s.is_magnetic());
+  const bool poscar = o.poscar || is_poscar_name(o.cif);
+  const FoundSpaceGroup found = poscar ? find_space_group(s) : FoundSpaceGroup{};
   if (!o.layer) {
     for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
-    return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
+    if (!poscar) return o.json ? structure_json(s).dump(2) + "\n" : structure_text(s);
+    if (!o.json) return structure_text(s) + found_space_group_text(found);
+    nlohmann::json j = structure_json(s);
+    j["spglib"] = found_space_group_json(found);
+    return j.dump(2) + "\n";
   }
   LayerIdentification l;
   try {
@@ -69,8 +77,9 @@ std::string describe_cif(const Opts& o, Streams io) {
     throw UserError(o.cif + ": " + e.what());
   }
   for (const auto& w : s.warnings) *io.err << "sgv: warning: " + w + "\n";
-  if (!o.json) return structure_text(s) + layer_text(l);
+  if (!o.json) return structure_text(s) + (poscar ? found_space_group_text(found) : "") + layer_text(l);
   nlohmann::json j = structure_json(s);
+  if (poscar) j["spglib"] = found_space_group_json(found);
   j["layer"] = layer_json(l);
   return j.dump(2) + "\n";
 }
@@ -86,6 +95,10 @@ void add_info_command(CLI::App& app, Streams io, bool execute) {
   sub->add_option("--mcif", o->mcif,
                   "describe the magnetic structure in a magnetic CIF (as --cif; the file must have magnetic "
                   "operations)");
+  sub->add_option("--poscar", o->poscar_file,
+                  "describe the structure in a VASP POSCAR or CONTCAR (as a P 1 CIF, with the space group "
+                  "spglib finds in the atoms); --cif reads one too when its name is POSCAR*, CONTCAR*, "
+                  "*.vasp or *.poscar");
   sub->add_option("--block", o->block, "the CIF data block (default: the first with atoms)");
   sub->add_flag("--json", o->json, "print JSON");
   sub->add_flag("--wyckoff", o->wyckoff, "with the text output: the Wyckoff positions (ITA's table)");
@@ -94,6 +107,7 @@ void add_info_command(CLI::App& app, Streams io, bool execute) {
   sub->callback([o, io, execute] {
     if (!execute) return;
     take_mcif(o->cif, o->mcif);
+    take_poscar(o->cif, o->poscar_file, o->poscar);
     if (!o->block.empty() && o->cif.empty()) throw UserError("--block needs --cif FILE");
     if (o->layer && o->cif.empty()) throw UserError("--layer needs --cif FILE");
     std::optional<GroupSpec> spec = group_spec_of(o->group, !o->cif.empty());

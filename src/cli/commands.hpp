@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "sgv/structure/structure.hpp"
 #include "sgv/symmetry/group_spec.hpp"
 
 namespace sgv::cli {
@@ -39,6 +40,12 @@ struct ExitStatus {
 void take_mcif(std::string& cif, const std::string& mcif);
 // Throws UserError unless the structure has magnetic operations (for --mcif).
 void require_magnetic(const std::string& path, bool has_magnetic_operations);
+// `--poscar FILE` (info, export): a VASP POSCAR/CONTCAR read as --cif FILE reads a P 1 CIF. Moves the name
+// into `cif` and sets `poscar`; throws UserError when --cif or --mcif names a file too.
+void take_poscar(std::string& cif, const std::string& poscar_file, bool& poscar);
+// The structure in `path`: a POSCAR when `poscar` is set or the name is a POSCAR's (is_poscar_name: POSCAR,
+// CONTCAR, *.vasp, *.poscar), else the CIF's data block `block`. A POSCAR has no blocks: --block is refused.
+Structure load_input(const std::string& path, const std::string& block, bool poscar);
 
 // The first line of a message, at most 400 characters, so that no multi-line text reaches stderr.
 std::string first_line(const char* what);

@@ -1,5 +1,6 @@
 // The group options shared by `sgv info` and `sgv export` (commands.hpp).
 #include "commands.hpp"
+#include "sgv/structure/poscar.hpp"
 
 namespace sgv::cli {
 
@@ -42,6 +43,19 @@ void take_mcif(std::string& cif, const std::string& mcif) {
   if (mcif.empty()) return;
   if (!cif.empty()) throw UserError("--cif and --mcif both name a file: give one");
   cif = mcif;
+}
+
+void take_poscar(std::string& cif, const std::string& poscar_file, bool& poscar) {
+  if (poscar_file.empty()) return;
+  if (!cif.empty()) throw UserError("--poscar and --cif (or --mcif) both name a file: give one");
+  cif = poscar_file;
+  poscar = true;
+}
+
+Structure load_input(const std::string& path, const std::string& block, bool poscar) {
+  if (!poscar && !is_poscar_name(path)) return load_structure(path, block);
+  if (!block.empty()) throw UserError("--block is for CIF files: '" + path + "' is read as a POSCAR");
+  return load_poscar(path);
 }
 
 void require_magnetic(const std::string& path, bool has_magnetic_operations) {

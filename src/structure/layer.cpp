@@ -12,10 +12,7 @@
 #include "sgv/structure/versor_group.hpp"
 #include "sgv/symmetry/rational.hpp"
 #include "sgv/symmetry/subperiodic_group.hpp"
-
-extern "C" {
-#include <spglib.h>
-}
+#include "spglib_atoms.hpp"
 
 namespace sgv {
 namespace {
@@ -69,18 +66,7 @@ int round24(double v, double tol, const std::string& what) {
 // translations exact on the 1/24 grid, and along c exactly 0 (the operations keep the slab).
 std::vector<Op> slab_operations(const Structure& s, const Slab& slab, double symprec, int& number,
                                 ga::Vec3& origin) {
-  double lattice[3][3];
-  const ga::Mat3 basis = cell_basis(s.cell);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) lattice[i][j] = basis[i][j];
-  std::vector<std::array<double, 3>> pos;
-  std::vector<int> types;
-  for (const Atom& a : s.atoms) {
-    pos.push_back({a.fract[0], a.fract[1], a.fract[2] - slab.z_centre});
-    types.push_back(a.z);
-  }
-  SpglibDataset* ds = spg_get_dataset(lattice, reinterpret_cast<double(*)[3]>(pos.data()), types.data(),
-                                      static_cast<int>(pos.size()), symprec);
+  SpglibDataset* ds = atoms_dataset(s, {0, 0, slab.z_centre}, symprec);
   if (!ds) throw std::invalid_argument("layer group: spglib finds no symmetry for the atoms");
   number = ds->spacegroup_number;
   // The standard setting's origin (x_std = P x + p: x = -P^-1 p) in the plane: there the translations are

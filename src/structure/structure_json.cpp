@@ -144,7 +144,7 @@ std::string structure_text(const Structure& s) {
   const Setting& t = all_settings().at(s.hall_number - 1);
   std::string out;
   char buf[256];
-  out += s.name + " (" + s.path + ", data_" + s.block + ")\n";
+  out += s.name + " (" + s.path + (s.block.empty() ? "" : ", data_" + s.block) + ")\n";
   std::snprintf(buf, sizeof buf, "cell: a %g b %g c %g alpha %g beta %g gamma %g\n", s.cell.a, s.cell.b,
                 s.cell.c, s.cell.alpha, s.cell.beta, s.cell.gamma);
   out += buf;
@@ -189,6 +189,22 @@ std::string structure_text(const Structure& s) {
     }
   }
   return out;
+}
+
+nlohmann::json found_space_group_json(const FoundSpaceGroup& f) {
+  nlohmann::json j{{"number", f.number}, {"hall_number", f.hall_number}, {"symprec", f.symprec}};
+  if (f.hall_number >= 1) j["hm"] = all_settings().at(f.hall_number - 1).hm;
+  return j;
+}
+
+std::string found_space_group_text(const FoundSpaceGroup& f) {
+  if (!f.number) return "spglib finds no space group in the atoms\n";
+  const Setting& t = all_settings().at(f.hall_number - 1);
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "spglib finds in the atoms: space group %d %s (Hall %d '%s'), symprec %g A\n", f.number,
+                t.hm.c_str(), f.hall_number, t.hall.c_str(), f.symprec);
+  return buf;
 }
 
 }  // namespace sgv
