@@ -47,3 +47,30 @@ set_tests_properties(subperiodic_layer_cif_write PROPERTIES FIXTURES_SETUP subpe
 add_test(NAME subperiodic_layer_cif_validator COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs ${_layer_cif_glb})
 set_tests_properties(subperiodic_layer_cif_validator PROPERTIES FIXTURES_REQUIRED subperiodic_layer_cif
                      LABELS tools TIMEOUT 600 ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
+
+# Monolayers drawn with their layer groups from files, for Blender 3.4 and Chromium: MoS2 (p -6 m 2) from its CIF
+# and graphene (p 6/m m m) from its POSCAR as .glb, graphene from its CIF as a page (24 operations).
+set(_layer_mos2_glb ${SGV_SUBPERIODIC}/mos2-layer.glb)
+set(_layer_poscar_glb ${SGV_SUBPERIODIC}/graphene-poscar-layer.glb)
+set(_layer_cif_html ${SGV_SUBPERIODIC}/graphene-layer.html)
+add_test(NAME subperiodic_layer_file_write
+         COMMAND sh -c "mkdir -p '${SGV_SUBPERIODIC}' && rm -f '${_layer_mos2_glb}' '${_layer_poscar_glb}' \
+'${_layer_cif_html}' && '$<TARGET_FILE:sgv>' export --cif '${SGV_TEST_DATA}/layers/standata/MoS2-2dm-3150.cif' \
+--layer -o '${_layer_mos2_glb}' && '$<TARGET_FILE:sgv>' export --poscar \
+'${SGV_TEST_DATA}/poscar/standata/graphene-2dm-3993.poscar' --layer -o '${_layer_poscar_glb}' && \
+'$<TARGET_FILE:sgv>' export --cif '${SGV_TEST_DATA}/layers/standata/graphene-2dm-3993.cif' --layer \
+-o '${_layer_cif_html}'")
+set_tests_properties(subperiodic_layer_file_write PROPERTIES FIXTURES_SETUP subperiodic_layer_file LABELS tools)
+add_test(NAME subperiodic_layer_file_validator
+         COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs ${_layer_mos2_glb} ${_layer_poscar_glb})
+add_test(NAME subperiodic_layer_file_blender
+         COMMAND ${SGV_BLENDER} -b --factory-startup -noaudio --python-exit-code 1
+                 --python ${PROJECT_SOURCE_DIR}/tests/tools/blender_import.py -- ${_layer_mos2_glb}
+                 ${_layer_poscar_glb})
+set_tests_properties(subperiodic_layer_file_validator subperiodic_layer_file_blender PROPERTIES
+                     FIXTURES_REQUIRED subperiodic_layer_file LABELS tools TIMEOUT 900
+                     ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
+add_test(NAME html_browser_subperiodic_layer_cif
+         COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 24 ${_layer_cif_html})
+set_tests_properties(html_browser_subperiodic_layer_cif PROPERTIES FIXTURES_REQUIRED subperiodic_layer_file
+                     LABELS html TIMEOUT 900 RUN_SERIAL ON)
