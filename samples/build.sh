@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the sample gallery into samples/gallery/ (ignored by git): five structures of the seed and of
-# tests/data/cifs/, six bare space groups and ten subperiodic groups (graphene's and MoS2's layer
-# groups, a 4_1 rod, the seven friezes), each as .glb, .usdz and .html, plus the web profile's .glb,
+# tests/data/cifs/, six bare space groups, ten subperiodic groups (graphene's and MoS2's layer
+# groups, a 4_1 rod, the seven friezes) and two monolayers drawn with their layer groups (MoS2 from its CIF,
+# graphene from its POSCAR), each as .glb, .usdz and .html, plus the web profile's .glb,
 # ITA's diagrams (.svg, docs/diagrams.md), thumbnails, the <model-viewer> example (embed/) and an index.html.
 #   bash samples/build.sh                  # uses build/sgv (build it first: bash scripts/build.sh)
 #   SGV=/path/to/sgv bash samples/build.sh --no-thumbs
@@ -34,6 +35,8 @@ samples=(
   "p6_3mmc|P6<sub>3</sub>/mmc (194)|194"
   "graphene-p6mmm|Graphene: layer group p6/mmm (80)|--layer-group 80 --cells 4,4"
   "mos2-p-6m2|MoS<sub>2</sub>: layer group p<span style=\"text-decoration:overline\">6</span>m2 (78)|--layer-group 78 --cells 4,4"
+  "mos2-monolayer|MoS<sub>2</sub> monolayer (2DMatPedia CIF), layer group p<span style=\"text-decoration:overline\">6</span>m2 (78)|--cif $root/tests/data/layers/standata/MoS2-2dm-3150.cif --layer --cells 4,4"
+  "graphene-monolayer|Graphene monolayer (POSCAR), layer group p6/mmm (80)|--poscar $root/tests/data/poscar/standata/graphene-2dm-3993.poscar --layer --cells 4,4"
   "rod-p4_1|Rod group p4<sub>1</sub> (24)|--rod-group 24 --cells 6"
   "frieze-p1|Frieze group p1 (1)|--frieze-group 1 --cells 6"
   "frieze-p2|Frieze group p2 (2)|--frieze-group 2 --cells 6"
