@@ -122,6 +122,7 @@ Structure read_poscar(const std::string& text, const std::string& name) {
     r.fail(2, "the scale factor is 0");
   }
   double volume = ga::det(L);
+  if (!std::isfinite(volume)) r.fail(3, "the lattice vectors are too large");
   if (std::abs(volume) < 1e-8) r.fail(3, "the lattice vectors span no cell (volume 0)");
   if (n_scale == 1) {  // negative: the volume (VASP wiki, POSCAR)
     const double f = scale[0] > 0 ? scale[0] : std::cbrt(-scale[0] / std::abs(volume));
@@ -130,6 +131,7 @@ Structure read_poscar(const std::string& text, const std::string& name) {
       for (double& x : row) x *= f;
     volume = ga::det(L);
   }
+  if (!std::isfinite(volume) || std::abs(volume) < 1e-8) r.fail(2, "the scale factor gives no usable cell");
 
   // Element names (VASP 5) or counts (VASP 4) on line 6.
   int k = 6;
@@ -159,8 +161,10 @@ Structure read_poscar(const std::string& text, const std::string& name) {
     r.fail(k, std::to_string(z.size()) + " element names (line " + std::to_string(k - 1) + ") but " +
                   std::to_string(counts.size()) + " counts");
   const int counts_line = k;
-  int total = 0;
-  for (int n : counts) total += n;
+  long long sum = 0;
+  for (int n : counts) sum += n;
+  if (sum > 10000000) r.fail(counts_line, std::to_string(sum) + " atoms counted: more than 10^7");
+  const int total = static_cast<int>(sum);
 
   // Selective dynamics (skipped), then the coordinate mode.
   w = r.need(++k, "Direct or Cartesian");
@@ -185,6 +189,9 @@ Structure read_poscar(const std::string& text, const std::string& name) {
     const std::vector<double> v = r.numbers(line, 3, "atom " + std::to_string(i + 1));
     ga::Vec3 p{v[0], v[1], v[2]};
     if (cartesian_mode) p = ga::mul(to_fract, ga::Vec3{v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]});
+    for (double x : p)
+      if (!std::isfinite(x) || std::abs(x) > 1e9)
+        r.fail(line, "atom " + std::to_string(i + 1) + ": coordinate out of range");
     fract[i] = p;
     const std::vector<std::string> ws = words(r.lines[line - 1]);
     for (std::size_t j = 3; j < ws.size(); ++j)  // selective-dynamics flags T/F, then perhaps the element
