@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -159,6 +161,57 @@ TEST(Poscar, BadInputIsOneLineNamingTheLine) {
       EXPECT_NE(m.find(c.why), std::string::npos) << m;
     }
   }
+}
+
+// Every real file cut after each line, with each line dropped, and with each word replaced by "x": a
+// structure (atoms wrapped into [0, 1)) or one line std::invalid_argument, nothing else.
+TEST(Poscar, MutatedFilesAreReadOrRefusedInOneLine) {
+  int refused = 0, read = 0;
+  for (const char* f : {"pymatgen/POSCAR", "pymatgen/POSCAR_MnO", "standata/MoS2-2dm-3150.poscar",
+                        "standata/graphene-2dm-3993.poscar", "standata/hBN-2dm-4991.poscar"}) {
+    std::ifstream in(kPoscar + f);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    ASSERT_GT(lines.size(), 8u) << f;
+    std::vector<std::string> texts;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      std::string cut, dropped;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (i < k) cut += lines[i] + "\n";
+        if (i != k) dropped += lines[i] + "\n";
+      }
+      texts.push_back(cut);
+      texts.push_back(dropped);
+      std::istringstream ws(lines[k]);
+      std::vector<std::string> w;
+      for (std::string t; ws >> t;) w.push_back(t);
+      for (std::size_t j = 0; j < w.size(); ++j) {
+        std::string text;
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+          if (i != k) {
+            text += lines[i] + "\n";
+            continue;
+          }
+          for (std::size_t m = 0; m < w.size(); ++m) text += (m == j ? std::string("x") : w[m]) + " ";
+          text += "\n";
+        }
+        texts.push_back(text);
+      }
+    }
+    for (const std::string& t : texts) {
+      try {
+        const Structure s = read_poscar(t, "m");
+        for (const Atom& a : s.atoms)
+          for (double x : a.fract) EXPECT_TRUE(x >= 0 && x < 1) << t;
+        ++read;
+      } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(read, 10);  // a dropped or mangled trailing line, a comment word, the T/F flags
 }
 
 TEST(Poscar, FileNames) {
