@@ -208,18 +208,173 @@ Frame make_frame(const Cell& cell, char along) {
   return f;
 }
 
+// ITA 2016 Table 2.1.2.2 (and 2.1.2.6 for inclined planes): the line style of a plane from its letter and
+// whether its glide vector has a component along the drawing plane (`in_plane`) and one out of it (`normal`).
+Paint plane_paint(const std::string& symbol, bool in_plane, bool normal) {
+  if (symbol == "m") return Paint::Mirror;
+  if (symbol == "e") return Paint::GlideDashDotDot;
+  if (symbol == "d") return Paint::GlideD;
+  if (symbol == "n") return Paint::GlideDashDot;
+  return normal && in_plane ? Paint::GlideDashDot : (normal ? Paint::GlideDotted : Paint::GlideDashed);
+}
+
+// Cartesian direction of the lattice direction d (a along x, b in the xy plane).
+std::array<double, 3> cartesian(const Cell& cell, const std::array<double, 3>& d) {
+  const double r = kPi / 180, ca = std::cos(cell.alpha * r), cb = std::cos(cell.beta * r),
+               cg = std::cos(cell.gamma * r), sg = std::sin(cell.gamma * r);
+  const double cy = (ca - cb * cg) / sg, cz = std::sqrt(std::max(0.0, 1 - cb * cb - cy * cy));
+  return {d[0] * cell.a + d[1] * cell.b * cg + d[2] * cell.c * cb, d[1] * cell.b * sg + d[2] * cell.c * cy,
+          d[2] * cell.c * cz};
+}
+
+// How much the projection shortens lengths along an inclined axis's own plane: |cos| of the angle between
+// the axis and the normal of the drawing plane (1/sqrt(3) for a cubic <111> seen along c).
+double inclined_shortening(const Cell& cell, const Frame& f, const IVec3& d) {
+  std::array<double, 3> eu{}, ev{}, dd{double(d[0]), double(d[1]), double(d[2])};
+  eu[f.iu] = 1, ev[f.iv] = 1;
+  auto u = cartesian(cell, eu), v = cartesian(cell, ev), a = cartesian(cell, dd);
+  std::array<double, 3> n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  double nn = std::hypot(n[0], n[1], n[2]), na = std::hypot(a[0], a[1], a[2]);
+  return nn > 0 && na > 0 ? std::abs(n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / (nn * na) : 1;
+}
+
+// ITA 2016 Table 2.1.2.7: an inclined axis is drawn where it meets the plane h = 0 (a dot), with a short
+// stroke along its projection towards h > 0 carrying its symbol: the n-gon of the plane normal to the axis
+// as projected (for a cubic 3-fold a triangle pointing back to the dot), screw blades, -3 with a small
+// circle. `q` is the unit screen direction of the projection, `k` the shortening across it.
+std::vector<Primitive> inclined_axis_symbol(Point2 foot, Point2 q, double k, const std::string& symbol) {
+  std::vector<Primitive> out;
+  const double r = 1.05 * kSymbol, len = 0.08 * kDiagramCell;
+  const Point2 p{-q[1], q[0]}, c = add(foot, q, len);
+  auto local = [&](double x, double y) { return add(add(c, p, x), q, k * y); };
+  const bool roto = symbol[0] == '-';
+  const int n = roto ? symbol[1] - '0' : symbol[0] - '0';
+  const int j = !roto && symbol.size() > 2 ? symbol[2] - '0' : 0;
+  out.push_back(polyline({foot, add(c, q, k * r + 0.3 * len)}, Paint::Thin));
+  std::vector<Point2> corners;
+  if (n == 2) {
+    corners = {local(-r, 0), local(r, 0)};
+    std::vector<Point2> l;
+    for (const Point2& s : lens({0, 0}, r, 0.42 * r)) l.push_back(local(s[0], s[1]));
+    out.push_back(polygon(l, Paint::Filled));
+  } else {
+    for (int m = 0; m < n; ++m) {
+      double a = -kPi / 2 + 2 * kPi * m / n;  // one corner back towards the dot
+      corners.push_back(local(r * std::cos(a), r * std::sin(a)));
+    }
+    out.push_back(polygon(corners, Paint::Filled));
+  }
+  if (j > 0) {  // blades as on the end-on symbols, the turn seen from the h > 0 end
+    double sense = 2 * j > n ? -1 : 1;
+    for (const Point2& s : corners) {
+      Point2 radial = unit({s[0] - c[0], s[1] - c[1]});
+      out.push_back(polyline({s, add(s, {radial[1] * sense, -radial[0] * sense}, 0.8 * r)}, Paint::Blade));
+    }
+  }
+  if (roto) out.push_back(circle(c, 0.32 * r, Paint::Open));
+  out.push_back(circle(foot, 0.22 * kSymbol, Paint::Filled));
+  return out;
+}
+
+// The trace of a plane on h = 0 (row[iu] u + row[iv] v = d) clipped to the closed cell, if of positive
+// length.
+bool trace_in_cell(const SymmetryElement& e, const Frame& f, std::array<Rational, 4>& seg) {
+  const IVec3& r = e.location.plane_row;
+  const Rational d = e.location.plane_d, ru(r[f.iu]), rv(r[f.iv]), zero(0), one(1);
+  std::vector<std::array<Rational, 2>> hits;
+  auto keep = [&](Rational u, Rational v) {
+    if (u < zero || u > one || v < zero || v > one) return;
+    for (const auto& h : hits)
+      if (h[0] == u && h[1] == v) return;
+    hits.push_back({u, v});
+  };
+  for (Rational side : {zero, one}) {
+    if (!rv.is_zero()) keep(side, (d - ru * side) / rv);
+    if (!ru.is_zero()) keep((d - rv * side) / ru, side);
+  }
+  if (hits.size() < 2) return false;
+  seg = {hits[0][0], hits[0][1], hits[1][0], hits[1][1]};
+  return true;
+}
+
+// ITA 2016 2.1.3.6.7 and Table 2.1.2.6: a plane inclined to the drawing is shown by short strokes of its line
+// style along its trace on h = 0, set off a little to the side where it rises above the drawing, as inserts
+// around the points where the traces of the inclined planes cross (0,0, 1/2,0, ... in the cubic groups); a
+// trace that crosses none gets one stroke at its middle. The two planes of a pair through one trace (normals
+// [101] and [-101]) land on opposite sides of it. A plane whose trace misses the cell is data only (the one
+// translated by a lattice vector along the projection draws).
+void draw_inclined_planes(const std::vector<const SymmetryElement*>& planes, const Frame& f,
+                          const std::set<Op>& primed, DiagramPanel& panel) {
+  const int iu = f.iu, iv = f.iv, ih = f.ih;
+  std::vector<std::array<Rational, 4>> traces(planes.size());
+  std::vector<bool> has(planes.size());
+  for (std::size_t k = 0; k < planes.size(); ++k) has[k] = trace_in_cell(*planes[k], f, traces[k]);
+  const double reach = 0.032 * kDiagramCell, off = 0.042 * kDiagramCell;
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    const SymmetryElement& e = *planes[k];
+    DiagramItem it = element_item(e, primed);
+    it.data.push_back({"direction", dir_attr(e.location.normal)});
+    if (!has[k]) {
+      panel.items.push_back(std::move(it));
+      continue;
+    }
+    const auto& tr = traces[k];
+    it.data.push_back({"trace", tr[0].str() + "," + tr[1].str() + "," + tr[2].str() + "," + tr[3].str()});
+    const IVec3& r = e.location.plane_row;
+    // the crossings with the other traces
+    std::vector<std::array<Rational, 2>> at;
+    for (std::size_t m = 0; m < planes.size(); ++m) {
+      if (m == k || !has[m]) continue;
+      const IVec3& r2 = planes[m]->location.plane_row;
+      Rational det = Rational(r[iu]) * Rational(r2[iv]) - Rational(r[iv]) * Rational(r2[iu]);
+      if (det.is_zero()) continue;
+      const Rational d1 = e.location.plane_d, d2 = planes[m]->location.plane_d;
+      std::array<Rational, 2> x{(d1 * Rational(r2[iv]) - d2 * Rational(r[iv])) / det,
+                                (d2 * Rational(r[iu]) - d1 * Rational(r2[iu])) / det};
+      if (std::find(at.begin(), at.end(), x) == at.end()) at.push_back(x);
+    }
+    Point2 a = f.at(tr[0], tr[1]), b = f.at(tr[2], tr[3]);
+    if (at.empty()) at.push_back({(tr[0] + tr[2]) / Rational(2), (tr[1] + tr[3]) / Rational(2)});
+    // the rising side: the point of the plane at h = 1 above the trace is (u, v) - row[ih] (ru, rv) / |r|^2
+    const double ru = r[iu], rv = r[iv], rh = r[ih], rr = ru * ru + rv * rv;
+    Point2 side = unit(add({-rh * ru / rr * f.U[0], -rh * ru / rr * f.U[1]},
+                           {-rh * rv / rr * f.V[0], -rh * rv / rr * f.V[1]}));
+    // the glide vector's parts along the trace and out of the drawing (Table 2.1.2.6's line styles)
+    const RVec3& g = e.operations.front().intrinsic;
+    const Rational gu = g[iu] + g[ih] * Rational(r[ih] * r[iu], r[iu] * r[iu] + r[iv] * r[iv]),
+                   gv = g[iv] + g[ih] * Rational(r[ih] * r[iv], r[iu] * r[iu] + r[iv] * r[iv]);
+    Paint paint = plane_paint(e.symbol, !gu.is_zero() || !gv.is_zero(), !g[ih].is_zero());
+    Point2 t = unit({b[0] - a[0], b[1] - a[1]});
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    Point2 glide_dir = add({gu.to_double() * f.U[0], gu.to_double() * f.U[1]},
+                           {gv.to_double() * f.V[0], gv.to_double() * f.V[1]});
+    const bool reverse = glide_dir[0] * t[0] + glide_dir[1] * t[1] < 0;
+    for (const auto& x : at) {
+      Point2 p = f.at(x[0], x[1]);
+      double s = (p[0] - a[0]) * t[0] + (p[1] - a[1]) * t[1];
+      double s0 = std::max(0.0, s - reach), s1 = std::min(length, s + reach);
+      Point2 q0 = add(add(a, t, s0), side, off), q1 = add(add(a, t, s1), side, off);
+      Primitive stroke = polyline(reverse ? std::vector<Point2>{q1, q0} : std::vector<Point2>{q0, q1}, paint);
+      stroke.arrow_end = paint == Paint::GlideD;  // d: the arrow gives the sense of the glide
+      it.shapes.push_back(stroke);
+    }
+    panel.items.push_back(std::move(it));
+  }
+}
+
 struct EndOnStack {
   std::vector<const SymmetryElement*> lines, rotos, centres;
 };
 
-void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& f, const std::set<Op>& primed,
-                          DiagramPanel& panel) {
+void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& f, const Cell& cell,
+                          const std::set<Op>& primed, DiagramPanel& panel) {
   const int iu = f.iu, iv = f.iv, ih = f.ih;
   const Rational one(1);
   std::map<std::pair<Rational, Rational>, EndOnStack> stacks;
   std::map<std::vector<Rational>, std::vector<Rational>> in_plane_heights;  // projected segment -> heights
   int parallel_count = 0;
   std::set<std::pair<std::string, Rational>> parallel_drawn;  // symbol, height mod 1/2
+  std::vector<const SymmetryElement*> inclined_planes;
   auto line_attr = [&](const RVec3& a, const RVec3& b) {
     return a[iu].str() + "," + a[iv].str() + "," + b[iu].str() + "," + b[iv].str();
   };
@@ -264,18 +419,8 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
       }
       DiagramItem it = element_item(e, primed);
       it.data.push_back({"line", line_attr(a, b)});
-      Paint paint = Paint::Mirror;
       const RVec3& g = first.intrinsic;
-      if (e.symbol == "e")
-        paint = Paint::GlideDashDotDot;
-      else if (e.symbol == "d")
-        paint = Paint::GlideD;
-      else if (e.symbol == "n")
-        paint = Paint::GlideDashDot;
-      else if (e.symbol != "m") {
-        bool normal = !g[ih].is_zero(), in_plane = !g[iu].is_zero() || !g[iv].is_zero();
-        paint = normal && in_plane ? Paint::GlideDashDot : (normal ? Paint::GlideDotted : Paint::GlideDashed);
-      }
+      Paint paint = plane_paint(e.symbol, !g[iu].is_zero() || !g[iv].is_zero(), !g[ih].is_zero());
       Primitive p = polyline({screen(a), screen(b)}, paint);
       it.shapes.push_back(p);
       if (paint == Paint::GlideD) {  // ITA's d: arrow heads along the trace
@@ -314,15 +459,21 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
         if (!label.empty()) it.shapes.push_back(text(add(q, {0, -6}), label));
       }
       panel.items.push_back(std::move(it));
-    } else {  // inclined (cubic, and the trigonal planes seen along a or b): data only
-      DiagramItem it = element_item(e, primed);
-      it.data.push_back({"direction", dir_attr(e.location.normal)});
-      panel.items.push_back(std::move(it));
+    } else {  // inclined (cubic, and the trigonal planes seen along a or b): below
+      inclined_planes.push_back(&e);
     }
   }
+  draw_inclined_planes(inclined_planes, f, primed, panel);
 
   // axes in the drawing plane and inclined axes
   std::set<std::vector<Rational>> in_plane_drawn;
+  struct InclinedStack {
+    std::vector<DiagramItem> items;
+    std::vector<std::string> symbols;
+    bool inside = false;
+    IVec3 up{};
+  };
+  std::map<std::array<Rational, 5>, InclinedStack> inclined_stacks;  // foot u, v and direction
   for (const auto& e : els) {
     bool line = e.kind == ElementKind::Rotation || e.kind == ElementKind::Screw;
     bool roto = e.kind == ElementKind::Rotoinversion;
@@ -354,20 +505,40 @@ void build_elements_panel(const std::vector<SymmetryElement>& els, const Frame& 
         std::string label = height_label(in_plane_heights[key]);
         if (!label.empty()) it.shapes.push_back(text(add(s1, dir, len * 1.3), label));
       }
-    } else {  // inclined: the projected axis and its symbol at the middle
+    } else {  // inclined: stacked by the point where the line meets h = 0, drawn below
       it.data.push_back({"line", line_attr(a, b)});
       it.data.push_back({"direction", dir_attr(d)});
-      Point2 s0 = screen(a), s1 = screen(b), mid{(s0[0] + s1[0]) / 2, (s0[1] + s1[1]) / 2};
-      it.shapes.push_back(polyline({s0, s1}, Paint::GlideDotted));
-      int n = roto ? e.symbol[1] - '0' : e.order;
-      if (n > 2) {
-        it.shapes.push_back(
-            polygon(ngon(mid, n, 0.6 * kSymbol, polygon_start(n)), roto ? Paint::Open : Paint::Filled));
-      } else {
-        it.shapes.push_back(polygon(lens(mid, 0.6 * kSymbol, 0.25 * kSymbol), Paint::Filled));
-      }
+      IVec3 up = d[ih] > 0 ? d : IVec3{-d[0], -d[1], -d[2]};
+      const RVec3& on = roto ? e.location.point : a;
+      Rational t = -on[ih] / Rational(up[ih]);
+      Rational fu = on[iu] + t * Rational(up[iu]), fv = on[iv] + t * Rational(up[iv]);
+      it.data.push_back({"foot", fu.str() + "," + fv.str()});
+      auto& s = inclined_stacks[{fu, fv, Rational(up[0]), Rational(up[1]), Rational(up[2])}];
+      s.items.push_back(it);
+      s.symbols.push_back(e.symbol);
+      // drawn where the line meets h = 0 in the cell and rises into it (at a corner, the lines that leave the
+      // cell at once are drawn by their translates at the other corners)
+      Rational eu = fu + Rational(up[iu], 1000), ev = fv + Rational(up[iv], 1000);
+      s.inside = eu >= Rational(0) && eu <= one && ev >= Rational(0) && ev <= one;
+      s.up = up;
+      continue;
     }
     panel.items.push_back(std::move(it));
+  }
+  // One symbol per inclined line that meets h = 0 in the cell: -3 where a -3 is on it (it stands for 3 and
+  // -1, ITA Table 2.1.2.7), otherwise the line's rotation or screw; the other elements of the line are data
+  // only.
+  for (auto& [key, s] : inclined_stacks) {
+    std::size_t top = 0;
+    for (std::size_t k = 0; k < s.symbols.size(); ++k)
+      if (s.symbols[k][0] == '-' || (s.symbols[top][0] != '-' && s.symbols[k][0] > s.symbols[top][0]))
+        top = k;
+    if (s.inside) {
+      Point2 foot = f.at(key[0], key[1]);
+      Point2 q = unit(add({s.up[iu] * f.U[0], s.up[iu] * f.U[1]}, {s.up[iv] * f.V[0], s.up[iv] * f.V[1]}));
+      s.items[top].shapes = inclined_axis_symbol(foot, q, inclined_shortening(cell, f, s.up), s.symbols[top]);
+    }
+    for (auto& it : s.items) panel.items.push_back(std::move(it));
   }
 
   // end-on stacks: the highest-order line draws unless a rotoinversion of higher order is there (-3 on 3, -4
@@ -547,7 +718,7 @@ Diagram build_diagram(const DiagramInput& in, char along) {
     title.shapes.push_back(text({panel * pw + kMargin, top - 10}, p.title, Paint::Title));
     p.items.push_back(title);
     if (panel == 0)
-      build_elements_panel(els, pf, in.primed, p);
+      build_elements_panel(els, pf, in.cell, in.primed, p);
     else
       build_general_panel(in, pf, p);
     d.panels.push_back(std::move(p));
