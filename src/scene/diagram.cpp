@@ -309,7 +309,7 @@ void draw_inclined_planes(const std::vector<const SymmetryElement*>& planes, con
   std::vector<std::array<Rational, 4>> traces(planes.size());
   std::vector<bool> has(planes.size());
   for (std::size_t k = 0; k < planes.size(); ++k) has[k] = trace_in_cell(*planes[k], f, traces[k]);
-  const double reach = 0.032 * kDiagramCell, off = 0.042 * kDiagramCell;
+  const double reach = 0.032 * kDiagramCell, off = kInclinedPlaneOffset;
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const SymmetryElement& e = *planes[k];
     DiagramItem it = element_item(e, primed);

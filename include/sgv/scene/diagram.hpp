@@ -20,6 +20,9 @@ namespace sgv::scene {
 // Drawing coordinates: x to the right, y down, one cell edge about kDiagramCell units.
 constexpr double kDiagramCell = 360;
 using Point2 = std::array<double, 2>;
+// The strokes of a plane inclined to the drawing lie this far (drawing units) from its trace on h = 0, on the
+// side where the plane rises (ITA's inserts).
+constexpr double kInclinedPlaneOffset = 0.042 * kDiagramCell;
 
 // How a primitive is painted; the exporter maps each to a CSS class (light and dark variants).
 enum class Paint {
