@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "../symmetry/spglib_support.hpp"
 #include "sgv/scene/diagram.hpp"
 #include "sgv/symmetry/rational.hpp"
 #include "sgv/symmetry/space_group.hpp"
-#include "../symmetry/spglib_support.hpp"
 #include "svg/svg.hpp"
 
 namespace sgv {
