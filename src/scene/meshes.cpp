@@ -1,6 +1,6 @@
-// Mesh builders: OpenMesh holds the connectivity and computes the normals (area-weighted face normals
-// averaged per vertex); each smooth patch has its own vertices so that edges between patches (cylinder caps)
-// stay sharp.
+// Mesh builders: OpenMesh holds the connectivity and computes the normals (unit face normals summed per
+// vertex); each smooth patch has its own vertices so that edges between patches (cylinder caps) stay sharp.
+// Tubes (helices, arcs) are regular grids of rings and are written directly (`direct_tube`).
 #include "sgv/scene/meshes.hpp"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -108,10 +108,17 @@ void add_frustum(Builder& b, double y0, double r0, double y1, double r1, int seg
   if (cap1 && r1 > 0) cap(b, {0, y1, 0}, hi, false);
 }
 
-void add_tube(Builder& b, const std::vector<V3>& path, double r, bool closed, int sides) {
+// The rings of a tube of radius r along a path: parallel-transport frames (the first one's u across the
+// first tangent), `sides` points per ring at angles 2 pi k / sides from u towards v = t x u; `radial` holds
+// the unit offsets from the path point (the smooth normals of the tube's side).
+struct TubeRings {
+  std::vector<V3> points, radial;  // ring i, side k at i * sides + k
+  V3 first_tangent, last_tangent;
+};
+
+TubeRings tube_rings(const std::vector<V3>& path, double r, bool closed, int sides) {
   int n = int(path.size());
   if (n < 2) throw std::invalid_argument("tube needs at least two points");
-  // Parallel-transport frames along the path.
   auto tangent = [&](int i) {
     V3 t;
     if (closed)
@@ -124,36 +131,90 @@ void add_tube(Builder& b, const std::vector<V3>& path, double r, bool closed, in
       t = path[i + 1] - path[i - 1];
     return geom::normalized(t);
   };
-  V3 t0 = tangent(0);
+  TubeRings out;
+  out.first_tangent = tangent(0);
+  out.last_tangent = tangent(n - 1);
+  const V3 t0 = out.first_tangent;
   V3 helper = std::fabs(t0[0]) < 0.9 ? V3{1, 0, 0} : V3{0, 1, 0};
   V3 u = geom::normalized(geom::cross(t0, helper));
-  std::vector<std::vector<V3>> rings;
+  std::vector<double> c(sides), s(sides);
+  for (int k = 0; k < sides; ++k) {
+    double phi = 2 * kPi * k / sides;
+    c[k] = std::cos(phi);
+    s[k] = std::sin(phi);
+  }
+  out.points.reserve(std::size_t(n) * sides);
+  out.radial.reserve(std::size_t(n) * sides);
   for (int i = 0; i < n; ++i) {
     V3 t = tangent(i);
     u = geom::normalized(u - geom::dot(u, t) * t);
     V3 v = geom::cross(t, u);
-    std::vector<V3> ring;
     for (int k = 0; k < sides; ++k) {
-      double phi = 2 * kPi * k / sides;
-      ring.push_back(path[i] + (r * std::cos(phi)) * u + (r * std::sin(phi)) * v);
+      V3 w = c[k] * u + s[k] * v;
+      out.radial.push_back(w);
+      out.points.push_back(path[i] + r * w);
     }
-    rings.push_back(ring);
   }
-  int base = int(b.vh.size());
-  for (const auto& ring : rings)
-    for (const auto& p : ring) b.add(p);
-  int segs = closed ? n : n - 1;
+  return out;
+}
+
+// Appends a mesh's triangles to a builder (the builder computes their normals with its own).
+void append(Builder& b, const Mesh& m) {
+  const int base = int(b.vh.size());
+  for (const auto& p : m.positions) b.add({p[0], p[1], p[2]});
+  for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3)
+    b.tri(base + int(m.indices[i]), base + int(m.indices[i + 1]), base + int(m.indices[i + 2]));
+}
+
+// A tube is a regular grid of rings, so it is written straight into the mesh without a half-edge structure:
+// the side's normals are the rings' radial directions (the smooth tube's own), each end cap a flat fan with
+// its own vertices facing out of the tube along the path (the ring runs counter-clockwise about the tangent).
+Mesh direct_tube(const std::string& name, int material, const std::vector<V3>& path, double r, bool closed,
+                 int sides) {
+  const int n = int(path.size());
+  const TubeRings rings = tube_rings(path, r, closed, sides);
+  const int segs = closed ? n : n - 1;
+  Mesh out;
+  out.name = name;
+  out.material = material;
+  const std::size_t verts = rings.points.size() + (closed ? 0 : 2 * std::size_t(sides + 1));
+  out.positions.reserve(verts);
+  out.normals.reserve(verts);
+  out.indices.reserve(std::size_t(segs) * sides * 6 + (closed ? 0 : 6 * std::size_t(sides)));
+  auto vertex = [&](const V3& p, const V3& normal) {
+    out.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+    out.normals.push_back({float(normal[0]), float(normal[1]), float(normal[2])});
+    return std::uint32_t(out.positions.size() - 1);
+  };
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    out.indices.insert(out.indices.end(), {a, b, c});
+  };
+  for (std::size_t i = 0; i < rings.points.size(); ++i) vertex(rings.points[i], rings.radial[i]);
   for (int i = 0; i < segs; ++i) {
-    int i2 = (i + 1) % n;
+    const std::uint32_t lo = std::uint32_t(i * sides), hi = std::uint32_t(((i + 1) % n) * sides);
     for (int k = 0; k < sides; ++k) {
-      int k2 = (k + 1) % sides;
-      b.quad(base + i * sides + k, base + i * sides + k2, base + i2 * sides + k2, base + i2 * sides + k);
+      const std::uint32_t k2 = std::uint32_t((k + 1) % sides);
+      tri(lo + k, lo + k2, hi + k2);
+      tri(lo + k, hi + k2, hi + k);
     }
   }
   if (!closed) {
-    cap(b, path[0], rings[0], false);
-    cap(b, path[n - 1], rings[n - 1], true);
+    // the start cap faces back along the path, the end cap forwards
+    const int ends[2] = {0, n - 1};
+    for (int e = 0; e < 2; ++e) {
+      const V3 normal = e == 0 ? -1.0 * rings.first_tangent : rings.last_tangent;
+      const std::uint32_t centre = vertex(path[ends[e]], normal);
+      for (int k = 0; k < sides; ++k) vertex(rings.points[std::size_t(ends[e]) * sides + k], normal);
+      for (int k = 0; k < sides; ++k) {
+        const std::uint32_t a = centre + 1 + k, d = centre + 1 + (k + 1) % sides;
+        if (e == 0)
+          tri(centre, d, a);
+        else
+          tri(centre, a, d);
+      }
+    }
   }
+  return out;
 }
 
 }  // namespace
@@ -204,9 +265,7 @@ Mesh double_arrow_mesh(const std::string& name, int material, double length, dou
 
 Mesh tube_mesh(const std::string& name, int material, const std::vector<Vec3d>& path, double r, bool closed,
                int sides) {
-  Builder b;
-  add_tube(b, path, r, closed, sides);
-  return b.finish(name, material);
+  return direct_tube(name, material, path, r, closed, sides);
 }
 
 Mesh arc_mesh(const std::string& name, int material, double radius, double angle, double r) {
@@ -346,15 +405,9 @@ Mesh motif_mesh(const std::string& name, int material, double size) {
   double s = size;
   Builder b;
   std::vector<V3> path = {{0, 0, 0}, {0, 0.55 * s, 0}, {0.35 * s, 0.7 * s, 0}, {0.45 * s, 0.7 * s, -0.3 * s}};
-  add_tube(b, path, 0.06 * s, false, 8);
+  append(b, direct_tube("", material, path, 0.06 * s, false, 8));
   // Foot: a small sphere; tip: a flat "flag" plate so that orientation reads at a glance.
-  {
-    Mesh ball = sphere_mesh("", material, 0.13 * s, 10);
-    int base = int(b.vh.size());
-    for (auto p : ball.positions) b.add({p[0], p[1], p[2]});
-    for (size_t i = 0; i < ball.indices.size(); i += 3)
-      b.tri(base + int(ball.indices[i]), base + int(ball.indices[i + 1]), base + int(ball.indices[i + 2]));
-  }
+  append(b, sphere_mesh("", material, 0.13 * s, 10));
   {
     // Flag triangle hanging from the last segment, bent out of its plane.
     V3 p0 = path[3], p1 = {0.45 * s, 0.45 * s, -0.3 * s}, p2 = {0.55 * s, 0.62 * s, -0.05 * s};
