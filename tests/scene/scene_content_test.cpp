@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "scene_test_support.hpp"
@@ -197,4 +198,62 @@ TEST(PlaneGroupScene, SlabWithLinesAndPoints) {
             4 * p.operations.size());
 }
 
+// ITA 1.2.2.4: n_j is the rotation by 360/n combined with the translation j/n of the lattice period along
+// the axis, so 3_1 and 4_1 turn counter-clockwise seen against the axis while advancing (right-handed), 3_2
+// and 4_3 clockwise (left-handed). Every helix node of the group, read in world coordinates, must wind in its
+// screw's sense at pitch c: the phase angle - sense * 2 pi h / c of its vertices is one constant (up to the
+// tube's thickness), while the opposite sense leaves it spread over the circle.
+TEST(SceneContent, ScrewHelicesTurnInTheSenseOfTheirScrew) {
+  struct Case {
+    const char* number;
+    std::string screw;  // the element's symbol as its node names it
+    int sense;
+  };
+  const Case cases[] = {{"144", "3_1", 1}, {"145", "3_2", -1}, {"76", "4_1", 1}, {"78", "4_3", -1}};
+  for (const auto& [number, screw, sense] : cases) {
+    const scene::Scene s = scene::build_group_scene(test::spglib_group(find_hall_number(number)), {});
+    const auto world = test::world_matrices(s, -1, 0.0);
+    const auto& c = s.extras["sgv"]["basis"][2];
+    const double pitch = std::hypot(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+    int helices = 0;
+    for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+      const std::string& name = s.nodes[i].name;
+      if (name.rfind("screw " + screw + " ", 0) != 0 || name.size() < 6 ||
+          name.compare(name.size() - 6, 6, " helix") != 0)
+        continue;
+      ++helices;
+      const auto& m = world[i];
+      const std::array<double, 3> o = {m[0][3], m[1][3], m[2][3]};
+      std::array<double, 3> d = {m[0][1], m[1][1], m[2][1]};  // the mesh's +Y: the axis, as drawn
+      const double dl = std::hypot(d[0], d[1], d[2]);
+      for (double& x : d) x /= dl;
+      std::array<double, 3> e1 =
+          std::fabs(d[0]) < 0.9 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0};
+      const double ed = e1[0] * d[0] + e1[1] * d[1] + e1[2] * d[2];
+      for (int k = 0; k < 3; ++k) e1[k] -= ed * d[k];
+      const double el = std::hypot(e1[0], e1[1], e1[2]);
+      for (double& x : e1) x /= el;
+      const std::array<double, 3> e2 = {d[1] * e1[2] - d[2] * e1[1], d[2] * e1[0] - d[0] * e1[2],
+                                        d[0] * e1[1] - d[1] * e1[0]};  // (e1, e2, d) right-handed
+      double coherent[2][2] = {{0, 0}, {0, 0}};                        // [sense, opposite][cos, sin]
+      const auto& positions = s.meshes[s.nodes[i].mesh].positions;
+      for (const auto& p : positions) {
+        const auto x = test::apply(m, {p[0], p[1], p[2]});
+        const std::array<double, 3> r = {x[0] - o[0], x[1] - o[1], x[2] - o[2]};
+        const double h = r[0] * d[0] + r[1] * d[1] + r[2] * d[2];
+        const double angle = std::atan2(r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2],
+                                        r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2]);
+        for (int w = 0; w < 2; ++w) {
+          const double phase = angle - (w == 0 ? sense : -sense) * 2 * std::numbers::pi * h / pitch;
+          coherent[w][0] += std::cos(phase);
+          coherent[w][1] += std::sin(phase);
+        }
+      }
+      const double n = double(positions.size());
+      EXPECT_GT(std::hypot(coherent[0][0], coherent[0][1]) / n, 0.9) << number << " " << name;
+      EXPECT_LT(std::hypot(coherent[1][0], coherent[1][1]) / n, 0.5) << number << " " << name;
+    }
+    EXPECT_GT(helices, 0) << number;
+  }
+}
 }  // namespace

@@ -22,6 +22,13 @@ namespace sgv::test {
 
 using M4 = ga::Mat4;  // products and differences: ga::matmul, ga::max_abs_diff (sgv/ga/linalg.hpp)
 
+// The point p moved by the affine matrix m (rows of [R | t]).
+inline std::array<double, 3> apply(const M4& m, const std::array<double, 3>& p) {
+  std::array<double, 3> r{};
+  for (int i = 0; i < 3; ++i) r[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3];
+  return r;
+}
+
 inline M4 m4_identity() {
   M4 m{};
   for (int i = 0; i < 4; ++i) m[i][i] = 1;

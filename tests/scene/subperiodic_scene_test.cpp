@@ -19,6 +19,7 @@
 namespace {
 
 using namespace sgv;
+using sgv::test::apply;
 using sgv::test::M4;
 
 struct Kind {
@@ -70,12 +71,6 @@ struct Frame {
     return ga::mul(Bi, ga::Vec3{x[0] - o[0], x[1] - o[1], x[2] - o[2]});
   }
 };
-
-std::array<double, 3> apply(const M4& m, const std::array<double, 3>& p) {
-  std::array<double, 3> r{};
-  for (int i = 0; i < 3; ++i) r[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3];
-  return r;
-}
 
 int child_named(const scene::Scene& s, const std::string& name) {
   for (std::size_t i = 0; i < s.nodes.size(); ++i)
