@@ -58,6 +58,24 @@ const attr = (tag, name) => {
 };
 const split = (s) => (s ? s.split(' | ').map((x) => x.trim()).filter(Boolean) : []);
 
+// The same element moved by a lattice translation t: (W, w) and (W, w + t - W t) for an integer t (searched in
+// -2..2, enough for the box the scene draws).
+function sameUpToTranslate(a, b) {
+  const p = parseTriplet(a); const q = parseTriplet(b);
+  if (!p || !q) return false;
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) if (p.W[i][j] !== q.W[i][j]) return false;
+  for (let t0 = -2; t0 <= 2; t0++) for (let t1 = -2; t1 <= 2; t1++) for (let t2 = -2; t2 <= 2; t2++) {
+    const t = [t0, t1, t2];
+    let ok = true;
+    for (let i = 0; ok && i < 3; i++) {
+      const shift = t[i] - (p.W[i][0] * t0 + p.W[i][1] * t1 + p.W[i][2] * t2);
+      ok = Math.abs(p.w[i] + shift - q.w[i]) < 1e-9;
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
 // The SVG's symbols, in document order: the element <g>s of the symmetry-element panel and the circles of the
 // general-position panel.
 export function diagramOfPage(html) {
@@ -109,9 +127,12 @@ async function diagramChecks(context, url, { html, json, dir, pngStats }) {
     if (!x || !Array.isArray(x.ita) || !Array.isArray(x.operations)) continue;
     x.ita.forEach((s, k) => nodeXyz.set(s, x.operations[k]));
   }
-  let agreed = 0;
+  let agreed = 0; let dataOnly = 0;
   for (const e of d.elements) {
     check(e.ops.length === e.xyz.length && e.ops.length > 0, `symbol ${e.symbol} ${e.ops}: ${e.ops.length} ops, ${e.xyz.length} xyz`);
+    // An empty <g> is data only (an inclined element that meets the cell where its h = 0 point is not drawn, e.g. at
+    // a corner): nothing to point at, and the 3D scene need not have that translate.
+    if (e.empty) { dataOnly++; continue; }
     e.ops.forEach((s, k) => {
       check(nodeXyz.has(s), `the diagram's "${s}" is no element of the 3D scene`);
       check(nodeXyz.get(s) === e.xyz[k], `"${s}": data-sgv-xyz ${e.xyz[k]}, the scene's element says ${nodeXyz.get(s)}`);
@@ -119,6 +140,7 @@ async function diagramChecks(context, url, { html, json, dir, pngStats }) {
     });
   }
   report.opsAgreeingWithScene = agreed;
+  report.dataOnly = dataOnly;
   const anims = (json.animations || []).filter((a) => ((a.extras && a.extras.sgv) || {}).kind !== 'wyckoff')
     .map((a) => ({ xyz: a.extras.sgv.xyz, ita: a.extras.sgv.ita }));
 
@@ -229,6 +251,7 @@ async function diagramChecks(context, url, { html, json, dir, pngStats }) {
     step = 'the operation list';
     // Every operation chosen in the list marks the symbols whose data-sgv-ops contain it, and its circle.
     let withSymbols = 0;
+    const drawnPlaces = new Set(d.elements.filter((e) => !e.empty).map(place));
     const svgShot = page.locator('#sgv-panel-diagram svg');
     let visibleChange = -1;
     let plain = null; // the diagram while an operation without symbols plays (the identity)
@@ -244,7 +267,9 @@ async function diagramChecks(context, url, { html, json, dir, pngStats }) {
         return { els: els.map((g, k) => (g.classList.contains('sgv-playing') ? k : -1)).filter((k) => k >= 0),
           circles: cs.map((g) => (g.classList.contains('sgv-playing') ? g.dataset.sgvXyz : null)).filter(Boolean) };
       });
-      const want = d.elements.map((e, k) => (e.ops.includes(a.ita) ? k : -1)).filter((k) => k >= 0);
+      // A data-only element (an empty <g>) is marked with the drawn symbol at its place, if there is one.
+      const want = d.elements.map((e, k) => (e.ops.includes(a.ita) && (!e.empty || drawnPlaces.has(place(e))) ? k : -1))
+        .filter((k) => k >= 0);
       for (const k of want) check(got.els.includes(k), `playing ${a.ita}: the symbol ${d.elements[k].symbol} ${d.elements[k].ops.join(' | ')} is not marked`);
       const places = new Set(want.map((k) => place(d.elements[k])));
       for (const k of got.els) check(places.has(place(d.elements[k])), `playing ${a.ita}: ${d.elements[k].symbol} ${d.elements[k].ops.join(' | ')} is marked, not drawn with its element`);
@@ -272,7 +297,7 @@ async function diagramChecks(context, url, { html, json, dir, pngStats }) {
         for (let i = 1; i < 30; i++) {
           const x = r.left + (r.width * i) / 30; const y = r.top + (r.height * j) / 30;
           const h = window.sgv.hover.pick(x, y);
-          if (h && h.kind === 'element') out.push({ x, y, ita: h.node.userData.sgv.ita });
+          if (h && h.kind === 'element') out.push({ x, y, ita: h.node.userData.sgv.ita, xyz: h.node.userData.sgv.operations || [] });
         }
       }
       return out;
@@ -282,8 +307,13 @@ async function diagramChecks(context, url, { html, json, dir, pngStats }) {
     check(hit3d, `none of the ${hits3d.length} symmetry elements found under the pointer in 3D is in the diagram`);
     await page.mouse.move(hit3d.x, hit3d.y);
     await page.waitForFunction(() => window.sgv.diagram.svg.querySelector('.sgv-hover-3d'));
-    const marked3d = await page.evaluate(() => [...window.sgv.diagram.svg.querySelectorAll('.sgv-hover-3d')].map((g) => (g.dataset.sgvOps || '').split(' | ')));
-    check(marked3d.some((ops) => ops.some((o) => hit3d.ita.includes(o))), `hovering ${hit3d.ita} in 3D marked ${JSON.stringify(marked3d)}`);
+    const marked3d = await page.evaluate(() => [...window.sgv.diagram.svg.querySelectorAll('.sgv-hover-3d')]
+      .map((g) => ({ ops: (g.dataset.sgvOps || '').split(' | '), xyz: (g.dataset.sgvXyz || '').split(' | ') })));
+    // The symbol of the element itself, or of its translate that the diagram draws (an element at height 1 is drawn
+    // by the symbol at 0; a cubic axis is drawn where its translate meets h = 0 in the cell).
+    check(marked3d.some((m) => m.ops.some((o) => hit3d.ita.includes(o))
+      || m.xyz.some((a) => hit3d.xyz.some((b) => sameUpToTranslate(b, a)))),
+    `hovering ${hit3d.ita} in 3D marked ${JSON.stringify(marked3d.map((m) => m.ops))}`);
     report.hover3d = hit3d.ita[0];
 
     step = 'the general position';

@@ -110,24 +110,31 @@ set_tests_properties(html_reader_pages PROPERTIES FIXTURES_SETUP html_reader LAB
 set_tests_properties(html_browser_reader_quartz html_browser_reader_pnnn PROPERTIES FIXTURES_REQUIRED html_reader
                      LABELS html TIMEOUT 900 RUN_SERIAL ON)
 
-# The ITA diagram beside the 3D view (docs/diagrams.md, tests/js/diagram_checks.mjs): on P2_1/c and P4_2/mnm,
+# The ITA diagram beside the 3D view (docs/diagrams.md, tests/js/diagram_checks.mjs): on P2_1/c, P4_2/mnm and Pm-3m,
 # hovering a symbol read from the page's SVG lights its element in 3D, clicking it plays one of its operations,
 # playing each operation of the list marks the symbols whose data-sgv-ops contain it; the general checks above
 # (the 3D view still works) too. --no-diagram: a page without it.
 add_test(NAME html_export_diagram_pages
-  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export 14 -o '${SGV_HTML_ARTIFACTS}/p2_1c-diagram.html' && '$<TARGET_FILE:sgv>' export 136 -o '${SGV_HTML_ARTIFACTS}/p4_2mnm-diagram.html' && '$<TARGET_FILE:sgv>' export 14 --no-diagram -o '${SGV_HTML_ARTIFACTS}/p2_1c-no-diagram.html'")
+  COMMAND sh -c "mkdir -p '${SGV_HTML_ARTIFACTS}' && '$<TARGET_FILE:sgv>' export 14 -o '${SGV_HTML_ARTIFACTS}/p2_1c-diagram.html' && '$<TARGET_FILE:sgv>' export 136 -o '${SGV_HTML_ARTIFACTS}/p4_2mnm-diagram.html' && '$<TARGET_FILE:sgv>' export 14 --no-diagram -o '${SGV_HTML_ARTIFACTS}/p2_1c-no-diagram.html' && '$<TARGET_FILE:sgv>' export 221 -o '${SGV_HTML_ARTIFACTS}/pm-3m-diagram.html'")
 add_test(NAME html_browser_diagram_p2_1c
   COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 4 --diagram
           ${SGV_HTML_ARTIFACTS}/p2_1c-diagram.html)
 add_test(NAME html_browser_diagram_p4_2mnm
   COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 16 --diagram
           ${SGV_HTML_ARTIFACTS}/p4_2mnm-diagram.html)
+# Pm-3m: inclined axes drawn at their h = 0 points and data-only translates (an axis touching the cell at a corner).
+add_test(NAME html_browser_diagram_pm_3m
+  COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 48 --diagram
+          ${SGV_HTML_ARTIFACTS}/pm-3m-diagram.html)
 add_test(NAME html_browser_no_diagram_p2_1c
   COMMAND ${SGV_NODE} ${_html_check} --artifacts ${SGV_HTML_ARTIFACTS} --expect-ops 4 --expect-no-diagram
           ${SGV_HTML_ARTIFACTS}/p2_1c-no-diagram.html)
 set_tests_properties(html_export_diagram_pages PROPERTIES FIXTURES_SETUP html_diagram LABELS html)
-set_tests_properties(html_browser_diagram_p2_1c html_browser_diagram_p4_2mnm html_browser_no_diagram_p2_1c
+set_tests_properties(html_browser_diagram_p2_1c html_browser_diagram_p4_2mnm html_browser_diagram_pm_3m
+                     html_browser_no_diagram_p2_1c
                      PROPERTIES FIXTURES_REQUIRED html_diagram LABELS html TIMEOUT 900 RUN_SERIAL ON)
+# 48 operations clicked one by one in software WebGL: 8.5 min on a loaded machine.
+set_tests_properties(html_browser_diagram_pm_3m PROPERTIES TIMEOUT 1800)
 
 # What the page draws (tests/js/html_draw_check.mjs): Fd-3m in at most 300 WebGL draw calls per frame (static
 # meshes instanced per geometry and material), and the drawn meshes and their world matrices equal to the GLB's
