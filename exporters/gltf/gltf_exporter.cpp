@@ -344,6 +344,32 @@ struct Builder {
     return in;
   }
 
+  // The same for Node::instance_offsets: TRANSLATION straight from the scene's floats, SCALE the node's one
+  // offset_scale repeated (left out when 1).
+  Instancing offset_attributes(const scene::Node& n) {
+    const std::size_t count = n.instance_offsets.size();
+    auto acc = [&](std::span<const std::uint8_t> bytes) {
+      Accessor a;
+      a.view = add_view(bin.add(bytes), bytes.size(), 0);
+      a.type = "VEC3";
+      a.count = count;
+      return add_accessor(a);
+    };
+    Instancing in;
+    in.translation = acc(bytes_of(n.instance_offsets));
+    if (n.offset_scale != scene::Vec3f{1, 1, 1}) {
+      auto s = std::make_shared<std::vector<scene::Vec3f>>();
+      s->reserve(count);
+      scene::advise_huge_pages(*s);
+      s->assign(count, n.offset_scale);
+      bin.owned.push_back(s);
+      in.scale = acc(bytes_of(*s));
+    }
+    used.insert(kInstancing);
+    required.insert(kInstancing);
+    return in;
+  }
+
   void add_nodes() {
     const int count = static_cast<int>(scene.nodes.size());
     std::vector<int> parents(scene.nodes.size(), 0);
@@ -354,15 +380,21 @@ struct Builder {
       if (s.mesh < -1 || s.mesh >= static_cast<int>(scene.meshes.size()))
         bad_scene("node '" + s.name + "' has mesh " + std::to_string(s.mesh) + " out of range");
       if (!s.instances.empty() && s.mesh < 0) bad_scene("node '" + s.name + "' has instances but no mesh");
-      if (!s.instance_names.empty() && s.instance_names.size() != s.instances.size())
+      if (!s.instance_offsets.empty() && s.mesh < 0)
+        bad_scene("node '" + s.name + "' has instances but no mesh");
+      if (!s.instances.empty() && !s.instance_offsets.empty())
+        bad_scene("node '" + s.name + "' has both instances and instance offsets");
+      if (!s.instance_offsets.empty() && !(s.offset_scale[0] * s.offset_scale[1] * s.offset_scale[2] > 0))
+        bad_scene("node '" + s.name + "' has a mirroring or flat offset_scale");
+      if (!s.instance_names.empty() && s.instance_names.size() != scene::instance_count(s))
         bad_scene("node '" + s.name + "' has " + std::to_string(s.instance_names.size()) +
-                  " instance names for " + std::to_string(s.instances.size()) + " instances");
+                  " instance names for " + std::to_string(scene::instance_count(s)) + " instances");
       for (int c : s.children) {
         if (c < 0 || c >= count || c == i)
           bad_scene("node '" + s.name + "' has child " + std::to_string(c) + " out of range");
         if (++parents[c] > 1) bad_scene("node '" + scene.nodes[c].name + "' has two parents");
       }
-      node_mesh[i] = s.instances.empty() ? s.mesh : -1;
+      node_mesh[i] = scene::instance_count(s) == 0 ? s.mesh : -1;
     }
     for (int r : scene.roots) {
       if (r < 0 || r >= count) bad_scene("root " + std::to_string(r) + " out of range");
@@ -371,14 +403,20 @@ struct Builder {
     // Instances: appended after the scene's own nodes so that node indices stay the scene's.
     for (int i = 0; i < count; ++i) {
       const auto& s = scene.nodes[i];
-      if (s.instances.empty()) continue;
+      const std::size_t n = scene::instance_count(s);
+      if (n == 0) continue;
       if (!opt.instancing) {
-        added.reserve(added.size() + s.instances.size());
-        for (std::size_t k = 0; k < s.instances.size(); ++k) {
+        added.reserve(added.size() + n);
+        for (std::size_t k = 0; k < n; ++k) {
           std::string name = s.instance_names.empty() ? suffixed_name(s.name, " #" + std::to_string(k))
                                                       : cut_name(s.instance_names[k], kMaxNameBytes);
-          added_children[i].push_back(new_node(std::move(name), s.mesh, s.instances[k]));
+          added_children[i].push_back(new_node(std::move(name), s.mesh, scene::instance_transform(s, k)));
         }
+        continue;
+      }
+      if (s.instances.empty()) {  // offsets: one proper scale for all
+        node_mesh[i] = s.mesh;
+        node_instancing[i] = offset_attributes(s);
         continue;
       }
       // Proper and mirrored copies never share an InstancedMesh (three.js): the mirrored ones go to a child

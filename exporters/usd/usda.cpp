@@ -560,7 +560,10 @@ struct Writer {
     const auto& mesh = sc.meshes[static_cast<size_t>(node.mesh)];
     const std::string proto = usd_identifier(mesh.name.empty() ? "mesh" : mesh.name);
     o.open("def PointInstancer " + usd_string(name));
-    const auto& inst = node.instances;
+    std::vector<scene::Transform> from_offsets;  // Node::instance_offsets, written as any instances
+    for (size_t k = 0; node.instances.empty() && k < node.instance_offsets.size(); ++k)
+      from_offsets.push_back(scene::instance_transform(node, k));
+    const auto& inst = node.instances.empty() ? from_offsets : node.instances;
     mapped_tuple_array(o, "point3f[] positions = ", inst, 3,
                        [](const scene::Transform& t) -> const scene::Vec3d& { return t.translation; });
     mapped_tuple_array(o, "quath[] orientations = ", inst, 4, [](const scene::Transform& t) {
@@ -604,14 +607,14 @@ struct Writer {
     std::string geom;
     if (node.mesh >= 0) {
       const auto& mesh = sc.meshes[static_cast<size_t>(node.mesh)];
-      geom =
-          names.take(node.instances.empty() ? (mesh.name.empty() ? "mesh" : mesh.name)
-                                            : (mesh.name.empty() ? "instances" : mesh.name + "_instances"));
+      geom = names.take(scene::instance_count(node) == 0
+                            ? (mesh.name.empty() ? "mesh" : mesh.name)
+                            : (mesh.name.empty() ? "instances" : mesh.name + "_instances"));
     }
     std::vector<std::string> child_names;
     for (int c : node.children) child_names.push_back(names.take(sc.nodes[static_cast<size_t>(c)].name));
     if (node.mesh >= 0) {
-      if (node.instances.empty())
+      if (scene::instance_count(node) == 0)
         write_scene_mesh(node.mesh, geom);
       else
         write_instancer(node, geom, path + "/" + geom);
@@ -764,7 +767,7 @@ struct Writer {
     // what the big arrays take, so that the text is not copied while it grows.
     size_t estimate = 4096;
     for (const auto& n : sc.nodes) {
-      estimate += 400 + n.instances.size() * 100;
+      estimate += 400 + scene::instance_count(n) * 100;
       if (n.mesh >= 0)
         estimate += sc.meshes[static_cast<size_t>(n.mesh)].positions.size() * 70 +
                     sc.meshes[static_cast<size_t>(n.mesh)].indices.size() * 8;

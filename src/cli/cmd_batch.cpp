@@ -425,6 +425,7 @@ void Batch::prepare() {
   if (o_.jobs < 0) throw UserError("-j must be 0 (one worker per core) or more");
   if (!(o_.timeout >= 0)) throw UserError("--timeout must be 0 (none) or a number of seconds");
   scene::SceneOptions so = checked_scene_options(o_.scene, true);
+  fit_to_outputs(so, extensions_);
   std::vector<std::string> all = collect_inputs(o_.inputs);
   if (all.empty()) throw UserError("no CIF files in the inputs (directories are searched for *.cif)");
   std::vector<std::string> stems = output_stems(all);

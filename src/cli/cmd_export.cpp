@@ -97,6 +97,7 @@ void run_export(const Opts& o, Streams io) {
                            : !o.cif.empty() ? checked_scene_options(o.scene, true)
                            : is_subperiodic(spec->kind) ? checked_scene_options(o.scene, spec->kind)
                                                         : checked_scene_options(o.scene, false);
+  fit_to_outputs(so, {exporters::extension_of(o.out)});
 
   // 2. The group (or structure) and its scene.
   scene::Scene s;

@@ -162,6 +162,11 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, GroupKind kind, bo
   return so;
 }
 
+void fit_to_outputs(scene::SceneOptions& so, const std::vector<std::string>& extensions) {
+  for (const auto& e : extensions)
+    if (e == ".usda" || e == ".usdz") so.compact_atoms = false;
+}
+
 scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   scene::SceneOptions so;
   if (!o.cells.empty()) so.cells = parse_cells(o.cells);
@@ -176,6 +181,7 @@ scene::SceneOptions checked_scene_options(const SceneArgs& o, bool have_cif) {
   if (o.profile != "default" && o.profile != "web")
     throw UserError("--profile must be 'default' or 'web' (got '" + o.profile + "')");
   so.atom_instance_names = !gltf_options(o).instancing;  // instanced atoms are written without names
+  so.compact_atoms = gltf_options(o).instancing;         // and as float offsets, what the file holds
   if (!(o.bond_factor > 0) || o.bond_factor > 3) throw UserError("--bond-factor must be in (0, 3]");
   if (!o.block.empty() && !have_cif) throw UserError("--block needs --cif FILE");
   if (so.animate == scene::AnimateWhat::Structure && !have_cif)

@@ -37,6 +37,10 @@ scene::SceneOptions checked_scene_options(const SceneArgs& args, GroupKind kind,
 // (one line, naming the file) for a structure that is not one slab.
 Structure layer_slab(const Structure& s);
 
+// Atoms as float offsets (SceneOptions::compact_atoms) only when every output writes floats: USD's text
+// keeps the scene's doubles.
+void fit_to_outputs(scene::SceneOptions& options, const std::vector<std::string>& extensions);
+
 // The file writer for an output path by its extension (.glb, .gltf, .html, .usda, .usdz); throws UserError
 // naming the known ones.
 using SceneWriter = void (*)(const scene::Scene&, const std::string& path, const SceneArgs&);

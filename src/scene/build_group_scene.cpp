@@ -133,7 +133,7 @@ std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& o,
   std::size_t atoms = !s ? 0 : laid_out ? s->copies.size() : s->atoms.size() * (n1 + 1) * (n2 + 1) * (n3 + 1);
   std::size_t bonds = !s ? 0 : laid_out ? s->bonds.size() : 3 * atoms;
   std::size_t n = 64;
-  if (has(Layer::Atoms)) n += atoms;
+  if (has(Layer::Atoms) && !o.compact_atoms) n += atoms;
   if (has(Layer::Bonds)) n += bonds;
   if (has(Layer::Cell))
     n += group.centring.size() * (n1 + 1) * (n2 + 1) * (n3 + 1) +          // lattice points
@@ -188,6 +188,18 @@ void check_scene_options(const SpaceGroup& group, const SceneOptions& o, const S
       if (!element_number(a.element))
         throw std::invalid_argument("structure: atom '" + a.label + "': '" + a.element +
                                     "' is not an element symbol");
+  if (o.compact_atoms && s) {
+    std::size_t atoms = s->copies.size();
+    if (atoms == 0) {  // before the layout: every atom at all (n1+1)(n2+1)(n3+1) offsets
+      atoms = s->atoms.size();
+      for (int n : o.cells) atoms *= std::size_t(n) + 1;
+    }
+    if (atoms > kMaxAtomOffsets)
+      throw std::invalid_argument("--cells " + std::to_string(o.cells[0]) + "," + std::to_string(o.cells[1]) +
+                                  "," + std::to_string(o.cells[2]) + " is too large: about " +
+                                  std::to_string(atoms) + " atoms, the limit is " +
+                                  std::to_string(kMaxAtomOffsets));
+  }
   std::size_t est = estimate_scene_nodes(group, o, s);
   if (est > kMaxSceneNodes)
     throw std::invalid_argument(
@@ -338,16 +350,29 @@ void add_atoms(Context& ctx, std::size_t n, const std::vector<AtomKind>& kinds, 
                             atom_mesh(ctx, kinds[k].element, kinds[k].occupancy));
     ++g.count;
   }
+  const bool compact = ctx.options.compact_atoms;
   for (const auto& g : groups) {
     if (g.node < 0) continue;
     Node& node = ctx.scene.nodes[g.node];
+    if (compact) {
+      const float r = static_cast<float>(g.radius);
+      node.offset_scale = {r, r, r};
+      node.instance_offsets.reserve(g.count);
+      advise_huge_pages(node.instance_offsets);
+      continue;
+    }
     node.instances.reserve(g.count);
     advise_huge_pages(node.instances);
     if (!ctx.options.atom_instance_names) continue;
     node.instance_names.reserve(g.count);
     advise_huge_pages(node.instance_names);
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && compact; ++i) {
+    const auto p = pos(i);
+    ctx.scene.nodes[groups[group_of_kind[kind_of(i)]].node].instance_offsets.push_back(
+        {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+  }
+  for (std::size_t i = 0; i < n && !compact; ++i) {
     const Group& g = groups[group_of_kind[kind_of(i)]];
     Transform tr;
     tr.translation = pos(i);

@@ -121,3 +121,16 @@ add_test(NAME gltf_wyckoff_blender
 set_tests_properties(gltf_wyckoff_validator gltf_wyckoff_three gltf_wyckoff_blender PROPERTIES
                      FIXTURES_REQUIRED gltf_wyckoff LABELS tools TIMEOUT 600
                      ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")
+
+# A supercell of rock salt in the web profile (atoms as compact float offsets, EXT_mesh_gpu_instancing): the
+# validator, and three.js's GLTFLoader with Draco (the drawn copies).
+set(SGV_GLTF_SUPERCELL ${PROJECT_BINARY_DIR}/test-gltf-supercell)
+add_test(NAME gltf_supercell_write
+         COMMAND sh -c "mkdir -p '${SGV_GLTF_SUPERCELL}' && '$<TARGET_FILE:sgv>' export --cif '${SGV_TEST_DATA}/cifs/NaCl_halite_COD1000041.cif' --cells 12,10,8 --layers atoms --profile web -o '${SGV_GLTF_SUPERCELL}/nacl-12x10x8-web.glb'")
+set_tests_properties(gltf_supercell_write PROPERTIES FIXTURES_SETUP gltf_supercell LABELS tools)
+add_test(NAME gltf_supercell_validator COMMAND ${SGV_NODE} ${SGV_JS}/validate.mjs --dir ${SGV_GLTF_SUPERCELL})
+add_test(NAME gltf_supercell_three
+         COMMAND ${SGV_NODE} ${SGV_JS}/three_check.mjs ${SGV_GLTF_SUPERCELL}/nacl-12x10x8-web.glb)
+set_tests_properties(gltf_supercell_validator gltf_supercell_three PROPERTIES
+                     FIXTURES_REQUIRED gltf_supercell LABELS tools TIMEOUT 600
+                     ENVIRONMENT "NODE_PATH=${SGV_NODE_MODULES}")

@@ -125,6 +125,10 @@ struct SceneOptions {
   // Readable names of the atoms' instances ("Na1 +1+0+0"), for exporters that write each instance as a node;
   // off when every instance goes to GPU instancing (a million atoms: 32 bytes or more each, never written).
   bool atom_instance_names = true;
+  // Atoms as Node::instance_offsets (float32, 12 bytes each) instead of Node::instances, for exporters that
+  // write float instances (glTF with EXT_mesh_gpu_instancing): what lets 10^7 atoms fit (kMaxAtomOffsets).
+  // Needs atom_instance_names off.
+  bool compact_atoms = false;
   // Point groups: no lattice. The general element's orbit is the operations' images only (not wrapped into
   // the cell), the motif sits next to the invariant point, and only elements through that point are drawn.
   bool lattice_free() const { return kind == GroupKind::Point; }
@@ -141,11 +145,15 @@ Box scene_box(const SceneOptions& options);
 
 // Upper bound of the scene's size (nodes), for refusing a block of cells before allocating anything.
 constexpr std::size_t kMaxSceneNodes = 2'000'000;
-constexpr int kMaxCellsPerAxis = 100;
+// With compact_atoms the atoms are not nodes: at most this many, estimated before the layout. Peak memory
+// for n atoms is about 28 bytes each (the layout's 16-byte copies and the scene's 12-byte offsets) + 20 MB:
+// 25 M atoms, 720 MB.
+constexpr std::size_t kMaxAtomOffsets = 25'000'000;
+constexpr int kMaxCellsPerAxis = 250;
 std::size_t estimate_scene_nodes(const SpaceGroup& group, const SceneOptions& options,
                                  const StructureInput* structure = nullptr);
 // Throws std::invalid_argument (naming the limit) for cells < 1, > kMaxCellsPerAxis, a scene estimated above
-// kMaxSceneNodes nodes, or a non-positive duration.
+// kMaxSceneNodes nodes (compact atoms counted apart, at most kMaxAtomOffsets), or a non-positive duration.
 void check_scene_options(const SpaceGroup& group, const SceneOptions& options,
                          const StructureInput* structure = nullptr);
 

@@ -64,6 +64,12 @@ struct Node {
   // Optional readable names of the instances (same length as `instances` or empty), for exporters that write
   // them as child nodes (e.g. "motif -y+1/4,x+1/4,z+1/4").
   std::vector<std::string> instance_names;
+  // Instances that differ only in where they stand (a supercell's atoms, up to 10^7): float32 translations
+  // relative to the node, each scaled by `offset_scale`, no rotation: 12 bytes each instead of a Transform's
+  // 80. Used instead of `instances` (a node has one or the other) and without instance names; the glTF
+  // exporter writes them as they are (EXT_mesh_gpu_instancing TRANSLATION).
+  std::vector<Vec3f> instance_offsets;
+  Vec3f offset_scale{1, 1, 1};
   nlohmann::json extras = nlohmann::json::object();
 };
 
@@ -84,6 +90,21 @@ struct Animation {
   std::vector<Channel> channels;
   nlohmann::json extras = nlohmann::json::object();
 };
+
+// How many copies a node draws: its instances of either kind, 0 for none.
+inline std::size_t instance_count(const Node& n) {
+  return n.instances.empty() ? n.instance_offsets.size() : n.instances.size();
+}
+// Instance k as a Transform (either kind).
+inline Transform instance_transform(const Node& n, std::size_t k) {
+  if (!n.instances.empty()) return n.instances[k];
+  Transform t;
+  for (int i = 0; i < 3; ++i) {
+    t.translation[i] = n.instance_offsets[k][i];
+    t.scale[i] = n.offset_scale[i];
+  }
+  return t;
+}
 
 struct Scene {
   std::string name;
