@@ -71,7 +71,7 @@ t0=${EPOCHREALTIME/./}; "$SGV" export 227 -o "$tmp/fd3m-web.glb" --profile web; 
 echo "Supercells of rock salt (best of 3 each) ..." >&2
 super_rows=""
 prev_atoms=0; prev_ms=0
-for n in 5 11 23 50 61; do
+for n in 5 11 23 50 108; do  # 108: 10,218,313 atoms
   best=999999999; kb=0
   for i in 1 2 3; do
     t0=${EPOCHREALTIME/./}

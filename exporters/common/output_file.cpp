@@ -35,12 +35,20 @@ std::string write_temp(const std::string& path, const std::vector<std::span<cons
   if (fd < 0) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
   std::string tmp(name.data());
   ::fchmod(fd, 0644);
+  // At most 1 MiB per call: a 10^7-atom supercell's 245 MB in calls of 100 MB or more took 3-5x the kernel
+  // time of 1 MiB calls (copying into the page cache; docs/performance.md).
+  constexpr std::size_t kCallBytes = std::size_t(1) << 20;
   std::vector<iovec> iov;
   for (const auto& piece : pieces)
-    if (!piece.empty()) iov.push_back({const_cast<std::uint8_t*>(piece.data()), piece.size()});
+    for (std::size_t at = 0; at < piece.size(); at += kCallBytes)
+      iov.push_back({const_cast<std::uint8_t*>(piece.data()) + at, std::min(kCallBytes, piece.size() - at)});
   std::size_t next = 0;  // first iovec not fully written
   while (next < iov.size()) {
-    int batch = static_cast<int>(std::min<std::size_t>(iov.size() - next, 1024));  // IOV_MAX
+    int batch = 0;  // iovecs of at most kCallBytes together (at least one), at most IOV_MAX
+    for (std::size_t bytes = 0; next + batch < iov.size() && batch < 1024; ++batch) {
+      bytes += iov[next + batch].iov_len;
+      if (batch > 0 && bytes > kCallBytes) break;
+    }
     ssize_t n = ::writev(fd, iov.data() + next, batch);
     if (n <= 0) {
       if (n < 0 && errno == EINTR) continue;

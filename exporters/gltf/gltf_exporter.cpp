@@ -113,6 +113,21 @@ struct Bin {
     size += bytes.size();
     return at;
   }
+  // `count` copies of `block`'s bytes back to back, all pieces of the one owned block (a constant array
+  // costs its block, not its length); `block` is a whole number of 4-byte elements.
+  template <typename T>
+  std::size_t add_repeated(std::vector<T>&& block, std::size_t count) {
+    auto p = std::make_shared<const std::vector<T>>(std::move(block));
+    owned.push_back(p);
+    pad();
+    const std::size_t at = size;
+    for (std::size_t done = 0; done < count; done += p->size()) {
+      const std::size_t n = std::min(p->size(), count - done);
+      pieces.push_back({reinterpret_cast<const std::uint8_t*>(p->data()), n * sizeof(T)});
+      size += n * sizeof(T);
+    }
+    return at;
+  }
   template <typename T>
   std::size_t add_owned(std::vector<T>&& v) {
     auto p = std::make_shared<const std::vector<T>>(std::move(v));
@@ -348,23 +363,18 @@ struct Builder {
   // offset_scale repeated (left out when 1).
   Instancing offset_attributes(const scene::Node& n) {
     const std::size_t count = n.instance_offsets.size();
-    auto acc = [&](std::span<const std::uint8_t> bytes) {
+    auto acc = [&](std::size_t offset) {
       Accessor a;
-      a.view = add_view(bin.add(bytes), bytes.size(), 0);
+      a.view = add_view(offset, count * sizeof(scene::Vec3f), 0);
       a.type = "VEC3";
       a.count = count;
       return add_accessor(a);
     };
     Instancing in;
-    in.translation = acc(bytes_of(n.instance_offsets));
-    if (n.offset_scale != scene::Vec3f{1, 1, 1}) {
-      auto s = std::make_shared<std::vector<scene::Vec3f>>();
-      s->reserve(count);
-      scene::advise_huge_pages(*s);
-      s->assign(count, n.offset_scale);
-      bin.owned.push_back(s);
-      in.scale = acc(bytes_of(*s));
-    }
+    in.translation = acc(bin.add(bytes_of(n.instance_offsets)));
+    if (n.offset_scale != scene::Vec3f{1, 1, 1})  // written from a 1 MB block, not held per instance
+      in.scale = acc(bin.add_repeated(
+          std::vector<scene::Vec3f>(std::min<std::size_t>(count, 87381), n.offset_scale), count));
     used.insert(kInstancing);
     required.insert(kInstancing);
     return in;
