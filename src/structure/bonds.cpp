@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sgv/ga/linalg.hpp"
+#include "sgv/scene/memory.hpp"  // header-only: huge pages for the 10^7 copies of a supercell
 #include "sgv/structure/periodic_table.hpp"
 
 namespace sgv {
@@ -50,7 +51,11 @@ std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells,
   const ga::Mat3 B = cell_basis(s.cell);  // once, not per atom (cos/sin of the cell angles)
   std::vector<DisplayAtom> out;
   for_each_display_atom(
-      s, cells, repeats, tol, [&](size_t n) { out.reserve(n); },
+      s, cells, repeats, tol,
+      [&](size_t n) {
+        out.reserve(n);
+        scene::advise_huge_pages(out);  // above malloc's mmap threshold (32 MiB) nothing else advises them
+      },
       [&](int k, const IVec3& o) {
         const Atom& a = s.atoms[k];
         DisplayAtom d;
@@ -72,7 +77,11 @@ std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells,
                                         const std::array<bool, 3>& repeats, double tol) {
   std::vector<AtomOffset> out;
   for_each_display_atom(
-      s, cells, repeats, tol, [&](size_t n) { out.reserve(n); },
+      s, cells, repeats, tol,
+      [&](size_t n) {
+        out.reserve(n);
+        scene::advise_huge_pages(out);
+      },
       [&](int k, const IVec3& o) {
         out.push_back({k, o});
       });

@@ -116,9 +116,18 @@ TEST(BadInput, GroupsSymbolsAndOptions) {
       {"unwritable destination (/proc)", "export 227 -o /proc/sgv-badinput.glb"},
       {"cells 0", "export 227 --cells 0 -o {out}", "out.glb", "0"},
       {"cells negative", "export 227 --cells -2 -o {out}"},
-      {"cells far too large", "export 227 --cells 1000000 -o {out}", "out.glb", "100"},
+      {"cells far too large", "export 227 --cells 1000000 -o {out}", "out.glb", "at most 250"},
       {"cells overflowing", "export 227 --cells 99999999999999999999999 -o {out}"},
       {"cells too large in total", "export 227 --cells 100,100,100 -o {out}"},
+      // a web supercell's atoms are float offsets, not nodes: 8 x 251^3 (126 M) atoms before the layout
+      {"supercell too many atoms",
+       "export --cif " + std::string(SGV_TEST_DATA) +
+           "/cifs/NaCl_halite_COD1000041.cif --cells 250 --layers atoms --profile web -o {out}",
+       "out.glb", "the limit is 25000000"},
+      {"supercell as USD atoms too many nodes",
+       "export --cif " + std::string(SGV_TEST_DATA) +
+           "/cifs/NaCl_halite_COD1000041.cif --cells 108 --layers atoms --profile web -o {out}",
+       "out.usda", "the limit is 2000000"},
       {"cells malformed", "export 227 --cells 2,x,2 -o {out}"},
       {"cells two counts", "export 227 --cells 2,2 -o {out}"},
       {"cells empty counts", "export 227 --cells ,, -o {out}"},
