@@ -129,6 +129,22 @@ TEST(GltfTinygltfRead, CompactSupercellAtomsAreRockSaltsPositions) {
   for (const auto& [key, e] : expected) expected_elements[key] = e.first;
   EXPECT_EQ(decoded, expected_elements);
 
+  // Without instancing the offsets become child nodes (translation and scale each), at the same places.
+  tinygltf::Model expanded = load_glb(exporters::to_glb(s));
+  std::map<std::array<long, 3>, std::string> children;
+  for (const auto& n : expanded.nodes) {
+    if (n.name.rfind("atoms ", 0) != 0) continue;
+    EXPECT_TRUE(n.extensions.empty()) << n.name;
+    for (int c : n.children) {
+      std::vector<double> t = expanded.nodes.at(c).translation;  // left out at the scene origin
+      if (t.empty()) t = {0, 0, 0};
+      ASSERT_EQ(t.size(), 3u);
+      EXPECT_EQ(expanded.nodes.at(c).scale.size(), 3u);
+      children[grid_key({t[0], t[1], t[2]})] = n.name.substr(6);
+    }
+  }
+  EXPECT_EQ(children, expected_elements);
+
   // The same block with Transforms (the default profile's scene) draws the same atoms.
   o.compact_atoms = false;
   const scene::Scene full = scene::build_group_scene(g, o, &in);
