@@ -85,15 +85,12 @@ inline IVec3 wrap(const IVec3& t) {
 inline IVec3 sub(const IVec3& a, const IVec3& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
-// a + b and a - b for wrapped a, b (components in [0, kDen)): one conditional step instead of a division
+// a + b for wrapped a, b (components in [0, kDen)): one conditional step instead of a division
 inline int wrap_once(int n) {
   return n >= kDen ? n - kDen : n < 0 ? n + kDen : n;
 }
 inline IVec3 add_wrapped(const IVec3& a, const IVec3& b) {
   return {wrap_once(a[0] + b[0]), wrap_once(a[1] + b[1]), wrap_once(a[2] + b[2])};
-}
-inline IVec3 sub_wrapped(const IVec3& a, const IVec3& b) {
-  return {wrap_once(a[0] - b[0]), wrap_once(a[1] - b[1]), wrap_once(a[2] - b[2])};
 }
 // Comparisons without early exits: one branch on the combined result (the closure's data-dependent branches
 // are what the benchmark's interleaved groups cannot predict).
@@ -349,12 +346,12 @@ struct Closure {
     const Key key = key_of(c);
     const std::size_t s = slot_of(key);
     const IVec3 t{translation_field(c[0]), translation_field(c[1]), translation_field(c[2])};
-    const IVec3 w = wrap(t);
     if (slots[s] != 0) {
-      const IVec3 d = sub_wrapped(w, lifts[slots[s] - 1].op.tran);
+      const IVec3 d = wrap(sub(t, lifts[slots[s] - 1].op.tran));
       if (!in_lattice(d)) join_lattice(d);
       return false;
     }
+    const IVec3 w = wrap(t);
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
     if (!fits_key(key))
       throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");

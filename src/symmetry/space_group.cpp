@@ -290,22 +290,25 @@ SpaceGroup make_space_group(int hall_number) {
 SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   const detail::SettingRow& s = row_of(hall_number);
   const SettingConstants& k = constants_of(hall_number);
-  SpaceGroup g;
-  g.setting = all_settings()[hall_number - 1];
-  g.geometric_symbol = k.geometric_symbol;
-  g.crystal_system = k.crystal_system;
-  g.lattice = s.hm[0];
-  g.point_group_geometric = k.point_group_geometric;
-  g.point_group_hm = k.point_group_hm;
-  g.cell = cell;
-  g.basis = cell_basis(cell);
+  SpaceGroup g{.setting = all_settings()[hall_number - 1],  // copy-constructed, not assigned
+               .geometric_symbol = k.geometric_symbol,
+               .crystal_system = k.crystal_system,
+               .lattice = s.hm[0],
+               .point_group_hm = k.point_group_hm,
+               .point_group_geometric = k.point_group_geometric,
+               .cell = cell,
+               .basis = cell_basis(cell),
+               .characteristic_vectors = {},
+               .invariant_point = k.invariant_point,
+               .generators = {},
+               .centring = k.centring_ops,
+               .operations = {}};
 
   // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written
   // in the setting once (SettingConstants::vectors), and its invariant point give the versors in the
   // setting's Cartesian frame directly.
   const ga::Mat3 binv = ga::inverse(g.basis);
   g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
-  g.invariant_point = k.invariant_point;
   const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8>
@@ -322,7 +325,6 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
         throw std::runtime_error("the characteristic vectors' angles differ");
     for (std::size_t w = 0; w < k.rule.words.size(); ++w)
       versors[n++] = detail::word_versor(k.rule.words[w], v, through, ga::mul(g.basis, k.translations[w]));
-    g.centring = k.centring_ops;
     for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(g.basis, c));
     detail::Uninitialized<Op, 8> ops;
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv,
