@@ -82,6 +82,16 @@ inline int wrap24(int n) {  // unsigned remainder by a constant (no sign fix-up)
 inline IVec3 wrap(const IVec3& t) {
   return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])};
 }
+// The same for |n| < 24 * 2^10 (a product's translation, see Code): x = n + 24 * 2^10 < 49152, and
+// x * 43691 / 2^20 = x / 24 + x * 2^-20 / 3 is below the next integer by at least 1/24 - 49152 * 2^-20 / 3 > 0,
+// so its floor is x / 24's (checked for the whole range); all in 32 bits.
+inline int wrap24_small(int n) {
+  const unsigned x = static_cast<unsigned>(n + kDen * (1 << 10));
+  return static_cast<int>(x - unsigned(kDen) * ((x * 43691u) >> 20));
+}
+inline IVec3 wrap_small(const IVec3& t) {
+  return {wrap24_small(t[0]), wrap24_small(t[1]), wrap24_small(t[2])};
+}
 inline IVec3 sub(const IVec3& a, const IVec3& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
