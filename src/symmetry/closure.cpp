@@ -82,9 +82,9 @@ inline int wrap24(int n) {  // unsigned remainder by a constant (no sign fix-up)
 inline IVec3 wrap(const IVec3& t) {
   return {wrap24(t[0]), wrap24(t[1]), wrap24(t[2])};
 }
-// The same for |n| < 24 * 2^10 (a product's translation, see Code): x = n + 24 * 2^10 < 49152, and
-// x * 43691 / 2^20 = x / 24 + x * 2^-20 / 3 is below the next integer by at least 1/24 - 49152 * 2^-20 / 3 > 0,
-// so its floor is x / 24's (checked for the whole range); all in 32 bits.
+// The same for |n| < 24 * 2^10 (a product's translation, see Code), in 32 bits: for x = n + 24 * 2^10 <
+// 49152, x * 43691 / 2^20 = x / 24 + x / (3 * 2^20) exceeds x / 24 by less than 1/64 < 1/24, so its floor is
+// floor(x / 24).
 inline int wrap24_small(int n) {
   const unsigned x = static_cast<unsigned>(n + kDen * (1 << 10));
   return static_cast<int>(x - unsigned(kDen) * ((x * 43691u) >> 20));
