@@ -3,9 +3,9 @@
 //   build/sgv-bench            Google Benchmark's table (all its --benchmark_* flags work)
 //   build/sgv-bench --json     one JSON object of named figures in milliseconds (bench/compare.sh reads it)
 //
-// Figures: sgv_generate_530_ms (versor generation of all 530 settings), gemmi_generate_530_ms (gemmi
-// generating the same 530 settings from their Hall symbols), spglib_decode_530_ms (spglib's database decode
-// of them).
+// Figures: sgv_generate_530_ms (versor generation of all 530 settings; sgv_generate_530_in_cell_ms the same
+// with the cells passed in), gemmi_generate_530_ms (gemmi generating the same 530 settings from their Hall
+// symbols), spglib_decode_530_ms (spglib's database decode of them).
 #include <benchmark/benchmark.h>
 #include <spglib.h>
 
@@ -26,6 +26,23 @@ void BM_sgv_generate_530(benchmark::State& state) {
   for (auto _ : state) {
     for (int h = 1; h <= 530; ++h) {
       sgv::SpaceGroup g = sgv::make_space_group(h);
+      total += g.operations.size();
+      benchmark::DoNotOptimize(g.operations.data());
+    }
+  }
+  state.counters["ops"] = static_cast<double>(total) / static_cast<double>(state.iterations());
+}
+
+// The same from a cell given by the caller (the default cells, built before timing): make_space_group(h)
+// reuses its default cell's basis, inverse and characteristic vectors, computed once per setting; a given
+// cell has them computed per call.
+void BM_sgv_generate_530_in_cell(benchmark::State& state) {
+  std::vector<sgv::Cell> cells;
+  for (int h = 1; h <= 530; ++h) cells.push_back(sgv::default_cell(h));
+  size_t total = 0;
+  for (auto _ : state) {
+    for (int h = 1; h <= 530; ++h) {
+      sgv::SpaceGroup g = sgv::make_space_group(h, cells[h - 1]);
       total += g.operations.size();
       benchmark::DoNotOptimize(g.operations.data());
     }
@@ -71,6 +88,7 @@ void BM_spglib_decode_530(benchmark::State& state) {
 }
 
 BENCHMARK(BM_sgv_generate_530)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_sgv_generate_530_in_cell)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_gemmi_generate_530)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_spglib_decode_530)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 

@@ -139,6 +139,9 @@ struct SettingConstants {
   ga::Vec3 invariant_point;                  // fractional: the point the characteristic planes pass through
   std::vector<std::string> generator_names;  // the words', then the centring translators'
   Cell cell;                                 // default_cell()
+  // the default cell's geometry, as make_space_group(h, cell) computes it for any cell
+  ga::Mat3 basis, basis_inv;                       // cell_basis(cell) and its inverse
+  std::array<ga::Vec3, 3> characteristic_vectors;  // Cartesian unit vectors of `vectors` in that basis
 };
 
 std::string compute_geometric_symbol(int hall_number) {
@@ -203,6 +206,9 @@ const SettingConstants& constants_of(int hall_number) {
       c.invariant_point = fractional(
           {modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]), modulo24(o[2] + c.cob.tran[2])});
       c.cell = default_cell(h);
+      c.basis = cell_basis(c.cell);
+      c.basis_inv = ga::inverse(c.basis);
+      c.characteristic_vectors = detail::characteristic_vectors(c.vectors, c.basis, c.basis_inv);
       v.push_back(std::move(c));
     }
     return v;
@@ -283,11 +289,10 @@ std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, 
                              ga::inverse(basis), max_order);
 }
 
-SpaceGroup make_space_group(int hall_number) {
-  return make_space_group(hall_number, constants_of(hall_number).cell);
-}
-
-SpaceGroup make_space_group(int hall_number, const Cell& cell) {
+namespace {
+// The group in a cell of basis B (B^-1 given) with the row's characteristic vectors in it.
+SpaceGroup make_space_group(int hall_number, const Cell& cell, const ga::Mat3& basis, const ga::Mat3& binv,
+                            const std::array<ga::Vec3, 3>& characteristic_vectors) {
   const detail::SettingRow& s = row_of(hall_number);
   const SettingConstants& k = constants_of(hall_number);
   SpaceGroup g{.setting = all_settings()[hall_number - 1],  // copy-constructed, not assigned
@@ -297,8 +302,8 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
                .point_group_hm = k.point_group_hm,
                .point_group_geometric = k.point_group_geometric,
                .cell = cell,
-               .basis = cell_basis(cell),
-               .characteristic_vectors = {},
+               .basis = basis,
+               .characteristic_vectors = characteristic_vectors,
                .invariant_point = k.invariant_point,
                .generators = {},
                .centring = k.centring_ops,
@@ -307,8 +312,6 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written
   // in the setting once (SettingConstants::vectors), and its invariant point give the versors in the
   // setting's Cartesian frame directly.
-  const ga::Mat3 binv = ga::inverse(g.basis);
-  g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
   const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8>
@@ -340,6 +343,19 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
                                 "' does not have the symmetry of " + s.hm + " (" + e.what() + ")");
   }
   return g;
+}
+}  // namespace
+
+SpaceGroup make_space_group(int hall_number) {
+  const SettingConstants& k = constants_of(hall_number);
+  return make_space_group(hall_number, k.cell, k.basis, k.basis_inv, k.characteristic_vectors);
+}
+
+SpaceGroup make_space_group(int hall_number, const Cell& cell) {
+  const SettingConstants& k = constants_of(hall_number);
+  const ga::Mat3 basis = cell_basis(cell), binv = ga::inverse(basis);
+  return make_space_group(hall_number, cell, basis, binv,
+                          detail::characteristic_vectors(k.vectors, basis, binv));
 }
 
 }  // namespace sgv
