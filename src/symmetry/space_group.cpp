@@ -295,19 +295,18 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell, const ga::Mat3& b
                             const std::array<ga::Vec3, 3>& characteristic_vectors) {
   const detail::SettingRow& s = row_of(hall_number);
   const SettingConstants& k = constants_of(hall_number);
-  SpaceGroup g{.setting = all_settings()[hall_number - 1],  // copy-constructed, not assigned
-               .geometric_symbol = k.geometric_symbol,
-               .crystal_system = k.crystal_system,
-               .lattice = s.hm[0],
-               .point_group_hm = k.point_group_hm,
-               .point_group_geometric = k.point_group_geometric,
-               .cell = cell,
-               .basis = basis,
-               .characteristic_vectors = characteristic_vectors,
-               .invariant_point = k.invariant_point,
-               .generators = {},
-               .centring = k.centring_ops,
-               .operations = {}};
+  SpaceGroup g;  // (not an aggregate initialisation: GCC zero-fills the whole group before it)
+  g.setting = all_settings()[hall_number - 1];
+  g.geometric_symbol = k.geometric_symbol;
+  g.crystal_system = k.crystal_system;
+  g.lattice = s.hm[0];
+  g.point_group_geometric = k.point_group_geometric;
+  g.point_group_hm = k.point_group_hm;
+  g.cell = cell;
+  g.basis = basis;
+  g.characteristic_vectors = characteristic_vectors;
+  g.invariant_point = k.invariant_point;
+  g.centring = k.centring_ops;
 
   // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written
   // in the setting once (SettingConstants::vectors), and its invariant point give the versors in the
