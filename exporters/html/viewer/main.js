@@ -162,8 +162,10 @@ function main() {
   const status = $('sgv-status');
   // alpha: transparent PNGs. No multisampling on a software renderer: it shades every sample on the CPU, and a
   // frame costs 2.5x the CPU time with it (docs/performance.md).
-  const renderer = new WebGLRenderer({ canvas, antialias: !softwareWebGL(), alpha: true });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  const software = softwareWebGL();
+  const renderer = new WebGLRenderer({ canvas, antialias: !software, alpha: true });
+  const fullRatio = Math.min(window.devicePixelRatio || 1, 2);
+  renderer.setPixelRatio(fullRatio);
   renderer.outputColorSpace = SRGBColorSpace;
 
   const scene = new Scene();
@@ -191,6 +193,7 @@ function main() {
   let camera = persp;
   let controls = null;
   let needsRender = true;
+  let cameraMoved = false; // since the last frame
   themeBackground();
   if (window.matchMedia) window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', themeBackground);
   let halfHeight = 1; // of the orthographic frustum, set by fit()
@@ -228,7 +231,7 @@ function main() {
     controls.dampingFactor = 0.12;
     controls.target.copy(center);
     controls.update();
-    controls.addEventListener('change', () => { needsRender = true; ev.emit('camera'); });
+    controls.addEventListener('change', () => { needsRender = true; cameraMoved = true; ev.emit('camera'); });
     controls.addEventListener('start', () => { state.orbited = true; });
   }
 
@@ -516,13 +519,23 @@ function main() {
   });
 
   // Draw only when something changed (playing, the camera moving, a toggle): an idle page costs nothing.
+  // A software renderer shades every pixel on the CPU, so while the camera keeps moving (a second frame in a row)
+  // it draws at half the resolution, a quarter of the pixels, and once the camera has rested for 150 ms one frame
+  // at full resolution again (docs/performance.md).
   let last = performance.now();
+  let movingFrames = 0; let lastMove = -Infinity;
   renderer.setAnimationLoop((now) => {
     const dt = Math.min((now - last) / 1000, 0.1);
     last = now;
     let dirty = needsRender;
     if (state.playing) { mixer.update(dt); updateTimeUi(); dirty = true; }
     if (controls && controls.update()) dirty = true;
+    if (software) {
+      if (cameraMoved) { movingFrames++; lastMove = now; } else if (now - lastMove > 150) movingFrames = 0;
+      cameraMoved = false;
+      const ratio = movingFrames >= 2 ? fullRatio / 2 : fullRatio;
+      if (ratio !== renderer.getPixelRatio()) { renderer.setPixelRatio(ratio); dirty = true; }
+    }
     if (dirty) { needsRender = false; renderer.render(scene, camera); }
   });
 

@@ -7,6 +7,7 @@
 //   firstFrameMs        from navigation start to the first frame with the model, finished on the GPU (a 1-pixel
 //                       read waits for it); loadMs, modelMs: the load event and the model read, on the same clock
 //   antialias           whether the canvas is multisampled (not on a software renderer, main.js)
+//   pixelRatio          of the last frame: a software renderer draws at half of it while the camera moves (main.js)
 //   batches, batchedMeshes, individually, animatedMeshes: how batch.js draws the model
 //   orbit(seconds)      turns the camera about the view's centre for that long; resolves to { frames, fps }
 import { Vector3 } from 'three';
@@ -14,7 +15,7 @@ import { Vector3 } from 'three';
 export function setupStats(ctx, batch, times) {
   const { renderer, scene } = ctx;
   const st = {
-    calls: 0, triangles: 0, cpuMs: 0, frameMs: 0, fps: 0, frames: 0,
+    calls: 0, triangles: 0, cpuMs: 0, pixelRatio: renderer.getPixelRatio(), frameMs: 0, fps: 0, frames: 0,
     firstFrameMs: null, modelMs: times.model, scriptMs: times.script,
     antialias: renderer.getContext().getContextAttributes().antialias,
   };
@@ -28,6 +29,7 @@ export function setupStats(ctx, batch, times) {
     st.calls = renderer.info.render.calls;
     st.triangles = renderer.info.render.triangles;
     st.cpuMs = now - started;
+    st.pixelRatio = renderer.getPixelRatio();
     if (st.firstFrameMs === null) {
       const gl = renderer.getContext();
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
@@ -87,7 +89,8 @@ export function setupStats(ctx, batch, times) {
   function show() {
     const ms = (x) => (x === null || x === undefined ? '-' : `${x.toFixed(1)} ms`);
     panel.textContent = `${st.calls} draw calls · ${st.triangles.toLocaleString('en')} triangles\n`
-      + `render ${ms(st.cpuMs)} · frame ${ms(st.frameMs)}${st.fps ? ` (${st.fps.toFixed(0)} fps)` : ''}\n`
+      + `render ${ms(st.cpuMs)} · frame ${ms(st.frameMs)}${st.fps ? ` (${st.fps.toFixed(0)} fps)` : ''}`
+      + ` · pixel ratio ${st.pixelRatio}\n`
       + `first frame ${ms(st.firstFrameMs)} · ${batch.batches} batches, ${batch.individually} single meshes`
       + `${st.antialias ? '' : ' · no MSAA'}`;
   }
