@@ -103,6 +103,35 @@ for n in 5 11 23 50 108; do  # 108: 10,218,313 atoms
   prev_atoms=$atoms; prev_ms=$best
 done
 
+echo "The page in headless Chromium (SwiftShader) beside <model-viewer> on the same .glb (bench/page.mjs) ..." >&2
+page_rows=""
+if [ -x /usr/bin/chromium ]; then
+  bash samples/embed/assemble.sh "$tmp/site"
+  for g in 227 14; do
+    "$SGV" export "$g" -o "$tmp/site/g$g.html"; "$SGV" export "$g" -o "$tmp/site/g$g.glb"
+  done
+  node bench/page.mjs "$tmp/site" g227.html:g227.glb g14.html:g14.glb > "$tmp/page.json"
+  page_rows=$(node -e "
+    for (const l of require('fs').readFileSync('$tmp/page.json', 'utf8').trim().split('\\n')) {
+      const r = JSON.parse(l); const g = r.page === 'g227.html' ? 'Fd-3m' : 'P2_1/c';
+      console.log('| page ' + g + ': draw calls, first frame (navigation start to the first frame finished), orbiting | ' +
+        r.calls + ' calls, ' + r.triangles + ' triangles; first frame ' + r.firstFrameMs + ' ms (CPU ' + r.firstFrameCpuMs +
+        ' ms); orbit ' + r.orbitFps + ' fps (' + r.orbitCpuMsPerFrame + ' ms CPU per frame) | <model-viewer>, same .glb: first frame ' +
+        r.modelViewerFirstFrameMs + ' ms (CPU ' + r.modelViewerFirstFrameCpuMs + ' ms); orbit ' + r.modelViewerOrbitFps + ' fps |');
+    }")
+fi
+
+echo "Blender's glTF import of the default Fd-3m file (bench/blender_import.py) ..." >&2
+blender_rows=""
+if command -v blender >/dev/null; then
+  "$SGV" export 227 -o "$tmp/fd3m.glb"
+  b=$(blender -b --factory-startup --python bench/blender_import.py -- "$tmp/fd3m.glb" 2>/dev/null | grep '^blender_import')
+  t0=${EPOCHREALTIME/./}; blender -b --factory-startup --python-expr pass >/dev/null 2>&1
+  bstart=$(( (${EPOCHREALTIME/./} - t0) / 1000 ))
+  read -r _ _ bcpu bwall bobj bact bmesh <<<"$b"
+  blender_rows="| Blender $(blender --version 2>/dev/null | head -1 | cut -d' ' -f2) import of the default Fd-3m file (bpy.ops.import_scene.gltf) | ${bcpu} ms CPU, ${bwall} ms wall; ${bobj} objects, ${bact} actions, ${bmesh} meshes | Blender's own start and quit (--factory-startup, no file): ${bstart} ms wall |"$'\n'
+fi
+
 batch_rows=""
 if [ -x ./build/sgv-gemmi-read ]; then
   echo "Whole directories: sgv batch vs one process per file vs gemmi's read (bench/batch.sh) ..." >&2
@@ -121,5 +150,6 @@ cat <<EOT
 | export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |
 | export of all 230 groups, one process for all (scene + GLB in memory) | $(fig AllGroupsGlb_ms 0) ms, slowest No. $(fig AllGroupsGlb_slowest_group 0) $(fig AllGroupsGlb_slowest_ms 1) ms | |
 | Fd-3m web profile (Draco, instancing, quantization) | $((web_bytes / 1024)) KiB in ${web_ms} ms | gltf-transform draco of the default file: $((gt_bytes / 1024)) KiB in ${gt_ms} ms |
-${super_rows}${batch_rows}
+${super_rows}${page_rows}
+${blender_rows}${batch_rows}
 EOT

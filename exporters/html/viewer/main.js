@@ -143,27 +143,32 @@ function legendEntries(sceneExtras, json) {
   return entries;
 }
 
-// A WebGL implementation that draws on the CPU (SwiftShader, llvmpipe, WARP), asked of a throwaway context.
-function softwareWebGL() {
-  const gl = document.createElement('canvas').getContext('webgl2');
-  if (!gl) return false;
+// The view's WebGL context. A software implementation (SwiftShader, llvmpipe, WARP: it draws on the CPU) is told
+// by the renderer string of the canvas's own context, made without multisampling, and keeps it; a GPU gets a fresh
+// canvas, multisampled by three.js (a throwaway context to ask would cost a second context start-up).
+function webglContext(canvas) {
+  const gl = canvas.getContext('webgl2', { alpha: true, depth: true, stencil: false, antialias: false,
+    premultipliedAlpha: true, preserveDrawingBuffer: false, powerPreference: 'default' });
+  if (!gl) return { canvas, context: null, software: false };
   const info = gl.getExtension('WEBGL_debug_renderer_info');
   const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  if (/swiftshader|llvmpipe|softpipe|software|basic render/i.test(name)) return { canvas, context: gl, software: true };
   const lose = gl.getExtension('WEBGL_lose_context');
   if (lose) lose.loseContext();
-  return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+  const fresh = canvas.cloneNode(false);
+  canvas.replaceWith(fresh);
+  return { canvas: fresh, context: null, software: false };
 }
 
 function main() {
   const times = { script: performance.now(), model: null };
   for (const el of document.querySelectorAll('.sgv-sym')) el.replaceChildren(typeset(el.textContent));
   const viewport = $('sgv-viewport');
-  const canvas = $('sgv-canvas');
+  const { canvas, context, software } = webglContext($('sgv-canvas'));
   const status = $('sgv-status');
   // alpha: transparent PNGs. No multisampling on a software renderer: it shades every sample on the CPU, and a
   // frame costs 2.5x the CPU time with it (docs/performance.md).
-  const software = softwareWebGL();
-  const renderer = new WebGLRenderer({ canvas, antialias: !software, alpha: true });
+  const renderer = new WebGLRenderer({ canvas, context, antialias: !software, alpha: true });
   const fullRatio = Math.min(window.devicePixelRatio || 1, 2);
   renderer.setPixelRatio(fullRatio);
   renderer.outputColorSpace = SRGBColorSpace;
