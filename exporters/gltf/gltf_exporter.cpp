@@ -14,7 +14,7 @@
 #include "common/output_file.hpp"
 #include "gltf/draco_mesh.hpp"
 #include "gltf/json_writer.hpp"
-#include "sgv/scene/memory.hpp"
+#include "sgv/memory.hpp"
 
 // The JSON is written directly (gltf/json_writer.hpp), not through a tinygltf::Model: measured on Fd-3m (3835
 // nodes, 1 MB of JSON), building the model and serialising it with tinygltf 2.7.0 (which goes through an
@@ -332,7 +332,7 @@ struct Builder {
     t.reserve(3 * count);
     if (any_rotation) r.reserve(4 * count);
     if (any_scale) s.reserve(3 * count);
-    for (const auto* v : {&t, &r, &s}) scene::advise_huge_pages(*v);
+    for (const auto* v : {&t, &r, &s}) advise_huge_pages(*v);
     for (const auto& x0 : ts) {
       if (is_mirror(x0) != mirrored) continue;
       const Transform x = mirrored ? unmirrored(x0) : x0;

@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "run.hpp"
-#include "sgv/scene/memory.hpp"
+#include "sgv/memory.hpp"
 
 namespace {
 
@@ -31,7 +31,7 @@ void prepare_heap() {
   if (block - at > 64) spacer = std::malloc(block - at - 64);
   (void)spacer;
   const auto top = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-  if (top > block) sgv::scene::advise_huge_pages(reinterpret_cast<const void*>(block), top - block);
+  if (top > block) sgv::advise_huge_pages(reinterpret_cast<const void*>(block), top - block);
 }
 
 }  // namespace

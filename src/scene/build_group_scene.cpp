@@ -12,8 +12,8 @@
 
 #include "context.hpp"
 #include "palette.hpp"
+#include "sgv/memory.hpp"
 #include "sgv/scene/build.hpp"
-#include "sgv/scene/memory.hpp"
 #include "sgv/scene/meshes.hpp"
 #include "sgv/structure/structure_json.hpp"
 

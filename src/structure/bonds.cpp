@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "sgv/ga/linalg.hpp"
-#include "sgv/scene/memory.hpp"  // header-only: huge pages for the 10^7 copies of a supercell
+#include "sgv/memory.hpp"
 #include "sgv/structure/periodic_table.hpp"
 
 namespace sgv {
@@ -54,7 +54,7 @@ std::vector<DisplayAtom> display_atoms(const Structure& s, const IVec3& cells,
       s, cells, repeats, tol,
       [&](size_t n) {
         out.reserve(n);
-        scene::advise_huge_pages(out);  // above malloc's mmap threshold (32 MiB) nothing else advises them
+        advise_huge_pages(out);  // above malloc's mmap threshold (32 MiB) nothing else advises them
       },
       [&](int k, const IVec3& o) {
         const Atom& a = s.atoms[k];
@@ -80,7 +80,7 @@ std::vector<AtomOffset> display_offsets(const Structure& s, const IVec3& cells,
       s, cells, repeats, tol,
       [&](size_t n) {
         out.reserve(n);
-        scene::advise_huge_pages(out);
+        advise_huge_pages(out);
       },
       [&](int k, const IVec3& o) {
         out.push_back({k, o});

@@ -2,7 +2,8 @@
 // huge pages where the kernel allows it (THP mode "madvise", Debian's default), so that their first touch
 // takes 512 times fewer page faults. Measured on a 50x50x50 rock-salt export (1,030,301 atoms): 1.14 s -> 0.5
 // s wall, most of it page faults (docs/performance.md). Only a hint: nothing changes where the kernel says
-// no.
+// no. Header-only and below every stage: the structure's atom copies, the scene's instances, the glTF arrays and
+// the CLI's heap use it.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -11,7 +12,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace sgv::scene {
+namespace sgv {
 
 inline void advise_huge_pages(const void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -31,4 +32,4 @@ void advise_huge_pages(const std::vector<T>& v) {
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
-}  // namespace sgv::scene
+}  // namespace sgv
