@@ -20,6 +20,7 @@
 #include "sgv/scene/diagram.hpp"
 #include "sgv/symmetry/rational.hpp"
 #include "sgv/symmetry/space_group.hpp"
+#include "spglib_exact.hpp"
 #include "svg/svg.hpp"
 
 namespace sgv {
@@ -28,26 +29,9 @@ namespace {
 using Q = Rational;
 using Q2 = std::array<Q, 2>;
 
-struct SpgOp {
-  int W[3][3];
-  Q w[3];
-};
-
-std::vector<SpgOp> spglib_ops(int hall) {
-  static int rot[192][3][3];
-  static double tr[192][3];
-  int n = spg_get_symmetry_from_database(rot, tr, hall);
-  std::vector<SpgOp> ops;
-  for (int i = 0; i < n; ++i) {
-    SpgOp o;
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) o.W[a][b] = rot[i][a][b];
-      o.w[a] = Q(std::lround(tr[i][a] * 24), 24);
-    }
-    ops.push_back(o);
-  }
-  return ops;
-}
+using SpgOp = test::ExactOp;
+using test::for_each_translate;
+const auto spglib_ops = test::spglib_exact_ops;
 
 bool in01(const Q& x) {
   return x >= Q(0) && x <= Q(1);
@@ -70,19 +54,6 @@ int order2(const int A[2][2]) {  // order of a 2x2 integer rotation
 Q2 solve2(const int M[2][2], Q b0, Q b1) {
   Q det(M[0][0] * M[1][1] - M[0][1] * M[1][0]);
   return {(b0 * Q(M[1][1]) - b1 * Q(M[0][1])) / det, (b1 * Q(M[0][0]) - b0 * Q(M[1][0])) / det};
-}
-
-// Every (W, w + t) with t an integer vector in [-3, 3]^3 (w already holds the centring).
-template <class F>
-void for_each_translate(const std::vector<SpgOp>& ops, F f) {
-  for (const SpgOp& o : ops)
-    for (int t0 = -3; t0 <= 3; ++t0)
-      for (int t1 = -3; t1 <= 3; ++t1)
-        for (int t2 = -3; t2 <= 3; ++t2) {
-          SpgOp s = o;
-          s.w[0] += Q(t0), s.w[1] += Q(t1), s.w[2] += Q(t2);
-          f(s);
-        }
 }
 
 struct Expected {
@@ -124,7 +95,7 @@ Expected expected_along_c(int hall) {
   // a 6/m axis carries -3 and -6: the element -6)
   std::map<std::string, int> roto_points;
   std::map<std::pair<std::array<int, 2>, std::string>, std::vector<std::array<Q, 3>>> plane_glides;
-  for_each_translate(ops, [&](const SpgOp& o) {
+  for_each_translate(ops, 3, [&](const SpgOp& o) {
     const auto& W = o.W;
     int det = W[0][0] * (W[1][1] * W[2][2] - W[1][2] * W[2][1]) -
               W[0][1] * (W[1][0] * W[2][2] - W[1][2] * W[2][0]) +

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "../symmetry/spglib_support.hpp"
 #include "sgv/scene/diagram.hpp"
 #include "sgv/symmetry/rational.hpp"
 #include "sgv/symmetry/space_group.hpp"
+#include "spglib_exact.hpp"
 #include "svg/svg.hpp"
 
 namespace sgv {
@@ -31,24 +31,8 @@ using Q = Rational;
 using M3 = std::array<std::array<int, 3>, 3>;
 using QV = std::array<Q, 3>;
 
-struct SpgOp {
-  M3 W;
-  QV w;
-};
-
-// spglib's operations (tests/symmetry/spglib_support.hpp) as exact fractions.
-std::vector<SpgOp> spglib_ops(int hall) {
-  std::vector<SpgOp> ops;
-  for (const Op& op : test::spglib_op_list(hall)) {
-    SpgOp o;
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) o.W[a][b] = op.rot[a][b];
-      o.w[a] = Q::from24(op.tran[a]);
-    }
-    ops.push_back(o);
-  }
-  return ops;
-}
+using SpgOp = test::ExactOp;
+const auto spglib_ops = test::spglib_exact_ops;
 
 int det3(const M3& W) {
   return W[0][0] * (W[1][1] * W[2][2] - W[1][2] * W[2][1]) -
@@ -102,128 +86,122 @@ Expected expected_inclined(int hall) {
     if (o.W == M3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}) centring.push_back(o.w);
   std::map<std::string, std::set<std::string>> lines;  // "x,y d" -> symbols of the operations on it
   std::map<std::string, std::vector<QV>> planes;       // "r0,r1,d r" -> glide vectors
-  for (const SpgOp& base : ops)
-    for (int t0 = -2; t0 <= 2; ++t0)
-      for (int t1 = -2; t1 <= 2; ++t1)
-        for (int t2 = -2; t2 <= 2; ++t2) {
-          SpgOp o = base;
-          o.w[0] += Q(t0), o.w[1] += Q(t1), o.w[2] += Q(t2);
-          const M3& W = o.W;
-          int det = det3(W), tr = W[0][0] + W[1][1] + W[2][2];
-          M3 P = W;  // the proper part
-          if (det < 0)
-            for (auto& row : P)
-              for (int& x : row) x = -x;
-          int ptr = det * tr;
-          if (ptr == 3) continue;  // 1 or -1
-          int n = ptr == -1 ? 2 : (ptr == 0 ? 3 : (ptr == 1 ? 4 : 6));
-          M3 M = P;
-          for (int i = 0; i < 3; ++i) M[i][i] -= 1;
-          std::array<int, 3> d = kernel(M);
-          if (d[2] == 0 || (d[0] == 0 && d[1] == 0)) continue;  // not inclined to the drawing
-          if (det < 0 && n == 2) {                              // a reflection: d is the plane's normal
-            QV g = o.w, Ww = times(W, o.w);
-            for (int i = 0; i < 3; ++i) g[i] = (o.w[i] + Ww[i]) / Q(2);
-            // the plane d . x = d . (w - g) / 2
-            Q rhs =
-                (Q(d[0]) * (o.w[0] - g[0]) + Q(d[1]) * (o.w[1] - g[1]) + Q(d[2]) * (o.w[2] - g[2])) / Q(2);
-            // the trace d0 x + d1 y = rhs on z = 0 must cross the closed square with positive length
-            int neg = 0, pos = 0, zero = 0;
-            for (int cx = 0; cx <= 1; ++cx)
-              for (int cy = 0; cy <= 1; ++cy) {
-                Q f = Q(d[0] * cx + d[1] * cy) - rhs;
-                (f.sign() < 0 ? neg : (f.sign() > 0 ? pos : zero))++;
-              }
-            if (!((neg && pos) || zero >= 2)) continue;
-            // and the plane must meet the closed cell with positive area (x + z = 0 touches it in an edge)
-            int neg3 = 0, pos3 = 0, zero3 = 0;
-            for (int c = 0; c < 8; ++c) {
-              Q f = Q(d[0] * (c & 1) + d[1] * (c >> 1 & 1) + d[2] * (c >> 2 & 1)) - rhs;
-              (f.sign() < 0 ? neg3 : (f.sign() > 0 ? pos3 : zero3))++;
-            }
-            if (!((neg3 && pos3) || zero3 >= 3)) continue;
-            int g01 = std::gcd(std::abs(d[0]), std::abs(d[1]));
-            int s = d[0] < 0 || (d[0] == 0 && d[1] < 0) ? -1 : 1;
-            planes[std::to_string(s * d[0] / g01) + "," + std::to_string(s * d[1] / g01) + "," +
-                   (rhs * Q(s) / Q(g01)).str() + " " + dstr(d)]
-                .push_back(g);
-            continue;
-          }
-          if (det < 0 && n != 3) continue;  // -4, -6 are not inclined in the cubic groups
-          // the line: fixed points of (P, w - s) for a rotation (s its screw part), of (W, w) for -3 (the
-          // inversion point), met with z = 0
-          QV s{};
-          if (det > 0) {
-            QV acc = o.w, term = o.w;
-            for (int k = 1; k < n; ++k) {
-              term = times(W, term);
-              for (int i = 0; i < 3; ++i) acc[i] += term[i];
-            }
-            for (int i = 0; i < 3; ++i) s[i] = acc[i] / Q(n);
-          }
-          // solve (W - I) x = -(w - s) with x on the line: any solution, then along d to z = 0
-          M3 A = W;
-          for (int i = 0; i < 3; ++i) A[i][i] -= 1;
-          QV b{};
-          for (int i = 0; i < 3; ++i) b[i] = -(o.w[i] - s[i]);
-          // rows a, c with a non-zero 2x2 minor in the x, y columns; z = 0
-          bool solved = false;
-          Q fx, fy;
-          for (int a = 0; a < 3 && !solved; ++a)
-            for (int c = a + 1; c < 3 && !solved; ++c) {
-              int m = A[a][0] * A[c][1] - A[a][1] * A[c][0];
-              if (m == 0) continue;
-              fx = (b[a] * Q(A[c][1]) - b[c] * Q(A[a][1])) / Q(m);
-              fy = (b[c] * Q(A[a][0]) - b[a] * Q(A[c][0])) / Q(m);
-              solved = true;
-            }
-          if (!solved) continue;
-          if (det < 0) {  // -3: (W - I) is regular, the inversion point p; then along d to z = 0
-            int D = det3(A);
-            QV p;
-            for (int c = 0; c < 3; ++c) {
-              M3 Ac = A;
-              for (int i = 0; i < 3; ++i) Ac[i][c] = 0;
-              Q sum(0);  // Cramer: det of A with column c replaced by b
-              for (int i = 0; i < 3; ++i) {
-                M3 unit = Ac;
-                unit[i][c] = 1;
-                sum += b[i] * Q(det3(unit));
-              }
-              p[c] = sum / Q(D);
-            }
-            fx = p[0] - p[2] / Q(d[2]) * Q(d[0]);
-            fy = p[1] - p[2] / Q(d[2]) * Q(d[1]);
-          }
-          // in the cell and rising into it
-          Q ex = fx + Q(d[0], 1000), ey = fy + Q(d[1], 1000);
-          if (!in01(fx) || !in01(fy) || !in01(ex) || !in01(ey)) continue;
-          std::string symbol;
-          if (det < 0) {
-            symbol = "-3";
-          } else {
-            // n_j: s = lambda d; the shortest lattice vector along d is d or d/2; for 3 the turn about d
-            // gives the sense
-            QV half{Q(d[0], 2), Q(d[1], 2), Q(d[2], 2)};
-            Q step = is_lattice(half, centring) ? Q(1, 2) : Q(1);
-            Q lambda = s[2] / Q(d[2]);
-            if (n == 2) {
-              Q r = lambda / step;
-              lines[fx.str() + "," + fy.str() + " " + dstr(d)].insert(r.is_integer() ? "2" : "2_1");
-              continue;
-            }
-            std::array<int, 3> v = d[0] == 0 ? std::array<int, 3>{1, 0, 0} : std::array<int, 3>{0, 1, 0};
-            std::array<int, 3> Wv{W[0][0] * v[0] + W[0][1] * v[1] + W[0][2] * v[2],
-                                  W[1][0] * v[0] + W[1][1] * v[1] + W[1][2] * v[2],
-                                  W[2][0] * v[0] + W[2][1] * v[1] + W[2][2] * v[2]};
-            int turn = (v[1] * Wv[2] - v[2] * Wv[1]) * d[0] + (v[2] * Wv[0] - v[0] * Wv[2]) * d[1] +
-                       (v[0] * Wv[1] - v[1] * Wv[0]) * d[2];
-            Q jq = lambda / step * Q(3) * Q(turn > 0 ? 1 : -1);
-            int j = static_cast<int>(((jq.floor() % 3) + 3) % 3);
-            symbol = j == 0 ? "3" : "3_" + std::to_string(j);
-          }
-          lines[fx.str() + "," + fy.str() + " " + dstr(d)].insert(symbol);
+  test::for_each_translate(ops, 2, [&](const SpgOp& o) {
+    const M3& W = o.W;
+    int det = det3(W), tr = W[0][0] + W[1][1] + W[2][2];
+    M3 P = W;  // the proper part
+    if (det < 0)
+      for (auto& row : P)
+        for (int& x : row) x = -x;
+    int ptr = det * tr;
+    if (ptr == 3) return;  // 1 or -1
+    int n = ptr == -1 ? 2 : (ptr == 0 ? 3 : (ptr == 1 ? 4 : 6));
+    M3 M = P;
+    for (int i = 0; i < 3; ++i) M[i][i] -= 1;
+    std::array<int, 3> d = kernel(M);
+    if (d[2] == 0 || (d[0] == 0 && d[1] == 0)) return;  // not inclined to the drawing
+    if (det < 0 && n == 2) {                            // a reflection: d is the plane's normal
+      QV g = o.w, Ww = times(W, o.w);
+      for (int i = 0; i < 3; ++i) g[i] = (o.w[i] + Ww[i]) / Q(2);
+      // the plane d . x = d . (w - g) / 2
+      Q rhs = (Q(d[0]) * (o.w[0] - g[0]) + Q(d[1]) * (o.w[1] - g[1]) + Q(d[2]) * (o.w[2] - g[2])) / Q(2);
+      // the trace d0 x + d1 y = rhs on z = 0 must cross the closed square with positive length
+      int neg = 0, pos = 0, zero = 0;
+      for (int cx = 0; cx <= 1; ++cx)
+        for (int cy = 0; cy <= 1; ++cy) {
+          Q f = Q(d[0] * cx + d[1] * cy) - rhs;
+          (f.sign() < 0 ? neg : (f.sign() > 0 ? pos : zero))++;
         }
+      if (!((neg && pos) || zero >= 2)) return;
+      // and the plane must meet the closed cell with positive area (x + z = 0 touches it in an edge)
+      int neg3 = 0, pos3 = 0, zero3 = 0;
+      for (int c = 0; c < 8; ++c) {
+        Q f = Q(d[0] * (c & 1) + d[1] * (c >> 1 & 1) + d[2] * (c >> 2 & 1)) - rhs;
+        (f.sign() < 0 ? neg3 : (f.sign() > 0 ? pos3 : zero3))++;
+      }
+      if (!((neg3 && pos3) || zero3 >= 3)) return;
+      int g01 = std::gcd(std::abs(d[0]), std::abs(d[1]));
+      int s = d[0] < 0 || (d[0] == 0 && d[1] < 0) ? -1 : 1;
+      planes[std::to_string(s * d[0] / g01) + "," + std::to_string(s * d[1] / g01) + "," +
+             (rhs * Q(s) / Q(g01)).str() + " " + dstr(d)]
+          .push_back(g);
+      return;
+    }
+    if (det < 0 && n != 3) return;  // -4, -6 are not inclined in the cubic groups
+    // the line: fixed points of (P, w - s) for a rotation (s its screw part), of (W, w) for -3 (the
+    // inversion point), met with z = 0
+    QV s{};
+    if (det > 0) {
+      QV acc = o.w, term = o.w;
+      for (int k = 1; k < n; ++k) {
+        term = times(W, term);
+        for (int i = 0; i < 3; ++i) acc[i] += term[i];
+      }
+      for (int i = 0; i < 3; ++i) s[i] = acc[i] / Q(n);
+    }
+    // solve (W - I) x = -(w - s) with x on the line: any solution, then along d to z = 0
+    M3 A = W;
+    for (int i = 0; i < 3; ++i) A[i][i] -= 1;
+    QV b{};
+    for (int i = 0; i < 3; ++i) b[i] = -(o.w[i] - s[i]);
+    // rows a, c with a non-zero 2x2 minor in the x, y columns; z = 0
+    bool solved = false;
+    Q fx, fy;
+    for (int a = 0; a < 3 && !solved; ++a)
+      for (int c = a + 1; c < 3 && !solved; ++c) {
+        int m = A[a][0] * A[c][1] - A[a][1] * A[c][0];
+        if (m == 0) continue;
+        fx = (b[a] * Q(A[c][1]) - b[c] * Q(A[a][1])) / Q(m);
+        fy = (b[c] * Q(A[a][0]) - b[a] * Q(A[c][0])) / Q(m);
+        solved = true;
+      }
+    if (!solved) return;
+    if (det < 0) {  // -3: (W - I) is regular, the inversion point p; then along d to z = 0
+      int D = det3(A);
+      QV p;
+      for (int c = 0; c < 3; ++c) {
+        M3 Ac = A;
+        for (int i = 0; i < 3; ++i) Ac[i][c] = 0;
+        Q sum(0);  // Cramer: det of A with column c replaced by b
+        for (int i = 0; i < 3; ++i) {
+          M3 unit = Ac;
+          unit[i][c] = 1;
+          sum += b[i] * Q(det3(unit));
+        }
+        p[c] = sum / Q(D);
+      }
+      fx = p[0] - p[2] / Q(d[2]) * Q(d[0]);
+      fy = p[1] - p[2] / Q(d[2]) * Q(d[1]);
+    }
+    // in the cell and rising into it
+    Q ex = fx + Q(d[0], 1000), ey = fy + Q(d[1], 1000);
+    if (!in01(fx) || !in01(fy) || !in01(ex) || !in01(ey)) return;
+    std::string symbol;
+    if (det < 0) {
+      symbol = "-3";
+    } else {
+      // n_j: s = lambda d; the shortest lattice vector along d is d or d/2; for 3 the turn about d
+      // gives the sense
+      QV half{Q(d[0], 2), Q(d[1], 2), Q(d[2], 2)};
+      Q step = is_lattice(half, centring) ? Q(1, 2) : Q(1);
+      Q lambda = s[2] / Q(d[2]);
+      if (n == 2) {
+        Q r = lambda / step;
+        lines[fx.str() + "," + fy.str() + " " + dstr(d)].insert(r.is_integer() ? "2" : "2_1");
+        return;
+      }
+      std::array<int, 3> v = d[0] == 0 ? std::array<int, 3>{1, 0, 0} : std::array<int, 3>{0, 1, 0};
+      std::array<int, 3> Wv{W[0][0] * v[0] + W[0][1] * v[1] + W[0][2] * v[2],
+                            W[1][0] * v[0] + W[1][1] * v[1] + W[1][2] * v[2],
+                            W[2][0] * v[0] + W[2][1] * v[1] + W[2][2] * v[2]};
+      int turn = (v[1] * Wv[2] - v[2] * Wv[1]) * d[0] + (v[2] * Wv[0] - v[0] * Wv[2]) * d[1] +
+                 (v[0] * Wv[1] - v[1] * Wv[0]) * d[2];
+      Q jq = lambda / step * Q(3) * Q(turn > 0 ? 1 : -1);
+      int j = static_cast<int>(((jq.floor() % 3) + 3) % 3);
+      symbol = j == 0 ? "3" : "3_" + std::to_string(j);
+    }
+    lines[fx.str() + "," + fy.str() + " " + dstr(d)].insert(symbol);
+  });
   Expected ex;
   for (const auto& [key, symbols] : lines) {
     // -3 stands for the 3 and the -1 on its line; otherwise one rotation or screw per line
