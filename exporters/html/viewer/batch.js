@@ -7,7 +7,7 @@
 // on its own until it gets its own back (hover.js's element highlights do that).
 // A batched mesh moves to PICK_LAYER: not drawn by the cameras (layer 0), still found by a raycaster that
 // enables the layer (ctx.intersect does). A mesh at zero scale goes to HIDDEN_LAYER: neither drawn nor picked.
-import { Group, InstancedMesh, Matrix4 } from 'three';
+import { DoubleSide, Group, InstancedMesh, Matrix4 } from 'three';
 
 export const PICK_LAYER = 31;
 const HIDDEN_LAYER = 30;
@@ -26,6 +26,30 @@ function animatedObjects(root, clips) {
     }
   }
   return out;
+}
+
+// A flat mesh: all its normals the same (a plane's quad, a polygon).
+function flat(geometry) {
+  const n = geometry.getAttribute('normal');
+  if (!n || geometry.morphAttributes.position) return false;
+  for (let i = 1; i < n.count; ++i) {
+    if (Math.abs(n.getX(i) - n.getX(0)) + Math.abs(n.getY(i) - n.getY(0)) + Math.abs(n.getZ(i) - n.getZ(0)) > 1e-6) return false;
+  }
+  return true;
+}
+
+// three.js draws a transparent double-sided material in two passes, back faces first, so that a closed surface
+// shows its far side behind its near one. A flat mesh never shows both sides at once, so a material that only
+// flat meshes use (the planes of mirrors and glides) is drawn in one pass: half the draw calls of the planes
+// and one shader program less to compile.
+function drawFlatInOnePass(root) {
+  const onlyFlat = new Map(); // material -> whether every mesh that uses it is flat
+  root.traverse((o) => {
+    if (!o.isMesh || Array.isArray(o.material)) return;
+    const m = o.material;
+    if (m.transparent && m.side === DoubleSide) onlyFlat.set(m, onlyFlat.get(m) !== false && flat(o.geometry));
+  });
+  for (const [m, yes] of onlyFlat) if (yes) m.forceSinglePass = true;
 }
 
 export function setupBatching(ctx, { root, clips, parser }) {
@@ -49,6 +73,7 @@ export function setupBatching(ctx, { root, clips, parser }) {
     }
     for (const c of o.children) walk(c, a);
   }(root, false));
+  drawFlatInOnePass(root);
 
   // Two instanced meshes per batch: one for the instances that keep handedness and one, itself a reflection, for
   // those that reverse it (the improper copies): three.js picks the front face from the object's determinant,
