@@ -144,7 +144,7 @@ echo
 cat <<EOT
 | figure | sgv | peer, same run |
 |---|---|---|
-| generation of all 530 settings (median of 7, interleaved) | $(fig sgv_generate_530_ms 3) ms (sgv_generate_530_ms) | gemmi $(fig gemmi_generate_530_ms 3) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms 3) ms (spglib_decode_530_ms) |
+| generation of all 530 settings (median of 7, interleaved) | $(fig sgv_generate_530_ms 3) ms (sgv_generate_530_ms); from cells passed in $(fig sgv_generate_530_in_cell_ms 3) ms (sgv_generate_530_in_cell_ms) | gemmi $(fig gemmi_generate_530_ms 3) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms 3) ms (spglib_decode_530_ms) |
 | element enumeration, one cell of each of the 230 groups | $(fig Elements230OneCell_ms) ms, $(fig Elements230OneCell_elements 0) elements (Elements230OneCell_ms) | |
 | Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; CPU (user+sys) median ${fd3m_cpu} ms; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
 | export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |

@@ -357,11 +357,11 @@ struct Closure {
     const std::size_t s = slot_of(key);
     const IVec3 t{translation_field(c[0]), translation_field(c[1]), translation_field(c[2])};
     if (slots[s] != 0) {
-      const IVec3 d = wrap(sub(t, lifts[slots[s] - 1].op.tran));
+      const IVec3 d = wrap_small(sub(t, lifts[slots[s] - 1].op.tran));
       if (!in_lattice(d)) join_lattice(d);
       return false;
     }
-    const IVec3 w = wrap(t);
+    const IVec3 w = wrap_small(t);
     if (n_lifts == kMaxLinear || (n_lifts + 1) * n_lattice > max_order) exceeded();
     if (!fits_key(key))
       throw std::runtime_error("versor product is not a lattice symmetry of bounded entries");
