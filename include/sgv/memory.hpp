@@ -2,8 +2,8 @@
 // huge pages where the kernel allows it (THP mode "madvise", Debian's default), so that their first touch
 // takes 512 times fewer page faults. Measured on a 50x50x50 rock-salt export (1,030,301 atoms): 1.14 s -> 0.5
 // s wall, most of it page faults (docs/performance.md). Only a hint: nothing changes where the kernel says
-// no. Header-only and below every stage: the structure's atom copies, the scene's instances, the glTF arrays and
-// the CLI's heap use it.
+// no. Header-only and below every stage: the structure's atom copies, the scene's instances, the glTF arrays
+// and the CLI's heap use it.
 #pragma once
 #include <cstddef>
 #include <cstdint>
