@@ -72,7 +72,16 @@ target_link_libraries(sgv_scene PUBLIC sgv_structure OpenMeshCore)
 sgv_library(sgv_exporters exporters)
 # The exporter writes glTF JSON itself (exporters/gltf/json_writer.hpp, docs/performance.md); tinygltf reads the
 # files back in the tests (tests/exporters/gltf_tinygltf_read_test.cpp), so sgv itself does not load it.
-target_link_libraries(sgv_exporters PUBLIC sgv_scene PRIVATE draco::draco)  # no public header names draco
+# The sgv binary links Draco's static archive where the package ships it (Debian's libdraco-dev does): only
+# the encoder's objects come in, and each process does not load and relocate the whole shared library
+# (docs/performance.md). Everything else keeps the shared library: the archive also holds Draco's own copy of
+# tinygltf, which would stand in for the tests' tinygltf.
+if(TARGET draco::draco_static)
+  set(_draco $<IF:$<BOOL:$<TARGET_PROPERTY:SGV_STATIC_DRACO>>,draco::draco_static,draco::draco>)
+else()
+  set(_draco draco::draco)
+endif()
+target_link_libraries(sgv_exporters PUBLIC sgv_scene PRIVATE ${_draco})  # no public header names draco
 target_include_directories(sgv_exporters PUBLIC ${PROJECT_SOURCE_DIR}/exporters)
 include(exporters/html/viewer.cmake)  # bundles the page viewer (node + esbuild) into sgv_exporters
 
@@ -85,7 +94,7 @@ target_include_directories(sgv_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
 target_compile_definitions(sgv_cli PRIVATE SGV_VERSION="${PROJECT_VERSION}")
 add_executable(sgv src/cli/main.cpp)
 target_link_libraries(sgv PRIVATE sgv_cli)
-set_target_properties(sgv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_target_properties(sgv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} SGV_STATIC_DRACO ON)
 
 if(SGV_BUILD_TESTS)
   enable_testing()

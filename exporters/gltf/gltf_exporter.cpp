@@ -1,6 +1,7 @@
 #include "gltf/gltf_exporter.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -68,6 +69,68 @@ Transform unmirrored(const Transform& t) {
   u.rotation = {t.rotation[0], -t.rotation[1], -t.rotation[2], t.rotation[3]};
   u.scale[0] = -t.scale[0];
   return u;
+}
+
+// Appends `j` as nlohmann's j.dump() writes it (compact, members in the object's order), without a string of
+// its own: containers, integers, booleans and strings of printable ASCII here, any other value through
+// dump().
+void dump_json(std::string& out, const nlohmann::json& j) {
+  auto plain = [](const std::string& s) {
+    for (char ch : s) {
+      auto c = static_cast<unsigned char>(ch);
+      if (c < 0x20 || c >= 0x80 || c == '"' || c == '\\') return false;
+    }
+    return true;
+  };
+  auto string = [&](const std::string& s) {
+    if (!plain(s)) {
+      out += nlohmann::json(s).dump();
+      return;
+    }
+    out += '"';
+    out += s;
+    out += '"';
+  };
+  char buf[24];
+  switch (j.type()) {
+    case nlohmann::json::value_t::object: {
+      out += '{';
+      bool first = true;
+      for (const auto& [k, v] : j.get_ref<const nlohmann::json::object_t&>()) {
+        if (!first) out += ',';
+        first = false;
+        string(k);
+        out += ':';
+        dump_json(out, v);
+      }
+      out += '}';
+      return;
+    }
+    case nlohmann::json::value_t::array: {
+      out += '[';
+      bool first = true;
+      for (const auto& v : j.get_ref<const nlohmann::json::array_t&>()) {
+        if (!first) out += ',';
+        first = false;
+        dump_json(out, v);
+      }
+      out += ']';
+      return;
+    }
+    case nlohmann::json::value_t::string:
+      return string(j.get_ref<const std::string&>());
+    case nlohmann::json::value_t::boolean:
+      out += j.get<bool>() ? "true" : "false";
+      return;
+    case nlohmann::json::value_t::number_integer:
+      out.append(buf, std::to_chars(buf, buf + sizeof buf, j.get<std::int64_t>()).ptr);
+      return;
+    case nlohmann::json::value_t::number_unsigned:
+      out.append(buf, std::to_chars(buf, buf + sizeof buf, j.get<std::uint64_t>()).ptr);
+      return;
+    default:
+      out += j.dump();  // null, floating point (nlohmann's own shortest form), binary
+  }
 }
 
 // Percent-encodes a file name for a glTF `uri` (RFC 3986 unreserved characters pass).
@@ -564,7 +627,7 @@ struct Builder {
       }
       if (auto it = node_instancing.find(static_cast<int>(i)); it != node_instancing.end())
         write_instancing(w, it->second);
-      if (has_extras(s.extras)) w.key("extras").raw(s.extras.dump());
+      if (has_extras(s.extras)) dump_json(w.key("extras").raw(), s.extras);
       w.end_object();
     }
     for (const auto& a : added) {
@@ -683,7 +746,7 @@ struct Builder {
         w.end_object().end_object();
       }
       w.end_array();
-      if (has_extras(s.extras)) w.key("extras").raw(s.extras.dump());
+      if (has_extras(s.extras)) dump_json(w.key("extras").raw(), s.extras);
       w.end_object();
     }
     w.end_array();
@@ -708,7 +771,7 @@ struct Builder {
     w.key("scene").value(0);
     w.key("scenes").begin_array().begin_object().key("name").value(scene.name);
     w.key("nodes").numbers(scene.roots);
-    if (has_extras(scene.extras)) w.key("extras").raw(scene.extras.dump());
+    if (has_extras(scene.extras)) dump_json(w.key("extras").raw(), scene.extras);
     w.end_object().end_array();
     if (!scene.nodes.empty()) write_nodes(w);
     if (!scene.meshes.empty()) write_meshes(w);

@@ -2,9 +2,12 @@
 // shortest form that reads back to the same double (std::to_chars), so the same scene gives the same bytes.
 // Internal to exporters/gltf.
 #pragma once
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,6 +31,10 @@ struct JsonWriter {
     if (pretty && is_key) newline();
   }
   JsonWriter& key(std::string_view k) {
+    if (!pretty && quoted_plain(k, ':')) {
+      first = true;
+      return *this;
+    }
     separate(true);
     string_text(k);
     out += ':';
@@ -62,6 +69,7 @@ struct JsonWriter {
     return *this;
   }
   JsonWriter& value(std::string_view s) {
+    if (quoted_plain(s, 0)) return *this;
     separate(false);
     string_text(s);
     return *this;
@@ -73,34 +81,30 @@ struct JsonWriter {
     return *this;
   }
   JsonWriter& value(std::int64_t v) {
-    separate(false);
     char buf[24];
-    out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    buf[0] = ',';
+    char* end = std::to_chars(buf + 1, buf + sizeof buf, v).ptr;
+    out.append(first ? buf + 1 : buf, end);
+    first = false;
     return *this;
   }
   JsonWriter& value(int v) { return value(static_cast<std::int64_t>(v)); }
   JsonWriter& value(std::size_t v) { return value(static_cast<std::int64_t>(v)); }
   JsonWriter& value(double d) {
     if (!std::isfinite(d)) throw std::invalid_argument("bad scene: a number is not finite");
-    separate(false);
-    char buf[32];
-    out.append(buf, std::to_chars(buf, buf + sizeof buf, d).ptr);
-    return *this;
+    return number(std::bit_cast<std::uint64_t>(d), d);
   }
   // d rounded to float32, in the shortest form that reads back to that float.
   JsonWriter& value_as_float(double d) {
     if (!std::isfinite(d) || !std::isfinite(static_cast<float>(d)))
       throw std::invalid_argument("bad scene: a number is not finite");
-    separate(false);
-    char buf[32];
-    out.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<float>(d)).ptr);
-    return *this;
+    const auto f = static_cast<float>(d);
+    return number(kFloatTag | std::bit_cast<std::uint32_t>(f), f);
   }
-  // Already serialised JSON (e.g. nlohmann's dump of extras).
-  JsonWriter& raw(std::string_view json) {
+  // The text to append one already serialised JSON value to, after its separator.
+  std::string& raw() {
     separate(false);
-    out += json;
-    return *this;
+    return out;
   }
   template <typename Range>
   JsonWriter& numbers(const Range& r) {
@@ -116,6 +120,63 @@ struct JsonWriter {
   }
 
  private:
+  // The shortest decimals already written, by bit pattern: a scene repeats few distinct numbers (transforms
+  // on the cell's grid, the same rotations), and std::to_chars of a double costs ~600 instructions.
+  struct NumberText {
+    std::uint64_t bits = kNoBits;
+    std::uint8_t size = 0;
+    char text[23];
+  };
+  static constexpr int kNumberTextsLog2 = 10;
+  static constexpr std::uint64_t kNoBits = ~std::uint64_t(0);                  // a NaN: never written
+  static constexpr std::uint64_t kFloatTag = std::uint64_t(0x7FF00001) << 32;  // float bits in a NaN's
+  std::unique_ptr<NumberText[]> number_texts;
+
+  template <typename Number>
+  JsonWriter& number(std::uint64_t bits, Number x) {
+    if (!number_texts) number_texts = std::make_unique<NumberText[]>(std::size_t(1) << kNumberTextsLog2);
+    NumberText& e = number_texts[(bits * 0x9E3779B97F4A7C15u) >> (64 - kNumberTextsLog2)];
+    char buf[32];
+    buf[0] = ',';
+    char* end;
+    if (e.bits == bits) {
+      std::memcpy(buf + 1, e.text, e.size);
+      end = buf + 1 + e.size;
+    } else {
+      end = std::to_chars(buf + 1, buf + sizeof buf, x).ptr;
+      const auto size = static_cast<std::size_t>(end - buf - 1);
+      if (size <= sizeof e.text) {
+        e.bits = bits;
+        e.size = static_cast<std::uint8_t>(size);
+        std::memcpy(e.text, buf + 1, size);
+      }
+    }
+    out.append(first ? buf + 1 : buf, end);
+    first = false;
+    return *this;
+  }
+
+  // A string of up to 64 characters that needs no escapes, with its separator and `suffix` (0: none), in
+  // one append; false (nothing written) for any other.
+  bool quoted_plain(std::string_view s, char suffix) {
+    if (s.size() > 64) return false;
+    for (char ch : s) {
+      auto c = static_cast<unsigned char>(ch);
+      if (c < 0x20 || c >= 0x80 || c == '"' || c == '\\') return false;
+    }
+    char buf[72];
+    std::size_t n = 0;
+    if (!first) buf[n++] = ',';
+    buf[n++] = '"';
+    std::memcpy(buf + n, s.data(), s.size());
+    n += s.size();
+    buf[n++] = '"';
+    if (suffix) buf[n++] = suffix;
+    out.append(buf, n);
+    first = false;
+    return true;
+  }
+
   // JSON string with the escapes RFC 8259 requires; UTF-8 must be valid (glTF JSON is UTF-8).
   void string_text(std::string_view s) {
     static const char* hex = "0123456789abcdef";

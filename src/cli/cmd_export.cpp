@@ -9,12 +9,28 @@
 #include "commands.hpp"
 #include "common/output_file.hpp"
 #include "export_path.hpp"
+#include "run.hpp"
 #include "sgv/scene/diagram.hpp"
 #include "svg/svg.hpp"
 
 namespace sgv::cli {
 
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kLeakChecked = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
+constexpr bool kLeakChecked = true;
+#else
+constexpr bool kLeakChecked = false;
+#endif
+#else
+constexpr bool kLeakChecked = false;
+#endif
+
+bool scene_left_to_exit = false;
+const scene::Scene* scene_at_exit = nullptr;  // reachable until the end, never freed
 
 void check_directory(const std::string& path) {
   std::filesystem::path p(path);
@@ -100,7 +116,8 @@ void run_export(const Opts& o, Streams io) {
   fit_to_outputs(so, {exporters::extension_of(o.out)});
 
   // 2. The group (or structure) and its scene.
-  scene::Scene s;
+  auto owned = std::make_unique<scene::Scene>();
+  scene::Scene& s = *owned;
   if (!o.cif.empty()) {
     Structure st = load_input(o.cif, o.scene.block, o.poscar);
     if (!o.mcif.empty()) require_magnetic(o.cif, st.is_magnetic());
@@ -121,9 +138,14 @@ void run_export(const Opts& o, Streams io) {
 
   // 3. The file.
   write(s, o.out, o.scene);
+  if (scene_left_to_exit) scene_at_exit = owned.release();
 }
 
 }  // namespace
+
+void leave_scene_to_exit() {
+  scene_left_to_exit = !kLeakChecked;
+}
 
 void add_export_command(CLI::App& app, Streams io, bool execute) {
   auto* sub = app.add_subcommand("export",

@@ -2,6 +2,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 
@@ -20,14 +21,17 @@ void prepare_heap() {
   mallopt(M_TOP_PAD, kPad);
   mallopt(M_MMAP_THRESHOLD, kPad);
   mallopt(M_TRIM_THRESHOLD, 2 * kPad);
-  void* probe = std::malloc(1 << 20);  // more than the initial heap holds: grows it by the pad
+  constexpr std::size_t kProbe = 1 << 20;  // more than the initial heap holds: grows it by the pad
+  void* probe = std::malloc(kProbe);
   if (probe == nullptr) return;
   const auto at = reinterpret_cast<std::uintptr_t>(probe);
   std::free(probe);  // back into the top of the heap, where the next allocations start
-  // A huge page needs a whole untouched 2 MiB block: the rest of the block the heap's top starts in goes to
-  // an allocation that is never touched (so never backed by memory), and the blocks after it are advised.
-  const std::uintptr_t block = (at + kHuge - 1) & ~(kHuge - 1);
-  static void* spacer = nullptr;  // kept for the process's life
+  // A huge page needs a whole untouched 2 MiB block: the heap up to the first block past the page malloc
+  // touched behind the probe (the top chunk's header) goes to an allocation that is never touched (so never
+  // backed by memory), and the blocks after it are advised.
+  const std::uintptr_t block = (at + kProbe + 4096 + kHuge - 1) & ~(kHuge - 1);
+  // Kept for the process's life; volatile, or the compiler drops a malloc whose result is never read.
+  static void* volatile spacer = nullptr;
   if (block - at > 64) spacer = std::malloc(block - at - 64);
   (void)spacer;
   const auto top = reinterpret_cast<std::uintptr_t>(::sbrk(0));
@@ -38,5 +42,6 @@ void prepare_heap() {
 
 int main(int argc, char** argv) {
   prepare_heap();
+  sgv::cli::leave_scene_to_exit();
   return sgv::cli::run(argc, argv);
 }

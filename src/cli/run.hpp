@@ -13,4 +13,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
 // The same on std::cout and std::cerr (stdout and stderr).
 int run(int argc, const char* const* argv, bool execute = true);
 
+// Called by main() only: from then on `sgv export` leaves its scene to the process's exit instead of freeing
+// it (the kernel takes the memory back at once; freeing the scene's tens of thousands of allocations one by
+// one was 5% of an export's instructions). In-process callers (tests, benchmarks) and builds with
+// AddressSanitizer free it as usual, so leak checks stay clean; `sgv batch` frees each file's scene.
+void leave_scene_to_exit();
+
 }  // namespace sgv::cli

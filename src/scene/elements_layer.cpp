@@ -70,7 +70,12 @@ nlohmann::json element_extras(const Context& ctx, const SymmetryElement& e) {
     ops.push_back(o.op.triplet());
     ita.push_back(o.ita);
   }
-  nlohmann::json j = {{"symbol", e.symbol}, {"location", e.location.text}, {"operations", ops}, {"ita", ita}};
+  // Member by member with moves (an initializer list would copy the arrays of strings).
+  nlohmann::json j = nlohmann::json::object();
+  j["symbol"] = e.symbol;
+  j["location"] = e.location.text;
+  j["operations"] = std::move(ops);
+  j["ita"] = std::move(ita);
   if (ctx.options.magnetic) {
     j["primed"] = is_primed(ctx, e);
     if (is_primed(ctx, e)) j["symbol"] = e.symbol + "'";

@@ -166,19 +166,23 @@ std::vector<SymmetryElement> enumerate_elements(std::span<const Op> input, const
     return box.periodic[i] ? int_range(ts, i) : std::pair<std::int64_t, std::int64_t>{0, 0};
   };
 
+  // responses to unit translations, per rotation part W (shared by the ops that differ by a centring or
+  // lattice translation): location and intrinsic part are linear in w
+  std::map<IMat3, std::array<OpInfo, 3>> units;
   for (const Op& op : unique) {
     if (op.rot == I) continue;
     const IMat3& W = op.rot;
     const OpInfo a0 = analyze_op(op);
-    std::array<OpInfo, 3>
-        unit;  // responses to unit translations: location and intrinsic part are linear in w
-    for (int i = 0; i < 3; ++i) {
-      Op e;
-      e.rot = W;
-      e.tran = IVec3{};
-      e.tran[i] = kDen;
-      unit[i] = analyze_op(e);
-    }
+    auto [at, is_new] = units.try_emplace(W);
+    const std::array<OpInfo, 3>& unit = at->second;
+    if (is_new)
+      for (int i = 0; i < 3; ++i) {
+        Op e;
+        e.rot = W;
+        e.tran = IVec3{};
+        e.tran[i] = kDen;
+        at->second[i] = analyze_op(e);
+      }
     const RVec3 w = to_rvec(op.tran);
     IMat3 WmI = W;
     for (int i = 0; i < 3; ++i) WmI[i][i] -= 1;

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 
@@ -123,7 +124,7 @@ int parse_number(std::string_view s) {
   return n >= 1 && n <= 230 ? n : -1;
 }
 
-// Text and integer constants of a setting that do not depend on the cell: computed once for all 530.
+// Text and integer constants of a setting that do not depend on the cell: computed once per setting.
 struct SettingConstants {
   std::string geometric_symbol;
   std::string point_group_hm;
@@ -164,51 +165,53 @@ std::string compute_geometric_symbol(int hall_number) {
   return sym;
 }
 
+SettingConstants make_constants(int h) {
+  const detail::SettingRow& s = row_of(h);
+  const detail::TypeRow& t = detail::type_row(s.number);
+  SettingConstants c;
+  c.geometric_symbol = compute_geometric_symbol(h);
+  c.point_group_hm = point_group_hm_of_geometric(t.pg_geometric);
+  c.crystal_system = crystal_system_of(s.number);
+  c.cob = detail::change_of_basis(s);
+  c.rule = detail::generator_rule(t.pg_geometric);
+  const ga::Mat3 q = detail::to_mat3(c.cob.rot), q_inv_t = ga::transpose(ga::inverse(q));
+  for (int n = 0; n < 3; ++n) {  // (hkl) transforms with Q^-T, [uvw] with Q
+    const detail::VecRow& r = t.vec[n];
+    const ga::Vec3 x{double(r.i), double(r.j), double(r.k)};
+    c.vectors.kind[n] = r.kind;
+    c.vectors.vec[n] = ga::mul(r.kind == 'h' ? q_inv_t : q, x);
+  }
+  c.want_ab = std::cos(M_PI / c.rule.p);
+  c.want_bc = std::cos(M_PI / c.rule.q);
+  for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
+    const IVec3 tr = mul(c.cob.rot, t.trans[k]);
+    c.translations.push_back(fractional(tr));
+    c.generator_names.push_back(c.rule.words[k] + (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
+  }
+  for (const IVec3& cv : centring_of(s.hall)) {
+    c.centring_ops.push_back(Op::translation(cv));
+    if (is_zero(cv)) continue;
+    c.centring_frac.push_back(fractional(cv));
+    c.generator_names.push_back("T" + detail::fraction_vector(cv));
+  }
+  c.point_group_geometric = t.pg_geometric;
+  const IVec3 o = mul(c.cob.rot, t.point);
+  c.invariant_point = fractional(
+      {modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]), modulo24(o[2] + c.cob.tran[2])});
+  c.cell = default_cell(h);
+  return c;
+}
+
+// Each setting's constants are made when first asked for (one export needs one setting's) and kept for the
+// process's life.
 const SettingConstants& constants_of(int hall_number) {
-  static const std::vector<SettingConstants> table = [] {
-    std::vector<SettingConstants> v;
-    v.reserve(530);
-    for (int h = 1; h <= 530; ++h) {
-      const detail::SettingRow& s = row_of(h);
-      const detail::TypeRow& t = detail::type_row(s.number);
-      SettingConstants c;
-      c.geometric_symbol = compute_geometric_symbol(h);
-      c.point_group_hm = point_group_hm_of_geometric(t.pg_geometric);
-      c.crystal_system = crystal_system_of(s.number);
-      c.cob = detail::change_of_basis(s);
-      c.rule = detail::generator_rule(t.pg_geometric);
-      const ga::Mat3 q = detail::to_mat3(c.cob.rot), q_inv_t = ga::transpose(ga::inverse(q));
-      for (int n = 0; n < 3; ++n) {  // (hkl) transforms with Q^-T, [uvw] with Q
-        const detail::VecRow& r = t.vec[n];
-        const ga::Vec3 x{double(r.i), double(r.j), double(r.k)};
-        c.vectors.kind[n] = r.kind;
-        c.vectors.vec[n] = ga::mul(r.kind == 'h' ? q_inv_t : q, x);
-      }
-      c.want_ab = std::cos(M_PI / c.rule.p);
-      c.want_bc = std::cos(M_PI / c.rule.q);
-      for (std::size_t k = 0; k < c.rule.words.size(); ++k) {
-        const IVec3 tr = mul(c.cob.rot, t.trans[k]);
-        c.translations.push_back(fractional(tr));
-        c.generator_names.push_back(c.rule.words[k] +
-                                    (is_zero(tr) ? "" : " T" + detail::fraction_vector(tr)));
-      }
-      for (const IVec3& cv : centring_of(s.hall)) {
-        c.centring_ops.push_back(Op::translation(cv));
-        if (is_zero(cv)) continue;
-        c.centring_frac.push_back(fractional(cv));
-        c.generator_names.push_back("T" + detail::fraction_vector(cv));
-      }
-      c.point_group_geometric = t.pg_geometric;
-      const IVec3 o = mul(c.cob.rot, t.point);
-      c.invariant_point = fractional(
-          {modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]), modulo24(o[2] + c.cob.tran[2])});
-      c.cell = default_cell(h);
-      v.push_back(std::move(c));
-    }
-    return v;
-  }();
   row_of(hall_number);  // range check
-  return table[hall_number - 1];
+  static std::once_flag once[530];
+  static const SettingConstants* table[530] = {};
+  std::call_once(once[hall_number - 1], [hall_number] {
+    table[hall_number - 1] = new SettingConstants(make_constants(hall_number));
+  });
+  return *table[hall_number - 1];
 }
 
 }  // namespace
