@@ -40,13 +40,10 @@ sorted=$(printf '%s\n' "${times[@]}" | sort -n)
 fd3m_best=$(echo "$sorted" | head -1)
 fd3m_median=$(echo "$sorted" | sed -n 6p)
 fd3m_bytes=$(stat -c %s "$tmp/fd3m.glb")
-# CPU time (user + sys, ms) of the same export, median of 11: the figure the load of the moment changes least
-cpus=()
-for i in $(seq 11); do
-  /usr/bin/time -f "%U %S" -o "$tmp/cpu.txt" "$SGV" export 227 -o "$tmp/fd3m.glb"
-  cpus+=("$(awk '{printf "%d", ($1 + $2) * 1000}' "$tmp/cpu.txt")")
-done
-fd3m_cpu=$(printf '%s\n' "${cpus[@]}" | sort -n | sed -n 6p)
+# CPU time (user + sys) of the same export, the figure the load of the moment changes least: /usr/bin/time
+# counts in 10 ms steps, so it times 20 runs in one shell and gives the mean per run (the shell's forks included)
+/usr/bin/time -f "%U %S" -o "$tmp/cpu.txt" bash -c "for i in \$(seq 20); do '$SGV' export 227 -o '$tmp/fd3m.glb'; done"
+fd3m_cpu=$(awk '{printf "%.1f", ($1 + $2) * 1000 / 20}' "$tmp/cpu.txt")
 /usr/bin/time -f "%M" -o "$tmp/mem.txt" "$SGV" export 227 -o "$tmp/fd3m.glb"; fd3m_kb=$(cat "$tmp/mem.txt")
 anims=$(node -e "const fs=require('fs');const b=fs.readFileSync('$tmp/fd3m.glb');const n=b.readUInt32LE(12);console.log(JSON.parse(b.subarray(20,20+n)).animations.length)")
 
@@ -146,7 +143,7 @@ cat <<EOT
 |---|---|---|
 | generation of all 530 settings (median of 7, interleaved) | $(fig sgv_generate_530_ms 3) ms (sgv_generate_530_ms) | gemmi $(fig gemmi_generate_530_ms 3) ms (gemmi_generate_530_ms); spglib database decode $(fig spglib_decode_530_ms 3) ms (spglib_decode_530_ms) |
 | element enumeration, one cell of each of the 230 groups | $(fig Elements230OneCell_ms) ms, $(fig Elements230OneCell_elements 0) elements (Elements230OneCell_ms) | |
-| Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; CPU (user+sys) median ${fd3m_cpu} ms; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
+| Fd-3m export, all layers, ${anims} animations (process start to file on disk) | best ${fd3m_best} ms, median ${fd3m_median} ms of 11; CPU (user+sys) ${fd3m_cpu} ms, mean of 20; peak $((fd3m_kb / 1024)) MB; $((fd3m_bytes / 1024)) KiB | |
 | export of all 230 groups, one process each | ${all_ms} ms total, slowest No. ${slow_g} ${slow_ms} ms | |
 | export of all 230 groups, one process for all (scene + GLB in memory) | $(fig AllGroupsGlb_ms 0) ms, slowest No. $(fig AllGroupsGlb_slowest_group 0) $(fig AllGroupsGlb_slowest_ms 1) ms | |
 | Fd-3m web profile (Draco, instancing, quantization) | $((web_bytes / 1024)) KiB in ${web_ms} ms | gltf-transform draco of the default file: $((gt_bytes / 1024)) KiB in ${gt_ms} ms |
