@@ -140,6 +140,9 @@ struct SettingConstants {
   ga::Vec3 invariant_point;                  // fractional: the point the characteristic planes pass through
   std::vector<std::string> generator_names;  // the words', then the centring translators'
   Cell cell;                                 // default_cell()
+  // the default cell's geometry, as make_space_group(h, cell) computes it for any cell
+  ga::Mat3 basis, basis_inv;                       // cell_basis(cell) and its inverse
+  std::array<ga::Vec3, 3> characteristic_vectors;  // Cartesian unit vectors of `vectors` in that basis
 };
 
 std::string compute_geometric_symbol(int hall_number) {
@@ -199,6 +202,9 @@ SettingConstants make_constants(int h) {
   c.invariant_point = fractional(
       {modulo24(o[0] + c.cob.tran[0]), modulo24(o[1] + c.cob.tran[1]), modulo24(o[2] + c.cob.tran[2])});
   c.cell = default_cell(h);
+  c.basis = cell_basis(c.cell);
+  c.basis_inv = ga::inverse(c.basis);
+  c.characteristic_vectors = detail::characteristic_vectors(c.vectors, c.basis, c.basis_inv);
   return c;
 }
 
@@ -286,14 +292,14 @@ std::vector<Operation> close_versors(const std::vector<ga::Versor>& generators, 
                              ga::inverse(basis), max_order);
 }
 
-SpaceGroup make_space_group(int hall_number) {
-  return make_space_group(hall_number, constants_of(hall_number).cell);
-}
-
-SpaceGroup make_space_group(int hall_number, const Cell& cell) {
+namespace {
+// The group of the setting (its constants k) in a cell of basis B (B^-1 given) with the row's characteristic
+// vectors in it.
+SpaceGroup make_space_group(int hall_number, const SettingConstants& k, const Cell& cell,
+                            const ga::Mat3& basis, const ga::Mat3& binv,
+                            const std::array<ga::Vec3, 3>& characteristic_vectors) {
   const detail::SettingRow& s = row_of(hall_number);
-  const SettingConstants& k = constants_of(hall_number);
-  SpaceGroup g;
+  SpaceGroup g;  // (not an aggregate initialisation: GCC zero-fills the whole group before it)
   g.setting = all_settings()[hall_number - 1];
   g.geometric_symbol = k.geometric_symbol;
   g.crystal_system = k.crystal_system;
@@ -301,14 +307,14 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
   g.point_group_geometric = k.point_group_geometric;
   g.point_group_hm = k.point_group_hm;
   g.cell = cell;
-  g.basis = cell_basis(cell);
+  g.basis = basis;
+  g.characteristic_vectors = characteristic_vectors;
+  g.invariant_point = k.invariant_point;
+  g.centring = k.centring_ops;
 
   // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written
   // in the setting once (SettingConstants::vectors), and its invariant point give the versors in the
   // setting's Cartesian frame directly.
-  const ga::Mat3 binv = ga::inverse(g.basis);
-  g.characteristic_vectors = detail::characteristic_vectors(k.vectors, g.basis, binv);
-  g.invariant_point = k.invariant_point;
   const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8>
@@ -325,7 +331,6 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
         throw std::runtime_error("the characteristic vectors' angles differ");
     for (std::size_t w = 0; w < k.rule.words.size(); ++w)
       versors[n++] = detail::word_versor(k.rule.words[w], v, through, ga::mul(g.basis, k.translations[w]));
-    g.centring = k.centring_ops;
     for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(g.basis, c));
     detail::Uninitialized<Op, 8> ops;
     g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv,
@@ -341,6 +346,19 @@ SpaceGroup make_space_group(int hall_number, const Cell& cell) {
                                 "' does not have the symmetry of " + s.hm + " (" + e.what() + ")");
   }
   return g;
+}
+}  // namespace
+
+SpaceGroup make_space_group(int hall_number) {
+  const SettingConstants& k = constants_of(hall_number);
+  return make_space_group(hall_number, k, k.cell, k.basis, k.basis_inv, k.characteristic_vectors);
+}
+
+SpaceGroup make_space_group(int hall_number, const Cell& cell) {
+  const SettingConstants& k = constants_of(hall_number);
+  const ga::Mat3 basis = cell_basis(cell), binv = ga::inverse(basis);
+  return make_space_group(hall_number, k, cell, basis, binv,
+                          detail::characteristic_vectors(k.vectors, basis, binv));
 }
 
 }  // namespace sgv
