@@ -6,6 +6,9 @@
 #include <new>
 #include <numeric>
 #include <stdexcept>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "sgv/ga/euclidean.hpp"
 #include "tables.hpp"
@@ -49,6 +52,12 @@ std::array<ga::Vec3, 3> characteristic_vectors(const TypeRow& row, const ga::Mat
 
 ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
                                 const ga::Vec3& through, const ga::Vec3& t) {
+  ga::EuclideanVersor v;
+  word_versor(word, vectors, through, t, v);
+  return v;
+}
+void word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
+                 const ga::Vec3& t, ga::EuclideanVersor& out) {
   // the reflections in the planes n.x = n.o (n + d einf, seed eq. A.9) in the word's order
   ga::EuclideanVersor v;  // the identity: an empty word
   for (std::size_t k = 0; k < word.size(); ++k) {
@@ -58,10 +67,9 @@ ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Ve
     else
       v = ga::reflected(v, n, ga::dot(n, through));
   }
-  ga::translate(v, t, v);  // (exact for t = 0: no branch)
+  ga::translate(v, t, out);  // (exact for t = 0: no branch; straight from registers into out)
   // unit without renormalising: the planes' normals are unit and a translator has A = 1, so A ~A = 1 to
   // rounding (tests check |A ~A - 1| < 1e-12); a NaN from a degenerate cell fails in the rounding to an Op
-  return v;
 }
 
 namespace {
@@ -169,24 +177,27 @@ struct Frame {
   double ratio[3][3];  // b_jj / b_ii (diagonal shape)
   double b24[3][3];    // B / 24: Cartesian translation of n/24
   Shape shape = Shape::General;
+  // (every member written once from the arguments: reading back entries just stored one by one, as packed
+  // pairs, stalls on store forwarding)
   Frame(const ga::Mat3& basis, const ga::Mat3& binv) {
     double big = 0;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        b[i][j] = basis[i][j], bi[i][j] = binv[i][j];
-        big = std::max(big, std::abs(basis[i][j]));
-      }
+      for (int j = 0; j < 3; ++j) big = std::max(big, std::abs(basis[i][j]));
     auto zero = [&](double x) { return std::abs(x) <= 1e-13 * big; };
-    if (zero(b[1][0]) && zero(b[2][0]) && zero(b[2][1])) {
-      shape = zero(b[0][1]) && zero(b[0][2]) && zero(b[1][2]) ? Shape::Diagonal : Shape::Triangular;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < i; ++j) b[i][j] = bi[i][j] = 0;
-    }
+    if (zero(basis[1][0]) && zero(basis[2][0]) && zero(basis[2][1]))
+      shape =
+          zero(basis[0][1]) && zero(basis[0][2]) && zero(basis[1][2]) ? Shape::Diagonal : Shape::Triangular;
+    const bool upper = shape != Shape::General;  // the entries below the diagonal are then 0
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) b24[i][j] = b[i][j] * (1.0 / kDen);
+      for (int j = 0; j < 3; ++j) {
+        const bool below = upper && j < i;
+        const double x = below ? 0.0 : basis[i][j];
+        b[i][j] = x, bi[i][j] = below ? 0.0 : binv[i][j];
+        b24[i][j] = x * (1.0 / kDen);
+      }
     if (shape == Shape::Diagonal)
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) ratio[i][j] = b[j][j] * bi[i][i];
+        for (int j = 0; j < 3; ++j) ratio[i][j] = basis[j][j] * binv[i][i];
   }
   // The exact op of a versor (translation not wrapped): W_frac = B^-1 W B, w_frac = B^-1 t, from the versor's
   // own affine parts (ga::affine_parts), each entry within 1e-6 of an integer (of a multiple of 1/24).
@@ -277,9 +288,15 @@ struct Frame {
         "versor product is not a lattice symmetry (within 1e-6): the cell lacks the group's symmetry");
   }
   // V followed by the translation n/24 (fractional), into r (which may be v).
+  // (B upper triangular but for the General shape: B n in 6 products, not 9)
   void translate(const ga::EuclideanVersor& v, const IVec3& n24, ga::EuclideanVersor& r) const {
+    const double x = n24[0], y = n24[1], z = n24[2];
     ga::Vec3 c;
-    for (int i = 0; i < 3; ++i) c[i] = b24[i][0] * n24[0] + b24[i][1] * n24[1] + b24[i][2] * n24[2];
+    if (shape != Shape::General) {
+      c = {b24[0][0] * x + b24[0][1] * y + b24[0][2] * z, b24[1][1] * y + b24[1][2] * z, b24[2][2] * z};
+    } else {
+      for (int i = 0; i < 3; ++i) c[i] = b24[i][0] * x + b24[i][1] * y + b24[i][2] * z;
+    }
     ga::translate(v, c, r);
   }
 };
@@ -299,22 +316,49 @@ struct Closure {
   Uninitialized<Operation, kMaxLinear> lifts;  // written one at a time as found: the closure does not fill 48
   Code codes[kMaxLinear + 1][3];               // of the lifts; the one after the last is the candidate's
   Key keys[kMaxLinear];                        // of the lifts, for the lookups
-  std::array<std::uint8_t, 128> slots{};
-  IVec3 lattice[kMaxOrder];            // T: wrapped, 0 first
-  IMat3 linear_parts[kMaxGenerators];  // of the generators: T must be invariant under them
+  alignas(16) std::array<std::uint8_t, 128> slots;  // cleared by the constructor (see there)
+  IVec3 lattice[kMaxOrder];                         // T: wrapped, 0 first
+  IMat3 linear_parts[kMaxGenerators];               // of the generators: T must be invariant under them
 
   Closure(const Frame& f, std::size_t max) : frame(f), max_order(max) {
     if (max_order > kMaxOrder)
       throw std::invalid_argument("closure: max_order " + std::to_string(max) + " exceeds " +
                                   std::to_string(kMaxOrder));
+    clear_slots();
     lattice[0] = {0, 0, 0};
-    Operation& e = lifts[0];  // the identity
-    e.op = Op::identity();
-    e.versor = ga::EuclideanVersor{};
-    for (int i = 0; i < 3; ++i) codes[0][i] = code_of(e.op.rot, e.op.tran, i);
-    keys[0] = key_of(codes[0]);
-    slots[slot_of(keys[0])] = 1;
+    Operation& e = lifts[0];  // the identity, entry by entry (assigning Op{} and EuclideanVersor{} built them
+                              // on the stack and read them back at once, a store-forwarding stall)
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) e.op.rot[i][j] = i == j;
+      e.op.tran[i] = 0;
+    }
+    for (double& x : e.versor.c) x = 0;
+    e.versor.c[0] = 1;
+    e.versor.parity = 0;
+    // its codes, code_of(1, 0, i), as constants (not read back from the op just written)
+    constexpr Code kIdentity[3] = {Code(1) << 16, Code(1) << 32, Code(1) << 48};
+    for (int i = 0; i < 3; ++i) codes[0][i] = kIdentity[i], keys[0].c[i] = kIdentity[i];
+    slots[slot_of(Key{{kIdentity[0], kIdentity[1], kIdentity[2]}})] = 1;
     n_lifts = 1;
+  }
+  // Empties the slots by eight 16-byte stores, written out: GCC turns a member initialiser, and even a loop
+  // of these stores, into `rep stos`, whose start-up cost was ~5% of the closure's time.
+  void clear_slots() {
+#if defined(__SSE2__)
+    __m128i* p = reinterpret_cast<__m128i*>(slots.data());
+    const __m128i z = _mm_setzero_si128();
+    _mm_store_si128(p + 0, z);
+    _mm_store_si128(p + 1, z);
+    _mm_store_si128(p + 2, z);
+    _mm_store_si128(p + 3, z);
+    _mm_store_si128(p + 4, z);
+    _mm_store_si128(p + 5, z);
+    _mm_store_si128(p + 6, z);
+    _mm_store_si128(p + 7, z);
+    static_assert(sizeof(slots) == 8 * sizeof(__m128i));
+#else
+    slots.fill(0);
+#endif
   }
   [[noreturn]] void exceeded() const {
     throw std::runtime_error("closure exceeds " + std::to_string(max_order) + " operations");

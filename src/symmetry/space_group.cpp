@@ -315,7 +315,8 @@ SpaceGroup make_space_group(int hall_number, const SettingConstants& k, const Ce
   // The row is expressed in the reference setting; x_set = Q x_ref + q. Its characteristic vectors, written
   // in the setting once (SettingConstants::vectors), and its invariant point give the versors in the
   // setting's Cartesian frame directly.
-  const ga::Vec3 through = ga::mul(g.basis, g.invariant_point);
+  // (read from the arguments and constants, not back from g's fields just stored)
+  const ga::Vec3 through = ga::mul(basis, k.invariant_point);
 
   detail::Uninitialized<ga::EuclideanVersor, 8>
       versors;  // the words' versors, then the centring translators (<= 3 + 3)
@@ -323,17 +324,17 @@ SpaceGroup make_space_group(int hall_number, const SettingConstants& k, const Ce
   try {
     // the cell must have the metric the characteristic vectors need: angle(a,b) = pi/p, angle(b,c) = pi/q,
     // angle(a,c) = pi/2 (for one-digit symbols c is only kept perpendicular to a and b)
-    const auto& v = g.characteristic_vectors;
+    const auto& v = characteristic_vectors;
     const double want[3] = {k.want_ab, k.rule.p == 1 ? -ga::dot(v[0], v[2]) : k.want_bc, 0};
     const double have[3] = {ga::dot(v[0], v[1]), ga::dot(v[1], v[2]), ga::dot(v[0], v[2])};
     for (int i = 0; i < 3; ++i)
       if (std::abs(want[i] - have[i]) > 1e-7)
         throw std::runtime_error("the characteristic vectors' angles differ");
     for (std::size_t w = 0; w < k.rule.words.size(); ++w)
-      versors[n++] = detail::word_versor(k.rule.words[w], v, through, ga::mul(g.basis, k.translations[w]));
-    for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(g.basis, c));
+      detail::word_versor(k.rule.words[w], v, through, ga::mul(basis, k.translations[w]), versors[n++]);
+    for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(basis, c));
     detail::Uninitialized<Op, 8> ops;
-    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), g.basis, binv,
+    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), basis, binv,
                                        192, ops.data());
     g.generators.reserve(n);
     for (std::size_t i = 0; i < n; ++i)

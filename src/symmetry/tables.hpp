@@ -88,6 +88,9 @@ std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, c
 // (Cartesian): a motor for a word of even length, a flector for an odd one (unit vectors, so unit A ~A).
 ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
                                 const ga::Vec3& through, const ga::Vec3& t);
+// The same written into v (no temporary copied through the stack).
+void word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
+                 const ga::Vec3& t, ga::EuclideanVersor& v);
 
 // The exact op of a versor in the fractional basis `basis` (columns = cell vectors); throws
 // std::runtime_error if the isometry is not an integer matrix with a translation in 1/24.
