@@ -1,6 +1,7 @@
 // Versor generators and their closure modulo the lattice with exact keys (seed appendix A.4).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <new>
@@ -241,6 +242,31 @@ struct Frame {
     }
     // nearest integers by the 1.5 * 2^52 shift (round half to even); the deviations are summed so that a NaN
     // propagates, and the linear part must fit the key
+#if defined(__SSE2__)
+    // two at a time: cvtpd2dq rounds to nearest (half to even, as the shift below; out of range or NaN gives
+    // INT_MIN, whose deviation fails), its pairs stored straight into op's 12 ints (rot row by row, then
+    // tran); the key's bound checked on the values (not read back from op)
+    static_assert(sizeof(Op) == 12 * sizeof(int) && offsetof(Op, tran) == 9 * sizeof(int));
+    char* out = reinterpret_cast<char*>(&op);
+    const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFFll));
+    __m128d dev = _mm_setzero_pd();
+    __m128i bound = _mm_setzero_si128();
+    for (int k = 0; k < 12; k += 2) {
+      const __m128d x = _mm_loadu_pd(f + k);
+      const __m128i r = _mm_cvtpd_epi32(x);
+      dev = _mm_add_pd(dev, _mm_and_pd(magnitude, _mm_sub_pd(x, _mm_cvtepi32_pd(r))));
+      const __m128i biased = _mm_add_epi32(r, _mm_set1_epi32(64));
+      if (k < 8)
+        bound = _mm_or_si128(bound, biased);
+      else if (k == 8)  // W_22 and the first translation
+        bound = _mm_or_si128(bound, _mm_and_si128(biased, _mm_set_epi32(0, 0, 0, -1)));
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(out + k * sizeof(int)), r);
+    }
+    const double deviation = _mm_cvtsd_f64(_mm_add_sd(dev, _mm_unpackhi_pd(dev, dev)));
+    const unsigned high =
+        static_cast<unsigned>(_mm_cvtsi128_si32(bound) | _mm_cvtsi128_si32(_mm_srli_si128(bound, 4)));
+    if (!(high < 128) || !(deviation <= 1e-6)) fail(w, t);
+#else
     constexpr double kShift = 6755399441055744.0;
     double deviation = 0;
     for (int k = 0; k < 12;
@@ -250,6 +276,7 @@ struct Frame {
       (k < 9 ? op.rot[k / 3][k % 3] : op.tran[k - 9]) = static_cast<int>(y);
     }
     if (!fits_key(op.rot) || !(deviation <= 1e-6)) fail(w, t);
+#endif
   }
   // The same for a translator V = a (1 + 1/2 t einf) (the centring generators): W = 1 exactly, t = 2 B / a,
   // so only the translation is rounded.
