@@ -481,6 +481,13 @@ Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::M
 // translation's, as ITA lists them).
 std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
                                    const ga::Mat3& basis_inv, std::size_t max_order, Op* generator_ops) {
+  std::vector<Operation> ops;
+  close_group(generators, basis, basis_inv, max_order, generator_ops, ops);
+  return ops;
+}
+void close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
+                 const ga::Mat3& basis_inv, std::size_t max_order, Op* generator_ops,
+                 std::vector<Operation>& ops) {
   if (generators.size() > kMaxGenerators)
     throw std::invalid_argument("closure: more than " + std::to_string(kMaxGenerators) + " generators");
   const Frame frame(basis, basis_inv);
@@ -541,7 +548,7 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
       }
   }
 
-  std::vector<Operation> ops;
+  ops.clear();
   ops.reserve(cl.n_lifts * cl.n_lattice);
   ops.insert(ops.end(), cl.lifts.data(),
              cl.lifts.data() + cl.n_lifts);  // (written long before: whole copies do not stall)
@@ -558,7 +565,6 @@ std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generato
       }
       frame.translate(l.versor, shift, o.versor);
     }
-  return ops;
 }
 
 namespace {

@@ -334,8 +334,8 @@ SpaceGroup make_space_group(int hall_number, const SettingConstants& k, const Ce
       detail::word_versor(k.rule.words[w], v, through, ga::mul(basis, k.translations[w]), versors[n++]);
     for (const ga::Vec3& c : k.centring_frac) versors[n++] = ga::euclidean_translator(ga::mul(basis, c));
     detail::Uninitialized<Op, 8> ops;
-    g.operations = detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), basis, binv,
-                                       192, ops.data());
+    detail::close_group(std::span<const ga::EuclideanVersor>(versors.data(), n), basis, binv, 192, ops.data(),
+                        g.operations);
     g.generators.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
       g.generators.push_back(

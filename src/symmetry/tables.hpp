@@ -104,6 +104,11 @@ Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::M
 std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
                                    const ga::Mat3& basis_inv, std::size_t max_order = 192,
                                    Op* generator_ops = nullptr);
+// The same into ops (replacing its contents): a returned vector is read back right after its three pointers
+// were stored, a store-forwarding stall in the caller.
+void close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
+                 const ga::Mat3& basis_inv, std::size_t max_order, Op* generator_ops,
+                 std::vector<Operation>& ops);
 
 // A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with
 // Q.
