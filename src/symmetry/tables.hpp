@@ -88,6 +88,9 @@ std::array<ga::Vec3, 3> characteristic_vectors(const CharacteristicRows& rows, c
 // (Cartesian): a motor for a word of even length, a flector for an odd one (unit vectors, so unit A ~A).
 ga::EuclideanVersor word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors,
                                 const ga::Vec3& through, const ga::Vec3& t);
+// The same written into v (no temporary copied through the stack).
+void word_versor(const std::string& word, const std::array<ga::Vec3, 3>& vectors, const ga::Vec3& through,
+                 const ga::Vec3& t, ga::EuclideanVersor& v);
 
 // The exact op of a versor in the fractional basis `basis` (columns = cell vectors); throws
 // std::runtime_error if the isometry is not an integer matrix with a translation in 1/24.
@@ -101,6 +104,11 @@ Op op_of_versor(const ga::EuclideanVersor& v, const ga::Mat3& basis, const ga::M
 std::vector<Operation> close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
                                    const ga::Mat3& basis_inv, std::size_t max_order = 192,
                                    Op* generator_ops = nullptr);
+// The same into ops (replacing its contents): a returned vector is read back right after its three pointers
+// were stored, a store-forwarding stall in the caller.
+void close_group(std::span<const ga::EuclideanVersor> generators, const ga::Mat3& basis,
+                 const ga::Mat3& basis_inv, std::size_t max_order, Op* generator_ops,
+                 std::vector<Operation>& ops);
 
 // A characteristic vector in a setting's coordinates (x_set = Q x_ref + q): "(hkl)" with Q^-T, "[uvw]" with
 // Q.
