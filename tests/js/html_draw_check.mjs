@@ -202,7 +202,11 @@ try {
     check(typeof first[k] === 'number' && first[k] >= 0, `window.sgvStats.${k} is ${first[k]}`);
   }
   check(first.calls > 0 && first.triangles > 0, `window.sgvStats: ${first.calls} calls, ${first.triangles} triangles`);
-  Object.assign(report, { firstFrameMs: first.firstFrameMs, modelMs: first.modelMs, scriptMs: first.scriptMs, loadMs: first.loadMs, batches: first.batches, batchedMeshes: first.batchedMeshes });
+  // A software renderer's first frame finds its shader programs compiled (warmup.js): the materials' look-alikes
+  // drawn before the nodes are read have the same programs as the model's meshes.
+  check(typeof first.programs === 'number' && first.programs > 0, `window.sgvStats.programs is ${first.programs}`);
+  if (first.software) check(first.firstFrameCompiled === 0, `the first frame compiled ${first.firstFrameCompiled} shader programs the warm-up had not`);
+  Object.assign(report, { firstFrameMs: first.firstFrameMs, modelMs: first.modelMs, scriptMs: first.scriptMs, loadMs: first.loadMs, batches: first.batches, batchedMeshes: first.batchedMeshes, software: first.software, programs: first.programs, firstFrameCompiled: first.firstFrameCompiled });
 
   // At rest.
   let s = await stats();

@@ -34,6 +34,7 @@ import { events, mountPanels } from './panels.js';
 import { setupPng } from './png.js';
 import { setupBatching } from './batch.js';
 import { setupStats } from './stats.js';
+import { warmUpPrograms } from './warmup.js';
 import { subperiodicFit } from './subperiodic.js';
 import './wyckoff.js'; // registers the Wyckoff panel and tooltip line
 import './magnetic.js'; // registers the magnetic panel (primes, moments)
@@ -161,10 +162,11 @@ function webglContext(canvas) {
 }
 
 function main() {
-  const times = { script: performance.now(), model: null };
+  const times = { script: performance.now(), model: null, software: false };
   for (const el of document.querySelectorAll('.sgv-sym')) el.replaceChildren(typeset(el.textContent));
   const viewport = $('sgv-viewport');
   const { canvas, context, software } = webglContext($('sgv-canvas'));
+  times.software = software;
   const status = $('sgv-status');
   // alpha: transparent PNGs. No multisampling on a software renderer: it shades every sample on the CPU, and a
   // frame costs 2.5x the CPU time with it (docs/performance.md).
@@ -195,6 +197,7 @@ function main() {
   const persp = new PerspectiveCamera(35, 1, 0.01, 1000);
   const ortho = new OrthographicCamera(-1, 1, 1, -1, -1000, 1000);
   scene.add(persp, ortho); // so that the lights they carry take part
+  persp.add(key, rim); // from the start (view() moves them to the camera in use): programs compiled early count them
   let camera = persp;
   let controls = null;
   let needsRender = true;
@@ -406,6 +409,7 @@ function main() {
   const modelEl = $('sgv-model');
   const loader = new GLTFLoader();
   loader.setDRACOLoader(new InlineDracoLoader());
+  if (software) loader.register(warmUpPrograms(renderer, scene, persp));
   const bytes = bytesFromBase64(modelEl.textContent);
   loader.parse(bytes.buffer, '', (gltf) => {
     const json = gltf.parser.json;

@@ -8,6 +8,9 @@
 //                       read waits for it); loadMs, modelMs: the load event and the model read, on the same clock
 //   antialias           whether the canvas is multisampled (not on a software renderer, main.js)
 //   pixelRatio          of the last frame: a software renderer draws at half of it while the camera moves (main.js)
+//   software            whether the renderer is software (SwiftShader, llvmpipe: main.js webglContext)
+//   programs            shader programs compiled so far; firstFrameCompiled: how many of them the first frame
+//                       had to compile itself (0 on a software renderer: warmup.js compiled them beforehand)
 //   batches, batchedMeshes, individually, animatedMeshes: how batch.js draws the model
 //   orbit(seconds)      turns the camera about the view's centre for that long; resolves to { frames, fps }
 import { Vector3 } from 'three';
@@ -18,7 +21,9 @@ export function setupStats(ctx, batch, times) {
     calls: 0, triangles: 0, cpuMs: 0, pixelRatio: renderer.getPixelRatio(), frameMs: 0, fps: 0, frames: 0,
     firstFrameMs: null, modelMs: times.model, scriptMs: times.script,
     antialias: renderer.getContext().getContextAttributes().antialias,
+    software: times.software, programs: renderer.info.programs.length, firstFrameCompiled: null,
   };
+  const programsBefore = renderer.info.programs.length;
   let started = 0; let lastEnd = 0;
   const before = scene.onBeforeRender;
   const after = scene.onAfterRender;
@@ -30,7 +35,9 @@ export function setupStats(ctx, batch, times) {
     st.triangles = renderer.info.render.triangles;
     st.cpuMs = now - started;
     st.pixelRatio = renderer.getPixelRatio();
+    st.programs = renderer.info.programs.length;
     if (st.firstFrameMs === null) {
+      st.firstFrameCompiled = st.programs - programsBefore;
       const gl = renderer.getContext();
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
       st.firstFrameMs = performance.now();
