@@ -284,6 +284,16 @@ export async function checkReader(context, url, opt) {
     }
     check(done || !elLayers.length, `hovering the elements of ${elLayers} never showed an element tooltip`);
 
+    // A pointer that leaves the view before the frame its move asked for raises nothing (the console errors are
+    // checked at the end).
+    await page.evaluate(() => new Promise((resolve) => {
+      const c = window.sgv.ctx.renderer.domElement;
+      const r = c.getBoundingClientRect();
+      c.dispatchEvent(new PointerEvent('pointermove', { clientX: r.left + r.width / 2, clientY: r.top + r.height / 2 }));
+      c.dispatchEvent(new PointerEvent('pointerleave'));
+      requestAnimationFrame(() => requestAnimationFrame(resolve));
+    }));
+
     // 5. Keyboard and accessible names.
     await page.evaluate(() => { document.activeElement && document.activeElement.blur(); window.sgv.select(0, { autoplay: false }); });
     await page.keyboard.press('ArrowRight');

@@ -223,7 +223,14 @@ export function setupHover(ctx) {
     if (ev.buttons) { tip.hidden = true; return; } // orbiting
     const first = !pending;
     pending = [ev.clientX, ev.clientY];
-    if (first) requestAnimationFrame(() => { const [x, y] = pending; pending = null; show(pick(x, y), x, y); });
+    if (first) {
+      requestAnimationFrame(() => {
+        if (!pending) return; // the pointer left before this frame (pointerleave hid the tooltip)
+        const [x, y] = pending;
+        pending = null;
+        show(pick(x, y), x, y);
+      });
+    }
   });
   canvas.addEventListener('pointerleave', () => { pending = null; show(null); });
 
