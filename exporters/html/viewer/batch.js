@@ -42,12 +42,14 @@ function flat(geometry) {
 // shows its far side behind its near one. A flat mesh never shows both sides at once, so a material that only
 // flat meshes use (the planes of mirrors and glides) is drawn in one pass: half the draw calls of the planes
 // and one shader program less to compile.
+// (three.js draws such a material in two passes unless told otherwise)
+export const drawnInTwoPasses = (m) => m.transparent && m.side === DoubleSide;
 function drawFlatInOnePass(root) {
   const onlyFlat = new Map(); // material -> whether every mesh that uses it is flat
   root.traverse((o) => {
     if (!o.isMesh || Array.isArray(o.material)) return;
     const m = o.material;
-    if (m.transparent && m.side === DoubleSide) onlyFlat.set(m, onlyFlat.get(m) !== false && flat(o.geometry));
+    if (drawnInTwoPasses(m)) onlyFlat.set(m, onlyFlat.get(m) !== false && flat(o.geometry));
   });
   for (const [m, yes] of onlyFlat) if (yes) m.forceSinglePass = true;
 }

@@ -23,7 +23,7 @@ export function setupStats(ctx, batch, times) {
     antialias: renderer.getContext().getContextAttributes().antialias,
     software: times.software, programs: renderer.info.programs.length, firstFrameCompiled: null,
   };
-  const programsBefore = renderer.info.programs.length;
+  const programsBefore = st.programs;
   let started = 0; let lastEnd = 0;
   const before = scene.onBeforeRender;
   const after = scene.onAfterRender;

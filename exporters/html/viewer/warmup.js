@@ -5,7 +5,8 @@
 // material, drawn as the model's instanced meshes are drawn (batch.js), links the programs and leaves the
 // pipelines' building queued to the GPU process while the main thread builds the scene; the first frame then
 // finds both ready (docs/performance.md).
-import { BufferGeometry, DoubleSide, Float32BufferAttribute, Group, InstancedMesh } from 'three';
+import { BufferGeometry, Float32BufferAttribute, Group, InstancedMesh } from 'three';
+import { drawnInTwoPasses } from './batch.js';
 
 function warmUp(renderer, scene, camera, materials) {
   const geometry = new BufferGeometry(); // one triangle with no area: nothing is drawn
@@ -15,7 +16,7 @@ function warmUp(renderer, scene, camera, materials) {
   for (const m of materials) {
     if (!m || !m.isMaterial) continue;
     const look = m.clone(); // the same program and draw state, without touching the model's material
-    if (look.transparent && look.side === DoubleSide) look.forceSinglePass = true; // as batch.js draws planes
+    if (drawnInTwoPasses(look)) look.forceSinglePass = true; // as batch.js draws the planes
     const mesh = new InstancedMesh(geometry, look, 1);
     mesh.frustumCulled = false;
     stage.add(mesh);
